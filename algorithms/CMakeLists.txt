@@ -1,0 +1,7 @@
+# algorithms/: one folder per pipeline stage, and the pipeline.
+add_library(hexgap_algorithms STATIC
+  models/builtin_part.cpp
+  tetrahedralize/tetgen_contained.cpp
+  pipeline/mesh_pipeline.cpp
+)
+target_link_libraries(hexgap_algorithms PUBLIC hexgap_robust hexgap_kernel PRIVATE hexgap_tetgen hexgap_warnings)

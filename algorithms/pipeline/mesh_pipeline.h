@@ -1,0 +1,56 @@
+// The `hexgap mesh` pipeline. Today it delivers DESIGN.md's guaranteed
+// baseline: the checked input tet mesh (tetrahedralized first when the input
+// is a surface). The hex stages (§3-§6) will only ever improve on it.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "kernel/cell_mesh.h"
+#include "kernel/parameterization.h"
+#include "kernel/result.h"
+#include "kernel/surface.h"
+#include "kernel/tet_mesh.h"
+#include "robust/contained_process.h"
+
+namespace hexgap {
+
+struct MeshOptions {
+  double tet_size = 0;        // TetGen target edge; 0 = default (bounding-box diagonal / 25)
+  double hex_size = 0;        // target hex edge (used by the hex stages; recorded)
+  double hausdorff = -1;      // boundary tolerance (used by the hex stages; recorded)
+  double radius_edge = 1.5;   // TetGen quality bound
+  ContainmentLimits limits;   // for every TetGen call
+};
+
+struct StageRecord {
+  std::string name;
+  double seconds = 0;
+  long peak_rss_kib = 0;      // peak resident memory of hexgap so far
+  long peak_child_rss_kib = 0;  // peak of contained children (TetGen) so far
+};
+
+struct MeshRun {
+  CellMesh mesh;
+  std::vector<StageRecord> stages;
+  std::vector<std::string> notes;  // warnings and decisions, one line each
+  bool input_was_surface = false;
+  double input_volume = 0;         // floating point, reported
+  double output_volume = 0;
+  double tet_size_used = 0;
+  std::string tetgen_switches;
+  bool parameterization_used = false;
+};
+
+using ProgressFn = std::function<void(const StageRecord&)>;
+
+// Meshes a closed surface: exact input checks, TetGen (contained), baseline.
+Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, const MeshOptions& options,
+                             const ProgressFn& progress);
+
+// Meshes a tet mesh: exact input checks, baseline. `param` (optional) must
+// match the tet count; it is checked and recorded.
+Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const MeshOptions& options,
+                              const Parameterization* param, const ProgressFn& progress);
+
+}  // namespace hexgap

@@ -1,0 +1,157 @@
+#include "algorithms/tetrahedralize/tetgen_contained.h"
+
+#include <tetgen.h>
+
+#include <cmath>
+#include <cstring>
+#include <unordered_set>
+#include <vector>
+
+#include "kernel/face_key.h"
+#include "kernel/predicates.h"
+
+namespace hexgap {
+namespace {
+
+template <class T>
+void append_raw(std::string& out, const T* data, std::size_t count) {
+  out.append(reinterpret_cast<const char*>(data), count * sizeof(T));
+}
+
+// Runs in the child: TetGen on `surface`, result serialised as
+// [np][3 np doubles][nt][4 nt ints].
+std::string tetgen_job(const PolySurface& surface, const std::string& switches, std::string& output) {
+  tetgenio in, out;
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(surface.points.size());
+  in.pointlist = new REAL[3 * surface.points.size()];
+  for (std::size_t i = 0; i < surface.points.size(); ++i)
+    for (int k = 0; k < 3; ++k) in.pointlist[3 * i + k] = surface.points[i][k];
+  in.numberoffacets = static_cast<int>(surface.facets.size());
+  in.facetlist = new tetgenio::facet[surface.facets.size()];
+  in.facetmarkerlist = new int[surface.facets.size()];
+  for (std::size_t f = 0; f < surface.facets.size(); ++f) {
+    tetgenio::facet& tf = in.facetlist[f];
+    tf.numberofpolygons = 1;
+    tf.polygonlist = new tetgenio::polygon[1];
+    tf.numberofholes = 0;
+    tf.holelist = nullptr;
+    const int n = surface.facets[f].size();
+    tf.polygonlist[0].numberofvertices = n;
+    tf.polygonlist[0].vertexlist = new int[n];
+    for (int k = 0; k < n; ++k) tf.polygonlist[0].vertexlist[k] = surface.facets[f].v[k];
+    in.facetmarkerlist[f] = static_cast<int>(f) + 1;
+  }
+  std::vector<char> sw(switches.begin(), switches.end());
+  sw.push_back('\0');
+  tetrahedralize(sw.data(), &in, &out);
+  if (out.numberoftetrahedra <= 0 || out.numberofcorners != 4) return "TetGen produced no tetrahedra";
+  std::int64_t np = out.numberofpoints, nt = out.numberoftetrahedra;
+  append_raw(output, &np, 1);
+  append_raw(output, out.pointlist, static_cast<std::size_t>(3 * np));
+  append_raw(output, &nt, 1);
+  append_raw(output, out.tetrahedronlist, static_cast<std::size_t>(4 * nt));
+  return "";
+}
+
+Result<TetMesh> decode(const std::string& bytes) {
+  const char* p = bytes.data();
+  const char* end = p + bytes.size();
+  auto take = [&](void* dst, std::size_t n) {
+    if (static_cast<std::size_t>(end - p) < n) return false;
+    std::memcpy(dst, p, n);
+    p += n;
+    return true;
+  };
+  TetMesh m;
+  std::int64_t np = 0, nt = 0;
+  if (!take(&np, 8) || np < 0 || static_cast<std::size_t>(np) > bytes.size() / 24) return Error{"TetGen result: malformed"};
+  std::vector<double> xyz(static_cast<std::size_t>(3 * np));
+  if (!take(xyz.data(), xyz.size() * 8)) return Error{"TetGen result: truncated points"};
+  if (!take(&nt, 8) || nt < 0 || static_cast<std::size_t>(nt) > bytes.size() / 16) return Error{"TetGen result: malformed"};
+  std::vector<int> tets(static_cast<std::size_t>(4 * nt));
+  if (!take(tets.data(), tets.size() * sizeof(int))) return Error{"TetGen result: truncated tets"};
+  m.points.resize(static_cast<std::size_t>(np));
+  for (std::size_t i = 0; i < m.points.size(); ++i) m.points[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+  m.tets.resize(static_cast<std::size_t>(nt));
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    for (int k = 0; k < 4; ++k) {
+      int v = tets[4 * t + k];
+      if (v < 0 || v >= np) return Error{"TetGen result: tet " + std::to_string(t) + " has an index out of range"};
+      m.tets[t][k] = v;
+    }
+  m.tet_refs.assign(m.tets.size(), 0);
+  return m;
+}
+
+std::string make_switches(const TetgenOptions& o) {
+  std::string s = "pQ";
+  if (o.preserve_boundary) s += "Y";
+  if (o.radius_edge > 0) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "q%.4g", o.radius_edge);
+    s += buf;
+  }
+  if (o.max_edge > 0) {
+    // Volume of the regular tet of edge max_edge.
+    double vol = o.max_edge * o.max_edge * o.max_edge / (6.0 * std::sqrt(2.0));
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "a%.6g", vol);
+    s += buf;
+  }
+  return s;
+}
+
+}  // namespace
+
+Result<TetMesh> run_tetgen_contained(const PolySurface& surface, const std::string& switches,
+                                     const ContainmentLimits& limits) {
+  auto bytes = run_contained([&](std::string& out) { return tetgen_job(surface, switches, out); }, limits,
+                             "TetGen (-" + switches + ")");
+  if (!bytes) return bytes.error();
+  return decode(bytes.value());
+}
+
+Result<TetgenResult> tetrahedralize_surface(const PolySurface& surface, const TetgenOptions& options) {
+  TetgenResult r;
+  r.switches = make_switches(options);
+  auto mesh = run_tetgen_contained(surface, r.switches, options.limits);
+  if (!mesh) return mesh.error();
+  r.mesh = std::move(mesh).value();
+  TetMesh& m = r.mesh;
+  if (m.points.size() < surface.points.size()) return Error{"TetGen lost input points"};
+  for (std::size_t i = 0; i < surface.points.size(); ++i)
+    if (!same_coordinates(m.points[i], surface.points[i]))
+      return Error{"TetGen moved input point " + std::to_string(i)};
+  // TetGen's tets follow hexgap's convention (det(b-a,c-a,d-a) > 0): require
+  // every one to be strictly positive, exactly.
+  for (std::size_t t = 0; t < m.tets.size(); ++t) {
+    const auto& v = m.tets[t];
+    if (orient3d(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]) != Sign::Positive)
+      return Error{"TetGen produced a tet that is not strictly positive (tet " + std::to_string(t) + ")"};
+  }
+  if (options.preserve_boundary) {
+    // The boundary must be the input surface: same triangles, quads as two triangles.
+    std::unordered_set<FaceKey, FaceKeyHash> tri_keys;
+    std::unordered_set<FaceKey, FaceKeyHash> quad_keys;
+    for (const Facet& f : surface.facets) {
+      if (f.size() == 3) tri_keys.insert(make_key(f.v, 3));
+      else quad_keys.insert(make_key(f.v, 4));
+    }
+    auto boundary = tet_boundary_triangles(m);
+    std::size_t from_quads = 0;
+    for (const auto& t : boundary) {
+      if (t[0] >= static_cast<Index>(surface.points.size()) || t[1] >= static_cast<Index>(surface.points.size()) ||
+          t[2] >= static_cast<Index>(surface.points.size()))
+        return Error{"TetGen inserted a Steiner point on the boundary despite -Y"};
+      if (tri_keys.count(make_key(t))) continue;
+      ++from_quads;
+    }
+    if (boundary.size() - from_quads != tri_keys.size() || from_quads != 2 * quad_keys.size())
+      return Error{"TetGen's boundary differs from the input surface (" + std::to_string(boundary.size()) +
+                   " boundary triangles for " + std::to_string(surface.facets.size()) + " input facets)"};
+  }
+  return r;
+}
+
+}  // namespace hexgap

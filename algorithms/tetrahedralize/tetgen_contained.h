@@ -1,0 +1,39 @@
+// Constrained tetrahedralization of a closed surface with TetGen 1.5, run in
+// a contained child process (robust/contained_process.h): TetGen's crashes,
+// aborts, hangs and memory blow-ups become Errors.
+#pragma once
+#include <string>
+
+#include "kernel/result.h"
+#include "kernel/surface.h"
+#include "kernel/tet_mesh.h"
+#include "robust/contained_process.h"
+
+namespace hexgap {
+
+struct TetgenOptions {
+  double max_edge = 0;          // target edge length; 0 = no volume bound
+  double radius_edge = 1.5;     // TetGen -q quality bound (radius-edge ratio)
+  bool preserve_boundary = true;  // -Y: no Steiner point on the boundary
+  ContainmentLimits limits;
+};
+
+struct TetgenResult {
+  TetMesh mesh;                 // input points first, in input order
+  std::string switches;         // the TetGen command line used
+};
+
+// Precondition (checked by the caller with the exact input checks; the child
+// is the safety net): `surface` is a closed, oriented 2-manifold without
+// self-intersection. Postconditions, checked here exactly: every input point
+// kept at its index; with preserve_boundary, the boundary of the result is the
+// input surface (each quad as two triangles on its four vertices); every tet
+// positive.
+Result<TetgenResult> tetrahedralize_surface(const PolySurface& surface, const TetgenOptions& options);
+
+// The raw contained call, without the postcondition checks: for tests of the
+// containment itself (inputs that make TetGen crash).
+Result<TetMesh> run_tetgen_contained(const PolySurface& surface, const std::string& switches,
+                                     const ContainmentLimits& limits);
+
+}  // namespace hexgap

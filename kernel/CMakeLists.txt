@@ -1,0 +1,14 @@
+# kernel/: numbers, exact predicates and plain mesh containers. No I/O, no algorithms.
+# Built without -ffast-math: the predicates rely on IEEE semantics.
+add_library(hexgap_kernel STATIC
+  predicates.cpp
+  exact_volume.cpp
+  cells.cpp
+  tet_mesh.cpp
+  surface.cpp
+  cell_mesh.cpp
+  quality.cpp
+)
+target_include_directories(hexgap_kernel PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hexgap_kernel PUBLIC CGAL::CGAL PRIVATE hexgap_warnings)
+target_compile_options(hexgap_kernel PRIVATE -fno-fast-math)

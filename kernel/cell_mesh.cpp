@@ -1,0 +1,76 @@
+#include "kernel/cell_mesh.h"
+
+#include "kernel/exact_volume.h"
+
+namespace hexgap {
+
+void CellMesh::add_cell(CellType t, const Index* v, int ref) {
+  CellBlock& b = block(t);
+  b.vertices.insert(b.vertices.end(), v, v + vertex_count(t));
+  b.refs.push_back(ref);
+}
+
+std::size_t CellMesh::cell_count() const {
+  std::size_t n = 0;
+  for (const auto& b : cells) n += b.size();
+  return n;
+}
+
+CellMesh cell_mesh_from_tets(const TetMesh& tets, bool with_boundary) {
+  CellMesh m;
+  m.points = tets.points;
+  for (std::size_t i = 0; i < tets.tets.size(); ++i)
+    m.add_cell(CellType::Tet, tets.tets[i].data(), tets.tet_refs.empty() ? 0 : tets.tet_refs[i]);
+  if (with_boundary) {
+    m.triangles = tet_boundary_triangles(tets);
+    m.triangle_refs.assign(m.triangles.size(), 0);
+  }
+  m.edges = tets.tags.edges;
+  m.edge_refs = tets.tags.edge_refs;
+  m.corners = tets.tags.corners;
+  m.corner_refs = tets.tags.corner_refs;
+  return m;
+}
+
+TetMesh tet_mesh_from_cells(const CellMesh& mesh) {
+  TetMesh t;
+  t.points = mesh.points;
+  const CellBlock& b = mesh.block(CellType::Tet);
+  t.tets.resize(b.size());
+  for (std::size_t i = 0; i < b.size(); ++i)
+    for (int k = 0; k < 4; ++k) t.tets[i][k] = b.vertices[4 * i + k];
+  t.tet_refs = b.refs;
+  t.tags.triangles = mesh.triangles;
+  t.tags.triangle_refs = mesh.triangle_refs;
+  t.tags.edges = mesh.edges;
+  t.tags.edge_refs = mesh.edge_refs;
+  t.tags.corners = mesh.corners;
+  t.tags.corner_refs = mesh.corner_refs;
+  return t;
+}
+
+double cell_volume(const CellMesh& mesh, CellType t, std::size_t i) {
+  const Index* v = mesh.cell(t, i);
+  auto P = [&](int k) { return mesh.points[v[k]]; };
+  switch (t) {
+    case CellType::Tet: return tet_volume(P(0), P(1), P(2), P(3));
+    case CellType::Pyramid:
+      return tet_volume(P(0), P(1), P(2), P(4)) + tet_volume(P(0), P(2), P(3), P(4));
+    case CellType::Prism:
+      return tet_volume(P(0), P(1), P(2), P(3)) + tet_volume(P(1), P(2), P(3), P(4)) +
+             tet_volume(P(2), P(3), P(4), P(5));
+    case CellType::Hex: {
+      // Volume of the trilinear hex via the divergence theorem on its faces,
+      // each bilinear face split into the 4 triangles around its centroid.
+      double vol = 0;
+      for (const auto& f : topology(CellType::Hex).faces) {
+        Vec3 c = 0.25 * (P(f.v[0]) + P(f.v[1]) + P(f.v[2]) + P(f.v[3]));
+        for (int k = 0; k < 4; ++k) vol += dot(c, cross(P(f.v[k]), P(f.v[(k + 1) % 4]))) / 6.0;
+      }
+      return vol;
+    }
+  }
+  return 0;
+}
+
+}  // namespace hexgap

@@ -1,0 +1,80 @@
+#include "kernel/predicates.h"
+
+#include <atomic>
+
+#include "kernel/check.h"
+#include "kernel/kernel.h"
+
+namespace hexgap {
+namespace {
+
+struct AtomicCounter {
+  std::atomic<std::uint64_t> calls{0}, degenerate{0};
+  void count(bool is_degenerate) {
+    calls.fetch_add(1, std::memory_order_relaxed);
+    if (is_degenerate) degenerate.fetch_add(1, std::memory_order_relaxed);
+  }
+  PredicateCounter read() const { return {calls.load(), degenerate.load()}; }
+  void reset() {
+    calls = 0;
+    degenerate = 0;
+  }
+};
+AtomicCounter g_orient3d, g_orient2d, g_collinear3d;
+
+Sign to_sign(CGAL::Orientation o) {
+  return o == CGAL::POSITIVE ? Sign::Positive : (o == CGAL::NEGATIVE ? Sign::Negative : Sign::Zero);
+}
+
+}  // namespace
+
+void fail_invariant(const char* expr, const char* file, int line, const char* func,
+                    const std::string& detail) {
+  std::string text = std::string("internal error: invariant `") + expr + "` failed in " + func +
+                     " (" + file + ":" + std::to_string(line) + ")";
+  if (!detail.empty()) text += ": " + detail;
+  throw InternalError(text);
+}
+
+Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+  HEXGAP_CHECK(is_finite(a) && is_finite(b) && is_finite(c) && is_finite(d));
+  Sign s = to_sign(CGAL::orientation(cgal::to_cgal(a), cgal::to_cgal(b), cgal::to_cgal(c),
+                                     cgal::to_cgal(d)));
+  g_orient3d.count(s == Sign::Zero);
+  return s;
+}
+
+Sign orient2d(double ax, double ay, double bx, double by, double cx, double cy) {
+  HEXGAP_CHECK(std::isfinite(ax) && std::isfinite(ay) && std::isfinite(bx) && std::isfinite(by) &&
+               std::isfinite(cx) && std::isfinite(cy));
+  Sign s = to_sign(CGAL::orientation(cgal::Point2(ax, ay), cgal::Point2(bx, by), cgal::Point2(cx, cy)));
+  g_orient2d.count(s == Sign::Zero);
+  return s;
+}
+
+bool collinear3d(Vec3 a, Vec3 b, Vec3 c) {
+  HEXGAP_CHECK(is_finite(a) && is_finite(b) && is_finite(c));
+  bool result = CGAL::collinear(cgal::to_cgal(a), cgal::to_cgal(b), cgal::to_cgal(c));
+  g_collinear3d.count(result);
+  return result;
+}
+
+int compare_lexicographic(Vec3 a, Vec3 b) {
+  for (int i = 0; i < 3; ++i) {
+    if (a[i] < b[i]) return -1;
+    if (a[i] > b[i]) return 1;
+  }
+  return 0;
+}
+
+PredicateStats predicate_stats() {
+  return {g_orient3d.read(), g_orient2d.read(), g_collinear3d.read()};
+}
+
+void reset_predicate_stats() {
+  g_orient3d.reset();
+  g_orient2d.reset();
+  g_collinear3d.reset();
+}
+
+}  // namespace hexgap

@@ -1,0 +1,41 @@
+// The exact core of hexgap: every topological decision in the project reduces
+// to these functions. Each one is exact for all finite double inputs (CGAL's
+// filtered predicates: interval arithmetic first, exact arithmetic when the
+// filter cannot decide). Inputs must be finite; this is checked.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "kernel/vec3.h"
+
+namespace hexgap {
+
+enum class Sign : int { Negative = -1, Zero = 0, Positive = 1 };
+
+// sign of det(b-a, c-a, d-a): Positive when a,b,c,d is a positively oriented tet,
+// i.e. d lies on the side of plane (a,b,c) that sees a,b,c counter-clockwise.
+Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d);
+
+// sign of det(b-a, c-a) in 2D: Positive when a,b,c turn counter-clockwise.
+Sign orient2d(double ax, double ay, double bx, double by, double cx, double cy);
+
+// Orientation of three coplanar points projected on the plane they span
+// (CGAL::coplanar_orientation with a reference point): exact.
+bool collinear3d(Vec3 a, Vec3 b, Vec3 c);
+
+// Lexicographic comparison of (x, y, z): exact (plain double comparison is exact).
+int compare_lexicographic(Vec3 a, Vec3 b);
+
+// Per-predicate counters, readable by tests ("should never be degenerate" stays 0).
+struct PredicateCounter {
+  std::uint64_t calls = 0;
+  std::uint64_t degenerate = 0;  // result was Zero / collinear
+};
+struct PredicateStats {
+  PredicateCounter orient3d, orient2d, collinear3d;
+};
+PredicateStats predicate_stats();
+void reset_predicate_stats();
+
+}  // namespace hexgap

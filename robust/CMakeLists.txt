@@ -1,0 +1,11 @@
+# robust/: checks that decide validity (surface topology, tet and cell mesh
+# checks, exact self-intersection), contained child processes.
+add_library(hexgap_robust STATIC
+  surface_topology.cpp
+  surface_checks.cpp
+  self_intersection.cpp
+  tet_mesh_checks.cpp
+  cell_mesh_checks.cpp
+  contained_process.cpp
+)
+target_link_libraries(hexgap_robust PUBLIC hexgap_kernel PRIVATE CGAL::CGAL hexgap_warnings)

@@ -1,0 +1,50 @@
+// The validator's basic checks of a mixed cell mesh (independent of the
+// mesher: links kernel/ only). Every yes/no here is exact or combinatorial.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "kernel/cell_mesh.h"
+
+namespace hexgap {
+
+struct CheckResult {
+  CheckResult(std::string id_, std::string description_) : id(std::move(id_)), description(std::move(description_)) {}
+  std::string id;            // stable identifier, e.g. "cells.positive"
+  std::string description;
+  bool passed = true;
+  std::size_t count = 0;     // offending elements
+  std::vector<std::string> examples;  // first offending elements, named
+};
+
+struct CellMeshValidation {
+  std::vector<CheckResult> checks;
+  std::size_t cells_by_type[kCellTypeCount] = {0, 0, 0, 0};
+  double volume_by_type[kCellTypeCount] = {0, 0, 0, 0};
+  double total_volume = 0;
+  std::size_t boundary_triangles = 0, boundary_quads = 0;
+  std::size_t hybrid_interfaces = 0;   // quad faces matched by two triangles
+  std::size_t components = 0;
+  long boundary_euler_characteristic = 0;
+  std::size_t unreferenced_vertices = 0;
+  bool valid() const;
+  const CheckResult* find(const std::string& id) const;
+};
+
+struct ValidationOptions {
+  bool allow_hybrid = false;          // accept quad-vs-two-triangle interfaces
+  bool check_self_intersection = true;
+  std::size_t max_examples = 10;
+};
+
+// Checks, each reported with its id:
+//  cells.indices      every vertex index in range (structural)
+//  cells.degenerate   no cell with a repeated vertex
+//  cells.positive     every corner tet of every cell strictly positive (exact orient3d)
+//  faces.matching     each face in at most two cells, with opposite orientations
+//  faces.hybrid       quad faces against two triangles (allowed with allow_hybrid)
+//  boundary.manifold  the boundary faces form a closed, oriented 2-manifold
+//  boundary.self_intersection  no two boundary faces intersect (exact; both quad diagonals)
+CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOptions& options = {});
+
+}  // namespace hexgap

@@ -1,0 +1,116 @@
+#include "robust/contained_process.h"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdint>
+#include <cstring>
+
+namespace hexgap {
+namespace {
+
+// Writes all of `data` to `fd`; returns false on error.
+bool write_all(int fd, const char* data, std::size_t size) {
+  while (size > 0) {
+    ssize_t n = ::write(fd, data, size);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// Child side: message framing is [status byte][8-byte length][payload].
+[[noreturn]] void child_main(int fd, const ContainedJob& job, const ContainmentLimits& limits) {
+  struct rlimit mem{limits.memory_bytes, limits.memory_bytes};
+  setrlimit(RLIMIT_AS, &mem);
+  struct rlimit core{0, 0};
+  setrlimit(RLIMIT_CORE, &core);
+  std::string output, error;
+  try {
+    error = job(output);
+  } catch (const std::bad_alloc&) {
+    error = "out of memory";
+  } catch (const std::exception& e) {
+    error = e.what();
+  } catch (...) {
+    error = "unknown exception";
+  }
+  const std::string& payload = error.empty() ? output : error;
+  char status = error.empty() ? 0 : 1;
+  std::uint64_t len = payload.size();
+  bool ok = write_all(fd, &status, 1) && write_all(fd, reinterpret_cast<const char*>(&len), sizeof len) &&
+            write_all(fd, payload.data(), payload.size());
+  ::close(fd);
+  ::_exit(ok ? 0 : 3);
+}
+
+}  // namespace
+
+Result<std::string> run_contained(const ContainedJob& job, const ContainmentLimits& limits, const std::string& what) {
+  int fds[2];
+  if (::pipe(fds) != 0) return Error{what + ": cannot create a pipe: " + std::strerror(errno)};
+  std::fflush(nullptr);
+  pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return Error{what + ": cannot fork: " + std::strerror(errno)};
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    child_main(fds[1], job, limits);
+  }
+  ::close(fds[1]);
+
+  std::string bytes;
+  bool timed_out = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limits.seconds);
+  char buf[1 << 16];
+  for (;;) {
+    auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0) {
+      timed_out = true;
+      break;
+    }
+    struct pollfd p{fds[0], POLLIN, 0};
+    int r = ::poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
+    if (r < 0 && errno != EINTR) break;
+    if (r <= 0) continue;
+    ssize_t n = ::read(fds[0], buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    bytes.append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  if (timed_out) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (timed_out) return Error{what + ": exceeded the time limit of " + std::to_string(static_cast<long>(limits.seconds)) + " s and was stopped"};
+  if (WIFSIGNALED(status)) {
+    int sig = WTERMSIG(status);
+    return Error{what + " crashed (signal " + std::to_string(sig) + ", " + strsignal(sig) +
+                 "); the input was rejected by the contained process, hexgap itself is unaffected"};
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return Error{what + " failed (exit code " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")"};
+  if (bytes.size() < 9) return Error{what + ": the contained process returned no result"};
+  std::uint64_t len = 0;
+  std::memcpy(&len, bytes.data() + 1, sizeof len);
+  if (bytes.size() != 9 + len) return Error{what + ": the contained process returned a truncated result"};
+  std::string payload = bytes.substr(9);
+  if (bytes[0] != 0) return Error{what + " failed: " + payload};
+  return payload;
+}
+
+}  // namespace hexgap

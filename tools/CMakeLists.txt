@@ -1,0 +1,12 @@
+# tools/: the hexgap command line (file formats live in tools/io).
+add_executable(hexgap
+  cli/main.cpp
+  cli/cmd_mesh.cpp
+  cli/cmd_validate.cpp
+  cli/cmd_stats.cpp
+  cli/cmd_surface_check.cpp
+  cli/report.cpp
+)
+target_link_libraries(hexgap PRIVATE hexgap_algorithms hexgap_robust hexgap_io hexgap_kernel
+  CLI11::CLI11 nlohmann_json::nlohmann_json hexgap_warnings)
+target_compile_definitions(hexgap PRIVATE HEXGAP_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,186 @@
+// hexgap mesh [IN] -o OUT...: surface or tet mesh in, volume mesh out.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "algorithms/models/builtin_part.h"
+#include "algorithms/pipeline/mesh_pipeline.h"
+#include "kernel/quality.h"
+#include "tools/cli/commands.h"
+#include "tools/cli/report.h"
+#include "tools/io/mesh_io.h"
+#include "tools/io/param_io.h"
+
+namespace hexgap::cli {
+namespace {
+
+struct MeshArgs {
+  std::string input;
+  std::vector<std::string> outputs;
+  std::string size, tet_size, param, report;
+  double hausdorff = -1;
+  double tetgen_seconds = 600;
+  double tetgen_memory_gib = 8;
+};
+
+// "--size 0.1" (model units) or "--size 2%" (of the bounding-box diagonal).
+bool parse_size(const std::string& text, double diagonal, double& out) {
+  if (text.empty()) {
+    out = 0;
+    return true;
+  }
+  try {
+    std::size_t used = 0;
+    bool percent = text.back() == '%';
+    double v = std::stod(percent ? text.substr(0, text.size() - 1) : text, &used);
+    if (used != text.size() - (percent ? 1 : 0) || !(v > 0) || !std::isfinite(v)) return false;
+    out = percent ? v / 100.0 * diagonal : v;
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::vector<io::CellField> quality_fields(const CellMesh& m) {
+  io::CellField sj{"scaled_jacobian", {}}, type{"hexgap_cell_type", {}};
+  for (int ti = 0; ti < kCellTypeCount; ++ti) {
+    CellType t = static_cast<CellType>(ti);
+    for (std::size_t i = 0; i < m.block(t).size(); ++i) {
+      sj.values.push_back(scaled_jacobian(m, t, i));
+      type.values.push_back(ti);
+    }
+  }
+  return {sj, type};
+}
+
+int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ProgressFn progress = [&](const StageRecord& r) {
+    if (!g.quiet) std::fprintf(stderr, "[hexgap] %-28s %8.3f s  (peak %ld MiB)\n", r.name.c_str(), r.seconds, r.peak_rss_kib / 1024);
+  };
+  std::vector<std::string> outputs = a.outputs;
+  const std::string source = a.input.empty() ? std::string("builtin:block_with_hole") : a.input;
+  if (outputs.empty()) {
+    std::string stem = a.input.empty() ? "builtin_part" : a.input.substr(a.input.find_last_of('/') + 1);
+    if (!a.input.empty()) stem = stem.substr(0, stem.find_last_of('.'));
+    outputs.push_back(stem + ".hexgap.mesh");
+  }
+  for (const auto& o : outputs) {
+    std::string e = io::extension_of(o);
+    if (e != ".mesh" && e != ".msh" && e != ".vtu" && e != ".vtk")
+      return bad_input(o + ": unknown output format '" + e + "' (expected .mesh, .msh, .vtu or .vtk)");
+  }
+
+  MeshOptions opt;
+  opt.hausdorff = a.hausdorff;
+  opt.limits.seconds = a.tetgen_seconds;
+  opt.limits.memory_bytes = static_cast<std::size_t>(a.tetgen_memory_gib * double(1ull << 30));
+  Result<MeshRun> run = Error{""};
+  nlohmann::json input_info;
+  if (a.input.empty() || io::is_surface_format(a.input)) {
+    PolySurface surface;
+    if (a.input.empty()) {
+      surface = make_block_with_hole();
+    } else {
+      auto s = io::read_surface(a.input);
+      if (!s) return bad_input(s.error().message);
+      surface = std::move(s).value();
+    }
+    if (!a.param.empty()) return bad_input("--param needs a tet mesh input (the parameterization refers to its tets)");
+    BoundingBox box;
+    for (const Vec3& p : surface.points) box.add(p);
+    if (!parse_size(a.tet_size, box.diagonal(), opt.tet_size)) return bad_input("--tet-size '" + a.tet_size + "' is not a positive length or percentage");
+    if (!parse_size(a.size, box.diagonal(), opt.hex_size)) return bad_input("--size '" + a.size + "' is not a positive length or percentage");
+    input_info = {{"kind", "surface"}, {"facets", surface.facets.size()}, {"vertices", surface.points.size()}};
+    run = mesh_surface(std::move(surface), source, opt, progress);
+  } else if (io::is_volume_format(a.input)) {
+    auto t = io::read_tet_mesh(a.input);
+    if (!t) return bad_input(t.error().message);
+    TetMesh tets = std::move(t).value();
+    BoundingBox box;
+    for (const Vec3& p : tets.points) box.add(p);
+    if (!parse_size(a.size, box.diagonal(), opt.hex_size)) return bad_input("--size '" + a.size + "' is not a positive length or percentage");
+    input_info = {{"kind", "tet mesh"}, {"tets", tets.tets.size()}, {"vertices", tets.points.size()}};
+    Parameterization param;
+    if (!a.param.empty()) {
+      auto p = io::read_parameterization(a.param, static_cast<long long>(tets.tets.size()));
+      if (!p) return bad_input(p.error().message);
+      param = std::move(p).value();
+    }
+    run = mesh_tet_mesh(std::move(tets), source, opt, a.param.empty() ? nullptr : &param, progress);
+  } else {
+    return bad_input(a.input + ": unknown input format '" + io::extension_of(a.input) +
+                     "' (surfaces: .obj .off .stl .ply; tet meshes: .mesh .msh .vtk .vtu .node .ele)");
+  }
+  if (!run) return bad_input(run.error().message);
+  MeshRun& r = run.value();
+
+  const auto tw = std::chrono::steady_clock::now();
+  std::vector<io::CellField> fields = quality_fields(r.mesh);
+  for (const auto& o : outputs) {
+    Status st = io::write_cell_mesh(r.mesh, o, fields);
+    if (!st) return bad_input(st.error().message);
+  }
+  StageRecord wr{"write output", std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count(), peak_rss_kib(), 0};
+  r.stages.push_back(wr);
+  progress(wr);
+
+  nlohmann::json summary = cell_summary(r.mesh);
+  if (!a.report.empty()) {
+    nlohmann::json stages = nlohmann::json::array();
+    for (const auto& s : r.stages)
+      stages.push_back({{"name", s.name}, {"seconds", s.seconds}, {"peak_rss_kib", s.peak_rss_kib}, {"peak_child_rss_kib", s.peak_child_rss_kib}});
+    nlohmann::json j = {
+        {"hexgap_version", HEXGAP_VERSION},
+        {"command", "mesh"},
+        {"input", source},
+        {"input_info", input_info},
+        {"options",
+         {{"size", a.size}, {"tet_size", a.tet_size}, {"tet_size_used", r.tet_size_used}, {"hausdorff", a.hausdorff},
+          {"param", a.param}, {"tetgen_switches", r.tetgen_switches}, {"tetgen_seconds", a.tetgen_seconds},
+          {"tetgen_memory_gib", a.tetgen_memory_gib}}},
+        {"outputs", outputs},
+        {"stages", stages},
+        {"total_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()},
+        {"peak_rss_kib", peak_rss_kib()},
+        {"input_volume", r.input_volume},
+        {"output_volume", r.output_volume},
+        {"summary", summary},
+        {"counts", summary["cells"]},
+        {"hex_volume_share", summary["hex_volume_share"]},
+        {"parameterization_used", r.parameterization_used},
+        {"notes", r.notes}};
+    Status st = write_json(j, a.report);
+    if (!st) return bad_input(st.error().message);
+  }
+  if (!g.quiet) {
+    for (const auto& n : r.notes) std::fprintf(stderr, "[hexgap] note: %s\n", n.c_str());
+    std::fprintf(stderr, "[hexgap] %s: %zu tets, %zu pyramids, %zu prisms, %zu hexes; %.1f%% of the volume in hexes\n",
+                 source.c_str(), r.mesh.block(CellType::Tet).size(), r.mesh.block(CellType::Pyramid).size(),
+                 r.mesh.block(CellType::Prism).size(), r.mesh.block(CellType::Hex).size(),
+                 100.0 * summary["hex_volume_share"].get<double>());
+    for (const auto& o : outputs) std::fprintf(stderr, "[hexgap] wrote %s\n", o.c_str());
+    if (!a.report.empty()) std::fprintf(stderr, "[hexgap] wrote %s\n", a.report.c_str());
+  }
+  return kOk;
+}
+
+}  // namespace
+
+void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run) {
+  auto a = std::make_shared<MeshArgs>();
+  CLI::App* c = app.add_subcommand("mesh", "Mesh a closed surface or a tet mesh (default input: the built-in part)");
+  c->add_option("input", a->input, "Surface (.obj .off .stl .ply) or tet mesh (.mesh .msh .vtk .vtu .node/.ele); omit for the built-in part");
+  c->add_option("-o,--output", a->outputs, "Output file(s); format from the extension: .mesh .msh .vtu .vtk (repeatable)");
+  c->add_option("--size", a->size, "Target hex edge length, in model units or as a percentage of the bounding-box diagonal (e.g. 2%)");
+  c->add_option("--tet-size", a->tet_size, "Target tet edge length for surface inputs (default: 4% of the bounding-box diagonal)");
+  c->add_option("--hausdorff", a->hausdorff, "Bound on the boundary's Hausdorff distance (used by the hex stages)");
+  c->add_option("--param", a->param, "Parameterization file (docs/formats.md) for a tet mesh input");
+  c->add_option("--report", a->report, "Write a JSON report");
+  c->add_option("--tetgen-timeout", a->tetgen_seconds, "Wall-clock limit of each TetGen call, seconds")->check(CLI::PositiveNumber);
+  c->add_option("--tetgen-memory", a->tetgen_memory_gib, "Memory limit of each TetGen call, GiB")->check(CLI::PositiveNumber);
+  c->add_flag("-q,--quiet", g.quiet, "No progress on stderr");
+  c->callback([a, &g, &run] { run = [a, &g] { return run_mesh(*a, g); }; });
+}
+
+}  // namespace hexgap::cli

@@ -1,0 +1,99 @@
+// hexgap validate MESH: exact checks of any hex-dominant mesh (basic set; see
+// robust/cell_mesh_checks.h). Links kernel, robust and io only.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "kernel/exact_volume.h"
+#include "robust/cell_mesh_checks.h"
+#include "robust/surface_topology.h"
+#include "tools/cli/commands.h"
+#include "tools/cli/report.h"
+#include "tools/io/mesh_io.h"
+
+namespace hexgap::cli {
+namespace {
+
+struct ValidateArgs {
+  std::string mesh, surface, report;
+  bool allow_hybrid = false;
+  double volume_tolerance = 1e-6;
+};
+
+int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
+  auto m = io::read_cell_mesh(a.mesh);
+  if (!m) return bad_input(m.error().message);
+  const CellMesh& mesh = m.value();
+  ValidationOptions opt;
+  opt.allow_hybrid = a.allow_hybrid;
+  CellMeshValidation v = validate_cell_mesh(mesh, opt);
+
+  // Reference surface: volume equality within a stated relative tolerance.
+  CheckResult volume_check("volume.reference", "total volume equals the reference surface's volume (relative tolerance " +
+                                                   std::to_string(a.volume_tolerance) + ")");
+  double reference_volume = 0;
+  if (!a.surface.empty()) {
+    auto s = io::read_surface(a.surface);
+    if (!s) return bad_input(s.error().message);
+    SurfaceTopology topo = analyse_surface_topology(s.value(), 1);
+    if (!topo.is_solid_boundary()) return bad_input(a.surface + ": the reference surface does not bound a solid: " + (topo.problems.empty() ? "" : topo.problems[0]));
+    reference_volume = std::fabs(enclosed_volume(s.value().points, triangulate(s.value())));
+    double rel = std::fabs(v.total_volume - reference_volume) / std::max(reference_volume, 1e-300);
+    if (!(rel <= a.volume_tolerance)) {
+      volume_check.passed = false;
+      volume_check.count = 1;
+      volume_check.examples.push_back("mesh volume " + std::to_string(v.total_volume) + ", reference " + std::to_string(reference_volume));
+    }
+    v.checks.push_back(volume_check);
+  }
+  const bool valid = v.valid();
+  if (!g.quiet) {
+    std::printf("%s: %zu tets, %zu pyramids, %zu prisms, %zu hexes, %zu vertices; volume %.9g\n", a.mesh.c_str(),
+                v.cells_by_type[0], v.cells_by_type[1], v.cells_by_type[2], v.cells_by_type[3], mesh.points.size(), v.total_volume);
+    std::printf("boundary: %zu triangles, %zu quads, %zu components, Euler characteristic %ld; %zu hybrid interfaces\n",
+                v.boundary_triangles, v.boundary_quads, v.components, v.boundary_euler_characteristic, v.hybrid_interfaces);
+    if (v.unreferenced_vertices) std::printf("warning: %zu unreferenced vertices\n", v.unreferenced_vertices);
+    for (const auto& c : v.checks) {
+      std::printf("  %-28s %s", c.id.c_str(), c.passed ? "pass" : "FAIL");
+      if (!c.passed) std::printf(" (%zu): %s", c.count, c.examples.empty() ? "" : c.examples[0].c_str());
+      std::printf("\n");
+    }
+    std::printf("verdict: %s\n", valid ? "VALID" : "INVALID");
+  }
+  if (!a.report.empty()) {
+    nlohmann::json checks = nlohmann::json::array();
+    for (const auto& c : v.checks)
+      checks.push_back({{"id", c.id}, {"description", c.description}, {"verdict", c.passed ? "pass" : "fail"},
+                        {"count", c.count}, {"examples", c.examples}});
+    nlohmann::json j = {{"command", "validate"},
+                        {"mesh", a.mesh},
+                        {"valid", valid},
+                        {"checks", checks},
+                        {"summary", cell_summary(mesh)},
+                        {"boundary", {{"triangles", v.boundary_triangles}, {"quads", v.boundary_quads},
+                                      {"components", v.components}, {"euler_characteristic", v.boundary_euler_characteristic}}},
+                        {"hybrid_interfaces", v.hybrid_interfaces},
+                        {"unreferenced_vertices", v.unreferenced_vertices},
+                        {"hausdorff", "not checked (the certified Hausdorff bound is not implemented yet)"}};
+    if (!a.surface.empty()) j["reference_volume"] = reference_volume;
+    Status st = write_json(j, a.report);
+    if (!st) return bad_input(st.error().message);
+  }
+  return valid ? kOk : kInvalid;
+}
+
+}  // namespace
+
+void add_validate_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run) {
+  auto a = std::make_shared<ValidateArgs>();
+  CLI::App* c = app.add_subcommand("validate", "Check a volume mesh exactly: positive cells, matching faces, closed manifold boundary");
+  c->add_option("mesh", a->mesh, "Mesh to check (.mesh .msh .vtk .vtu .node/.ele)")->required();
+  c->add_option("--surface", a->surface, "Reference surface: the mesh volume must equal its volume");
+  c->add_option("--volume-tolerance", a->volume_tolerance, "Relative tolerance of the volume comparison (default 1e-6)");
+  c->add_option("--report", a->report, "Write a JSON report");
+  c->add_flag("--allow-hybrid", a->allow_hybrid, "Accept hex quads matched by two tet triangles");
+  c->add_flag("-q,--quiet", g.quiet, "Print nothing; the exit code is the verdict");
+  c->callback([a, &g, &run] { run = [a, &g] { return run_validate(*a, g); }; });
+}
+
+}  // namespace hexgap::cli

@@ -1,0 +1,65 @@
+// hexgap: robustness-first hex-dominant meshing. Exceptions stop here and
+// become exit codes (tier 3 of the error model).
+#include <iostream>
+
+#include "kernel/check.h"
+#include "tools/cli/commands.h"
+
+#ifndef HEXGAP_VERSION
+#define HEXGAP_VERSION "dev"
+#endif
+
+namespace hexgap::cli {
+int bad_input(const std::string& message) {
+  std::cerr << "hexgap: error: " << message << "\n";
+  return kBadInput;
+}
+}  // namespace hexgap::cli
+
+int main(int argc, char** argv) {
+  using namespace hexgap::cli;
+  CLI::App app{"hexgap " HEXGAP_VERSION
+               " - robustness-first hex-dominant meshing (Ray, Sokolov et al., 'Mind the gap!', 2018).\n"
+               "Licensed AGPL-3.0-or-later.\n\n"
+               "Examples:\n"
+               "  hexgap mesh                         mesh the built-in part, write builtin_part.mesh\n"
+               "  hexgap mesh part.obj -o part.vtu    mesh a closed surface (OBJ/OFF/STL/PLY)\n"
+               "  hexgap mesh tets.vtk -o out.mesh --param p.txt --report r.json\n"
+               "  hexgap validate out.mesh --report v.json\n"
+               "  hexgap stats out.msh\n"
+               "  hexgap surface-check part.stl\n\n"
+               "Exit codes: 0 success/valid, 1 internal failure, 2 bad input or arguments, 3 invalid mesh.",
+               "hexgap"};
+  app.set_version_flag("--version", std::string("hexgap ") + HEXGAP_VERSION);
+  app.require_subcommand(1);
+  GlobalOptions global;
+  std::function<int()> run;
+  add_mesh_command(app, global, run);
+  add_validate_command(app, global, run);
+  add_stats_command(app, global, run);
+  add_surface_check_command(app, global, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kBadInput;
+  }
+  try {
+    return run ? run() : kBadInput;
+  } catch (const hexgap::InternalError& e) {
+    std::cerr << "hexgap: " << e.what() << "\n";
+    return kInternal;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "hexgap: internal error: out of memory\n";
+    return kInternal;
+  } catch (const std::exception& e) {
+    std::cerr << "hexgap: internal error: " << e.what() << "\n";
+    return kInternal;
+  }
+}

@@ -1,0 +1,17 @@
+// JSON reports of the command line (nlohmann-json), written atomically.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "kernel/cell_mesh.h"
+#include "kernel/result.h"
+
+namespace hexgap::cli {
+
+// Counts per cell type and volume shares of a mesh.
+nlohmann::json cell_summary(const CellMesh& mesh);
+Status write_json(const nlohmann::json& j, const std::string& path);
+// Peak resident memory of this process (KiB).
+long peak_rss_kib();
+
+}  // namespace hexgap::cli

@@ -1,0 +1,14 @@
+# tools/io: file formats. Links kernel only.
+add_library(hexgap_io STATIC
+  text_scanner.cpp
+  surface_readers.cpp
+  ply_reader.cpp
+  medit.cpp
+  gmsh.cpp
+  vtk.cpp
+  tetgen_files.cpp
+  param_file.cpp
+  mesh_io.cpp
+  atomic_file.cpp
+)
+target_link_libraries(hexgap_io PUBLIC hexgap_kernel PRIVATE hexgap_warnings)

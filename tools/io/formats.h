@@ -1,0 +1,26 @@
+// Internal to tools/io: per-format entry points used by mesh_io.cpp.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "kernel/cell_mesh.h"
+#include "tools/io/mesh_io.h"
+
+namespace hexgap::io {
+
+CellMesh read_medit(const std::string& path, const std::string& text);
+std::string write_medit(const CellMesh& mesh);
+
+CellMesh read_gmsh(const std::string& path, const std::string& text);
+std::string write_gmsh41(const CellMesh& mesh);
+
+CellMesh read_vtk_legacy(const std::string& path, const std::string& text);
+std::string write_vtk_legacy(const CellMesh& mesh, const std::vector<CellField>& fields);
+
+CellMesh read_vtu(const std::string& path, const std::string& text);
+std::string write_vtu(const CellMesh& mesh, const std::vector<CellField>& fields);
+
+// TetGen .node + .ele (either path given; the other is found beside it).
+CellMesh read_tetgen_files(const std::string& path);
+
+}  // namespace hexgap::io

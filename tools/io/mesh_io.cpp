@@ -1,0 +1,117 @@
+#include "tools/io/mesh_io.h"
+
+#include "tools/io/formats.h"
+#include "tools/io/parse_failure.h"
+#include "tools/io/text_writer.h"
+
+namespace hexgap::io {
+
+bool is_surface_format(const std::string& path) {
+  std::string e = extension_of(path);
+  return e == ".obj" || e == ".off" || e == ".stl" || e == ".ply";
+}
+
+bool is_volume_format(const std::string& path) {
+  std::string e = extension_of(path);
+  return e == ".mesh" || e == ".msh" || e == ".vtk" || e == ".vtu" || e == ".node" || e == ".ele";
+}
+
+Result<CellMesh> read_cell_mesh(const std::string& path) {
+  try {
+    std::string ext = extension_of(path);
+    CellMesh m;
+    if (ext == ".node" || ext == ".ele") {
+      m = read_tetgen_files(path);
+    } else {
+      if (!is_volume_format(path))
+        return Error{path + ": unknown volume mesh format '" + ext + "' (expected .mesh, .msh, .vtk, .vtu, .node or .ele)"};
+      std::string text = read_file_bytes(path);
+      if (ext == ".mesh") m = read_medit(path, text);
+      else if (ext == ".msh") m = read_gmsh(path, text);
+      else if (ext == ".vtk") m = read_vtk_legacy(path, text);
+      else m = read_vtu(path, text);
+    }
+    // Structural check common to all formats: lower-dimensional entities in range.
+    const Index np = static_cast<Index>(m.points.size());
+    auto in_range = [&](Index v) { return v >= 0 && v < np; };
+    for (std::size_t i = 0; i < m.triangles.size(); ++i)
+      for (Index v : m.triangles[i])
+        if (!in_range(v)) return Error{path + ": triangle " + std::to_string(i) + " refers to a vertex out of range"};
+    return m;
+  } catch (const ParseFailure& e) {
+    return Error{e.what()};
+  } catch (const std::bad_alloc&) {
+    return Error{path + ": out of memory while reading"};
+  }
+}
+
+Result<TetMesh> read_tet_mesh(const std::string& path) {
+  auto m = read_cell_mesh(path);
+  if (!m) return m.error();
+  const CellMesh& c = m.value();
+  for (CellType t : {CellType::Pyramid, CellType::Prism, CellType::Hex})
+    if (c.block(t).size() > 0)
+      return Error{path + ": holds " + std::to_string(c.block(t).size()) + " " + cell_type_name(t) +
+                   " cells; a tetrahedral mesh was expected"};
+  if (c.block(CellType::Tet).size() == 0) return Error{path + ": holds no tetrahedra"};
+  return tet_mesh_from_cells(c);
+}
+
+Status write_cell_mesh(const CellMesh& mesh, const std::string& path, const std::vector<CellField>& fields) {
+  std::string ext = extension_of(path);
+  std::string content;
+  if (ext == ".mesh") content = write_medit(mesh);
+  else if (ext == ".msh") content = write_gmsh41(mesh);
+  else if (ext == ".vtu") content = write_vtu(mesh, fields);
+  else if (ext == ".vtk") content = write_vtk_legacy(mesh, fields);
+  else return Error{path + ": unknown output format '" + ext + "' (expected .mesh, .msh, .vtu or .vtk)"};
+  return write_file_atomically(path, content);
+}
+
+Status write_surface(const PolySurface& s, const std::string& path) {
+  std::string ext = extension_of(path);
+  std::string out;
+  if (ext == ".obj") {
+    for (const Vec3& p : s.points) line(out, 'v', p.x, p.y, p.z);
+    for (const Facet& f : s.facets) {
+      out += 'f';
+      for (int k = 0; k < f.size(); ++k) {
+        out += ' ';
+        put(out, f.v[k] + 1);
+      }
+      out += '\n';
+    }
+  } else if (ext == ".off") {
+    line(out, "OFF");
+    line(out, static_cast<long long>(s.points.size()), static_cast<long long>(s.facets.size()), 0);
+    for (const Vec3& p : s.points) line(out, p.x, p.y, p.z);
+    for (const Facet& f : s.facets) {
+      put(out, f.size());
+      for (int k = 0; k < f.size(); ++k) {
+        out += ' ';
+        put(out, f.v[k]);
+      }
+      out += '\n';
+    }
+  } else if (ext == ".mesh") {
+    CellMesh m;
+    m.points = s.points;
+    for (std::size_t i = 0; i < s.facets.size(); ++i) {
+      const Facet& f = s.facets[i];
+      int ref = i < s.refs.size() ? s.refs[i] : 0;
+      if (f.size() == 3) {
+        m.triangles.push_back({f.v[0], f.v[1], f.v[2]});
+        m.triangle_refs.push_back(ref);
+      } else {
+        m.quads.push_back(f.v);
+        m.quad_refs.push_back(ref);
+      }
+    }
+    out = write_medit(m);
+  } else {
+    return Error{path + ": unknown surface output format '" + ext + "' (expected .obj, .off or .mesh)"};
+  }
+  return write_file_atomically(path, out);
+}
+
+}  // namespace hexgap::io

@@ -1,0 +1,50 @@
+// hexgap's file formats. Every reader returns a Result whose error names the
+// file and the line, byte offset or element at fault; no exception escapes.
+// Every writer is atomic: it writes a temporary file beside the target and
+// renames it, so a failed run leaves no partial output.
+//
+// Node orders are converted to and from kernel/cells.h in exactly one place
+// per format (see node_order.h).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "kernel/cell_mesh.h"
+#include "kernel/result.h"
+#include "kernel/surface.h"
+#include "kernel/tet_mesh.h"
+
+namespace hexgap::io {
+
+// Surfaces: .obj .off .stl (ASCII/binary) .ply (ASCII/binary).
+Result<PolySurface> read_surface(const std::string& path);
+bool is_surface_format(const std::string& path);
+
+// Volume meshes: .mesh (MEDIT), .msh (Gmsh 2.2 / 4.1 ASCII), .vtk (legacy
+// ASCII unstructured grid), .vtu (VTK XML, ASCII data), .node/.ele (TetGen,
+// either name). Cell references / CellEntityIds / physical tags become refs.
+Result<CellMesh> read_cell_mesh(const std::string& path);
+bool is_volume_format(const std::string& path);
+
+// A tet mesh: read_cell_mesh, then every volume cell must be a tet.
+Result<TetMesh> read_tet_mesh(const std::string& path);
+
+// Per-cell scalar fields written alongside the cells (.vtu, .vtk), in the
+// order: tets, pyramids, prisms, hexes.
+struct CellField {
+  std::string name;
+  std::vector<double> values;
+};
+
+// Writers by extension: .mesh .msh .vtu .vtk.
+Status write_cell_mesh(const CellMesh& mesh, const std::string& path, const std::vector<CellField>& fields = {});
+// Surfaces: .obj .off .mesh (Triangles/Quadrilaterals only).
+Status write_surface(const PolySurface& s, const std::string& path);
+
+// Lower-case extension with the dot ("a/b.VTK" -> ".vtk"), "" when none.
+std::string extension_of(const std::string& path);
+
+// Writes `content` to `path` atomically (temporary file in the same folder + rename).
+Status write_file_atomically(const std::string& path, const std::string& content);
+
+}  // namespace hexgap::io

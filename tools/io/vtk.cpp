@@ -1,0 +1,435 @@
+// Legacy VTK (ASCII, DataFile versions 2.0-5.1) UNSTRUCTURED_GRID and VTK XML
+// .vtu with ASCII data. Cell types 1 vertex, 3 line, 5 triangle, 9 quad,
+// 10 tet, 12 hex, 13 wedge, 14 pyramid. Refs come from the cell array
+// CellEntityIds (gmsh's and HexMe's convention). Wedges are permuted
+// (node_order.h: Format::Vtk).
+#include <algorithm>
+#include <cmath>
+
+#include "kernel/quality.h"
+#include "tools/io/formats.h"
+#include "tools/io/node_order.h"
+#include "tools/io/text_scanner.h"
+#include "tools/io/text_writer.h"
+
+namespace hexgap::io {
+namespace {
+
+int vtk_node_count(int type) {
+  switch (type) {
+    case 1: return 1;
+    case 3: return 2;
+    case 5: return 3;
+    case 9: return 4;
+    case 10: return 4;
+    case 12: return 8;
+    case 13: return 6;
+    case 14: return 5;
+    default: return -1;
+  }
+}
+
+int vtk_type_of(CellType t) { return t == CellType::Tet ? 10 : t == CellType::Pyramid ? 14 : t == CellType::Prism ? 13 : 12; }
+
+// Builds the CellMesh from flat cell arrays; `fail` names the element at fault.
+template <class Fail>
+CellMesh assemble(std::vector<Vec3> points, const std::vector<long long>& conn, const std::vector<long long>& offsets,
+                  const std::vector<long long>& types, const std::vector<long long>& refs, Fail fail) {
+  CellMesh m;
+  m.points = std::move(points);
+  const long long np = static_cast<long long>(m.points.size());
+  for (std::size_t c = 0; c < types.size(); ++c) {
+    int type = static_cast<int>(types[c]);
+    int nn = vtk_node_count(type);
+    if (nn < 0) fail("cell " + std::to_string(c) + " has unsupported VTK cell type " + std::to_string(type));
+    long long begin = offsets[c], end = offsets[c + 1];
+    if (end - begin != nn)
+      fail("cell " + std::to_string(c) + " of VTK type " + std::to_string(type) + " has " + std::to_string(end - begin) +
+           " nodes, expected " + std::to_string(nn));
+    long long v[8];
+    for (int k = 0; k < nn; ++k) {
+      v[k] = conn[static_cast<std::size_t>(begin + k)];
+      if (v[k] < 0 || v[k] >= np) fail("cell " + std::to_string(c) + " refers to point " + std::to_string(v[k]) + ", out of range (" + std::to_string(np) + " points)");
+    }
+    int ref = refs.empty() ? 0 : static_cast<int>(refs[c]);
+    auto I = [&](int k) { return static_cast<Index>(v[k]); };
+    switch (type) {
+      case 1: m.corners.push_back(I(0)); m.corner_refs.push_back(ref); break;
+      case 3: m.edges.push_back({I(0), I(1)}); m.edge_refs.push_back(ref); break;
+      case 5: m.triangles.push_back({I(0), I(1), I(2)}); m.triangle_refs.push_back(ref); break;
+      case 9: m.quads.push_back({I(0), I(1), I(2), I(3)}); m.quad_refs.push_back(ref); break;
+      default: {
+        CellType t = type == 10 ? CellType::Tet : type == 12 ? CellType::Hex : type == 13 ? CellType::Prism : CellType::Pyramid;
+        long long internal[8];
+        permute_nodes(Format::Vtk, t, v, internal);
+        Index ids[8];
+        for (int k = 0; k < nn; ++k) ids[k] = static_cast<Index>(internal[k]);
+        m.add_cell(t, ids, ref);
+      }
+    }
+  }
+  return m;
+}
+
+// Cells of the mesh in file order: corners, edges, triangles, quads, then volume cells by type.
+struct FlatCells {
+  std::vector<long long> conn, offsets{0}, types, refs;
+};
+FlatCells flatten(const CellMesh& m) {
+  FlatCells f;
+  auto push = [&](int type, const Index* v, int n, int ref) {
+    for (int k = 0; k < n; ++k) f.conn.push_back(v[k]);
+    f.offsets.push_back(static_cast<long long>(f.conn.size()));
+    f.types.push_back(type);
+    f.refs.push_back(ref);
+  };
+  auto r = [](const std::vector<int>& refs, std::size_t i) { return i < refs.size() ? refs[i] : 0; };
+  for (std::size_t i = 0; i < m.corners.size(); ++i) push(1, &m.corners[i], 1, r(m.corner_refs, i));
+  for (std::size_t i = 0; i < m.edges.size(); ++i) push(3, m.edges[i].data(), 2, r(m.edge_refs, i));
+  for (std::size_t i = 0; i < m.triangles.size(); ++i) push(5, m.triangles[i].data(), 3, r(m.triangle_refs, i));
+  for (std::size_t i = 0; i < m.quads.size(); ++i) push(9, m.quads[i].data(), 4, r(m.quad_refs, i));
+  for (int ti = 0; ti < kCellTypeCount; ++ti) {
+    CellType t = static_cast<CellType>(ti);
+    for (std::size_t i = 0; i < m.block(t).size(); ++i) {
+      long long in[8], file[8];
+      const Index* v = m.cell(t, i);
+      for (int k = 0; k < vertex_count(t); ++k) in[k] = v[k];
+      permute_nodes(Format::Vtk, t, in, file);
+      Index ids[8];
+      for (int k = 0; k < vertex_count(t); ++k) ids[k] = static_cast<Index>(file[k]);
+      push(vtk_type_of(t), ids, vertex_count(t), m.block(t).refs[i]);
+    }
+  }
+  return f;
+}
+
+// Per-cell field value for the flattened order (0 for lower-dimensional cells).
+std::vector<double> field_on_flat(const CellMesh& m, const CellField& f) {
+  std::size_t lower = m.corners.size() + m.edges.size() + m.triangles.size() + m.quads.size();
+  std::vector<double> out(lower, 0.0);
+  out.insert(out.end(), f.values.begin(), f.values.end());
+  return out;
+}
+
+}  // namespace
+
+CellMesh read_vtk_legacy(const std::string& path, const std::string& text) {
+  TextScanner sc(path, text, 0);
+  std::vector<std::string_view> tok;
+  if (!sc.next_line(tok) || tok.size() < 2 || tok[0] != "#" || tok[1] != "vtk") sc.fail("not a legacy VTK file (missing '# vtk DataFile Version' header)");
+  sc.next_line(tok);  // title (may be anything)
+  if (!sc.next_line(tok)) sc.fail("missing ASCII/BINARY line");
+  if (tok[0] == "BINARY") sc.fail("binary legacy VTK files are not supported (save as ASCII)");
+  if (tok[0] != "ASCII") sc.fail("expected ASCII or BINARY, found '" + std::string(tok[0].substr(0, 40)) + "'");
+  sc.expect("DATASET");
+  if (sc.token("dataset type") != "UNSTRUCTURED_GRID") sc.fail("only DATASET UNSTRUCTURED_GRID is supported");
+  std::vector<Vec3> points;
+  std::vector<long long> conn, offsets, types, refs;
+  bool have_points = false, have_cells = false;
+  long long ncell_data = -1;
+  while (!sc.at_end()) {
+    std::string kw(sc.token("a section keyword"));
+    if (kw == "POINTS") {
+      long long n = sc.integer_in("point count", 0, 2000000000);
+      sc.token("point data type");
+      sc.check_count_fits(n, 6, "points");
+      points.resize(static_cast<std::size_t>(n));
+      for (auto& p : points) p = Vec3{sc.real("x"), sc.real("y"), sc.real("z")};
+      have_points = true;
+    } else if (kw == "CELLS") {
+      long long n = sc.integer_in("cell count", 0, 2000000000);
+      long long size = sc.integer_in("cell list size", 0, 4000000000LL);
+      if (sc.peek() == "OFFSETS") {  // DataFile Version 5.x
+        sc.token("OFFSETS");
+        sc.token("offset type");
+        sc.check_count_fits(n, 2, "offsets");
+        offsets.resize(static_cast<std::size_t>(n));
+        for (auto& o : offsets) o = sc.integer_in("offset", 0, 4000000000LL);
+        sc.expect("CONNECTIVITY");
+        sc.token("connectivity type");
+        sc.check_count_fits(size, 2, "connectivity entries");
+        conn.resize(static_cast<std::size_t>(size));
+        for (auto& c : conn) c = sc.integer("point index");
+        if (offsets.empty() || offsets.front() != 0 || offsets.back() != size || !std::is_sorted(offsets.begin(), offsets.end()))
+          sc.fail("OFFSETS are not a non-decreasing list from 0 to the connectivity size");
+        offsets.pop_back();  // n offsets describe n-1 cells
+        n -= 1;
+      } else {
+        sc.check_count_fits(size, 2, "cell list entries");
+        offsets.reserve(static_cast<std::size_t>(n) + 1);
+        offsets.push_back(0);
+        long long used = 0;
+        for (long long c = 0; c < n; ++c) {
+          long long k = sc.integer_in("cell node count", 0, 1000);
+          used += k + 1;
+          if (used > size) sc.fail("the CELLS list is longer than its declared size " + std::to_string(size));
+          for (long long q = 0; q < k; ++q) conn.push_back(sc.integer("point index"));
+          offsets.push_back(static_cast<long long>(conn.size()));
+        }
+        if (used != size) sc.fail("the CELLS list size is " + std::to_string(used) + ", the header says " + std::to_string(size));
+        offsets.pop_back();
+      }
+      offsets.push_back(static_cast<long long>(conn.size()));
+      have_cells = true;
+    } else if (kw == "CELL_TYPES") {
+      long long n = sc.integer_in("cell type count", 0, 2000000000);
+      sc.check_count_fits(n, 2, "cell types");
+      types.resize(static_cast<std::size_t>(n));
+      for (auto& t : types) t = sc.integer("cell type");
+    } else if (kw == "CELL_DATA" || kw == "POINT_DATA") {
+      long long n = sc.integer_in("data count", 0, 2000000000);
+      bool cell = kw == "CELL_DATA";
+      if (cell) ncell_data = n;
+      // Attribute arrays until the next section or the end.
+      while (!sc.at_end()) {
+        std::string_view a = sc.peek();
+        if (a == "CELL_DATA" || a == "POINT_DATA") break;
+        std::string attr(sc.token("attribute"));
+        if (attr == "SCALARS") {
+          std::string name(sc.token("array name"));
+          sc.token("data type");
+          long long ncomp = 1;
+          if (sc.peek() != "LOOKUP_TABLE") ncomp = sc.integer_in("component count", 1, 4);
+          sc.expect("LOOKUP_TABLE");
+          sc.token("table name");
+          sc.check_count_fits(n * ncomp, 2, "values");
+          const bool ids = cell && name == "CellEntityIds" && ncomp == 1;
+          if (ids) refs.resize(static_cast<std::size_t>(n));
+          for (long long i = 0; i < n * ncomp; ++i) {
+            double v = sc.real("data value");
+            if (ids) {
+              if (v != std::floor(v) || std::fabs(v) > 2147483647.0) sc.fail("CellEntityIds value " + std::to_string(v) + " is not an integer");
+              refs[static_cast<std::size_t>(i)] = static_cast<long long>(v);
+            }
+          }
+        } else if (attr == "FIELD") {
+          sc.token("field name");
+          long long arrays = sc.integer_in("array count", 0, 10000);
+          for (long long k = 0; k < arrays; ++k) {
+            std::string name(sc.token("array name"));
+            long long ncomp = sc.integer_in("component count", 1, 100);
+            long long ntup = sc.integer_in("tuple count", 0, 2000000000);
+            sc.token("data type");
+            sc.check_count_fits(ncomp * ntup, 2, "values");
+            const bool ids = cell && name == "CellEntityIds" && ncomp == 1;
+            if (ids) refs.resize(static_cast<std::size_t>(ntup));
+            for (long long i = 0; i < ncomp * ntup; ++i) {
+              double v = sc.real("data value");
+              if (ids) refs[static_cast<std::size_t>(i)] = static_cast<long long>(v);
+            }
+          }
+        } else if (attr == "VECTORS" || attr == "NORMALS") {
+          sc.token("array name");
+          sc.token("data type");
+          for (long long i = 0; i < 3 * n; ++i) sc.real("data value");
+        } else if (attr == "METADATA") {
+          while (sc.token("'INFORMATION' or the end of METADATA") != "INFORMATION") {
+          }
+          sc.fail("METADATA blocks are not supported");
+        } else {
+          sc.fail("unsupported data attribute '" + attr.substr(0, 40) + "'");
+        }
+      }
+    } else {
+      sc.fail("unexpected keyword '" + kw.substr(0, 40) + "' in an unstructured grid");
+    }
+  }
+  if (!have_points) throw ParseFailure(path + ": no POINTS section");
+  if (!have_cells) throw ParseFailure(path + ": no CELLS section");
+  if (types.size() + 1 != offsets.size())
+    throw ParseFailure(path + ": CELL_TYPES has " + std::to_string(types.size()) + " entries for " + std::to_string(offsets.size() - 1) + " cells");
+  if (!refs.empty() && (refs.size() != types.size() || ncell_data != static_cast<long long>(types.size())))
+    throw ParseFailure(path + ": CellEntityIds has " + std::to_string(refs.size()) + " values for " + std::to_string(types.size()) + " cells");
+  return assemble(std::move(points), conn, offsets, types, refs,
+                  [&](const std::string& msg) { throw ParseFailure(path + ": " + msg); });
+}
+
+std::string write_vtk_legacy(const CellMesh& m, const std::vector<CellField>& fields) {
+  FlatCells f = flatten(m);
+  std::string out;
+  out.reserve(m.points.size() * 60 + f.conn.size() * 8);
+  line(out, "# vtk DataFile Version 2.0");
+  line(out, "hexgap mesh");
+  line(out, "ASCII");
+  line(out, "DATASET UNSTRUCTURED_GRID");
+  line(out, "POINTS", static_cast<long long>(m.points.size()), "double");
+  for (const Vec3& p : m.points) line(out, p.x, p.y, p.z);
+  line(out, "CELLS", static_cast<long long>(f.types.size()), static_cast<long long>(f.conn.size() + f.types.size()));
+  for (std::size_t c = 0; c < f.types.size(); ++c) {
+    put(out, f.offsets[c + 1] - f.offsets[c]);
+    for (long long k = f.offsets[c]; k < f.offsets[c + 1]; ++k) {
+      out += ' ';
+      put(out, f.conn[static_cast<std::size_t>(k)]);
+    }
+    out += '\n';
+  }
+  line(out, "CELL_TYPES", static_cast<long long>(f.types.size()));
+  for (long long t : f.types) line(out, t);
+  line(out, "CELL_DATA", static_cast<long long>(f.types.size()));
+  line(out, "SCALARS CellEntityIds int 1");
+  line(out, "LOOKUP_TABLE default");
+  for (long long r : f.refs) line(out, r);
+  for (const CellField& field : fields) {
+    line(out, "SCALARS", field.name, "double 1");
+    line(out, "LOOKUP_TABLE default");
+    for (double v : field_on_flat(m, field)) line(out, v);
+  }
+  return out;
+}
+
+// ---- VTU (XML, ASCII data arrays) ----
+
+namespace {
+
+// Finds the DataArray with attribute Name="name" inside [from, to); returns its
+// text content and format attribute.
+bool find_data_array(const std::string& xml, std::size_t from, std::size_t to, const std::string& name,
+                     std::string_view& content, std::size_t& content_offset) {
+  std::string key = "Name=\"" + name + "\"";
+  for (std::size_t pos = xml.find("<DataArray", from); pos != std::string::npos && pos < to; pos = xml.find("<DataArray", pos + 1)) {
+    std::size_t close = xml.find('>', pos);
+    if (close == std::string::npos) return false;
+    std::string_view head(xml.data() + pos, close - pos);
+    if (head.find(key) == std::string_view::npos) continue;
+    if (head.find("format=\"ascii\"") == std::string_view::npos)
+      throw ParseFailure("DataArray '" + name + "' is not in ASCII format (binary and appended .vtu data are not supported)");
+    std::size_t end = xml.find("</DataArray>", close);
+    if (end == std::string::npos) throw ParseFailure("DataArray '" + name + "' is not closed");
+    content = std::string_view(xml.data() + close + 1, end - close - 1);
+    content_offset = close + 1;
+    return true;
+  }
+  return false;
+}
+
+long long xml_attribute(const std::string& xml, const std::string& tag, const std::string& attr) {
+  std::size_t pos = xml.find("<" + tag);
+  if (pos == std::string::npos) throw ParseFailure("no <" + tag + "> element");
+  std::size_t close = xml.find('>', pos);
+  std::string head = xml.substr(pos, close - pos);
+  std::size_t a = head.find(attr + "=\"");
+  if (a == std::string::npos) throw ParseFailure("<" + tag + "> has no " + attr);
+  long long v;
+  std::size_t start = a + attr.size() + 2, end = head.find('"', start);
+  if (!parse_integer(std::string_view(head).substr(start, end - start), v) || v < 0) throw ParseFailure("<" + tag + "> has an invalid " + attr);
+  return v;
+}
+
+int line_of(const std::string& text, std::size_t offset) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(std::min(offset, text.size())), '\n'));
+}
+
+}  // namespace
+
+CellMesh read_vtu(const std::string& path, const std::string& xml) {
+  try {
+    if (xml.find("<VTKFile") == std::string::npos || xml.find("UnstructuredGrid") == std::string::npos)
+      throw ParseFailure("not a VTK XML UnstructuredGrid file");
+    if (xml.find("<AppendedData") != std::string::npos) throw ParseFailure("appended .vtu data is not supported (write ASCII)");
+    if (xml.find("<Piece", xml.find("<Piece") + 1) != std::string::npos) throw ParseFailure("only one <Piece> is supported");
+    long long np = xml_attribute(xml, "Piece", "NumberOfPoints");
+    long long nc = xml_attribute(xml, "Piece", "NumberOfCells");
+    std::size_t points_at = xml.find("<Points"), cells_at = xml.find("<Cells");
+    if (points_at == std::string::npos || cells_at == std::string::npos) throw ParseFailure("missing <Points> or <Cells>");
+    auto array = [&](std::size_t from, const std::string& name, bool required, std::string_view& content, std::size_t& off) {
+      std::size_t to = xml.find("</", from);
+      to = xml.size();
+      bool found = find_data_array(xml, from, to, name, content, off);
+      if (!found && required) throw ParseFailure("no DataArray named '" + name + "'");
+      return found;
+    };
+    std::string_view content;
+    std::size_t off = 0;
+    // Points: the first DataArray inside <Points>, whatever its name.
+    {
+      std::size_t pos = xml.find("<DataArray", points_at);
+      std::size_t close = xml.find('>', pos);
+      std::size_t end = xml.find("</DataArray>", close);
+      if (pos == std::string::npos || close == std::string::npos || end == std::string::npos) throw ParseFailure("malformed <Points>");
+      std::string_view head(xml.data() + pos, close - pos);
+      if (head.find("format=\"ascii\"") == std::string_view::npos) throw ParseFailure("Points are not in ASCII format (binary .vtu data is not supported)");
+      content = std::string_view(xml.data() + close + 1, end - close - 1);
+      off = close + 1;
+    }
+    TextScanner ps(path, content);
+    std::vector<Vec3> points(static_cast<std::size_t>(np));
+    for (auto& p : points) p = Vec3{ps.real("x"), ps.real("y"), ps.real("z")};
+    if (!ps.at_end()) throw ParseFailure("more point coordinates than NumberOfPoints (line " + std::to_string(line_of(xml, off)) + ")");
+    auto read_ints = [&](const std::string& name, long long count, std::vector<long long>& out, bool required) {
+      std::size_t o = 0;
+      std::string_view c;
+      if (!array(name == "CellEntityIds" ? 0 : cells_at, name, required, c, o)) return;
+      TextScanner s(path, c);
+      out.clear();
+      while (!s.at_end()) {
+        double v = s.real(name.c_str());
+        if (v != std::floor(v)) throw ParseFailure("DataArray '" + name + "' holds a non-integer " + std::to_string(v));
+        out.push_back(static_cast<long long>(v));
+      }
+      if (count >= 0 && static_cast<long long>(out.size()) != count)
+        throw ParseFailure("DataArray '" + name + "' has " + std::to_string(out.size()) + " values, expected " + std::to_string(count));
+    };
+    std::vector<long long> conn, offsets, types, refs;
+    read_ints("connectivity", -1, conn, true);
+    read_ints("offsets", nc, offsets, true);
+    read_ints("types", nc, types, true);
+    read_ints("CellEntityIds", nc, refs, false);
+    offsets.insert(offsets.begin(), 0);
+    for (std::size_t i = 1; i < offsets.size(); ++i)
+      if (offsets[i] < offsets[i - 1] || offsets[i] > static_cast<long long>(conn.size())) throw ParseFailure("offsets are not increasing within the connectivity");
+    if (offsets.back() != static_cast<long long>(conn.size())) throw ParseFailure("the last offset does not match the connectivity size");
+    return assemble(std::move(points), conn, offsets, types, refs, [&](const std::string& msg) { throw ParseFailure(msg); });
+  } catch (const ParseFailure& e) {
+    std::string what = e.what();
+    if (what.compare(0, path.size(), path) == 0) throw;
+    throw ParseFailure(path + ": " + what);
+  }
+}
+
+std::string write_vtu(const CellMesh& m, const std::vector<CellField>& fields) {
+  FlatCells f = flatten(m);
+  std::string out;
+  out.reserve(m.points.size() * 60 + f.conn.size() * 8);
+  line(out, "<?xml version=\"1.0\"?>");
+  line(out, "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">");
+  line(out, "<UnstructuredGrid>");
+  out += "<Piece NumberOfPoints=\"" + std::to_string(m.points.size()) + "\" NumberOfCells=\"" + std::to_string(f.types.size()) + "\">\n";
+  line(out, "<Points>");
+  line(out, "<DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">");
+  for (const Vec3& p : m.points) line(out, p.x, p.y, p.z);
+  line(out, "</DataArray>");
+  line(out, "</Points>");
+  line(out, "<Cells>");
+  line(out, "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">");
+  for (std::size_t c = 0; c < f.types.size(); ++c) {
+    for (long long k = f.offsets[c]; k < f.offsets[c + 1]; ++k) {
+      put(out, f.conn[static_cast<std::size_t>(k)]);
+      out += ' ';
+    }
+    out += '\n';
+  }
+  line(out, "</DataArray>");
+  line(out, "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">");
+  for (std::size_t c = 1; c < f.offsets.size(); ++c) line(out, f.offsets[c]);
+  line(out, "</DataArray>");
+  line(out, "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">");
+  for (long long t : f.types) line(out, t);
+  line(out, "</DataArray>");
+  line(out, "</Cells>");
+  line(out, "<CellData Scalars=\"CellEntityIds\">");
+  line(out, "<DataArray type=\"Int32\" Name=\"CellEntityIds\" format=\"ascii\">");
+  for (long long r : f.refs) line(out, r);
+  line(out, "</DataArray>");
+  for (const CellField& field : fields) {
+    line(out, "<DataArray type=\"Float64\" Name=\"" + field.name + "\" format=\"ascii\">");
+    for (double v : field_on_flat(m, field)) line(out, v);
+    line(out, "</DataArray>");
+  }
+  line(out, "</CellData>");
+  line(out, "</Piece>");
+  line(out, "</UnstructuredGrid>");
+  line(out, "</VTKFile>");
+  return out;
+}
+
+}  // namespace hexgap::io
