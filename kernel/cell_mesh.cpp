@@ -1,6 +1,9 @@
 #include "kernel/cell_mesh.h"
 
+#include <unordered_map>
+
 #include "kernel/exact_volume.h"
+#include "kernel/face_key.h"
 
 namespace hexgap {
 
@@ -22,8 +25,16 @@ CellMesh cell_mesh_from_tets(const TetMesh& tets, bool with_boundary) {
   for (std::size_t i = 0; i < tets.tets.size(); ++i)
     m.add_cell(CellType::Tet, tets.tets[i].data(), tets.tet_refs.empty() ? 0 : tets.tet_refs[i]);
   if (with_boundary) {
+    // Boundary triangles keep the tag of the matching tagged triangle, if any.
+    std::unordered_map<FaceKey, int, FaceKeyHash> tag_of;
+    for (std::size_t i = 0; i < tets.tags.triangles.size(); ++i)
+      tag_of[make_key(tets.tags.triangles[i])] = i < tets.tags.triangle_refs.size() ? tets.tags.triangle_refs[i] : 0;
     m.triangles = tet_boundary_triangles(tets);
-    m.triangle_refs.assign(m.triangles.size(), 0);
+    m.triangle_refs.reserve(m.triangles.size());
+    for (const auto& t : m.triangles) {
+      auto it = tag_of.find(make_key(t));
+      m.triangle_refs.push_back(it == tag_of.end() ? 0 : it->second);
+    }
   }
   m.edges = tets.tags.edges;
   m.edge_refs = tets.tags.edge_refs;

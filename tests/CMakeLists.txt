@@ -1,2 +1,35 @@
+# tests/: GoogleTest suites through CTest.
+#   label "basic"  : needs nothing outside the repository
+#   label "shared" : needs ../shared/data/models; skipped when absent, unless
+#                    HEXGAP_REQUIRE_SHARED=1 (CI), where absence is a failure.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+set(HEXGAP_SHARED_MODELS "${PROJECT_SOURCE_DIR}/../shared/data/models" CACHE PATH "Shared test models")
+
+add_library(hexgap_test_util STATIC test_util.cpp)
+target_link_libraries(hexgap_test_util PUBLIC hexgap_kernel GTest::gtest)
+target_compile_definitions(hexgap_test_util PUBLIC
+  HEXGAP_SHARED_MODELS="${HEXGAP_SHARED_MODELS}"
+  HEXGAP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+function(hexgap_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hexgap_test_util hexgap_algorithms hexgap_robust hexgap_io hexgap_kernel
+    GTest::gtest_main hexgap_warnings)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hexgap_test(kernel_test basic kernel_test.cpp)
+hexgap_test(surface_topology_test basic surface_topology_test.cpp)
+hexgap_test(io_test basic io_test.cpp io_malformed_test.cpp)
+hexgap_test(checks_test basic checks_test.cpp)
+hexgap_test(tetgen_test basic tetgen_test.cpp)
+hexgap_test(shared_models_test shared shared_models_test.cpp)
+
+add_test(NAME cli_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_inputs.sh $<TARGET_FILE:hexgap>)
+set_tests_properties(cli_bad_inputs PROPERTIES LABELS basic)
+add_test(NAME cli_demo_roundtrip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_roundtrip.sh $<TARGET_FILE:hexgap> builtin)
+set_tests_properties(cli_demo_roundtrip PROPERTIES LABELS basic)
+add_test(NAME shared_independent_readers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_roundtrip.sh $<TARGET_FILE:hexgap> shared ${HEXGAP_SHARED_MODELS})
+set_tests_properties(shared_independent_readers PROPERTIES LABELS shared SKIP_RETURN_CODE 77)

@@ -1,5 +1,8 @@
 // hexgap mesh [IN] -o OUT...: surface or tet mesh in, volume mesh out.
 #include <chrono>
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -69,6 +72,15 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
     std::string e = io::extension_of(o);
     if (e != ".mesh" && e != ".msh" && e != ".vtu" && e != ".vtk")
       return bad_input(o + ": unknown output format '" + e + "' (expected .mesh, .msh, .vtu or .vtk)");
+  }
+
+  // Fail before any work when an output cannot be written (nothing half-done).
+  std::vector<std::string> targets = outputs;
+  if (!a.report.empty()) targets.push_back(a.report);
+  for (const auto& o : targets) {
+    auto slash = o.find_last_of('/');
+    std::string folder = slash == std::string::npos ? "." : (slash == 0 ? "/" : o.substr(0, slash));
+    if (::access(folder.c_str(), W_OK) != 0) return bad_input(o + ": cannot write there (folder '" + folder + "' is missing or read-only)");
   }
 
   MeshOptions opt;

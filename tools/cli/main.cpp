@@ -47,8 +47,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kBadInput;
+    return bad_input(std::string(e.what()) + " (see hexgap --help)");
   }
   try {
     return run ? run() : kBadInput;

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# hexgap mesh to every output format, then independent readers: Debian's
+# meshio (system Python) must find the counts of the JSON report, gmsh must
+# load the .msh, and hexgap validate must accept every file.
+#   cli_roundtrip.sh HEXGAP builtin
+#   cli_roundtrip.sh HEXGAP shared MODELS_DIR   (exit 77 = skipped when absent)
+set -u
+HEXGAP="$1"; mode="$2"; models="${3:-}"
+PY=/usr/bin/python3
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+inputs=()
+if [ "$mode" = shared ]; then
+  if [ ! -f "$models/README.md" ]; then
+    if [ "${HEXGAP_REQUIRE_SHARED:-0}" = 1 ]; then echo "FAIL: $models missing"; exit 1; fi
+    echo "skipped: $models not found"; exit 77
+  fi
+  inputs=("$models/fandisk.off" "$models/hexme_s07c_notch.vtk" "$models/octopus_low_tet.mesh" "$models/rockerarm.obj")
+else
+  inputs=("")
+fi
+fail=0
+for in in "${inputs[@]}"; do
+  name=$(basename "${in:-builtin}")
+  out="$dir/$name"
+  args=(mesh -q); [ -n "$in" ] && args+=("$in")
+  "$HEXGAP" "${args[@]}" -o "$out.mesh" -o "$out.msh" -o "$out.vtu" -o "$out.vtk" --report "$out.json" || { echo "FAIL: mesh $name"; fail=1; continue; }
+  for ext in mesh msh vtu vtk; do
+    "$HEXGAP" validate -q "$out.$ext" || { echo "FAIL: $name.$ext is not valid"; fail=1; }
+  done
+  "$PY" - "$out" <<'PYEOF' || fail=1
+import json, sys
+import meshio
+base = sys.argv[1]
+report = json.load(open(base + ".json"))
+want = report["counts"]
+names = {"tetra": "tet", "hexahedron": "hex", "wedge": "prism", "pyramid": "pyramid"}
+for ext in ["mesh", "msh", "vtu", "vtk"]:
+    m = meshio.read(base + "." + ext)
+    got = {"tet": 0, "hex": 0, "prism": 0, "pyramid": 0}
+    for block in m.cells:
+        if block.type in names:
+            got[names[block.type]] += len(block.data)
+    if got != want:
+        print(f"FAIL: meshio reads {got} from {ext}, the report says {want}")
+        sys.exit(1)
+    if len(m.points) != report["summary"]["vertices"]:
+        print(f"FAIL: meshio reads {len(m.points)} points from {ext}")
+        sys.exit(1)
+PYEOF
+  if command -v gmsh >/dev/null; then
+    gmsh -check "$out.msh" > "$dir/gmsh.log" 2>&1 || { echo "FAIL: gmsh cannot load $name.msh"; cat "$dir/gmsh.log"; fail=1; }
+    grep -q "Error" "$dir/gmsh.log" && { echo "FAIL: gmsh reports errors on $name.msh"; fail=1; }
+  fi
+done
+if [ $fail -eq 0 ]; then echo "cli_roundtrip: 1 passed, 0 failed"; else echo "cli_roundtrip: 0 passed, 1 failed"; fi
+exit $fail

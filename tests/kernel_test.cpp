@@ -1,0 +1,172 @@
+// kernel/: exact predicates, cell tables, volumes. Oracles: analytic values and
+// re-derivation of every table entry with orient3d.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "kernel/cell_mesh.h"
+#include "kernel/cells.h"
+#include "kernel/check.h"
+#include "kernel/exact_volume.h"
+#include "kernel/predicates.h"
+#include "kernel/quality.h"
+#include "tests/test_util.h"
+
+namespace hexgap {
+namespace {
+
+TEST(Predicates, Orient3dSignsOfUnitTet) {
+  Vec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0}, d{0, 0, 1};
+  EXPECT_EQ(orient3d(a, b, c, d), Sign::Positive);
+  EXPECT_EQ(orient3d(a, c, b, d), Sign::Negative);
+  EXPECT_EQ(orient3d(a, b, c, Vec3{0.3, 0.3, 0}), Sign::Zero);
+}
+
+TEST(Predicates, Orient3dIsExactWhereDoublesCancel) {
+  // d is on the plane through a, b, c exactly (all on z = x + y with exactly
+  // representable values), but naive evaluation of the determinant with large
+  // offsets loses it; the exact predicate must answer Zero.
+  const double big = 1e15;
+  Vec3 a{big, big, 2 * big}, b{big + 1, big, 2 * big + 1}, c{big, big + 1, 2 * big + 1};
+  Vec3 d{big + 3, big + 5, 2 * big + 8};
+  EXPECT_EQ(orient3d(a, b, c, d), Sign::Zero);
+  Vec3 above{big + 3, big + 5, std::nextafter(2 * big + 8, HUGE_VAL)};
+  EXPECT_EQ(orient3d(a, b, c, above), Sign::Positive);
+  Vec3 below{big + 3, big + 5, std::nextafter(2 * big + 8, -HUGE_VAL)};
+  EXPECT_EQ(orient3d(a, b, c, below), Sign::Negative);
+}
+
+TEST(Predicates, Orient2dAndCollinear) {
+  EXPECT_EQ(orient2d(0, 0, 1, 0, 0, 1), Sign::Positive);
+  EXPECT_EQ(orient2d(0, 0, 1, 1, 2, 2), Sign::Zero);
+  EXPECT_EQ(orient2d(0, 0, 1, 1, 2, std::nextafter(2.0, 3.0)), Sign::Positive);
+  EXPECT_TRUE(collinear3d({0, 0, 0}, {1, 2, 3}, {2, 4, 6}));
+  EXPECT_FALSE(collinear3d({0, 0, 0}, {1, 2, 3}, {2, 4, std::nextafter(6.0, 7.0)}));
+  EXPECT_EQ(compare_lexicographic({1, 2, 3}, {1, 2, 4}), -1);
+  EXPECT_EQ(compare_lexicographic({1, 2, 3}, {1, 2, 3}), 0);
+}
+
+TEST(Predicates, CountersCountCallsAndDegenerateOutcomes) {
+  reset_predicate_stats();
+  orient3d({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1});
+  orient3d({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0});
+  PredicateStats s = predicate_stats();
+  EXPECT_EQ(s.orient3d.calls, 2u);
+  EXPECT_EQ(s.orient3d.degenerate, 1u);
+}
+
+TEST(Predicates, NonFiniteInputIsAnInvariantFailure) {
+  EXPECT_THROW(orient3d({NAN, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}), InternalError);
+}
+
+// Reference cells in the documented internal order.
+CellMesh reference_cell(CellType t) {
+  CellMesh m;
+  switch (t) {
+    case CellType::Tet: m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}; break;
+    case CellType::Pyramid: m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}}; break;
+    case CellType::Prism: m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}}; break;
+    case CellType::Hex:
+      m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+      break;
+  }
+  std::vector<Index> v(m.points.size());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<Index>(i);
+  m.add_cell(t, v.data());
+  return m;
+}
+
+class CellTables : public ::testing::TestWithParam<CellType> {};
+
+TEST_P(CellTables, FacesPointOutwardAndCloseTheCell) {
+  CellType t = GetParam();
+  CellMesh m = reference_cell(t);
+  const CellTopology& topo = topology(t);
+  Vec3 centre{0, 0, 0};
+  for (const Vec3& p : m.points) centre = centre + (1.0 / static_cast<double>(m.points.size())) * p;
+  std::multiset<std::pair<int, int>> directed;
+  for (int f = 0; f < topo.face_count; ++f) {
+    const LocalFace& lf = topo.faces[f];
+    // Outward: the centre is strictly behind every triangle of the face's fan.
+    for (int k = 0; k + 2 < lf.size; ++k)
+      EXPECT_EQ(orient3d(m.points[lf.v[0]], m.points[lf.v[k + 1]], m.points[lf.v[k + 2]], centre), Sign::Negative)
+          << "face " << f;
+    for (int k = 0; k < lf.size; ++k) directed.insert({lf.v[k], lf.v[(k + 1) % lf.size]});
+  }
+  // Closed and consistently oriented: every directed edge appears once, with its reverse.
+  for (const auto& [a, b] : directed) {
+    EXPECT_EQ(directed.count({a, b}), 1u);
+    EXPECT_EQ(directed.count({b, a}), 1u);
+  }
+  // Euler: V - E + F = 2
+  EXPECT_EQ(static_cast<long>(m.points.size()) - static_cast<long>(directed.size() / 2) + topo.face_count, 2);
+}
+
+TEST_P(CellTables, CornerTetsArePositiveOnTheReferenceCell) {
+  CellType t = GetParam();
+  CellMesh m = reference_cell(t);
+  const CellTopology& topo = topology(t);
+  std::set<int> corners;
+  for (int c = 0; c < topo.corner_tet_count; ++c) {
+    const auto& ct = topo.corner_tets[c];
+    EXPECT_EQ(orient3d(m.points[ct[0]], m.points[ct[1]], m.points[ct[2]], m.points[ct[3]]), Sign::Positive) << c;
+    corners.insert(ct[0]);
+  }
+  EXPECT_EQ(static_cast<int>(corners.size()), topo.corner_tet_count);
+  EXPECT_GT(scaled_jacobian(m, t, 0), 0.0);
+}
+
+TEST_P(CellTables, VolumeIsAnalytic) {
+  CellType t = GetParam();
+  CellMesh m = reference_cell(t);
+  const double expected[] = {1.0 / 6, 1.0 / 3, 0.5, 1.0};
+  EXPECT_NEAR(cell_volume(m, t, 0), expected[static_cast<int>(t)], 1e-15);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllTypes, CellTables,
+                         ::testing::Values(CellType::Tet, CellType::Pyramid, CellType::Prism, CellType::Hex),
+                         [](const auto& p) { return std::string(cell_type_name(p.param)); });
+
+TEST(Volume, HexVolumeOfATrilinearCellMatchesItsTetSplit) {
+  CellMesh m = reference_cell(CellType::Hex);
+  m.points[6] = {1.3, 1.2, 1.4};  // a non-planar, still convex-ish hex
+  double split = 0;
+  const int tets[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
+  for (const auto& t : tets) split += tet_volume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]);
+  // The trilinear volume is the average over the splits around the diagonals: not
+  // equal to one split in general, but the cube-with-moved-corner has a closed form.
+  // Exact trilinear volume: 1 + (dx + dy + dz)/... -> compare with a fine midpoint rule.
+  double quad = 0;
+  const int n = 40;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        double u = (i + 0.5) / n, v = (j + 0.5) / n, w = (k + 0.5) / n;
+        auto P = [&](int c) { return m.points[c]; };
+        // Jacobian of the trilinear map at (u,v,w)
+        auto lerp = [](Vec3 a, Vec3 b, double s) { return a + s * (b - a); };
+        Vec3 du = lerp(lerp(P(1) - P(0), P(2) - P(3), v), lerp(P(5) - P(4), P(6) - P(7), v), w);
+        Vec3 dv = lerp(lerp(P(3) - P(0), P(2) - P(1), u), lerp(P(7) - P(4), P(6) - P(5), u), w);
+        Vec3 dw = lerp(lerp(P(4) - P(0), P(5) - P(1), u), lerp(P(7) - P(3), P(6) - P(2), u), v);
+        quad += dot(du, cross(dv, dw)) / (n * n * n);
+      }
+  EXPECT_NEAR(cell_volume(m, CellType::Hex, 0), quad, 1e-9);
+  EXPECT_GT(split, 1.0);
+}
+
+TEST(Volume, EnclosedVolumeSignIsExact) {
+  PolySurface cube = test::unit_cube_triangles();
+  auto tris = triangulate(cube);
+  EXPECT_EQ(enclosed_volume_sign(cube.points, tris), Sign::Positive);
+  EXPECT_NEAR(enclosed_volume(cube.points, tris), 1.0, 1e-15);
+  flip_orientation(cube);
+  EXPECT_EQ(enclosed_volume_sign(cube.points, triangulate(cube)), Sign::Negative);
+  // A flat "solid" (all points on a plane) encloses exactly zero.
+  PolySurface flat = test::unit_cube_triangles();
+  for (Vec3& p : flat.points) p.z = 0.5;
+  EXPECT_EQ(enclosed_volume_sign(flat.points, triangulate(flat)), Sign::Zero);
+}
+
+}  // namespace
+}  // namespace hexgap

@@ -1,0 +1,92 @@
+// Shared group: every model of ../shared/data/models. Surfaces go through the
+// exact input checks and TetGen (every tet positive, boundary = input, volume
+// equal to the surface's within 1e-9 relative); tet meshes are read with their
+// feature tags and checked; the deliberately cracked mesh is rejected.
+#include <gtest/gtest.h>
+
+#include <dirent.h>
+
+#include <algorithm>
+
+#include "algorithms/tetrahedralize/tetgen_contained.h"
+#include "kernel/exact_volume.h"
+#include "kernel/predicates.h"
+#include "robust/surface_checks.h"
+#include "robust/tet_mesh_checks.h"
+#include "tests/test_util.h"
+#include "tools/io/mesh_io.h"
+
+namespace hexgap {
+namespace {
+
+std::vector<std::string> models_with(const std::string& dir, bool surfaces) {
+  std::vector<std::string> out;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (dirent* e = readdir(d)) {
+      std::string name = e->d_name, path = dir + "/" + name;
+      if (surfaces ? io::is_surface_format(path) : io::is_volume_format(path)) out.push_back(name);
+    }
+    closedir(d);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(SharedModels, EverySurfaceIsTetrahedralizedExactly) {
+  HEXGAP_SHARED_MODELS_OR_SKIP(dir);
+  auto names = models_with(dir, true);
+  ASSERT_GE(names.size(), 10u);
+  for (const std::string& name : names) {
+    SCOPED_TRACE(name);
+    auto s = io::read_surface(dir + "/" + name);
+    ASSERT_TRUE(s.ok()) << s.error_message();
+    PolySurface surface = std::move(s).value();
+    auto check = check_and_normalise_surface(surface, name);
+    ASSERT_TRUE(check.ok()) << check.error_message();
+    const double volume = enclosed_volume(surface.points, triangulate(surface));
+    BoundingBox box;
+    for (const Vec3& p : surface.points) box.add(p);
+    TetgenOptions o;
+    o.max_edge = box.diagonal() / 25;
+    auto tg = tetrahedralize_surface(surface, o);
+    ASSERT_TRUE(tg.ok()) << tg.error_message();
+    TetMesh m = tg.value().mesh;
+    for (const auto& t : m.tets)
+      ASSERT_EQ(orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]), Sign::Positive);
+    auto tc = check_and_normalise_tet_mesh(m, name);
+    ASSERT_TRUE(tc.ok()) << tc.error_message();
+    EXPECT_EQ(tc.value().boundary_triangles, surface.facets.size());
+    EXPECT_NEAR(tet_mesh_volume(m) / volume, 1.0, 1e-9);
+  }
+}
+
+TEST(SharedModels, EveryTetMeshIsReadWithTagsAndChecked) {
+  HEXGAP_SHARED_MODELS_OR_SKIP(dir);
+  auto names = models_with(dir, false);
+  ASSERT_GE(names.size(), 10u);
+  for (const std::string& name : names) {
+    SCOPED_TRACE(name);
+    auto r = io::read_tet_mesh(dir + "/" + name);
+    ASSERT_TRUE(r.ok()) << r.error_message();
+    TetMesh m = std::move(r).value();
+    const bool hexme_vtk = name.rfind("hexme_", 0) == 0 && io::extension_of(name) == ".vtk";
+    if (hexme_vtk) {
+      // gmsh's HexMe exports tag CAD surfaces, curves and corners.
+      EXPECT_FALSE(m.tags.triangles.empty());
+      EXPECT_FALSE(m.tags.edges.empty());
+      EXPECT_FALSE(m.tags.corners.empty());
+      EXPECT_GT(*std::min_element(m.tags.triangle_refs.begin(), m.tags.triangle_refs.end()), 0);
+    }
+    auto c = check_and_normalise_tet_mesh(m, name);
+    if (name.rfind("defect_", 0) == 0) {
+      ASSERT_FALSE(c.ok()) << "the cracked mesh was accepted";
+      EXPECT_NE(c.error().message.find("identical coordinates"), std::string::npos) << c.error().message;
+    } else {
+      ASSERT_TRUE(c.ok()) << c.error_message();
+      EXPECT_GT(tet_mesh_volume(m), 0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hexgap

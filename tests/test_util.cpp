@@ -1,0 +1,92 @@
+#include "tests/test_util.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+
+namespace hexgap::test {
+
+std::string temp_dir() {
+  char tmpl[] = "/tmp/hexgap-test-XXXXXX";
+  char* d = mkdtemp(tmpl);
+  if (!d) throw std::runtime_error("mkdtemp failed");
+  return d;
+}
+
+void write_text(const std::string& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary);
+  out << content;
+}
+
+bool file_exists(const std::string& path) {
+  struct stat st{};
+  return stat(path.c_str(), &st) == 0;
+}
+
+bool shared_required() {
+  const char* v = std::getenv("HEXGAP_REQUIRE_SHARED");
+  return v && std::string(v) == "1";
+}
+
+std::string shared_models_or_skip() {
+  const char* env = std::getenv("HEXGAP_SHARED_MODELS");
+  std::string dir = env && *env ? env : HEXGAP_SHARED_MODELS;
+  return file_exists(dir + "/README.md") ? dir : std::string();
+}
+
+namespace {
+const Vec3 kCube[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+const int kCubeQuads[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+}  // namespace
+
+PolySurface unit_cube_quads() {
+  PolySurface s;
+  s.points.assign(kCube, kCube + 8);
+  for (const auto& q : kCubeQuads) s.facets.push_back(Facet::quad(q[0], q[1], q[2], q[3]));
+  return s;
+}
+
+PolySurface unit_cube_triangles() {
+  PolySurface s;
+  s.points.assign(kCube, kCube + 8);
+  for (const auto& q : kCubeQuads) {
+    s.facets.push_back(Facet::triangle(q[0], q[1], q[2]));
+    s.facets.push_back(Facet::triangle(q[0], q[2], q[3]));
+  }
+  return s;
+}
+
+CellMesh hex_grid(int n) {
+  CellMesh m;
+  auto id = [n](int i, int j, int k) { return static_cast<Index>(i + (n + 1) * (j + (n + 1) * k)); };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) m.points.push_back({double(i) / n, double(j) / n, double(k) / n});
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        Index v[8] = {id(i, j, k),         id(i + 1, j, k),         id(i + 1, j + 1, k),     id(i, j + 1, k),
+                      id(i, j, k + 1),     id(i + 1, j, k + 1),     id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
+        m.add_cell(CellType::Hex, v, 1);
+      }
+  return m;
+}
+
+CellMesh tet_grid(int n) {
+  CellMesh h = hex_grid(n), m;
+  m.points = h.points;
+  // Six tets around the diagonal 0-6 of each hex (conforming across hexes).
+  const int split[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
+  for (std::size_t c = 0; c < h.block(CellType::Hex).size(); ++c) {
+    const Index* v = h.cell(CellType::Hex, c);
+    for (const auto& t : split) {
+      Index tv[4] = {v[t[0]], v[t[1]], v[t[2]], v[t[3]]};
+      m.add_cell(CellType::Tet, tv, 1);
+    }
+  }
+  return m;
+}
+
+}  // namespace hexgap::test

@@ -1,0 +1,36 @@
+// Helpers shared by the test suites.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "kernel/cell_mesh.h"
+#include "kernel/surface.h"
+
+namespace hexgap::test {
+
+// A fresh temporary directory for one test (removed by the OS's tmp cleaning).
+std::string temp_dir();
+void write_text(const std::string& path, const std::string& content);
+bool file_exists(const std::string& path);
+
+// Shared models directory; when it is missing the test is skipped, or fails
+// when HEXGAP_REQUIRE_SHARED=1 (CI).
+std::string shared_models_or_skip();
+#define HEXGAP_SHARED_MODELS_OR_SKIP(var)                                   \
+  std::string var = ::hexgap::test::shared_models_or_skip();                \
+  if (var.empty()) {                                                        \
+    if (::hexgap::test::shared_required()) FAIL() << "../shared/data/models is required (HEXGAP_REQUIRE_SHARED=1)"; \
+    GTEST_SKIP() << "../shared/data/models not found";                      \
+  }
+bool shared_required();
+
+// Simple solids: unit cube [0,1]^3 as 12 triangles or 6 quads, outward.
+PolySurface unit_cube_triangles();
+PolySurface unit_cube_quads();
+// A structured n x n x n hex grid of [0,1]^3, positively oriented.
+CellMesh hex_grid(int n);
+// The same cube split into 6 tets per hex (conforming, positive).
+CellMesh tet_grid(int n);
+
+}  // namespace hexgap::test

@@ -1,0 +1,143 @@
+// algorithms/tetrahedralize and robust/contained_process: TetGen on the
+// built-in part (oracle: analytic volume, exact positivity, the boundary equal
+// to the input), and containment of crashes, hangs and memory blow-ups.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <unordered_set>
+
+#include "algorithms/models/builtin_part.h"
+#include "algorithms/tetrahedralize/tetgen_contained.h"
+#include "kernel/exact_volume.h"
+#include "kernel/face_key.h"
+#include "kernel/predicates.h"
+#include "robust/surface_checks.h"
+#include "robust/tet_mesh_checks.h"
+#include "tests/test_util.h"
+
+namespace hexgap {
+namespace {
+
+TEST(BuiltinPart, IsAValidSolidWithTheAnalyticVolume) {
+  BlockWithHole params;
+  PolySurface s = make_block_with_hole(params);
+  auto r = check_and_normalise_surface(s, "builtin");
+  ASSERT_TRUE(r.ok()) << r.error_message();
+  EXPECT_FALSE(r.value().reoriented);
+  EXPECT_EQ(r.value().euler_characteristic, 0);  // genus 1: the through hole
+  EXPECT_NEAR(enclosed_volume(s.points, triangulate(s)), block_with_hole_volume(params), 1e-12);
+}
+
+TEST(Tetgen, BuiltinPartIsTetrahedralizedExactlyWithinItsBoundary) {
+  BlockWithHole params;
+  PolySurface s = make_block_with_hole(params);
+  TetgenOptions o;
+  o.max_edge = 0.3;
+  auto r = tetrahedralize_surface(s, o);
+  ASSERT_TRUE(r.ok()) << r.error_message();
+  TetMesh m = r.value().mesh;
+  for (const auto& t : m.tets) ASSERT_EQ(orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]), Sign::Positive);
+  auto check = check_and_normalise_tet_mesh(m, "tetgen output");
+  ASSERT_TRUE(check.ok()) << check.error_message();
+  EXPECT_NEAR(tet_mesh_volume(m) / block_with_hole_volume(params), 1.0, 1e-9);
+  // Boundary triangles = input triangles, as vertex sets.
+  std::unordered_set<FaceKey, FaceKeyHash> input;
+  for (const Facet& f : s.facets) input.insert(make_key(f.v, 3));
+  auto boundary = tet_boundary_triangles(m);
+  EXPECT_EQ(boundary.size(), s.facets.size());
+  for (const auto& t : boundary) EXPECT_TRUE(input.count(make_key(t)));
+  // Size control: a smaller edge gives more tets (the boundary stays fixed by -Y,
+  // so only the interior refines).
+  o.max_edge = 0.15;
+  auto finer = tetrahedralize_surface(s, o);
+  ASSERT_TRUE(finer.ok());
+  EXPECT_GT(finer.value().mesh.tets.size(), 3 * m.tets.size() / 2);
+}
+
+TEST(Tetgen, QuadSurfaceComesBackAsTwoTrianglesPerQuad) {
+  PolySurface cube = test::unit_cube_quads();
+  TetgenOptions o;
+  o.max_edge = 0.5;
+  auto r = tetrahedralize_surface(cube, o);
+  ASSERT_TRUE(r.ok()) << r.error_message();
+  EXPECT_EQ(tet_boundary_triangles(r.value().mesh).size(), 12u);
+  EXPECT_NEAR(tet_mesh_volume(r.value().mesh), 1.0, 1e-12);
+}
+
+TEST(Containment, CrashingChildBecomesAnError) {
+  ContainmentLimits lim;
+  auto r = run_contained([](std::string&) -> std::string { std::raise(SIGSEGV); return ""; }, lim, "test job");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("crashed (signal 11"), std::string::npos) << r.error().message;
+  auto a = run_contained([](std::string&) -> std::string { std::abort(); }, lim, "test job");
+  ASSERT_FALSE(a.ok());
+  EXPECT_NE(a.error().message.find("signal 6"), std::string::npos) << a.error().message;
+}
+
+TEST(Containment, HangingChildIsStoppedAtTheTimeLimit) {
+  ContainmentLimits lim;
+  lim.seconds = 0.5;
+  auto r = run_contained([](std::string&) -> std::string { for (;;) { } }, lim, "test job");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("time limit"), std::string::npos) << r.error().message;
+}
+
+TEST(Containment, MemoryLimitTurnsABlowUpIntoAnError) {
+  ContainmentLimits lim;
+  lim.memory_bytes = 256ull << 20;
+  auto r = run_contained(
+      [](std::string& out) -> std::string {
+        std::vector<char> big(1ull << 30, 1);
+        out.assign(1, big[12345]);
+        return "";
+      },
+      lim, "test job");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("out of memory"), std::string::npos) << r.error().message;
+}
+
+TEST(Containment, LargeResultsArriveIntact) {
+  ContainmentLimits lim;
+  auto r = run_contained(
+      [](std::string& out) -> std::string {
+        out.resize(5 << 20);
+        for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<char>(i * 7);
+        return "";
+      },
+      lim, "test job");
+  ASSERT_TRUE(r.ok()) << r.error_message();
+  ASSERT_EQ(r.value().size(), 5u << 20);
+  EXPECT_EQ(r.value()[1234567], static_cast<char>(1234567 * 7));
+}
+
+TEST(Containment, TetgenOnASelfIntersectingSurfaceNeverCrashesTheCaller) {
+  // Two overlapping cubes as one surface: invalid input that the exact checks
+  // reject. Handed to TetGen anyway (bypassing the checks), it must come back
+  // as a result or an Error, never as a crash of this process.
+  PolySurface s = test::unit_cube_triangles();
+  PolySurface b = test::unit_cube_triangles();
+  Index base = static_cast<Index>(s.points.size());
+  for (Vec3 p : b.points) s.points.push_back(p + Vec3{0.5, 0.25, 0.125});
+  for (Facet f : b.facets) s.facets.push_back(Facet::triangle(f.v[0] + base, f.v[1] + base, f.v[2] + base));
+  PolySurface copy = s;
+  EXPECT_FALSE(check_and_normalise_surface(copy, "overlap").ok());
+  ContainmentLimits lim;
+  lim.seconds = 60;
+  for (const char* sw : {"pYQ", "pQq1.2a0.001", "pYQd"}) {
+    auto r = run_tetgen_contained(s, sw, lim);
+    if (!r.ok()) {
+      EXPECT_FALSE(r.error().message.empty());
+    }
+  }
+  // And the checked entry point refuses or verifies, never returns unchecked output.
+  TetgenOptions o;
+  auto checked = tetrahedralize_surface(s, o);
+  if (checked.ok()) {
+    TetMesh m = checked.value().mesh;
+    EXPECT_FALSE(check_and_normalise_tet_mesh(m, "overlap").ok());
+  }
+}
+
+}  // namespace
+}  // namespace hexgap
