@@ -126,9 +126,11 @@ TEST(Containment, TetgenOnASelfIntersectingSurfaceNeverCrashesTheCaller) {
   lim.seconds = 60;
   for (const char* sw : {"pYQ", "pQq1.2a0.001", "pYQd"}) {
     auto r = run_tetgen_contained(s, sw, lim);
-    if (!r.ok()) {
-      EXPECT_FALSE(r.error().message.empty());
-    }
+    // Debian's TetGen 1.5 segfaults on this input with -pY (measured): the
+    // crash must arrive here as an Error naming TetGen.
+    ASSERT_FALSE(r.ok()) << "TetGen -" << sw << " accepted a self-intersecting surface";
+    EXPECT_NE(r.error().message.find("TetGen (-"), std::string::npos) << r.error().message;
+    RecordProperty(std::string("tetgen_") + sw, r.error().message);
   }
   // And the checked entry point refuses or verifies, never returns unchecked output.
   TetgenOptions o;

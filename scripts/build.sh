@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Configures and builds hexgap: scripts/build.sh [BUILD_TYPE [BUILD_DIR]]
+# (installs missing Debian packages first).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+type="${1:-RelWithDebInfo}"
+dir="${2:-$root/build/$(echo "$type" | tr '[:upper:]' '[:lower:]')}"
+"$root/scripts/install-deps.sh"
+generator=()
+command -v ninja >/dev/null && generator=(-G Ninja)
+if [ ! -f "$dir/CMakeCache.txt" ]; then
+  cmake -S "$root" -B "$dir" "${generator[@]}" -DCMAKE_BUILD_TYPE="$type" >/dev/null
+fi
+jobs="$(nproc 2>/dev/null || echo 2)"
+cmake --build "$dir" -j "$jobs"
