@@ -2,6 +2,7 @@
 # Built without -ffast-math: the predicates rely on IEEE semantics.
 add_library(hexgap_kernel STATIC
   predicates.cpp
+  contact.cpp
   exact_volume.cpp
   cells.cpp
   tet_mesh.cpp

@@ -8,4 +8,4 @@ add_library(hexgap_robust STATIC
   cell_mesh_checks.cpp
   contained_process.cpp
 )
-target_link_libraries(hexgap_robust PUBLIC hexgap_kernel PRIVATE CGAL::CGAL hexgap_warnings)
+target_link_libraries(hexgap_robust PUBLIC hexgap_kernel PRIVATE CGAL::CGAL TBB::tbb hexgap_warnings)

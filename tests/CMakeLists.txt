@@ -7,8 +7,8 @@ include(GoogleTest)
 
 set(HEXGAP_SHARED_MODELS "${PROJECT_SOURCE_DIR}/../shared/data/models" CACHE PATH "Shared test models")
 
-add_library(hexgap_test_util STATIC test_util.cpp)
-target_link_libraries(hexgap_test_util PUBLIC hexgap_kernel GTest::gtest)
+add_library(hexgap_test_util STATIC test_util.cpp cgal_self_intersection_oracle.cpp)
+target_link_libraries(hexgap_test_util PUBLIC hexgap_kernel GTest::gtest PRIVATE CGAL::CGAL)
 target_compile_definitions(hexgap_test_util PUBLIC
   HEXGAP_SHARED_MODELS="${HEXGAP_SHARED_MODELS}"
   HEXGAP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -24,6 +24,8 @@ hexgap_test(kernel_test basic kernel_test.cpp)
 hexgap_test(surface_topology_test basic surface_topology_test.cpp)
 hexgap_test(io_test basic io_test.cpp io_malformed_test.cpp)
 hexgap_test(checks_test basic checks_test.cpp)
+hexgap_test(contact_test basic contact_test.cpp)
+hexgap_test(self_intersection_test basic self_intersection_test.cpp)
 hexgap_test(tetgen_test basic tetgen_test.cpp)
 hexgap_test(shared_models_test shared shared_models_test.cpp)
 

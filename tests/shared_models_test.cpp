@@ -11,7 +11,9 @@
 #include "algorithms/tetrahedralize/tetgen_contained.h"
 #include "kernel/exact_volume.h"
 #include "kernel/predicates.h"
+#include "robust/self_intersection.h"
 #include "robust/surface_checks.h"
+#include "tests/cgal_self_intersection_oracle.h"
 #include "robust/tet_mesh_checks.h"
 #include "tests/test_util.h"
 #include "tools/io/mesh_io.h"
@@ -84,6 +86,20 @@ TEST(SharedModels, EveryTetMeshIsReadWithTagsAndChecked) {
     } else {
       ASSERT_TRUE(c.ok()) << c.error_message();
       EXPECT_GT(tet_mesh_volume(m), 0);
+    }
+  }
+}
+
+TEST(SelfIntersection, SharedModelsAgreeWithCgal) {
+  HEXGAP_SHARED_MODELS_OR_SKIP(dir);
+  for (const char* name : {"bunny.off", "fandisk.off", "rockerarm.obj", "joint.obj", "screwdriver.off", "double_torus.obj"}) {
+    SCOPED_TRACE(name);
+    auto r = io::read_surface(dir + "/" + name);
+    ASSERT_TRUE(r.ok()) << r.error_message();
+    EXPECT_TRUE(intersecting_facet_pairs(r.value()).empty());
+    for (unsigned seed = 1; seed <= 2; ++seed) {
+      PolySurface s = test::perturbed(r.value(), seed, 200, 0.01);
+      EXPECT_EQ(test::pairs_only(intersecting_facet_pairs(s)), test::cgal_intersecting_facet_pairs(s)) << seed;
     }
   }
 }

@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <algorithm>
 #include <fstream>
+#include <random>
 
 namespace hexgap::test {
 
@@ -87,6 +89,24 @@ CellMesh tet_grid(int n) {
     }
   }
   return m;
+}
+
+PolySurface perturbed(PolySurface s, unsigned seed, int moves, double amount) {
+  std::mt19937 rng(seed);
+  BoundingBox box;
+  for (const Vec3& p : s.points) box.add(p);
+  std::uniform_int_distribution<std::size_t> pick(0, s.points.size() - 1);
+  std::normal_distribution<double> g(0.0, amount * box.diagonal());
+  for (int i = 0; i < moves; ++i) {
+    Vec3& p = s.points[pick(rng)];
+    p = p + Vec3{g(rng), g(rng), g(rng)};
+  }
+  return s;
+}
+
+std::vector<std::pair<Index, Index>> pairs_only(std::vector<std::pair<Index, Index>> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](const auto& p) { return p.first == p.second; }), v.end());
+  return v;
 }
 
 }  // namespace hexgap::test

@@ -33,4 +33,10 @@ CellMesh hex_grid(int n);
 // The same cube split into 6 tets per hex (conforming, positive).
 CellMesh tet_grid(int n);
 
+// Moves `moves` random vertices by Gaussian amounts (sigma = amount x the
+// bounding-box diagonal): same topology, usually many self-intersections.
+PolySurface perturbed(PolySurface s, unsigned seed, int moves, double amount);
+// Drops the (f, f) "unsound facet" entries of a pair list.
+std::vector<std::pair<Index, Index>> pairs_only(std::vector<std::pair<Index, Index>> v);
+
 }  // namespace hexgap::test

@@ -19,18 +19,25 @@ int run_surface_check(const SurfaceCheckArgs& a, const GlobalOptions& g) {
   if (!s) return bad_input(s.error().message);
   PolySurface& surf = s.value();
   SurfaceTopology topo = analyse_surface_topology(surf, 10);
-  const bool can_test = topo.manifold() && topo.oriented() && topo.repeated_vertex_facets == 0 && topo.closed();
-  std::vector<std::pair<Index, Index>> pairs;
-  if (can_test) pairs = intersecting_facet_pairs(surf);
-  const bool valid = topo.is_solid_boundary() && pairs.empty();
+  // The exact intersection test needs no topological precondition.
+  std::vector<std::pair<Index, Index>> pairs, all = intersecting_facet_pairs(surf);
+  std::vector<Index> unsound;
+  for (auto [f, h] : all) {
+    if (f == h) unsound.push_back(f);
+    else pairs.emplace_back(f, h);
+  }
+  const bool valid = topo.is_solid_boundary() && all.empty();
   if (!g.quiet) {
     std::printf("%s: %zu facets (%zu triangles, %zu quads), %zu vertices\n", a.surface.c_str(), surf.facets.size(),
                 surf.triangle_count(), surf.quad_count(), surf.points.size());
     std::printf("  closed: %s, 2-manifold: %s, consistently oriented: %s, components: %zu, Euler characteristic: %ld\n",
                 topo.closed() ? "yes" : "no", topo.manifold() ? "yes" : "no", topo.oriented() ? "yes" : "no", topo.components,
                 topo.euler_characteristic);
-    if (can_test) std::printf("  intersecting facet pairs: %zu\n", pairs.size());
-    else std::printf("  intersecting facet pairs: not tested (the surface is not a closed oriented manifold)\n");
+    std::printf("  intersecting facet pairs: %zu", pairs.size());
+    if (!pairs.empty()) std::printf(" (e.g. facets %d and %d)", pairs[0].first, pairs[0].second);
+    std::printf("\n");
+    if (!unsound.empty())
+      std::printf("  unsound facets (degenerate, or a quad folding onto itself): %zu (e.g. facet %d)\n", unsound.size(), unsound[0]);
     for (const auto& p : topo.problems) std::printf("  problem: %s\n", p.c_str());
     std::printf("verdict: %s\n", valid ? "valid solid boundary" : "NOT a valid solid boundary");
   }
@@ -46,7 +53,7 @@ int run_surface_check(const SurfaceCheckArgs& a, const GlobalOptions& g) {
                         {"euler_characteristic", topo.euler_characteristic},
                         {"degenerate_facets", topo.degenerate_facets},
                         {"duplicated_facets", topo.duplicated_facets},
-                        {"intersection_tested", can_test},
+                        {"unsound_facets", unsound},
                         {"intersecting_pairs", pairs.size()},
                         {"pairs", jp},
                         {"problems", topo.problems}};
