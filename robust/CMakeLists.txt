@@ -7,5 +7,7 @@ add_library(hexgap_robust STATIC
   tet_mesh_checks.cpp
   cell_mesh_checks.cpp
   contained_process.cpp
+  mesh_store.cpp
+  restart_loop.cpp
 )
 target_link_libraries(hexgap_robust PUBLIC hexgap_kernel PRIVATE CGAL::CGAL TBB::tbb hexgap_warnings)
