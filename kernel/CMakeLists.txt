@@ -3,6 +3,8 @@
 add_library(hexgap_kernel STATIC
   predicates.cpp
   contact.cpp
+  distance.cpp
+  param_predicates.cpp
   exact_volume.cpp
   cells.cpp
   tet_mesh.cpp

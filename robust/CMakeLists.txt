@@ -9,5 +9,6 @@ add_library(hexgap_robust STATIC
   contained_process.cpp
   mesh_store.cpp
   restart_loop.cpp
+  hausdorff.cpp
 )
 target_link_libraries(hexgap_robust PUBLIC hexgap_kernel PRIVATE CGAL::CGAL TBB::tbb hexgap_warnings)

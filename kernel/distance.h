@@ -1,0 +1,17 @@
+// Certified distance comparisons (exact: CGAL's filtered
+// Compare_squared_distance_3 on Epick, interval filter then exact fallback).
+#pragma once
+#include "kernel/vec3.h"
+
+namespace hexgap {
+
+// True only when the Euclidean distance from p to the closed triangle (a,b,c)
+// is proven to be <= eps (eps >= 0, finite). The comparison is made against a
+// lower bound of eps^2, so "true" is never a rounding accident; a degenerate
+// triangle is treated as the segment or point it is.
+bool distance_at_most(Vec3 p, Vec3 a, Vec3 b, Vec3 c, double eps);
+
+// Largest double <= x*x (a certified lower bound of the square).
+double square_rounded_down(double x);
+
+}  // namespace hexgap

@@ -1,0 +1,100 @@
+// robust/hausdorff and kernel/distance: certified bounds against analytic
+// Hausdorff distances (a certificate must never be given below the true
+// distance, and must be given comfortably above it).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "algorithms/models/builtin_part.h"
+#include "kernel/distance.h"
+#include "robust/hausdorff.h"
+#include "tests/test_util.h"
+
+namespace hexgap {
+namespace {
+
+TEST(Distance, CertifiedComparisonIsExactAtTheThreshold) {
+  const Vec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+  EXPECT_TRUE(distance_at_most({0.2, 0.2, 0.5}, a, b, c, 0.5));
+  EXPECT_FALSE(distance_at_most({0.2, 0.2, 0.5}, a, b, c, std::nextafter(0.5, 0.0)));
+  EXPECT_TRUE(distance_at_most({0.2, 0.2, 0}, a, b, c, 0.0));
+  EXPECT_FALSE(distance_at_most({0.2, 0.2, 1e-300}, a, b, c, 0.0));
+  // Nearest point on an edge / a corner.
+  EXPECT_TRUE(distance_at_most({2, 0, 0}, a, b, c, 1.0));
+  EXPECT_FALSE(distance_at_most({2, 0, 0}, a, b, c, std::nextafter(1.0, 0.0)));
+  EXPECT_TRUE(distance_at_most({0.5, -3, 4}, a, b, c, 5.0));
+  // 0.1 is not representable: 0.1^2 rounds; the certified square never rounds up.
+  EXPECT_LE(square_rounded_down(0.1), 0.1 * 0.1);
+  EXPECT_EQ(std::fma(0.1, 0.1, -square_rounded_down(0.1)) >= 0, true);
+  // Degenerate triangle: treated as its segment.
+  EXPECT_TRUE(distance_at_most({0.5, 1, 0}, a, b, Vec3{2, 0, 0}, 1.0));
+}
+
+PolySurface translated(PolySurface s, Vec3 t) {
+  for (Vec3& p : s.points) p = p + t;
+  return s;
+}
+
+TEST(Hausdorff, IdenticalSurfacesAreCertifiedAtZero) {
+  PolySurface s = make_block_with_hole();
+  HausdorffCertificate c = certify_hausdorff(s, s, 0.0);
+  EXPECT_TRUE(c.certified);
+}
+
+TEST(Hausdorff, TranslatedCubeIsCertifiedExactlyAboveItsDistance) {
+  // The Hausdorff distance between [0,1]^3 and [0.125,1.125]x[0,1]^2 is 0.125.
+  PolySurface a = test::unit_cube_triangles();
+  PolySurface b = translated(a, {0.125, 0, 0});
+  EXPECT_TRUE(certify_hausdorff(a, b, 0.126).certified);
+  HausdorffCertificate below = certify_hausdorff(a, b, 0.124);
+  EXPECT_FALSE(below.certified);
+  // The blamed facets are the two faces x = 0 and x = 1 of each (their triangles).
+  EXPECT_FALSE(below.far_facets_a.empty());
+  EXPECT_FALSE(below.far_facets_b.empty());
+  // Quads: the same answers.
+  PolySurface qa = test::unit_cube_quads(), qb = translated(qa, {0.125, 0, 0});
+  EXPECT_TRUE(certify_hausdorff(qa, qb, 0.126).certified);
+  EXPECT_FALSE(certify_hausdorff(qa, qb, 0.124).certified);
+}
+
+TEST(Hausdorff, RefinementOfAPlanarFaceIsWithinZero) {
+  // The top face of the cube refined into a fan around its centre (exactly
+  // on the plane z = 1): every new triangle lies on an old one.
+  PolySurface a = test::unit_cube_triangles();
+  PolySurface b = a;
+  Index centre = static_cast<Index>(b.points.size());
+  b.points.push_back({0.5, 0.5, 1});
+  // top quad (4,5,6,7) was triangles 2 and 3
+  b.facets[2] = Facet::triangle(4, 5, centre);
+  b.facets[3] = Facet::triangle(5, 6, centre);
+  b.facets.push_back(Facet::triangle(6, 7, centre));
+  b.facets.push_back(Facet::triangle(7, 4, centre));
+  HausdorffCertificate c = certify_hausdorff(a, b, 0.0);
+  EXPECT_TRUE(c.far_facets_b.empty());  // every refined triangle lies on one old triangle
+  // An old triangle is covered by two new ones, never by one: with eps = 0 the
+  // subdivision cannot help (its rounding margin is positive), so it is
+  // reported, conservatively. Along the seam a proof needs children of
+  // diameter about eps, so a small positive eps (here 1% of the edge) proves it.
+  EXPECT_FALSE(c.far_facets_a.empty());
+  EXPECT_TRUE(certify_hausdorff(a, b, 0.01).certified);
+}
+
+TEST(Hausdorff, CurvedSurfaceAgainstAnalyticDistance) {
+  // Builtin part with 48 vs 24 hole segments: the hole wall differs by at most
+  // the sagitta difference r (cos(pi/48) - cos(pi/24)) ~ 0.00617 r, and
+  // elsewhere coincides.
+  BlockWithHole fine, coarse;
+  coarse.segments = 24;
+  PolySurface a = make_block_with_hole(fine), b = make_block_with_hole(coarse);
+  const double r = fine.hole_radius;
+  const double sagitta = r * (1 - std::cos(M_PI / 24));  // deviation of the 24-gon from the circle
+  EXPECT_TRUE(certify_hausdorff(a, b, 1.05 * sagitta).certified);
+  // The 48-gon's vertices lie on the circle: the coarse polygon's edge
+  // midpoints are at distance >= r cos(pi/24) from the axis, i.e. the
+  // distance from a fine vertex midway between coarse vertices to the coarse
+  // wall is exactly sagitta (that vertex lies on the circle).
+  EXPECT_FALSE(certify_hausdorff(a, b, 0.95 * sagitta).certified);
+}
+
+}  // namespace
+}  // namespace hexgap
