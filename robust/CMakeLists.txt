@@ -12,3 +12,8 @@ add_library(hexgap_robust STATIC
   hausdorff.cpp
 )
 target_link_libraries(hexgap_robust PUBLIC hexgap_kernel PRIVATE CGAL::CGAL TBB::tbb hexgap_warnings)
+
+# Reference implementations (CGAL's own algorithms), the oracles of tests and
+# benchmarks; the pipeline never links them.
+add_library(hexgap_reference STATIC reference/cgal_self_intersections.cpp reference/cgal_hausdorff.cpp)
+target_link_libraries(hexgap_reference PUBLIC hexgap_kernel PRIVATE CGAL::CGAL hexgap_warnings)

@@ -7,8 +7,8 @@ include(GoogleTest)
 
 set(HEXGAP_SHARED_MODELS "${PROJECT_SOURCE_DIR}/../shared/data/models" CACHE PATH "Shared test models")
 
-add_library(hexgap_test_util STATIC test_util.cpp cgal_self_intersection_oracle.cpp)
-target_link_libraries(hexgap_test_util PUBLIC hexgap_kernel GTest::gtest PRIVATE CGAL::CGAL)
+add_library(hexgap_test_util STATIC test_util.cpp)
+target_link_libraries(hexgap_test_util PUBLIC hexgap_kernel GTest::gtest)
 target_compile_definitions(hexgap_test_util PUBLIC
   HEXGAP_SHARED_MODELS="${HEXGAP_SHARED_MODELS}"
   HEXGAP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -16,7 +16,7 @@ target_compile_definitions(hexgap_test_util PUBLIC
 function(hexgap_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hexgap_test_util hexgap_algorithms hexgap_robust hexgap_io hexgap_kernel
-    GTest::gtest_main hexgap_warnings)
+    GTest::gtest_main hexgap_reference hexgap_warnings)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -8,7 +8,7 @@
 #include "algorithms/models/builtin_part.h"
 #include "robust/self_intersection.h"
 #include "robust/surface_topology.h"
-#include "tests/cgal_self_intersection_oracle.h"
+#include "robust/reference/cgal_self_intersections.h"
 #include "tests/test_util.h"
 #include "tools/io/mesh_io.h"
 
@@ -22,9 +22,9 @@ TEST(SelfIntersection, AgreesWithCgalOnThePerturbedBuiltinPart) {
   for (unsigned seed = 1; seed <= 12; ++seed) {
     PolySurface s = test::perturbed(base, seed, 40, 0.02);
     auto ours = test::pairs_only(intersecting_facet_pairs(s));
-    auto cgal = test::cgal_intersecting_facet_pairs(s);
+    auto cgal = reference::cgal_intersecting_facet_pairs(s);
     EXPECT_EQ(ours, cgal) << "seed " << seed;
-    EXPECT_EQ(!cgal.empty(), test::cgal_does_self_intersect(s));
+    EXPECT_EQ(!cgal.empty(), reference::cgal_does_self_intersect(s));
     total += cgal.size();
   }
   EXPECT_GT(total, 50u);  // the perturbations really create intersections

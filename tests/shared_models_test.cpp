@@ -13,7 +13,7 @@
 #include "kernel/predicates.h"
 #include "robust/self_intersection.h"
 #include "robust/surface_checks.h"
-#include "tests/cgal_self_intersection_oracle.h"
+#include "robust/reference/cgal_self_intersections.h"
 #include "robust/tet_mesh_checks.h"
 #include "tests/test_util.h"
 #include "tools/io/mesh_io.h"
@@ -99,7 +99,7 @@ TEST(SelfIntersection, SharedModelsAgreeWithCgal) {
     EXPECT_TRUE(intersecting_facet_pairs(r.value()).empty());
     for (unsigned seed = 1; seed <= 2; ++seed) {
       PolySurface s = test::perturbed(r.value(), seed, 200, 0.01);
-      EXPECT_EQ(test::pairs_only(intersecting_facet_pairs(s)), test::cgal_intersecting_facet_pairs(s)) << seed;
+      EXPECT_EQ(test::pairs_only(intersecting_facet_pairs(s)), reference::cgal_intersecting_facet_pairs(s)) << seed;
     }
   }
 }

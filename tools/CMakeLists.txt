@@ -10,3 +10,4 @@ add_executable(hexgap
 target_link_libraries(hexgap PRIVATE hexgap_algorithms hexgap_robust hexgap_io hexgap_kernel
   CLI11::CLI11 nlohmann_json::nlohmann_json hexgap_warnings)
 target_compile_definitions(hexgap PRIVATE HEXGAP_VERSION="${PROJECT_VERSION}")
+add_subdirectory(bench)

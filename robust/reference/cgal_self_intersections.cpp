@@ -1,4 +1,4 @@
-#include "tests/cgal_self_intersection_oracle.h"
+#include "robust/reference/cgal_self_intersections.h"
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
@@ -8,7 +8,7 @@
 #include "kernel/check.h"
 #include "kernel/kernel.h"
 
-namespace hexgap::test {
+namespace hexgap::reference {
 namespace {
 
 using Mesh = CGAL::Surface_mesh<cgal::Point3>;
@@ -75,4 +75,4 @@ bool cgal_does_self_intersect(const PolySurface& s) {
   return CGAL::Polygon_mesh_processing::does_self_intersect(build_mesh(s));
 }
 
-}  // namespace hexgap::test
+}  // namespace hexgap::reference

@@ -1,0 +1,5 @@
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(hexgap_bench_robust robust_bench.cpp)
+  target_link_libraries(hexgap_bench_robust PRIVATE hexgap_robust hexgap_reference hexgap_kernel benchmark::benchmark hexgap_warnings)
+endif()
