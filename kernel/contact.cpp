@@ -2,6 +2,7 @@
 
 #include <CGAL/intersections.h>
 
+#include <algorithm>
 #include <atomic>
 
 #include "kernel/check.h"
@@ -13,7 +14,27 @@ namespace {
 using K = cgal::Epick;
 using P3 = K::Point_3;
 
+// Rare events are counted with shared atomics; the per-call count is kept per
+// thread and flushed in batches (a shared atomic on every call costs more than
+// the predicate when two threads classify in parallel).
 std::atomic<unsigned long long> g_calls{0}, g_degenerate{0}, g_coplanar{0}, g_crossing{0};
+thread_local unsigned long long t_calls = 0;
+constexpr unsigned long long kFlushEvery = 4096;
+void count_call() {
+  if (++t_calls == kFlushEvery) {
+    g_calls.fetch_add(t_calls, std::memory_order_relaxed);
+    t_calls = 0;
+  }
+}
+
+bool boxes_disjoint(const P3 (&T)[3], const P3 (&U)[3]) {
+  for (int c = 0; c < 3; ++c) {
+    double tlo = std::min({T[0][c], T[1][c], T[2][c]}), thi = std::max({T[0][c], T[1][c], T[2][c]});
+    double ulo = std::min({U[0][c], U[1][c], U[2][c]}), uhi = std::max({U[0][c], U[1][c], U[2][c]});
+    if (thi < ulo || uhi < tlo) return true;  // exact comparisons of input coordinates
+  }
+  return false;
+}
 
 Contact crossing() {
   g_crossing.fetch_add(1, std::memory_order_relaxed);
@@ -40,20 +61,13 @@ Contact shared_vertex(const P3& a, const P3& b, const K::Triangle_3& t, const P3
   return Contact::SharedVertex;
 }
 
-}  // namespace
-
-Contact classify_triangles(const IndexedTriangle& t, const IndexedTriangle& u) {
-  g_calls.fetch_add(1, std::memory_order_relaxed);
-  for (const auto& tri : {t, u})
-    for (const Vec3& q : tri.p) HEXGAP_CHECK(is_finite(q));
+// Precondition: both triangles finite and non-degenerate.
+Contact classify_sound(const IndexedTriangle& t, const IndexedTriangle& u) {
+  count_call();
   P3 T[3], U[3];
   for (int i = 0; i < 3; ++i) {
     T[i] = cgal::to_cgal(t.p[i]);
     U[i] = cgal::to_cgal(u.p[i]);
-  }
-  if (CGAL::collinear(T[0], T[1], T[2]) || CGAL::collinear(U[0], U[1], U[2])) {
-    g_degenerate.fetch_add(1, std::memory_order_relaxed);
-    return crossing();
   }
   // Shared corners: pairs (i in t, j in u) with equal ids.
   int si[3], sj[3], shared = 0;
@@ -64,6 +78,7 @@ Contact classify_triangles(const IndexedTriangle& t, const IndexedTriangle& u) {
         sj[shared] = j;
         ++shared;
       }
+  if (shared == 0 && boxes_disjoint(T, U)) return Contact::Disjoint;
   const K::Triangle_3 tt(T[0], T[1], T[2]), uu(U[0], U[1], U[2]);
   switch (shared) {
     case 0: return CGAL::do_intersect(tt, uu) ? crossing() : Contact::Disjoint;
@@ -77,6 +92,22 @@ Contact classify_triangles(const IndexedTriangle& t, const IndexedTriangle& u) {
     }
     default: return crossing();  // the same triangle twice
   }
+}
+
+bool degenerate(const IndexedTriangle& t) {
+  for (const Vec3& q : t.p) HEXGAP_CHECK(is_finite(q));
+  return CGAL::collinear(cgal::to_cgal(t.p[0]), cgal::to_cgal(t.p[1]), cgal::to_cgal(t.p[2]));
+}
+
+}  // namespace
+
+Contact classify_triangles(const IndexedTriangle& t, const IndexedTriangle& u) {
+  if (degenerate(t) || degenerate(u)) {
+    count_call();
+    g_degenerate.fetch_add(1, std::memory_order_relaxed);
+    return crossing();
+  }
+  return classify_sound(t, u);
 }
 
 namespace {
@@ -98,8 +129,12 @@ bool facets_cross(const IndexedFacet& f, const IndexedFacet& g) {
   IndexedTriangle a[4], b[4];
   int na = facet_triangles(f, a), nb = facet_triangles(g, b);
   for (int i = 0; i < na; ++i)
+    if (degenerate(a[i])) return classify_triangles(a[i], b[0]) == Contact::Crossing;  // counted, forbidden
+  for (int j = 0; j < nb; ++j)
+    if (degenerate(b[j])) return classify_triangles(a[0], b[j]) == Contact::Crossing;
+  for (int i = 0; i < na; ++i)
     for (int j = 0; j < nb; ++j)
-      if (is_forbidden(classify_triangles(a[i], b[j]))) return true;
+      if (is_forbidden(classify_sound(a[i], b[j]))) return true;
   return false;
 }
 
@@ -113,8 +148,12 @@ bool facet_is_sound(const IndexedFacet& f) {
   return classify_triangles(t[0], t[1]) == Contact::SharedEdge && classify_triangles(t[2], t[3]) == Contact::SharedEdge;
 }
 
-ContactStats contact_stats() { return {g_calls.load(), g_degenerate.load(), g_coplanar.load(), g_crossing.load()}; }
+ContactStats contact_stats() {
+  // Other threads' unflushed calls (fewer than kFlushEvery each) are not included.
+  return {g_calls.load() + t_calls, g_degenerate.load(), g_coplanar.load(), g_crossing.load()};
+}
 void reset_contact_stats() {
+  t_calls = 0;
   g_calls = 0;
   g_degenerate = 0;
   g_coplanar = 0;

@@ -1,5 +1,7 @@
 #include "kernel/distance.h"
 
+#include <CGAL/Gmpq.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/squared_distance_3.h>
 
 #include <cmath>
@@ -15,6 +17,21 @@ double square_rounded_down(double x) {
   // fma gives the exact residual x*x - sq; when sq rounded up, step down once.
   if (std::fma(x, x, -sq) < 0) sq = std::nextafter(sq, 0.0);
   return sq;
+}
+
+bool points_within(Vec3 p, Vec3 q, double eps) {
+  HEXGAP_CHECK(is_finite(p) && is_finite(q) && std::isfinite(eps) && eps >= 0);
+  const double bound = square_rounded_down(eps);
+  {
+    CGAL::Interval_nt<false>::Protector protect;
+    using I = CGAL::Interval_nt<false>;
+    I dx = I(p.x) - I(q.x), dy = I(p.y) - I(q.y), dz = I(p.z) - I(q.z);
+    I d2 = dx * dx + dy * dy + dz * dz;
+    if (d2.sup() <= bound) return true;
+    if (d2.inf() > bound) return false;
+  }
+  CGAL::Gmpq dx = CGAL::Gmpq(p.x) - CGAL::Gmpq(q.x), dy = CGAL::Gmpq(p.y) - CGAL::Gmpq(q.y), dz = CGAL::Gmpq(p.z) - CGAL::Gmpq(q.z);
+  return dx * dx + dy * dy + dz * dz <= CGAL::Gmpq(bound);
 }
 
 bool distance_at_most(Vec3 p, Vec3 a, Vec3 b, Vec3 c, double eps) {

@@ -11,6 +11,9 @@ namespace hexgap {
 // triangle is treated as the segment or point it is.
 bool distance_at_most(Vec3 p, Vec3 a, Vec3 b, Vec3 c, double eps);
 
+// True only when |p - q| <= eps is proven (interval filter, exact fallback).
+bool points_within(Vec3 p, Vec3 q, double eps);
+
 // Largest double <= x*x (a certified lower bound of the square).
 double square_rounded_down(double x);
 

@@ -174,6 +174,7 @@ CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOpti
       add_example(selfx, "boundary faces " + std::to_string(a) + " and " + std::to_string(b));
   }
   out.checks = {indices, degenerate, positive, matching, hybrid, manifold, selfx};
+  out.boundary = std::move(surf);
   return out;
 }
 

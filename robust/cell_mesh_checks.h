@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "kernel/cell_mesh.h"
+#include "kernel/surface.h"
 
 namespace hexgap {
 
@@ -27,6 +28,7 @@ struct CellMeshValidation {
   std::size_t components = 0;
   long boundary_euler_characteristic = 0;
   std::size_t unreferenced_vertices = 0;
+  PolySurface boundary;                // the boundary faces (hybrid interfaces excluded)
   bool valid() const;
   const CheckResult* find(const std::string& id) const;
 };

@@ -24,14 +24,23 @@ struct HausdorffOptions {
 struct HausdorffCertificate {
   double eps = 0;
   bool certified = false;               // both directions proven within eps
+  bool violation_proven = false;        // some corner is proven farther than eps from the other surface
+  Vec3 violation_point{};               // that corner, when violation_proven
   std::vector<Index> far_facets_a;      // facets of A not proven within eps of B
   std::vector<Index> far_facets_b;      // facets of B not proven within eps of A
   std::size_t tests = 0;                // certified point-triangle comparisons made
 };
 
-// One direction: facets of `from` not proven within eps of `to`.
-std::vector<Index> facets_not_within(const PolySurface& from, const PolySurface& to, double eps,
-                                     const HausdorffOptions& options = {}, std::size_t* tests = nullptr);
+struct OneSidedResult {
+  std::vector<Index> far_facets;  // facets of `from` not proven within eps of `to`
+  bool violation_proven = false;  // a corner of a far facet is proven farther than eps from all of `to`
+  Vec3 violation_point{};
+  std::size_t tests = 0;
+};
+
+// One direction: which facets of `from` are not proven within eps of `to`.
+OneSidedResult facets_not_within(const PolySurface& from, const PolySurface& to, double eps,
+                                 const HausdorffOptions& options = {});
 
 HausdorffCertificate certify_hausdorff(const PolySurface& a, const PolySurface& b, double eps,
                                        const HausdorffOptions& options = {});

@@ -48,6 +48,8 @@ TEST(Hausdorff, TranslatedCubeIsCertifiedExactlyAboveItsDistance) {
   EXPECT_TRUE(certify_hausdorff(a, b, 0.126).certified);
   HausdorffCertificate below = certify_hausdorff(a, b, 0.124);
   EXPECT_FALSE(below.certified);
+  EXPECT_TRUE(below.violation_proven);  // corner (0,0,0) is 0.125 from the shifted cube
+  EXPECT_FALSE(certify_hausdorff(a, b, 0.126).violation_proven);
   // The blamed facets are the two faces x = 0 and x = 1 of each (their triangles).
   EXPECT_FALSE(below.far_facets_a.empty());
   EXPECT_FALSE(below.far_facets_b.empty());

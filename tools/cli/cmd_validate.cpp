@@ -6,6 +6,7 @@
 
 #include "kernel/exact_volume.h"
 #include "robust/cell_mesh_checks.h"
+#include "robust/hausdorff.h"
 #include "robust/surface_topology.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/report.h"
@@ -16,11 +17,13 @@ namespace {
 
 struct ValidateArgs {
   std::string mesh, surface, report;
+  double hausdorff = -1;
   bool allow_hybrid = false;
   double volume_tolerance = 1e-6;
 };
 
 int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
+  if (a.hausdorff >= 0 && a.surface.empty()) return bad_input("--hausdorff needs --surface (the reference surface)");
   auto m = io::read_cell_mesh(a.mesh);
   if (!m) return bad_input(m.error().message);
   const CellMesh& mesh = m.value();
@@ -32,6 +35,7 @@ int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
   CheckResult volume_check("volume.reference", "total volume equals the reference surface's volume (relative tolerance " +
                                                    std::to_string(a.volume_tolerance) + ")");
   double reference_volume = 0;
+  std::string hausdorff_verdict = a.surface.empty() || a.hausdorff < 0 ? "not checked (needs --surface and --hausdorff)" : "";
   if (!a.surface.empty()) {
     auto s = io::read_surface(a.surface);
     if (!s) return bad_input(s.error().message);
@@ -45,6 +49,23 @@ int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
       volume_check.examples.push_back("mesh volume " + std::to_string(v.total_volume) + ", reference " + std::to_string(reference_volume));
     }
     v.checks.push_back(volume_check);
+    if (a.hausdorff >= 0) {
+      // Certified: pass only when proven, fail only when a violation is proven.
+      HausdorffCertificate cert = certify_hausdorff(v.boundary, s.value(), a.hausdorff);
+      CheckResult h("boundary.hausdorff", "symmetric Hausdorff distance to the reference surface <= " + std::to_string(a.hausdorff) +
+                                              " (certified: pass, fail or inconclusive)");
+      if (!cert.certified) {
+        h.passed = false;
+        h.count = cert.far_facets_a.size() + cert.far_facets_b.size();
+        const Vec3& q = cert.violation_point;
+        h.examples.push_back(cert.violation_proven
+                                 ? "fail: point (" + std::to_string(q.x) + ", " + std::to_string(q.y) + ", " + std::to_string(q.z) +
+                                       ") is proven farther than eps from the other surface"
+                                 : "inconclusive: " + std::to_string(h.count) + " facets could not be proven within eps");
+      }
+      hausdorff_verdict = cert.certified ? "pass" : (cert.violation_proven ? "fail" : "inconclusive");
+      v.checks.push_back(h);
+    }
   }
   const bool valid = v.valid();
   if (!g.quiet) {
@@ -74,7 +95,7 @@ int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
                                       {"components", v.components}, {"euler_characteristic", v.boundary_euler_characteristic}}},
                         {"hybrid_interfaces", v.hybrid_interfaces},
                         {"unreferenced_vertices", v.unreferenced_vertices},
-                        {"hausdorff", "not checked (the certified Hausdorff bound is not implemented yet)"}};
+                        {"hausdorff", hausdorff_verdict}};
     if (!a.surface.empty()) j["reference_volume"] = reference_volume;
     Status st = write_json(j, a.report);
     if (!st) return bad_input(st.error().message);
@@ -89,6 +110,7 @@ void add_validate_command(CLI::App& app, GlobalOptions& g, std::function<int()>&
   CLI::App* c = app.add_subcommand("validate", "Check a volume mesh exactly: positive cells, matching faces, closed manifold boundary");
   c->add_option("mesh", a->mesh, "Mesh to check (.mesh .msh .vtk .vtu .node/.ele)")->required();
   c->add_option("--surface", a->surface, "Reference surface: the mesh volume must equal its volume");
+  c->add_option("--hausdorff", a->hausdorff, "With --surface: certify the boundary's Hausdorff distance to it is <= EPS")->check(CLI::NonNegativeNumber);
   c->add_option("--volume-tolerance", a->volume_tolerance, "Relative tolerance of the volume comparison (default 1e-6)");
   c->add_option("--report", a->report, "Write a JSON report");
   c->add_flag("--allow-hybrid", a->allow_hybrid, "Accept hex quads matched by two tet triangles");
