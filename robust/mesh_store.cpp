@@ -245,17 +245,27 @@ OpRefusal MeshStore::triangulate_facet(FacetId f, const std::vector<std::array<i
   std::vector<std::vector<VertexId>> polys;
   for (const auto& t : tris) polys.push_back({t[0], t[1], t[2]});
   if (would_duplicate_edge(polys, {f})) return OpRefusal::NonManifold;
-  Operation op{OpKind::TriangulateFacet, {f}, {}, {}, {}, {}, {}};
-  Provenance prov{facets_[f].provenance.input_facet, static_cast<std::int64_t>(log_.size()), kNone};
-  const bool flag = facets_[f].valid_param;
-  facets_[f].alive = false;
+  replace_facets(OpKind::TriangulateFacet, {f}, std::move(polys), kNone);
+  return OpRefusal::None;
+}
+
+void MeshStore::replace_facets(OpKind kind, const std::vector<FacetId>& old_facets, std::vector<std::vector<VertexId>> polys,
+                               VertexId removed) {
+  Operation op{kind, old_facets, {}, {}, {}, {}, {}};
+  if (removed != kNone) op.killed_vertices.push_back(removed);
+  Provenance prov{facets_[old_facets[0]].provenance.input_facet, static_cast<std::int64_t>(log_.size()), removed};
+  bool flag = true;  // a new facet is valid when every facet it replaces was
+  for (FacetId f : old_facets) {
+    flag = flag && facets_[f].valid_param;
+    facets_[f].alive = false;
+  }
+  if (removed != kNone) vertices_[removed].alive = false;
   for (auto& p : polys) {
     FacetId id = append_facet(std::move(p), prov);
     facets_[id].valid_param = flag;
     op.created.push_back(id);
   }
   log_.push_back(std::move(op));
-  return OpRefusal::None;
 }
 
 OpRefusal MeshStore::remove_vertex(VertexId v, const std::vector<std::array<VertexId, 3>>& triangles) {
@@ -269,20 +279,7 @@ OpRefusal MeshStore::remove_vertex(VertexId v, const std::vector<std::array<Vert
   std::vector<std::vector<VertexId>> polys;
   for (const auto& t : triangles) polys.push_back({t[0], t[1], t[2]});
   if (would_duplicate_edge(polys, star)) return OpRefusal::NonManifold;
-  Operation op{OpKind::RemoveVertex, star, {}, {}, {}, {v}, {}};
-  Provenance prov{facets_[star[0]].provenance.input_facet, static_cast<std::int64_t>(log_.size()), v};
-  bool flag = true;
-  for (FacetId f : star) {
-    flag = flag && facets_[f].valid_param;
-    facets_[f].alive = false;
-  }
-  vertices_[v].alive = false;
-  for (auto& p : polys) {
-    FacetId id = append_facet(std::move(p), prov);
-    facets_[id].valid_param = flag;
-    op.created.push_back(id);
-  }
-  log_.push_back(std::move(op));
+  replace_facets(OpKind::RemoveVertex, star, std::move(polys), v);
   return OpRefusal::None;
 }
 

@@ -126,6 +126,9 @@ class MeshStore {
     std::vector<std::pair<FacetId, bool>> old_flags;
   };
   FacetId append_facet(std::vector<VertexId> corners, const Provenance& p);
+  // Kills `old_facets` (and vertex `removed`, if any), appends `polys`, logs it.
+  void replace_facets(OpKind kind, const std::vector<FacetId>& old_facets, std::vector<std::vector<VertexId>> polys,
+                      VertexId removed);
   void undo(const Operation& op);
   bool would_duplicate_edge(const std::vector<std::vector<VertexId>>& new_polys, const std::vector<FacetId>& replaced) const;
 

@@ -1,7 +1,7 @@
 #include "robust/reference/cgal_self_intersections.h"
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Surface_mesh.h>
+#include "robust/reference/cgal_surface_mesh.h"
 
 #include <algorithm>
 
@@ -50,17 +50,6 @@ void collect(const PolySurface& s, int diagonal, std::vector<std::pair<Index, In
   }
 }
 
-Mesh build_mesh(const PolySurface& s) {
-  Mesh mesh;
-  std::vector<Mesh::Vertex_index> vh;
-  for (const Vec3& p : s.points) vh.push_back(mesh.add_vertex(cgal::to_cgal(p)));
-  for (const Facet& f : s.facets) {
-    mesh.add_face(vh[f.v[0]], vh[f.v[1]], vh[f.v[2]]);
-    if (f.size() == 4) mesh.add_face(vh[f.v[0]], vh[f.v[2]], vh[f.v[3]]);
-  }
-  return mesh;
-}
-
 }  // namespace
 
 std::vector<std::pair<Index, Index>> cgal_intersecting_facet_pairs(const PolySurface& s, int diagonal) {
@@ -72,7 +61,7 @@ std::vector<std::pair<Index, Index>> cgal_intersecting_facet_pairs(const PolySur
 }
 
 bool cgal_does_self_intersect(const PolySurface& s) {
-  return CGAL::Polygon_mesh_processing::does_self_intersect(build_mesh(s));
+  return CGAL::Polygon_mesh_processing::does_self_intersect(to_surface_mesh(s));
 }
 
 }  // namespace hexgap::reference
