@@ -5,6 +5,8 @@ add_library(hexgap_kernel STATIC
   contact.cpp
   distance.cpp
   param_predicates.cpp
+  hex_jacobian.cpp
+  exact_point.cpp
   exact_volume.cpp
   cells.cpp
   tet_mesh.cpp

@@ -148,6 +148,39 @@ bool facet_is_sound(const IndexedFacet& f) {
   return classify_triangles(t[0], t[1]) == Contact::SharedEdge && classify_triangles(t[2], t[3]) == Contact::SharedEdge;
 }
 
+bool point_on_triangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
+  for (const Vec3& q : {p, a, b, c}) HEXGAP_CHECK(is_finite(q));
+  const P3 A = cgal::to_cgal(a), B = cgal::to_cgal(b), C = cgal::to_cgal(c);
+  if (CGAL::collinear(A, B, C)) return false;
+  return K::Triangle_3(A, B, C).has_on(cgal::to_cgal(p));
+}
+
+bool convex_flat_polygon(const std::vector<Vec3>& w) {
+  const std::size_t n = w.size();
+  if (n < 3) return false;
+  std::vector<P3> P;
+  for (const Vec3& q : w) P.push_back(cgal::to_cgal(q));
+  // A reference triangle spanning the plane.
+  std::size_t r = n;
+  for (std::size_t k = 2; k < n && r == n; ++k)
+    if (!CGAL::collinear(P[0], P[1], P[k])) r = k;
+  if (r == n) return false;
+  for (std::size_t k = 0; k < n; ++k)
+    if (CGAL::orientation(P[0], P[1], P[r], P[k]) != CGAL::COPLANAR) return false;
+  // Every corner on the inner side of (or on) every edge's line.
+  for (std::size_t i = 0; i < n; ++i) {
+    const P3 &a = P[i], &b = P[(i + 1) % n];
+    if (a == b) return false;
+    std::size_t third = n;  // a corner off the edge's line, giving the inner side
+    for (std::size_t k = 0; k < n && third == n; ++k)
+      if (!CGAL::collinear(a, b, P[k])) third = k;
+    if (third == n) return false;
+    for (std::size_t k = 0; k < n; ++k)
+      if (!CGAL::collinear(a, b, P[k]) && CGAL::coplanar_orientation(a, b, P[third], P[k]) == CGAL::NEGATIVE) return false;
+  }
+  return true;
+}
+
 ContactStats contact_stats() {
   // Other threads' unflushed calls (fewer than kFlushEvery each) are not included.
   return {g_calls.load() + t_calls, g_degenerate.load(), g_coplanar.load(), g_crossing.load()};

@@ -4,6 +4,7 @@
 // indices are not shared, so meeting there is a crossing.
 #pragma once
 #include <array>
+#include <vector>
 
 #include "kernel/vec3.h"
 
@@ -46,6 +47,14 @@ bool facets_cross(const IndexedFacet& f, const IndexedFacet& g);
 // are non-degenerate and neither folds onto itself (its two triangles never
 // overlap beyond their shared diagonal). Triangles: not degenerate.
 bool facet_is_sound(const IndexedFacet& f);
+
+// p lies on the closed triangle (a,b,c) (exact; false for a degenerate triangle).
+bool point_on_triangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c);
+
+// The closed polygon w[0..n) lies in one plane and is convex (collinear
+// corners allowed; exact). Used to find convex flat unions of facets, for
+// distance certificates.
+bool convex_flat_polygon(const std::vector<Vec3>& w);
 
 struct ContactStats {
   unsigned long long calls = 0, degenerate_input = 0, coplanar = 0, crossing = 0;

@@ -21,4 +21,37 @@ double scaled_jacobian(const CellMesh& mesh, CellType t, std::size_t i) {
   return std::clamp(worst, -1.0, 1.0);
 }
 
+namespace {
+double frobenius_condition(Vec3 a, Vec3 b, Vec3 c) {
+  // |A|_F |A^-1|_F with A = [a b c] (columns); A^-1 rows are the cross products / det.
+  double d = dot(a, cross(b, c));
+  if (!(d > 0)) return HUGE_VAL;
+  Vec3 r0 = cross(b, c), r1 = cross(c, a), r2 = cross(a, b);
+  double fa = std::sqrt(dot(a, a) + dot(b, b) + dot(c, c));
+  double fi = std::sqrt(dot(r0, r0) + dot(r1, r1) + dot(r2, r2)) / d;
+  return fa * fi;
+}
+}  // namespace
+
+double condition_number(const CellMesh& mesh, CellType t, std::size_t i) {
+  const Index* v = mesh.cell(t, i);
+  const CellTopology& topo = topology(t);
+  double worst = 1.0;
+  for (int c = 0; c < topo.corner_tet_count; ++c) {
+    const auto& ct = topo.corner_tets[c];
+    Vec3 o = mesh.points[v[ct[0]]];
+    Vec3 e1 = mesh.points[v[ct[1]]] - o, e2 = mesh.points[v[ct[2]]] - o, e3 = mesh.points[v[ct[3]]] - o;
+    if (t == CellType::Tet) {
+      // Map from the regular tet W = [(1,0,0) (1/2,sqrt3/2,0) (1/2,sqrt3/6,sqrt(2/3))]: A W^-1.
+      const double s3 = std::sqrt(3.0), s23 = std::sqrt(2.0 / 3.0);
+      Vec3 w2 = (2.0 / s3) * (e2 - 0.5 * e1);
+      Vec3 w3 = (1.0 / s23) * (e3 - 0.5 * e1 - (s3 / 6.0) * w2);
+      e2 = w2;
+      e3 = w3;
+    }
+    worst = std::max(worst, frobenius_condition(e1, e2, e3) / 3.0);
+  }
+  return worst;
+}
+
 }  // namespace hexgap

@@ -10,4 +10,9 @@ namespace hexgap {
 // scaled by sqrt(2) so that a regular tet scores 1. In [-1, 1].
 double scaled_jacobian(const CellMesh& mesh, CellType t, std::size_t i);
 
+// Verdict-style condition number: the maximum over the corner tets of
+// |A|_F |A^-1|_F / 3, with A the corner's three edge vectors (1 for a cube,
+// infinity for a flat corner). For tets, A is first mapped from the regular tet.
+double condition_number(const CellMesh& mesh, CellType t, std::size_t i);
+
 }  // namespace hexgap

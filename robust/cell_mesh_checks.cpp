@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <unordered_map>
 
+#include "kernel/contact.h"
 #include "kernel/face_key.h"
+#include "kernel/hex_jacobian.h"
 #include "kernel/predicates.h"
 #include "robust/self_intersection.h"
 #include "robust/surface_topology.h"
@@ -57,6 +60,9 @@ CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOpti
   CheckResult indices("cells.indices", "every vertex index refers to an existing vertex");
   CheckResult degenerate("cells.degenerate", "no cell has a repeated vertex");
   CheckResult positive("cells.positive", "every corner tet of every cell is strictly positive (exact orient3d)");
+  CheckResult jacobian("cells.hex_jacobian", "every hex's trilinear Jacobian is proven positive everywhere (exact Bernstein bound)");
+  CheckResult duplicated("cells.duplicated", "no two cells on the same vertex set");
+  std::set<std::vector<Index>> cell_keys;
   std::vector<char> used(mesh.points.size(), 0);
   std::vector<OrientedFace> faces;
   for (int ti = 0; ti < kCellTypeCount; ++ti) {
@@ -79,13 +85,30 @@ CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOpti
         add_example(degenerate, cell_name(t, i));
         continue;
       }
+      {
+        std::vector<Index> sorted(v, v + nv);
+        std::sort(sorted.begin(), sorted.end());
+        sorted.push_back(-1 - ti);  // the type is part of the key
+        if (!cell_keys.insert(std::move(sorted)).second) add_example(duplicated, cell_name(t, i) + " repeats an earlier cell");
+      }
+      bool corners_ok = true;
       for (int c = 0; c < topo.corner_tet_count; ++c) {
         const auto& ct = topo.corner_tets[c];
         if (orient3d(mesh.points[v[ct[0]]], mesh.points[v[ct[1]]], mesh.points[v[ct[2]]], mesh.points[v[ct[3]]]) !=
             Sign::Positive) {
           add_example(positive, cell_name(t, i) + " (corner " + std::to_string(ct[0]) + ")");
+          corners_ok = false;
           break;
         }
+      }
+      if (t == CellType::Hex && corners_ok) {
+        std::array<Vec3, 8> P;
+        for (int k = 0; k < 8; ++k) P[k] = mesh.points[v[k]];
+        JacobianVerdict jv = hex_jacobian_verdict(P, 5);
+        if (jv == JacobianVerdict::NotPositive)
+          add_example(jacobian, cell_name(t, i) + " (Jacobian <= 0 inside, although its corner tets are positive)");
+        else if (jv == JacobianVerdict::Unknown)
+          add_example(jacobian, cell_name(t, i) + " (positivity not proven within 5 subdivisions)");
       }
       double vol = cell_volume(mesh, t, i);
       out.volume_by_type[ti] += vol;
@@ -98,6 +121,19 @@ CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOpti
     }
   }
   out.unreferenced_vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
+  CheckResult dup_vertices("vertices.duplicated", "no two used vertices at identical coordinates (a crack)");
+  {
+    std::vector<Index> order;
+    for (Index i = 0; i < np; ++i)
+      if (used[i]) order.push_back(i);
+    std::sort(order.begin(), order.end(), [&](Index a, Index b) {
+      int c = compare_lexicographic(mesh.points[a], mesh.points[b]);
+      return c != 0 ? c < 0 : a < b;
+    });
+    for (std::size_t k = 1; k < order.size(); ++k)
+      if (compare_lexicographic(mesh.points[order[k - 1]], mesh.points[order[k]]) == 0)
+        add_example(dup_vertices, "vertices " + std::to_string(order[k - 1]) + " and " + std::to_string(order[k]));
+  }
 
   CheckResult matching("faces.matching", "each face is shared by at most two cells, with opposite orientations");
   std::unordered_map<FaceKey, std::vector<std::size_t>, FaceKeyHash> by_key;
@@ -169,11 +205,31 @@ CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOpti
     manifold.examples = topo.problems;
   }
   CheckResult selfx("boundary.self_intersection", "no two boundary faces intersect (exact, both quad diagonals)");
-  if (opt.check_self_intersection && manifold.passed && !surf.facets.empty()) {
-    for (auto [a, b] : intersecting_facet_pairs(surf))
-      add_example(selfx, "boundary faces " + std::to_string(a) + " and " + std::to_string(b));
+  CheckResult hanging("faces.hanging", "no vertex lies on a boundary face or edge that does not use it (hanging vertex)");
+  if (opt.check_self_intersection && !surf.facets.empty()) {
+    std::set<Index> hanging_vertices;
+    for (auto [a, b] : intersecting_facet_pairs(surf)) {
+      add_example(selfx, a == b ? "boundary face " + std::to_string(a) + " is degenerate"
+                                : "boundary faces " + std::to_string(a) + " and " + std::to_string(b));
+      for (auto [f, g] : {std::make_pair(a, b), std::make_pair(b, a)}) {
+        if (f == g) continue;
+        const Facet& F = surf.facets[f];
+        const Facet& G = surf.facets[g];
+        for (int k = 0; k < F.size(); ++k) {
+          Index x = F.v[k];
+          if (std::find(G.v.begin(), G.v.begin() + G.size(), x) != G.v.begin() + G.size()) continue;
+          for (int d = 0; d + 2 < G.size() + (G.size() == 4 ? 1 : 0); ++d) {
+            // triangles of G: (0,1,2),(0,2,3) and, for quads, (1,2,3)
+            int i0 = d == 2 ? 1 : 0, i1 = d == 2 ? 2 : d + 1, i2 = d == 2 ? 3 : d + 2;
+            if (point_on_triangle(surf.points[x], surf.points[G.v[i0]], surf.points[G.v[i1]], surf.points[G.v[i2]]) &&
+                hanging_vertices.insert(x).second)
+              add_example(hanging, "vertex " + std::to_string(x) + " lies on boundary face " + std::to_string(g));
+          }
+        }
+      }
+    }
   }
-  out.checks = {indices, degenerate, positive, matching, hybrid, manifold, selfx};
+  out.checks = {indices, degenerate, duplicated, positive, jacobian, dup_vertices, matching, hybrid, hanging, manifold, selfx};
   out.boundary = std::move(surf);
   return out;
 }

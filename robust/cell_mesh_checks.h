@@ -42,9 +42,16 @@ struct ValidationOptions {
 // Checks, each reported with its id:
 //  cells.indices      every vertex index in range (structural)
 //  cells.degenerate   no cell with a repeated vertex
+//  cells.duplicated   no two cells of a type on the same vertex set
 //  cells.positive     every corner tet of every cell strictly positive (exact orient3d)
+//  cells.hex_jacobian every hex's trilinear Jacobian proven positive everywhere
+//                     (exact Bernstein coefficients, up to 5 subdivisions; a hex
+//                     not proven either way fails too: the validator says VALID
+//                     only on proof)
+//  vertices.duplicated no two used vertices at identical coordinates (a crack)
 //  faces.matching     each face in at most two cells, with opposite orientations
 //  faces.hybrid       quad faces against two triangles (allowed with allow_hybrid)
+//  faces.hanging      a vertex on a boundary face or edge that does not use it
 //  boundary.manifold  the boundary faces form a closed, oriented 2-manifold
 //  boundary.self_intersection  no two boundary faces intersect (exact; both quad diagonals)
 CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOptions& options = {});

@@ -6,6 +6,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <map>
+
+#include "kernel/contact.h"
+#include "kernel/exact_point.h"
+#include "kernel/predicates.h"
 
 #include "kernel/check.h"
 #include "kernel/distance.h"
@@ -16,27 +21,143 @@ namespace {
 struct Tri {
   Vec3 p[3];
   Index facet;
+  Index id[3];    // vertex indices in the surface
+  int diagonal;   // -1: a triangle facet or a planar quad (choice-free);
+                  // 0 / 1: a triangle of that diagonal of a non-planar quad
+  std::size_t first_of_other = 0;  // non-planar quads: index of the other diagonal's first triangle
 };
 
-// Triangles of both diagonals of every quad (a triangle once).
+// Triangles of every facet: a triangle once; a planar quad as one
+// triangulation (both cover the same region); a non-planar quad as the four
+// triangles of both diagonals (a later tetrahedralization may pick either).
 std::vector<Tri> all_triangles(const PolySurface& s) {
   std::vector<Tri> out;
   for (Index f = 0; f < static_cast<Index>(s.facets.size()); ++f) {
     const Facet& F = s.facets[f];
     auto P = [&](int k) { return s.points[F.v[k]]; };
+    auto add = [&](int i, int j, int k, int diagonal) {
+      out.push_back({{P(i), P(j), P(k)}, f, {F.v[i], F.v[j], F.v[k]}, diagonal, 0});
+    };
     if (F.size() == 3) {
-      out.push_back({{P(0), P(1), P(2)}, f});
+      add(0, 1, 2, -1);
+    } else if (orient3d(P(0), P(1), P(2), P(3)) == Sign::Zero) {
+      add(0, 1, 2, -1);
+      add(0, 2, 3, -1);
     } else {
-      out.push_back({{P(0), P(1), P(2)}, f});
-      out.push_back({{P(0), P(2), P(3)}, f});
-      out.push_back({{P(1), P(2), P(3)}, f});
-      out.push_back({{P(1), P(3), P(0)}, f});
+      const std::size_t base = out.size();
+      add(0, 1, 2, 0);
+      add(0, 2, 3, 0);
+      add(1, 2, 3, 1);
+      add(1, 3, 0, 1);
+      for (int k = 0; k < 4; ++k) out[base + k].first_of_other = base + (k < 2 ? 2 : 0);
     }
   }
   return out;
 }
 
 using BoxD = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+
+// Convex flat unions of triangles of the target surface: the distance to a
+// convex set is convex, so a triangle whose corners are within eps of the
+// union is within eps of it. Seams inside flat regions need them (no single
+// triangle covers a facet that straddles a diagonal).
+struct Patches {
+  std::vector<std::vector<std::size_t>> members;        // patch -> triangles
+  std::vector<std::vector<std::size_t>> of_triangle;    // triangle -> patches
+};
+
+// Outline of the union of facets around vertex v (each facet's corners after
+// v up to the one before it, chained); empty when they are not one fan.
+std::vector<Index> fan_outline(const PolySurface& s, Index v, const std::vector<Index>& facets) {
+  std::map<Index, std::vector<Index>> chain;
+  for (Index f : facets) {
+    const Facet& F = s.facets[f];
+    const int n = F.size();
+    int k = 0;
+    while (F.v[k] != v) ++k;
+    std::vector<Index> path;
+    for (int q = 1; q < n; ++q) path.push_back(F.v[(k + q) % n]);
+    if (!chain.emplace(path.front(), path).second) return {};
+  }
+  std::vector<Index> loop;
+  Index start = chain.begin()->first, x = start;
+  std::size_t used = 0;
+  do {
+    auto it = chain.find(x);
+    if (it == chain.end()) return {};
+    loop.insert(loop.end(), it->second.begin(), it->second.end() - 1);
+    x = it->second.back();
+    ++used;
+  } while (x != start && used <= facets.size());
+  if (x != start || used != facets.size()) return {};
+  return loop;
+}
+
+// Convex flat unions of choice-free facets of the target: two facets across
+// an edge, and the facets around a vertex, when coplanar with a convex outline.
+Patches convex_patches(const PolySurface& s, const std::vector<Tri>& t) {
+  Patches out;
+  out.of_triangle.resize(t.size());
+  std::vector<std::vector<std::size_t>> tris_of_facet(s.facets.size());
+  for (std::size_t j = 0; j < t.size(); ++j)
+    if (t[j].diagonal < 0) tris_of_facet[t[j].facet].push_back(j);
+  auto choice_free = [&](Index f) { return !tris_of_facet[f].empty(); };
+  auto add = [&](const std::vector<Index>& facets) {
+    std::vector<std::size_t> m;
+    for (Index f : facets) m.insert(m.end(), tris_of_facet[f].begin(), tris_of_facet[f].end());
+    std::size_t id = out.members.size();
+    for (std::size_t j : m) out.of_triangle[j].push_back(id);
+    out.members.push_back(std::move(m));
+  };
+  auto points_of = [&](const std::vector<Index>& ids) {
+    std::vector<Vec3> p;
+    for (Index i : ids) p.push_back(s.points[i]);
+    return p;
+  };
+  std::vector<std::vector<Index>> star(s.points.size());
+  std::map<std::pair<Index, Index>, std::vector<Index>> edge_facets;
+  for (Index f = 0; f < static_cast<Index>(s.facets.size()); ++f) {
+    if (!choice_free(f)) continue;
+    const Facet& F = s.facets[f];
+    for (int k = 0; k < F.size(); ++k) {
+      star[F.v[k]].push_back(f);
+      Index a = F.v[k], b = F.v[(k + 1) % F.size()];
+      edge_facets[{std::min(a, b), std::max(a, b)}].push_back(f);
+    }
+  }
+  for (const auto& [e, fs] : edge_facets) {
+    if (fs.size() != 2) continue;
+    // Outline of the two facets: f's corners from b round to a, then g's strictly between.
+    const Facet &F = s.facets[fs[0]], &G = s.facets[fs[1]];
+    std::vector<Index> loop;
+    int kf = 0;
+    while (!(std::min(F.v[kf], F.v[(kf + 1) % F.size()]) == e.first && std::max(F.v[kf], F.v[(kf + 1) % F.size()]) == e.second)) ++kf;
+    for (int q = 1; q <= F.size(); ++q) loop.push_back(F.v[(kf + q) % F.size()]);  // starts after the edge start, ends at it
+    Index a = F.v[kf], b = F.v[(kf + 1) % F.size()];
+    int kg = 0;
+    while (G.v[kg] != a) ++kg;  // in G the edge runs a -> b... or b -> a
+    std::vector<Index> rest;
+    if (G.v[(kg + 1) % G.size()] == b) continue;  // inconsistent orientation: no patch
+    for (int q = 1; q < G.size() - 1; ++q) rest.push_back(G.v[(kg + q) % G.size()]);
+    // loop = b ... a (F's path); append G's corners between a and b.
+    loop.insert(loop.end(), rest.begin(), rest.end());
+    if (convex_flat_polygon(points_of(loop))) add({fs[0], fs[1]});
+  }
+  for (Index v = 0; v < static_cast<Index>(s.points.size()); ++v) {
+    if (star[v].size() < 3) continue;
+    std::vector<Index> outline = fan_outline(s, v, star[v]);
+    if (outline.empty()) continue;
+    const std::vector<Vec3> pts = points_of(outline);
+    if (convex_flat_polygon(pts)) {
+      // v coplanar with the outline (exact): checked through the polygon plus v.
+      bool coplanar = true;
+      for (std::size_t k = 2; k < outline.size() && coplanar; ++k)
+        coplanar = orient3d(pts[0], pts[1], pts[k], s.points[v]) == Sign::Zero || collinear3d(pts[0], pts[1], pts[k]);
+      if (coplanar) add(star[v]);
+    }
+  }
+  return out;
+}
 
 BoxD box_of(const Tri& t, double grow) {
   double lo[3], hi[3];
@@ -50,13 +171,11 @@ BoxD box_of(const Tri& t, double grow) {
   }
   return BoxD(lo, hi, 0);
 }
-
 double max_abs(const Tri& t) {
   double m = 0;
   for (const Vec3& p : t.p) m = std::max({m, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
   return m;
 }
-
 double diameter_upper(const Vec3 p[3]) {
   double d = 0;
   for (int i = 0; i < 3; ++i) d = std::max(d, norm(p[i] - p[(i + 1) % 3]));
@@ -66,6 +185,7 @@ double diameter_upper(const Vec3 p[3]) {
 struct Certifier {
   const std::vector<Tri>& to;
   const std::vector<BoxD>& to_boxes;
+  const Patches& patches;
   double eps;
   int max_depth;
   std::atomic<std::size_t>& tests;
@@ -87,19 +207,78 @@ struct Certifier {
     if (e < 0) return false;
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t j = cand[k];
-      if (within(c[0], to[j], e) && within(c[1], to[j], e) && within(c[2], to[j], e)) return true;
+      if (!(within(c[0], to[j], e) && within(c[1], to[j], e) && within(c[2], to[j], e))) continue;
+      if (to[j].diagonal < 0) return true;
+      // A non-planar quad's triangle counts only together with one of the
+      // other diagonal's: then the proof holds whichever diagonal is chosen.
+      for (std::size_t o = to[j].first_of_other; o < to[j].first_of_other + 2; ++o)
+        if (within(c[0], to[o], e) && within(c[1], to[o], e) && within(c[2], to[o], e)) return true;
     }
+    // Convex flat unions containing a candidate.
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t pid : patches.of_triangle[cand[k]]) {
+        const auto& m = patches.members[pid];
+        bool all = true;
+        for (int i = 0; i < 3 && all; ++i) {
+          bool near = false;
+          for (std::size_t j : m) near = near || within(c[i], to[j], e);
+          all = near;
+        }
+        if (all) return true;
+      }
     return false;
   }
 
   bool point_close(const Vec3& p, const std::size_t* cand, std::size_t n, double e) const {
     if (e < 0) return false;
-    for (std::size_t k = 0; k < n; ++k)
-      if (within(p, to[cand[k]], e)) return true;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Tri& t = to[cand[k]];
+      if (!within(p, t, e)) continue;
+      if (t.diagonal < 0) return true;
+      if (within(p, to[t.first_of_other], e) || within(p, to[t.first_of_other + 1], e)) return true;
+    }
     return false;
   }
 
   // Child in barycentric coordinates (exact dyadics) of the parent triangle.
+  // Exact mode (tiny eps, where the rounding margin would eat eps): the
+  // child's corners are exact rational points.
+  bool within_exact(const ExactPoint& x, const Tri& t, double e) const {
+    ++local_tests;
+    return exact_distance_at_most(x, t.p[0], t.p[1], t.p[2], e);
+  }
+  bool triangle_covers_exact(const ExactPoint X[3], std::size_t j, double e) const {
+    const Tri& t = to[j];
+    auto all = [&](const Tri& u) { return within_exact(X[0], u, e) && within_exact(X[1], u, e) && within_exact(X[2], u, e); };
+    if (!all(t)) return false;
+    if (t.diagonal < 0) return true;
+    return all(to[t.first_of_other]) || all(to[t.first_of_other + 1]);
+  }
+  bool covered_exact(const ExactPoint X[3], const std::size_t* cand, std::size_t n) const {
+    for (std::size_t k = 0; k < n; ++k)
+      if (triangle_covers_exact(X, cand[k], eps)) return true;
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t pid : patches.of_triangle[cand[k]]) {
+        bool all = true;
+        for (int i = 0; i < 3 && all; ++i) {
+          bool near = false;
+          for (std::size_t j : patches.members[pid]) near = near || within_exact(X[i], to[j], eps);
+          all = near;
+        }
+        if (all) return true;
+      }
+    // Small child: every point within eps/2 of corner 0, itself within eps/2.
+    const double half = 0.5 * eps;  // exact (a power-of-two scaling)
+    if (exact_points_within(X[0], X[1], half) && exact_points_within(X[0], X[2], half))
+      for (std::size_t k = 0; k < n; ++k) {
+        const Tri& t = to[cand[k]];
+        if (!within_exact(X[0], t, half)) continue;
+        if (t.diagonal < 0 || within_exact(X[0], to[t.first_of_other], half) || within_exact(X[0], to[t.first_of_other + 1], half))
+          return true;
+      }
+    return false;
+  }
+
   // `cand` (n entries) may be reordered.
   bool certify(const Tri& parent, const double bary[3][3], int depth, std::size_t* cand, std::size_t n, double delta) const {
     Vec3 c[3];
@@ -109,6 +288,7 @@ struct Certifier {
       for (int i = 0; i < 3; ++i) c[i] = parent.p[i];  // exact input corners
     }
     const double d = depth == 0 ? 0.0 : delta;
+    const bool exact_mode = depth > 0 && 2 * d >= eps;
     // Keep the candidates whose box is within eps of this child's box (a
     // conservative filter: dropping one can only make a proof fail), and try
     // the one nearest to the child first (a floating heuristic: order only).
@@ -119,8 +299,8 @@ struct Certifier {
       filtered.reserve(n);
       double lo[3], hi[3];
       for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min({c[0][k], c[1][k], c[2][k]}) - eps;
-        hi[k] = std::max({c[0][k], c[1][k], c[2][k]}) + eps;
+        lo[k] = std::min({c[0][k], c[1][k], c[2][k]}) - eps - d;  // the exact child is within d of c
+        hi[k] = std::max({c[0][k], c[1][k], c[2][k]}) + eps + d;
       }
       for (std::size_t q = 0; q < n; ++q) {
         const BoxD& b = to_boxes[cand[q]];
@@ -147,11 +327,17 @@ struct Certifier {
       }
     }
     std::swap(near[0], near[best]);
-    if (covered(c, near, nn, d)) return true;
+    if (exact_mode) {
+      ExactPoint X[3];
+      for (int i = 0; i < 3; ++i) X[i] = ExactPoint::barycentric(parent.p, bary[i]);
+      if (covered_exact(X, near, nn)) return true;
+    } else if (covered(c, near, nn, d)) {
+      return true;
+    }
     // Every exact child point is within diam_exact <= diam + 2 delta of the exact
     // corner, itself within delta of the constructed c[0].
     const double diam = diameter_upper(c);
-    if (diam + 3 * d <= eps && point_close(c[0], near, nn, eps - diam - 3 * d)) return true;
+    if (!exact_mode && diam + 3 * d <= eps && point_close(c[0], near, nn, eps - diam - 3 * d)) return true;
     if (depth >= max_depth) return false;
     double m[3][3];
     for (int k = 0; k < 3; ++k)
@@ -195,16 +381,30 @@ OneSidedResult facets_not_within(const PolySurface& from, const PolySurface& to,
   pairs = {};
   std::atomic<std::size_t> tests{0};
   std::vector<char> ok(a.size(), 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, a.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
-    Certifier cert{b, bb, eps, options.max_depth, tests};
-    for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      // Rounding of a constructed point p0 + s (p1-p0) + t (p2-p0) with dyadic s, t:
-      // a few ulps of the largest magnitude involved, per coordinate.
-      const double delta = 16.0 * std::ldexp(max_abs(a[i]), -52) * std::sqrt(3.0);
-      const double whole[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-      ok[i] = cert.certify(a[i], whole, 0, cand.data() + offset[i], offset[i + 1] - offset[i], delta);
-    }
-  });
+  // Pass 1 with single triangles only; pass 2, for what remains, with the
+  // convex flat patches (built only when needed: they cost more than pass 1).
+  auto run = [&](const Patches& patches, const std::vector<std::size_t>& todo) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, todo.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
+      Certifier cert{b, bb, patches, eps, options.max_depth, tests};
+      for (std::size_t q = r.begin(); q != r.end(); ++q) {
+        const std::size_t i = todo[q];
+        // Rounding of a constructed point p0 + s (p1-p0) + t (p2-p0) with dyadic s, t:
+        // a few ulps of the largest magnitude involved, per coordinate.
+        const double delta = 16.0 * std::ldexp(max_abs(a[i]), -52) * std::sqrt(3.0);
+        const double whole[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        ok[i] = cert.certify(a[i], whole, 0, cand.data() + offset[i], offset[i + 1] - offset[i], delta);
+      }
+    });
+  };
+  std::vector<std::size_t> todo(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) todo[i] = i;
+  Patches none;
+  none.of_triangle.resize(b.size());
+  run(none, todo);
+  todo.clear();
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!ok[i]) todo.push_back(i);
+  if (!todo.empty()) run(convex_patches(to, b), todo);
   OneSidedResult out;
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (ok[i]) continue;

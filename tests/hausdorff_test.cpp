@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+
+#include "kernel/face_key.h"
 
 #include "algorithms/models/builtin_part.h"
 #include "kernel/distance.h"
@@ -73,28 +76,57 @@ TEST(Hausdorff, RefinementOfAPlanarFaceIsWithinZero) {
   b.facets.push_back(Facet::triangle(7, 4, centre));
   HausdorffCertificate c = certify_hausdorff(a, b, 0.0);
   EXPECT_TRUE(c.far_facets_b.empty());  // every refined triangle lies on one old triangle
-  // An old triangle is covered by two new ones, never by one: with eps = 0 the
-  // subdivision cannot help (its rounding margin is positive), so it is
-  // reported, conservatively. Along the seam a proof needs children of
-  // diameter about eps, so a small positive eps (here 1% of the edge) proves it.
-  EXPECT_FALSE(c.far_facets_a.empty());
-  EXPECT_TRUE(certify_hausdorff(a, b, 0.01).certified);
+  // An old triangle is covered by no single new one, but by the flat convex
+  // fan around the new centre vertex: proven at eps = 0 exactly.
+  EXPECT_TRUE(c.far_facets_a.empty());
+  EXPECT_TRUE(c.certified);
+  // Lift the centre by one ulp: the fan is no longer flat, and no proof at 0 exists.
+  b.points[centre].z = std::nextafter(1.0, 2.0);
+  EXPECT_FALSE(certify_hausdorff(a, b, 0.0).certified);
+}
+
+TEST(Hausdorff, HexGridBoundaryAgainstTheCubeAtZero) {
+  // 3x3 quads per face against 2 triangles per face: seams everywhere.
+  CellMesh grid = test::hex_grid(3);
+  PolySurface quads;
+  quads.points = grid.points;
+  const auto& topo = topology(CellType::Hex);
+  std::map<FaceKey, std::pair<int, Facet>> faces;
+  for (std::size_t c = 0; c < grid.block(CellType::Hex).size(); ++c)
+    for (int f = 0; f < 6; ++f) {
+      const Index* v = grid.cell(CellType::Hex, c);
+      Facet F = Facet::quad(v[topo.faces[f].v[0]], v[topo.faces[f].v[1]], v[topo.faces[f].v[2]], v[topo.faces[f].v[3]]);
+      auto& e = faces[make_key(F.v, 4)];
+      e.first++;
+      e.second = F;
+    }
+  for (const auto& [k, e] : faces)
+    if (e.first == 1) quads.facets.push_back(e.second);
+  ASSERT_EQ(quads.facets.size(), 54u);
+  EXPECT_TRUE(certify_hausdorff(quads, test::unit_cube_triangles(), 0.0).certified);
+  // Push one boundary vertex out by 1e-6: a proven violation at 1e-7, a proof at 2e-6.
+  PolySurface bumped = quads;
+  bumped.points[1] = bumped.points[1] + Vec3{0, -1e-6, 0};  // (1/3, 0, 0) leaves the face y = 0
+  HausdorffCertificate low = certify_hausdorff(bumped, test::unit_cube_triangles(), 1e-7);
+  EXPECT_FALSE(low.certified);
+  EXPECT_TRUE(low.violation_proven);
+  // Away from flat regions a proof needs children of diameter ~ eps - 1e-6
+  // (depth 10: ~1.4e-3 here), so 5e-3 is proven.
+  EXPECT_TRUE(certify_hausdorff(bumped, test::unit_cube_triangles(), 5e-3).certified);
 }
 
 TEST(Hausdorff, CurvedSurfaceAgainstAnalyticDistance) {
-  // Builtin part with 48 vs 24 hole segments: the hole wall differs by at most
-  // the sagitta difference r (cos(pi/48) - cos(pi/24)) ~ 0.00617 r, and
-  // elsewhere coincides.
+  // Builtin part with 24 vs 12 hole segments: the walls differ by at most the
+  // 12-gon's sagitta r (1 - cos(pi/12)); the rest coincides.
   BlockWithHole fine, coarse;
-  coarse.segments = 24;
+  fine.segments = 24;
+  coarse.segments = 12;
   PolySurface a = make_block_with_hole(fine), b = make_block_with_hole(coarse);
   const double r = fine.hole_radius;
-  const double sagitta = r * (1 - std::cos(M_PI / 24));  // deviation of the 24-gon from the circle
+  const double sagitta = r * (1 - std::cos(M_PI / 12));  // deviation of the 12-gon from the circle
   EXPECT_TRUE(certify_hausdorff(a, b, 1.05 * sagitta).certified);
-  // The 48-gon's vertices lie on the circle: the coarse polygon's edge
-  // midpoints are at distance >= r cos(pi/24) from the axis, i.e. the
-  // distance from a fine vertex midway between coarse vertices to the coarse
-  // wall is exactly sagitta (that vertex lies on the circle).
+  // A 24-gon vertex midway between two 12-gon vertices lies on the circle,
+  // exactly one sagitta away from the coarse wall.
   EXPECT_FALSE(certify_hausdorff(a, b, 0.95 * sagitta).certified);
 }
 
