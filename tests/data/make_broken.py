@@ -83,7 +83,7 @@ write("one_cell_short", gp, gc[1:], "3 volume.reference", "--surface surface.off
 
 # A hex with a vertex of a neighbour lying on its face (hanging vertex).
 pts = CUBE + [(0.5, 0.5, 1), (0.5, 0.5, 2)]
-write("hanging_vertex", pts, [hex_cell(list(range(8))), ("Tetrahedra", [4, 5, 9, 8])], "3 faces.hanging")
+write("hanging_vertex", pts, [hex_cell(list(range(8))), ("Tetrahedra", [4, 5, 8, 9])], "3 faces.hanging")
 
 # Valid references.
 write("valid_hex_grid", gp, gc, "0 -", "--surface surface.off --hausdorff 0", cube_surface)

@@ -28,18 +28,7 @@ int run_stats(const StatsArgs& a, const GlobalOptions& g) {
       }
   }
   nlohmann::json j = cell_summary(mesh);
-  nlohmann::json quality = nlohmann::json::object();
-  for (int ti = 0; ti < kCellTypeCount; ++ti) {
-    CellType t = static_cast<CellType>(ti);
-    std::vector<double> sj;
-    for (std::size_t i = 0; i < mesh.block(t).size(); ++i) sj.push_back(scaled_jacobian(mesh, t, i));
-    if (sj.empty()) continue;
-    std::sort(sj.begin(), sj.end());
-    quality[cell_type_name(t)] = {{"scaled_jacobian_min", sj.front()},
-                                  {"scaled_jacobian_p01", sj[sj.size() / 100]},
-                                  {"scaled_jacobian_median", sj[sj.size() / 2]}};
-  }
-  j["quality"] = quality;
+  j["quality"] = quality_summary(mesh);
   BoundingBox box;
   for (const Vec3& p : mesh.points) box.add(p);
   if (!box.empty()) j["bounding_box"] = {{"min", {box.min.x, box.min.y, box.min.z}}, {"max", {box.max.x, box.max.y, box.max.z}}};

@@ -91,6 +91,7 @@ int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
                         {"valid", valid},
                         {"checks", checks},
                         {"summary", cell_summary(mesh)},
+                        {"quality", quality_summary(mesh)},
                         {"boundary", {{"triangles", v.boundary_triangles}, {"quads", v.boundary_quads},
                                       {"components", v.components}, {"euler_characteristic", v.boundary_euler_characteristic}}},
                         {"hybrid_interfaces", v.hybrid_interfaces},

@@ -10,6 +10,10 @@ namespace hexgap::cli {
 
 // Counts per cell type and volume shares of a mesh.
 nlohmann::json cell_summary(const CellMesh& mesh);
+// Shape quality per cell type (reported, not judged): scaled Jacobian
+// min / 1st percentile / median and a 10-bin histogram over [-1, 1],
+// condition number median / max.
+nlohmann::json quality_summary(const CellMesh& mesh);
 Status write_json(const nlohmann::json& j, const std::string& path);
 // Peak resident memory of this process (KiB).
 long peak_rss_kib();
