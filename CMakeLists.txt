@@ -14,6 +14,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(HEXGAP_TESTS "Build the GoogleTest suite" ON)
 option(HEXGAP_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
+if(HEXGAP_FUZZ)
+  # Everything instrumented for libFuzzer's coverage and checked by ASan + UBSan.
+  add_compile_options(-fsanitize=address,undefined -fsanitize=fuzzer-no-link -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})

@@ -16,34 +16,59 @@ bool is_volume_format(const std::string& path) {
   return e == ".mesh" || e == ".msh" || e == ".vtk" || e == ".vtu" || e == ".node" || e == ".ele";
 }
 
+namespace {
+Result<CellMesh> finish_cell_mesh(CellMesh m, const std::string& path);
+}  // namespace
+
 Result<CellMesh> read_cell_mesh(const std::string& path) {
   try {
     std::string ext = extension_of(path);
-    CellMesh m;
-    if (ext == ".node" || ext == ".ele") {
-      m = read_tetgen_files(path);
-    } else {
-      if (!is_volume_format(path))
-        return Error{path + ": unknown volume mesh format '" + ext + "' (expected .mesh, .msh, .vtk, .vtu, .node or .ele)"};
-      std::string text = read_file_bytes(path);
-      if (ext == ".mesh") m = read_medit(path, text);
-      else if (ext == ".msh") m = read_gmsh(path, text);
-      else if (ext == ".vtk") m = read_vtk_legacy(path, text);
-      else m = read_vtu(path, text);
-    }
-    // Structural check common to all formats: lower-dimensional entities in range.
-    const Index np = static_cast<Index>(m.points.size());
-    auto in_range = [&](Index v) { return v >= 0 && v < np; };
-    for (std::size_t i = 0; i < m.triangles.size(); ++i)
-      for (Index v : m.triangles[i])
-        if (!in_range(v)) return Error{path + ": triangle " + std::to_string(i) + " refers to a vertex out of range"};
-    return m;
+    if (ext == ".node" || ext == ".ele") return finish_cell_mesh(read_tetgen_files(path), path);
+    if (!is_volume_format(path))
+      return Error{path + ": unknown volume mesh format '" + ext + "' (expected .mesh, .msh, .vtk, .vtu, .node or .ele)"};
+    return parse_cell_mesh(path, read_file_bytes(path));
   } catch (const ParseFailure& e) {
     return Error{e.what()};
   } catch (const std::bad_alloc&) {
     return Error{path + ": out of memory while reading"};
   }
 }
+
+Result<CellMesh> parse_cell_mesh(const std::string& path, const std::string& text) {
+  try {
+    std::string ext = extension_of(path);
+    CellMesh m;
+    if (ext == ".mesh") m = read_medit(path, text);
+    else if (ext == ".msh") m = read_gmsh(path, text);
+    else if (ext == ".vtk") m = read_vtk_legacy(path, text);
+    else if (ext == ".vtu") m = read_vtu(path, text);
+    else return Error{path + ": unknown volume mesh format '" + ext + "' (expected .mesh, .msh, .vtk or .vtu)"};
+    return finish_cell_mesh(std::move(m), path);
+  } catch (const ParseFailure& e) {
+    return Error{e.what()};
+  } catch (const std::bad_alloc&) {
+    return Error{path + ": out of memory while reading"};
+  }
+}
+
+namespace {
+// A last structural check common to all formats (each reader checks its own
+// indices already; this keeps the promise if one ever forgets).
+Result<CellMesh> finish_cell_mesh(CellMesh m, const std::string& path) {
+  const Index np = static_cast<Index>(m.points.size());
+  auto in_range = [&](Index v) { return v >= 0 && v < np; };
+  for (std::size_t i = 0; i < m.triangles.size(); ++i)
+    for (Index v : m.triangles[i])
+      if (!in_range(v)) return Error{path + ": triangle " + std::to_string(i) + " refers to a vertex out of range"};
+  for (std::size_t i = 0; i < m.quads.size(); ++i)
+    for (Index v : m.quads[i])
+      if (!in_range(v)) return Error{path + ": quad " + std::to_string(i) + " refers to a vertex out of range"};
+  for (int ti = 0; ti < kCellTypeCount; ++ti)
+    for (Index v : m.cells[ti].vertices)
+      if (!in_range(v)) return Error{path + ": a " + std::string(cell_type_name(static_cast<CellType>(ti))) + " refers to a vertex out of range"};
+  return m;
+}
+}  // namespace
 
 Result<TetMesh> read_tet_mesh(const std::string& path) {
   auto m = read_cell_mesh(path);

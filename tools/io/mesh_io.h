@@ -18,12 +18,17 @@ namespace hexgap::io {
 
 // Surfaces: .obj .off .stl (ASCII/binary) .ply (ASCII/binary).
 Result<PolySurface> read_surface(const std::string& path);
+// The same from bytes in memory; `name` gives the format (extension) and names
+// the source in messages (used by the fuzz targets).
+Result<PolySurface> parse_surface(const std::string& name, const std::string& bytes);
 bool is_surface_format(const std::string& path);
 
 // Volume meshes: .mesh (MEDIT), .msh (Gmsh 2.2 / 4.1 ASCII), .vtk (legacy
 // ASCII unstructured grid), .vtu (VTK XML, ASCII data), .node/.ele (TetGen,
 // either name). Cell references / CellEntityIds / physical tags become refs.
 Result<CellMesh> read_cell_mesh(const std::string& path);
+// The same from bytes in memory (.mesh .msh .vtk .vtu; not the two-file TetGen format).
+Result<CellMesh> parse_cell_mesh(const std::string& name, const std::string& bytes);
 bool is_volume_format(const std::string& path);
 
 // A tet mesh: read_cell_mesh, then every volume cell must be a tet.

@@ -182,7 +182,14 @@ PolySurface read_ply_impl(const std::string& path, const std::string& data);  //
 
 Result<PolySurface> read_surface(const std::string& path) {
   try {
-    std::string data = read_file_bytes(path);
+    return parse_surface(path, read_file_bytes(path));
+  } catch (const ParseFailure& e) {
+    return Error{e.what()};
+  }
+}
+
+Result<PolySurface> parse_surface(const std::string& path, const std::string& data) {
+  try {
     std::string ext = extension_of(path);
     PolySurface s;
     if (ext == ".obj") s = read_obj(path, data);

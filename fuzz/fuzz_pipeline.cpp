@@ -1,0 +1,71 @@
+// The pipeline on perturbed parameterizations of a small tet mesh (a 2x2x2
+// cube split into 48 tets). Structured mutations of an exact grid
+// parameterization: Gaussian-like noise, snapping exactly onto integers,
+// inverted blocks, axes swapped between neighbouring tets, NaN / infinities,
+// huge values, random validity flags. The output must pass the validator and
+// keep the input volume. (Today the pipeline's output is the tet baseline;
+// the target keeps its teeth for the hex stages of §3-§6.)
+#include <cmath>
+#include <limits>
+
+#include "algorithms/pipeline/mesh_pipeline.h"
+#include "fuzz/fuzz_target.h"
+#include "kernel/cell_mesh.h"
+#include "robust/cell_mesh_checks.h"
+
+namespace {
+hexgap::TetMesh cube_tets() {
+  using namespace hexgap;
+  TetMesh m;
+  const int n = 2;
+  auto id = [](int i, int j, int k) { return static_cast<Index>(i + 3 * (j + 3 * k)); };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) m.points.push_back({double(i), double(j), double(k)});
+  const int split[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        Index v[8] = {id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
+                      id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
+        for (const auto& t : split) m.tets.push_back({v[t[0]], v[t[1]], v[t[2]], v[t[3]]});
+      }
+  m.tet_refs.assign(m.tets.size(), 0);
+  return m;
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace hexgap;
+  const TetMesh mesh = cube_tets();
+  Parameterization p;
+  for (const auto& t : mesh.tets) {
+    std::array<UVW, 4> c;
+    for (int k = 0; k < 4; ++k) c[k] = {mesh.points[t[k]].x, mesh.points[t[k]].y, mesh.points[t[k]].z};
+    p.corners.push_back(c);
+    p.facet_valid.push_back({1, 1, 1, 1});
+  }
+  std::size_t pos = 0;
+  auto next = [&]() -> unsigned { return pos < size ? data[pos++] : 0u; };
+  while (pos < size) {
+    const std::size_t t = next() % p.size();
+    const int corner = static_cast<int>(next() % 4), axis = static_cast<int>(next() % 3);
+    double& x = p.corners[t][corner][axis];
+    switch (next() % 8) {
+      case 0: x += (static_cast<int>(next()) - 128) / 128.0; break;          // noise up to one cell
+      case 1: x = std::round(x); break;                                        // snap exactly
+      case 2: std::swap(p.corners[t][0], p.corners[t][1]); break;              // invert the tet
+      case 3: std::swap(p.corners[t][corner][0], p.corners[t][corner][1]); break;  // swap axes
+      case 4: x = std::numeric_limits<double>::quiet_NaN(); break;
+      case 5: x = (next() % 2 ? 1 : -1) * std::numeric_limits<double>::infinity(); break;
+      case 6: x *= 1e300; break;
+      default: p.facet_valid[t][corner] = static_cast<unsigned char>(next() % 2); break;
+    }
+  }
+  auto run = mesh_tet_mesh(mesh, "fuzz", MeshOptions{}, &p, nullptr);
+  FUZZ_REQUIRE(run.ok());
+  CellMeshValidation v = validate_cell_mesh(run.value().mesh);
+  FUZZ_REQUIRE(v.valid());
+  FUZZ_REQUIRE(std::fabs(v.total_volume - 8.0) <= 1e-12);
+  return 0;
+}
