@@ -6,6 +6,7 @@
 #include <dirent.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -38,8 +39,16 @@ int main(int argc, char** argv) {
     }
   }
   if (seeds.empty()) seeds.push_back("");
-  auto run = [](const std::string& s) {
+  // Slow inputs are findings too (a hang on user data): report any input
+  // slower than a second and keep it for inspection.
+  auto run = [&](const std::string& s) {
+    const auto t0 = std::chrono::steady_clock::now();
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(s.data()), s.size());
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (sec > 1.0) {
+      std::ofstream(std::string(argv[0]) + ".slow-input", std::ios::binary) << s;
+      std::fprintf(stderr, "%s: slow input (%.1f s, %zu bytes) saved to %s.slow-input\n", argv[0], sec, s.size(), argv[0]);
+    }
   };
   for (const auto& s : seeds) run(s);
   for (long i = 0; i < mutations; ++i) {

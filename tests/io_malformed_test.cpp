@@ -110,6 +110,19 @@ TEST(MalformedInput, EveryReaderNamesFileAndFault) {
   }
 }
 
+// Fuzz finding (fuzz_read_surface, replay, 2026-12-12): a form feed inside a
+// PLY header line made TextScanner::rest_of_line loop forever, allocating.
+TEST(FuzzFindings, FormFeedInAHeaderLineIsWhiteSpace) {
+  const std::string bytes("ply\nfoist uchar int vertex_in\x0c" "dices\nend_header\n\0\0\0\0rmat binary_little_\x1bndian \x05" "1.0\nelem", 84);
+  auto r = io::parse_surface("ff.ply", bytes);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("ff.ply:2: unknown PLY header line 'foist'"), std::string::npos) << r.error().message;
+  // And in OBJ, a form feed between tokens is a separator.
+  auto obj = io::parse_surface("ff.obj", "v 0 0 0\nv 1\x0c" "0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  ASSERT_TRUE(obj.ok()) << obj.error_message();
+  EXPECT_EQ(obj.value().points[1].x, 1.0);
+}
+
 TEST(MalformedInput, MissingFileAndUnknownExtension) {
   auto a = io::read_surface("/nonexistent/x.obj");
   ASSERT_FALSE(a.ok());

@@ -121,7 +121,9 @@ std::vector<std::string_view> TextScanner::rest_of_line() {
   std::vector<std::string_view> out;
   while (pos_ < text_.size() && text_[pos_] != '\n') {
     char c = text_[pos_];
-    if (c == ' ' || c == '\t' || c == '\r') {
+    // Every white space but the line end separates tokens (a form feed once
+    // made this loop spin: fuzz finding, see tests/io_malformed_test.cpp).
+    if (std::isspace(static_cast<unsigned char>(c))) {
       ++pos_;
       continue;
     }
