@@ -2,6 +2,8 @@
 // whose one-line message names the file and says what is wrong (and where).
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "tests/test_util.h"
 #include "tools/io/mesh_io.h"
 #include "tools/io/param_io.h"
@@ -121,6 +123,34 @@ TEST(FuzzFindings, FormFeedInAHeaderLineIsWhiteSpace) {
   auto obj = io::parse_surface("ff.obj", "v 0 0 0\nv 1\x0c" "0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
   ASSERT_TRUE(obj.ok()) << obj.error_message();
   EXPECT_EQ(obj.value().points[1].x, 1.0);
+}
+
+// Fuzz finding (libFuzzer + UBSan, fuzz_read_surface, 2026-12-12): a binary
+// PLY list length stored as a float NaN passed the range test and was cast
+// to int (undefined behaviour).
+TEST(FuzzFindings, PlyListLengthThatIsNotANumber) {
+  std::string bytes = "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty double x\nproperty double y\n"
+                      "property double z\nelement face 1\nproperty list float int vertex_indices\nend_header\n";
+  bytes.append(24, '\0');
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  bytes.append(reinterpret_cast<const char*>(&nan), 4);
+  auto r = io::parse_surface("nan.ply", bytes);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("list length out of range"), std::string::npos) << r.error().message;
+}
+
+// Fuzz finding (libFuzzer + UBSan, fuzz_read_mesh, 2026-12-12): a .vtu
+// connectivity value of 4.4e60 was cast to long long (undefined behaviour).
+TEST(FuzzFindings, VtuIndexBeyondAnyInteger) {
+  const std::string xml =
+      "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"4\" NumberOfCells=\"1\"><Points>"
+      "<DataArray type=\"Float64\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points><Cells>"
+      "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2 4444444444444444444444444444444444444444444444444444444444444</DataArray>"
+      "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">4</DataArray>"
+      "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10</DataArray></Cells></Piece></UnstructuredGrid></VTKFile>";
+  auto r = io::parse_cell_mesh("huge.vtu", xml);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("not an integer in range"), std::string::npos) << r.error().message;
 }
 
 TEST(MalformedInput, MissingFileAndUnknownExtension) {

@@ -115,7 +115,7 @@ PolySurface read_ply_impl(const std::string& path, const std::string& data) {
       for (const Property& pr : e.props) {
         if (pr.is_list) {
           double n = ascii ? static_cast<double>(ts.integer_in("list length", 0, 1000)) : read_binary(bc, pr.count_type);
-          if (n < 0 || n > 1000) throw ParseFailure(path + ": element " + e.name + " " + std::to_string(i) + ": list length out of range");
+          if (!(n >= 0 && n <= 1000) || n != std::floor(n)) throw ParseFailure(path + ": element " + e.name + " " + std::to_string(i) + ": list length out of range");
           const bool indices = is_face && (pr.name == "vertex_indices" || pr.name == "vertex_index");
           if (indices) ids.clear();
           for (int k = 0; k < static_cast<int>(n); ++k) {

@@ -1,6 +1,8 @@
 // TetGen .node / .ele files (ASCII). Index base (0 or 1) is taken from the
 // first node number, as TetGen does. Tet order is kept as in the file; the
 // input checks re-orient a mesh whose tets are all negative.
+#include <cmath>
+
 #include "tools/io/formats.h"
 #include "tools/io/text_scanner.h"
 
@@ -51,7 +53,10 @@ CellMesh read_tetgen_files(const std::string& path) {
     int ref = 0;
     for (long long a = 0; a < eattr; ++a) {
       double x = es.real("attribute");
-      if (a == 0) ref = static_cast<int>(x);
+      if (a == 0) {
+        if (x != std::floor(x) || std::fabs(x) > 2147483647.0) es.fail("the tet attribute " + std::to_string(x) + " is not an integer region number");
+        ref = static_cast<int>(x);
+      }
     }
     m.add_cell(CellType::Tet, v, ref);
   }

@@ -215,7 +215,9 @@ CellMesh read_vtk_legacy(const std::string& path, const std::string& text) {
             if (ids) refs.resize(static_cast<std::size_t>(ntup));
             for (long long i = 0; i < ncomp * ntup; ++i) {
               double v = sc.real("data value");
-              if (ids) refs[static_cast<std::size_t>(i)] = static_cast<long long>(v);
+              if (!ids) continue;
+              if (v != std::floor(v) || std::fabs(v) > 2147483647.0) sc.fail("CellEntityIds value " + std::to_string(v) + " is not an integer");
+              refs[static_cast<std::size_t>(i)] = static_cast<long long>(v);
             }
           }
         } else if (attr == "VECTORS" || attr == "NORMALS") {
@@ -363,7 +365,10 @@ CellMesh read_vtu(const std::string& path, const std::string& xml) {
       out.clear();
       while (!s.at_end()) {
         double v = s.real(name.c_str());
-        if (v != std::floor(v)) throw ParseFailure("DataArray '" + name + "' holds a non-integer " + std::to_string(v));
+        // A finite integer in the range every index and id lives in (fuzz finding:
+        // casting 4e60 to long long was undefined behaviour).
+        if (v != std::floor(v) || std::fabs(v) > 4e18)
+          throw ParseFailure("DataArray '" + name + "' holds " + std::to_string(v) + ", not an integer in range");
         out.push_back(static_cast<long long>(v));
       }
       if (count >= 0 && static_cast<long long>(out.size()) != count)
