@@ -54,6 +54,16 @@ err=$("$HEXGAP" mesh "$dir/inward.off" -o "$dir/good.mesh" 2>&1); rc=$?
 [ $rc -eq 0 ] || { echo "FAIL: inward.off -> $rc: $err"; fail=1; }
 grep -q "flipped" <<<"$err" || { echo "FAIL: re-orientation not reported: $err"; fail=1; }
 "$HEXGAP" validate -q "$dir/good.mesh" || { echo "FAIL: output of inward.off is not valid"; fail=1; }
+# surface-check's JSON: the overlapping tetrahedra intersect in facet pairs, named.
+"$HEXGAP" surface-check -q "$dir/overlap.off" --report "$dir/sc.json"; rc=$?
+[ $rc -eq 3 ] || { echo "FAIL: surface-check overlap.off -> $rc"; fail=1; }
+/usr/bin/python3 -c "
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert isinstance(r['intersecting_pairs'], int) and r['intersecting_pairs'] > 0, r
+assert len(r['pairs']) == r['intersecting_pairs'] and all(len(p) == 2 for p in r['pairs']), r
+" "$dir/sc.json" || { echo "FAIL: surface-check report"; fail=1; }
+"$HEXGAP" surface-check -q "$dir/tet.off" --report "$dir/sc2.json" || { echo "FAIL: surface-check tet.off"; fail=1; }
 "$HEXGAP" --help | grep -q "Examples" || { echo "FAIL: --help lacks examples"; fail=1; }
 "$HEXGAP" --version | grep -q "hexgap" || { echo "FAIL: --version"; fail=1; }
 
