@@ -30,6 +30,7 @@ bool points_within(Vec3 p, Vec3 q, double eps) {
     if (d2.sup() <= bound) return true;
     if (d2.inf() > bound) return false;
   }
+  note_filter_failure(FilterSite::PointsWithin);
   CGAL::Gmpq dx = CGAL::Gmpq(p.x) - CGAL::Gmpq(q.x), dy = CGAL::Gmpq(p.y) - CGAL::Gmpq(q.y), dz = CGAL::Gmpq(p.z) - CGAL::Gmpq(q.z);
   return dx * dx + dy * dy + dz * dz <= CGAL::Gmpq(bound);
 }

@@ -4,6 +4,7 @@
 #include <CGAL/Interval_nt.h>
 
 #include "kernel/check.h"
+#include "kernel/predicates.h"
 
 namespace hexgap {
 
@@ -34,6 +35,7 @@ Sign enclosed_volume_sign(const std::vector<Vec3>& points,
     if (s.inf() > 0) return Sign::Positive;
     if (s.sup() < 0) return Sign::Negative;
   }
+  note_filter_failure(FilterSite::VolumeSign);
   CGAL::Gmpq s = volume_sum<CGAL::Gmpq>(points, triangles);
   int sg = CGAL::sign(s);
   return sg > 0 ? Sign::Positive : (sg < 0 ? Sign::Negative : Sign::Zero);

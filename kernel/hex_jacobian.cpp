@@ -4,6 +4,7 @@
 #include <CGAL/Interval_nt.h>
 
 #include "kernel/check.h"
+#include "kernel/predicates.h"
 
 namespace hexgap {
 namespace {
@@ -119,6 +120,7 @@ JacobianVerdict hex_jacobian_verdict(const std::array<Vec3, 8>& corners, int max
     for (const auto& x : c) positive = positive && x.inf() > 0;
     if (positive) return JacobianVerdict::Positive;
   }
+  note_filter_failure(FilterSite::HexJacobian);
   return exact_verdict(bernstein<Q>(corners), max_depth);
 }
 

@@ -4,6 +4,7 @@
 #include <CGAL/Interval_nt.h>
 
 #include "kernel/check.h"
+#include "kernel/predicates.h"
 
 namespace hexgap {
 namespace {
@@ -68,6 +69,7 @@ Sign sign_det3_of_differences(Vec3 u0, Vec3 u1, Vec3 v0, Vec3 v1, Vec3 w0, Vec3 
     if (d.inf() > 0) return Sign::Positive;
     if (d.sup() < 0) return Sign::Negative;
   }
+  note_filter_failure(FilterSite::Det3);
   int s = CGAL::sign(det_diff<CGAL::Gmpq>(u0, u1, v0, v1, w0, w1));
   return s > 0 ? Sign::Positive : (s < 0 ? Sign::Negative : Sign::Zero);
 }

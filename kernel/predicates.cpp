@@ -21,6 +21,7 @@ struct AtomicCounter {
   }
 };
 AtomicCounter g_orient3d, g_orient2d, g_collinear3d;
+std::atomic<std::uint64_t> g_filter[4];
 
 Sign to_sign(CGAL::Orientation o) {
   return o == CGAL::POSITIVE ? Sign::Positive : (o == CGAL::NEGATIVE ? Sign::Negative : Sign::Zero);
@@ -67,14 +68,22 @@ int compare_lexicographic(Vec3 a, Vec3 b) {
   return 0;
 }
 
+void note_filter_failure(FilterSite site) { g_filter[static_cast<int>(site)].fetch_add(1, std::memory_order_relaxed); }
+
 PredicateStats predicate_stats() {
-  return {g_orient3d.read(), g_orient2d.read(), g_collinear3d.read()};
+  PredicateStats s{g_orient3d.read(), g_orient2d.read(), g_collinear3d.read()};
+  s.filter_failures_det3 = g_filter[0].load();
+  s.filter_failures_points_within = g_filter[1].load();
+  s.filter_failures_volume_sign = g_filter[2].load();
+  s.filter_failures_hex_jacobian = g_filter[3].load();
+  return s;
 }
 
 void reset_predicate_stats() {
   g_orient3d.reset();
   g_orient2d.reset();
   g_collinear3d.reset();
+  for (auto& f : g_filter) f = 0;
 }
 
 }  // namespace hexgap

@@ -34,7 +34,14 @@ struct PredicateCounter {
 };
 struct PredicateStats {
   PredicateCounter orient3d, orient2d, collinear3d;
+  // Interval filters of hexgap's own exact predicates that could not decide
+  // and fell back to rationals (CGAL's own filters are not instrumented).
+  std::uint64_t filter_failures_det3 = 0, filter_failures_points_within = 0, filter_failures_volume_sign = 0,
+                filter_failures_hex_jacobian = 0;
 };
+enum class FilterSite { Det3, PointsWithin, VolumeSign, HexJacobian };
+// Called by kernel/ predicates when their interval filter fails.
+void note_filter_failure(FilterSite site);
 PredicateStats predicate_stats();
 void reset_predicate_stats();
 

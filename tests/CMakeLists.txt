@@ -38,7 +38,7 @@ add_test(NAME cli_demo_roundtrip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_ro
 set_tests_properties(cli_demo_roundtrip PROPERTIES LABELS basic)
 add_test(NAME shared_independent_readers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_roundtrip.sh $<TARGET_FILE:hexgap> shared ${HEXGAP_SHARED_MODELS})
 set_tests_properties(shared_independent_readers PROPERTIES LABELS shared SKIP_RETURN_CODE 77)
-add_test(NAME validate_broken_corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_corpus.sh $<TARGET_FILE:hexgap> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME validate_broken_corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_corpus.sh $<TARGET_FILE:hexgap> ${CMAKE_CURRENT_SOURCE_DIR}/data $<TARGET_FILE:hexgap-validate>)
 set_tests_properties(validate_broken_corpus PROPERTIES LABELS basic)
 add_test(NAME shared_gmsh_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gmsh_outputs.sh $<TARGET_FILE:hexgap> ${HEXGAP_SHARED_MODELS})
 set_tests_properties(shared_gmsh_outputs PROPERTIES LABELS shared SKIP_RETURN_CODE 77)

@@ -34,6 +34,16 @@ TEST(PointInTet, StrictAndClosedOnExactBoundaries) {
   EXPECT_FALSE(point_in_tet_closed({0.2, 0.2, 0}, flat));
 }
 
+TEST(Predicates, FilterFailuresAreCountedOnExactDegeneracies) {
+  reset_predicate_stats();
+  // Generic input: the interval filter decides.
+  EXPECT_EQ(sign_det3_of_differences({0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {0, 1, 0}, {0, 0, 0}, {0, 0, 1}), Sign::Positive);
+  EXPECT_EQ(predicate_stats().filter_failures_det3, 0u);
+  // An exact zero cannot be decided by intervals: one fallback to rationals.
+  EXPECT_EQ(sign_det3_of_differences({0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {2, 0, 0}, {0, 0, 0}, {0, 0, 1}), Sign::Zero);
+  EXPECT_EQ(predicate_stats().filter_failures_det3, 1u);
+}
+
 TEST(TetOverlap, TouchingIsNotOverlapping) {
   EXPECT_TRUE(tets_overlap(kUnit, kUnit));
   EXPECT_TRUE(tets_overlap(kUnit, shifted(kUnit, {0.25, 0.25, 0.25})));

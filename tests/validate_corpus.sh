@@ -3,7 +3,7 @@
 # folder's expect.txt holds "EXIT_CODE CHECK_ID" (CHECK_ID must be among the
 # failed checks of the JSON report; "-" for none) and the extra arguments.
 set -u
-HEXGAP="$1"; DATA="$2"
+HEXGAP="$1"; DATA="$2"; VALIDATOR="$3"
 fail=0; n=0
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 for d in "$DATA"/broken/*/; do
@@ -11,6 +11,9 @@ for d in "$DATA"/broken/*/; do
   read -r code check < "$d/expect.txt"
   args=$(sed -n 2p "$d/expect.txt")
   (cd "$d" && "$HEXGAP" validate -q mesh.mesh $args --report "$tmp/$name.json"); rc=$?
+  # The standalone validator (kernel + robust + io only) must agree.
+  (cd "$d" && "$VALIDATOR" -q mesh.mesh $args); rc2=$?
+  [ "$rc" -eq "$rc2" ] || { echo "FAIL: $name: hexgap-validate exit $rc2, hexgap validate $rc"; fail=1; }
   if [ "$rc" -ne "$code" ]; then echo "FAIL: $name: exit $rc, expected $code"; fail=1; continue; fi
   if [ "$check" != "-" ]; then
     /usr/bin/python3 -c "

@@ -10,4 +10,9 @@ add_executable(hexgap
 target_link_libraries(hexgap PRIVATE hexgap_algorithms hexgap_robust hexgap_io hexgap_kernel
   CLI11::CLI11 nlohmann_json::nlohmann_json hexgap_warnings)
 target_compile_definitions(hexgap PRIVATE HEXGAP_VERSION="${PROJECT_VERSION}")
+# The validator alone: kernel + robust + io, never the algorithms it judges.
+add_executable(hexgap-validate cli/validate_main.cpp cli/cmd_validate.cpp cli/report.cpp)
+target_link_libraries(hexgap-validate PRIVATE hexgap_robust hexgap_io hexgap_kernel
+  CLI11::CLI11 nlohmann_json::nlohmann_json hexgap_warnings)
+
 add_subdirectory(bench)
