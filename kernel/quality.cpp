@@ -5,19 +5,28 @@
 
 namespace hexgap {
 
-double scaled_jacobian(const CellMesh& mesh, CellType t, std::size_t i) {
+namespace {
+// Calls f(e1, e2, e3) with the three edge vectors of every corner tet of the cell.
+template <class F>
+void for_each_corner(const CellMesh& mesh, CellType t, std::size_t i, F f) {
   const Index* v = mesh.cell(t, i);
   const CellTopology& topo = topology(t);
-  double worst = 1.0;
   for (int c = 0; c < topo.corner_tet_count; ++c) {
     const auto& ct = topo.corner_tets[c];
-    Vec3 o = mesh.points[v[ct[0]]];
-    Vec3 e1 = mesh.points[v[ct[1]]] - o, e2 = mesh.points[v[ct[2]]] - o, e3 = mesh.points[v[ct[3]]] - o;
+    const Vec3 o = mesh.points[v[ct[0]]];
+    f(mesh.points[v[ct[1]]] - o, mesh.points[v[ct[2]]] - o, mesh.points[v[ct[3]]] - o);
+  }
+}
+}  // namespace
+
+double scaled_jacobian(const CellMesh& mesh, CellType t, std::size_t i) {
+  double worst = 1.0;
+  for_each_corner(mesh, t, i, [&](Vec3 e1, Vec3 e2, Vec3 e3) {
     double l = norm(e1) * norm(e2) * norm(e3);
     double sj = l > 0 ? dot(e1, cross(e2, e3)) / l : 0.0;
     if (t == CellType::Tet) sj *= std::sqrt(2.0);
     worst = std::min(worst, sj);
-  }
+  });
   return std::clamp(worst, -1.0, 1.0);
 }
 
@@ -34,13 +43,8 @@ double frobenius_condition(Vec3 a, Vec3 b, Vec3 c) {
 }  // namespace
 
 double condition_number(const CellMesh& mesh, CellType t, std::size_t i) {
-  const Index* v = mesh.cell(t, i);
-  const CellTopology& topo = topology(t);
   double worst = 1.0;
-  for (int c = 0; c < topo.corner_tet_count; ++c) {
-    const auto& ct = topo.corner_tets[c];
-    Vec3 o = mesh.points[v[ct[0]]];
-    Vec3 e1 = mesh.points[v[ct[1]]] - o, e2 = mesh.points[v[ct[2]]] - o, e3 = mesh.points[v[ct[3]]] - o;
+  for_each_corner(mesh, t, i, [&](Vec3 e1, Vec3 e2, Vec3 e3) {
     if (t == CellType::Tet) {
       // Map from the regular tet W = [(1,0,0) (1/2,sqrt3/2,0) (1/2,sqrt3/6,sqrt(2/3))]: A W^-1.
       const double s3 = std::sqrt(3.0), s23 = std::sqrt(2.0 / 3.0);
@@ -50,7 +54,7 @@ double condition_number(const CellMesh& mesh, CellType t, std::size_t i) {
       e3 = w3;
     }
     worst = std::max(worst, frobenius_condition(e1, e2, e3) / 3.0);
-  }
+  });
   return worst;
 }
 
