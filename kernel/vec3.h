@@ -39,7 +39,8 @@ struct BoundingBox {
     }
   }
   bool empty() const { return !(min.x <= max.x); }
-  double diagonal() const { return empty() ? 0.0 : norm(max - min); }
+  // hypot: no overflow or underflow for any finite box (units of 1e-300 or 1e300)
+  double diagonal() const { return empty() ? 0.0 : std::hypot(max.x - min.x, max.y - min.y, max.z - min.z); }
 };
 
 }  // namespace hexgap

@@ -55,6 +55,22 @@ TEST(Tetgen, BuiltinPartIsTetrahedralizedExactlyWithinItsBoundary) {
   EXPECT_GT(finer.value().mesh.tets.size(), 3 * m.tets.size() / 2);
 }
 
+TEST(Tetgen, ExtremeUnitsAreNormalisedExactly) {
+  // The same part in units of 1e-200 and 1e200: TetGen sees a normalised copy
+  // (power-of-two scaling, exact), the result comes back in the input's units.
+  for (double unit : {std::ldexp(1.0, -660), std::ldexp(1.0, 660)}) {
+    PolySurface s = make_block_with_hole(BlockWithHole{2.0, 1.25, 1.5, 0.6, 16});
+    for (Vec3& p : s.points) p = unit * p;
+    TetgenOptions o;
+    o.max_edge = 0.5 * unit;
+    auto r = tetrahedralize_surface(s, o);
+    ASSERT_TRUE(r.ok()) << r.error_message();
+    TetMesh m = r.value().mesh;
+    EXPECT_TRUE(check_and_normalise_tet_mesh(m, "scaled").ok());
+    EXPECT_GT(m.tets.size(), 100u);
+  }
+}
+
 TEST(Tetgen, QuadSurfaceComesBackAsTwoTrianglesPerQuad) {
   PolySurface cube = test::unit_cube_quads();
   TetgenOptions o;

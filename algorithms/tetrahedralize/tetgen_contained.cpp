@@ -3,6 +3,8 @@
 #include <tetgen.h>
 
 #include <cmath>
+
+#include "kernel/vec3.h"
 #include <cstring>
 #include <unordered_set>
 #include <vector>
@@ -93,7 +95,8 @@ std::string make_switches(const TetgenOptions& o) {
     s += buf;
   }
   if (o.max_edge > 0) {
-    // Volume of the regular tet of edge max_edge.
+    // Volume of the regular tet of edge max_edge (the surface is normalised
+    // to a diagonal near 1 first, so this is a normal number).
     double vol = o.max_edge * o.max_edge * o.max_edge / (6.0 * std::sqrt(2.0));
     char buf[48];
     std::snprintf(buf, sizeof buf, "a%.6g", vol);
@@ -112,13 +115,39 @@ Result<TetMesh> run_tetgen_contained(const PolySurface& surface, const std::stri
   return decode(bytes.value());
 }
 
-Result<TetgenResult> tetrahedralize_surface(const PolySurface& surface, const TetgenOptions& options) {
+namespace {
+// A power of two that brings the bounding-box diagonal near 1, so that
+// TetGen's volume bound neither overflows nor underflows whatever the units
+// (1e-200 or 1e200). Scaling by a power of two is exact unless it leaves the
+// normal range, which is checked; 1 when it would not be exact.
+double normalising_scale(const PolySurface& s) {
+  BoundingBox box;
+  for (const Vec3& p : s.points) box.add(p);
+  const double diag = box.diagonal();
+  if (!(diag > 0) || !std::isfinite(diag)) return 1.0;
+  const double scale = std::ldexp(1.0, -std::ilogb(diag));
+  for (const Vec3& p : s.points) {
+    Vec3 q = scale * p;
+    if (!is_finite(q) || !same_coordinates((1.0 / scale) * q, p)) return 1.0;
+  }
+  return scale;
+}
+}  // namespace
+
+Result<TetgenResult> tetrahedralize_surface(const PolySurface& input, const TetgenOptions& input_options) {
+  const double scale = normalising_scale(input);
+  PolySurface scaled = input;
+  for (Vec3& p : scaled.points) p = scale * p;
+  TetgenOptions options = input_options;
+  options.max_edge *= scale;
+  const PolySurface& surface = input;
   TetgenResult r;
   r.switches = make_switches(options);
-  auto mesh = run_tetgen_contained(surface, r.switches, options.limits);
+  auto mesh = run_tetgen_contained(scaled, r.switches, options.limits);
   if (!mesh) return mesh.error();
   r.mesh = std::move(mesh).value();
   TetMesh& m = r.mesh;
+  for (Vec3& p : m.points) p = (1.0 / scale) * p;  // exact for the input points (checked below)
   if (m.points.size() < surface.points.size()) return Error{"TetGen lost input points"};
   for (std::size_t i = 0; i < surface.points.size(); ++i)
     if (!same_coordinates(m.points[i], surface.points[i]))
