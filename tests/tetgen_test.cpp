@@ -71,6 +71,35 @@ TEST(Tetgen, ExtremeUnitsAreNormalisedExactly) {
   }
 }
 
+TEST(Tetgen, CavitiesInsideInnerShellsStayEmpty) {
+  // A 3x3x3 cube with a 1x1x1 cube cavity (inner shell oriented inwards):
+  // TetGen fills both regions; the material test keeps the 26 units of solid.
+  PolySurface outer = test::unit_cube_quads(), inner = test::unit_cube_quads();
+  PolySurface s = outer;
+  for (Vec3& p : s.points) p = 3.0 * p;
+  const Index base = static_cast<Index>(s.points.size());
+  for (const Vec3& p : inner.points) s.points.push_back(p + Vec3{1, 1, 1});
+  for (Facet f : inner.facets) s.facets.push_back(Facet::quad(f.v[3] + base, f.v[2] + base, f.v[1] + base, f.v[0] + base));
+  TetgenOptions o;
+  o.max_edge = 0.5;
+  auto r = tetrahedralize_surface(s, o);
+  ASSERT_TRUE(r.ok()) << r.error_message();
+  EXPECT_NEAR(tet_mesh_volume(r.value().mesh), 26.0, 1e-12);
+  // With the inner shell oriented outwards, the surface is inconsistent.
+  PolySurface bad = outer;
+  for (Vec3& p : bad.points) p = 3.0 * p;
+  for (const Vec3& p : inner.points) bad.points.push_back(p + Vec3{1, 1, 1});
+  for (Facet f : inner.facets) bad.facets.push_back(Facet::quad(f.v[0] + base, f.v[1] + base, f.v[2] + base, f.v[3] + base));
+  // Closed, manifold, not self-intersecting, positive volume (27 + 1): the
+  // local checks pass, but the region between the shells is inside the outer
+  // shell and outside the inner one. The material test refuses it clearly.
+  PolySurface copy = bad;
+  ASSERT_TRUE(check_and_normalise_surface(copy, "nested").ok());
+  auto both = tetrahedralize_surface(copy, o);
+  ASSERT_FALSE(both.ok());
+  EXPECT_NE(both.error().message.find("does not bound a solid consistently"), std::string::npos) << both.error().message;
+}
+
 TEST(Tetgen, QuadSurfaceComesBackAsTwoTrianglesPerQuad) {
   PolySurface cube = test::unit_cube_quads();
   TetgenOptions o;

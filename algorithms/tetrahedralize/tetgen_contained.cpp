@@ -6,9 +6,11 @@
 
 #include "kernel/vec3.h"
 #include <cstring>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
+#include "kernel/cells.h"
 #include "kernel/face_key.h"
 #include "kernel/predicates.h"
 
@@ -53,6 +55,11 @@ std::string tetgen_job(const PolySurface& surface, const std::string& switches, 
   append_raw(output, out.pointlist, static_cast<std::size_t>(3 * np));
   append_raw(output, &nt, 1);
   append_raw(output, out.tetrahedronlist, static_cast<std::size_t>(4 * nt));
+  // Region numbers (-A): one per tet, 0 when TetGen gave none.
+  std::vector<double> region(static_cast<std::size_t>(nt), 0.0);
+  if (out.numberoftetrahedronattributes > 0 && out.tetrahedronattributelist)
+    for (std::int64_t t = 0; t < nt; ++t) region[t] = out.tetrahedronattributelist[t * out.numberoftetrahedronattributes];
+  append_raw(output, region.data(), region.size());
   return "";
 }
 
@@ -82,12 +89,66 @@ Result<TetMesh> decode(const std::string& bytes) {
       if (v < 0 || v >= np) return Error{"TetGen result: tet " + std::to_string(t) + " has an index out of range"};
       m.tets[t][k] = v;
     }
-  m.tet_refs.assign(m.tets.size(), 0);
+  std::vector<double> region(static_cast<std::size_t>(nt));
+  if (!take(region.data(), region.size() * sizeof(double))) return Error{"TetGen result: truncated regions"};
+  m.tet_refs.resize(m.tets.size());
+  for (std::size_t t = 0; t < region.size(); ++t) {
+    if (!(std::fabs(region[t]) < 2e9)) return Error{"TetGen result: region number out of range"};
+    m.tet_refs[t] = static_cast<int>(region[t]);
+  }
   return m;
 }
 
+// Keeps the tets of the regions that are material: a region (TetGen -A: the
+// tets between input facets) is material when the input surface's outward
+// orientation puts it behind its facets (exact orient3d on a tet with a face
+// on an input facet). Cavities inside inner shells and the outside are dropped.
+Result<TetMesh> keep_material_regions(TetMesh m, const PolySurface& surface) {
+  std::unordered_map<FaceKey, std::array<Index, 3>, FaceKeyHash> oriented;  // facet triangle, outward
+  for (const Facet& f : surface.facets) {
+    if (f.size() == 3) {
+      oriented[make_key(f.v, 3)] = {f.v[0], f.v[1], f.v[2]};
+    } else {
+      const int tri[4][3] = {{0, 1, 2}, {0, 2, 3}, {1, 2, 3}, {1, 3, 0}};
+      for (const auto& t : tri) {
+        std::array<Index, 3> ids{f.v[t[0]], f.v[t[1]], f.v[t[2]]};
+        oriented[make_key(ids)] = ids;
+      }
+    }
+  }
+  const auto& topo = topology(CellType::Tet);
+  std::unordered_map<int, int> material;  // region -> +1 material, -1 void
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    for (int f = 0; f < 4; ++f) {
+      std::array<Index, 3> ids{};
+      for (int i = 0; i < 3; ++i) ids[i] = m.tets[t][topo.faces[f].v[i]];
+      auto it = oriented.find(make_key(ids));
+      if (it == oriented.end()) continue;
+      const auto& o = it->second;
+      Sign side = orient3d(m.points[o[0]], m.points[o[1]], m.points[o[2]], m.points[m.tets[t][f]]);
+      if (side == Sign::Zero) return Error{"TetGen produced a flat tet on an input facet"};
+      int verdict = side == Sign::Negative ? 1 : -1;
+      auto [r, inserted] = material.emplace(m.tet_refs[t], verdict);
+      if (!inserted && r->second != verdict)
+        return Error{"the surface does not bound a solid consistently: a region between its shells lies inside one shell's "
+                     "orientation and outside another's (nested shells with the same orientation?)"};
+    }
+  TetMesh out;
+  out.points = std::move(m.points);
+  for (std::size_t t = 0; t < m.tets.size(); ++t) {
+    auto r = material.find(m.tet_refs[t]);
+    if (r == material.end()) return Error{"TetGen region " + std::to_string(m.tet_refs[t]) + " touches no input facet"};
+    if (r->second > 0) {
+      out.tets.push_back(m.tets[t]);
+      out.tet_refs.push_back(0);
+    }
+  }
+  if (out.tets.empty()) return Error{"TetGen's output has no tet inside the surface"};
+  return out;
+}
+
 std::string make_switches(const TetgenOptions& o) {
-  std::string s = "pQ";
+  std::string s = "pQA";  // A: region numbers, to drop cavities (keep_material_regions)
   if (o.preserve_boundary) s += "Y";
   if (o.radius_edge > 0) {
     char buf[32];
@@ -146,8 +207,11 @@ Result<TetgenResult> tetrahedralize_surface(const PolySurface& input, const Tetg
   auto mesh = run_tetgen_contained(scaled, r.switches, options.limits);
   if (!mesh) return mesh.error();
   r.mesh = std::move(mesh).value();
+  for (Vec3& p : r.mesh.points) p = (1.0 / scale) * p;  // exact for the input points (checked below)
+  auto kept = keep_material_regions(std::move(r.mesh), surface);
+  if (!kept) return kept.error();
+  r.mesh = std::move(kept).value();
   TetMesh& m = r.mesh;
-  for (Vec3& p : m.points) p = (1.0 / scale) * p;  // exact for the input points (checked below)
   if (m.points.size() < surface.points.size()) return Error{"TetGen lost input points"};
   for (std::size_t i = 0; i < surface.points.size(); ++i)
     if (!same_coordinates(m.points[i], surface.points[i]))
