@@ -1,7 +1,10 @@
 # algorithms/: one folder per pipeline stage, and the pipeline.
 add_library(hexgap_algorithms STATIC
   models/builtin_part.cpp
+  hexes/extract_hexes.cpp
+  void/void_boundary.cpp
+  fill/tetgen_fill.cpp
   tetrahedralize/tetgen_contained.cpp
   pipeline/mesh_pipeline.cpp
 )
-target_link_libraries(hexgap_algorithms PUBLIC hexgap_robust hexgap_kernel PRIVATE hexgap_tetgen hexgap_warnings)
+target_link_libraries(hexgap_algorithms PUBLIC hexgap_robust hexgap_kernel PRIVATE hexgap_tetgen CGAL::CGAL Eigen3::Eigen hexgap_warnings)

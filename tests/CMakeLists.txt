@@ -29,6 +29,7 @@ hexgap_test(self_intersection_test basic self_intersection_test.cpp)
 hexgap_test(mesh_store_test basic mesh_store_test.cpp)
 hexgap_test(hausdorff_test basic hausdorff_test.cpp)
 hexgap_test(param_predicates_test basic param_predicates_test.cpp)
+hexgap_test(hex_pipeline_test basic hex_pipeline_test.cpp)
 hexgap_test(tetgen_test basic tetgen_test.cpp)
 hexgap_test(shared_models_test shared shared_models_test.cpp)
 

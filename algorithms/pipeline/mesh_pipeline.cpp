@@ -3,8 +3,13 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cmath>
 
+#include "algorithms/fill/tetgen_fill.h"
+#include "algorithms/hexes/extract_hexes.h"
 #include "algorithms/tetrahedralize/tetgen_contained.h"
+#include "algorithms/void/void_boundary.h"
+#include "robust/cell_mesh_checks.h"
 #include "kernel/exact_volume.h"
 #include "robust/surface_checks.h"
 #include "robust/tet_mesh_checks.h"
@@ -35,6 +40,62 @@ class StageClock {
   const ProgressFn& progress_;
   std::chrono::steady_clock::time_point t0_;
 };
+
+PolySurface boundary_of(const TetMesh& tets) {
+  PolySurface b;
+  b.points = tets.points;
+  for (const auto& t : tet_boundary_triangles(tets)) b.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
+  return b;
+}
+
+// §4-§6 from a parameterization: hexes inside, the void filled by TetGen, the
+// result checked by the validator; on any failure the baseline stays, with
+// the reason in the notes (never a lost volume, never an invalid mesh).
+void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& param, const MeshOptions& options,
+                  StageClock& clock) {
+  const PolySurface boundary = boundary_of(tets);
+  HexExtraction ex = extract_hexes(tets, boundary, param);
+  run.hex_stats = {ex.usable_tets, ex.charts, ex.candidates, ex.dropped_inverted, ex.dropped_shape, ex.dropped_boundary,
+                   ex.dropped_conflict, ex.hexes.size(), ex.rounds, ex.round_bound};
+  clock.finish("extract hexes (section 4)");
+  auto baseline = [&](const std::string& why) {
+    run.notes.push_back(why + ": the output is the tetrahedral baseline, 0% of the volume in hexes");
+  };
+  if (ex.hexes.empty()) return baseline("the parameterization yields no valid hex strictly inside the boundary");
+  VoidBoundary v = void_boundary(boundary, ex);
+  clock.finish("void boundary (section 5)");
+  BoundingBox box;
+  for (const Vec3& p : boundary.points) box.add(p);
+  TetgenOptions to;
+  to.max_edge = options.tet_size > 0 ? options.tet_size : box.diagonal() / 25.0;
+  to.radius_edge = options.radius_edge;
+  to.limits = options.limits;
+  auto filled = fill_void(v, ex, boundary, to);
+  clock.finish("fill the void (TetGen, section 6)");
+  if (!filled) return baseline(filled.error().message);
+  ValidationOptions vo;
+  vo.allow_hybrid = true;
+  CellMeshValidation check = validate_cell_mesh(filled.value().mesh, vo);
+  // Volume invariant: void tets + hexes (as polyhedra with the interface
+  // triangles TetGen kept) = the input volume, up to floating summation.
+  const double total = filled.value().void_volume + filled.value().hex_volume;
+  const double rel = std::fabs(total - run.input_volume) / std::max(std::fabs(run.input_volume), 1e-300);
+  if (!check.valid() || !(rel <= 1e-9)) {
+    std::string failed;
+    for (const auto& c : check.checks)
+      if (!c.passed) failed += " " + c.id;
+    return baseline("internal: the hex-dominant mesh failed its own validation (" + (failed.empty() ? "volume" : failed) + ")");
+  }
+  run.mesh = std::move(filled.value().mesh);
+  run.output_volume = total;
+  run.hybrid_interfaces = filled.value().hybrid_interfaces;
+  run.interface_warp_volume = filled.value().interface_warp_volume;
+  run.notes.push_back("hexes from the parameterization (identity transitions only; hexes touching the input boundary "
+                      "are dropped until the quad-dominant boundary of section 3 exists); " +
+                      std::to_string(filled.value().hybrid_interfaces) + " hex quads face two void triangles (hybrid interface; "
+                      "volume between their two triangulations " + std::to_string(run.interface_warp_volume) + ")");
+  clock.finish("validate");
+}
 
 void finish_baseline(MeshRun& run, const TetMesh& tets) {
   run.mesh = cell_mesh_from_tets(tets, true);
@@ -90,6 +151,7 @@ Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const Mes
   for (const auto& w : check.value().warnings) run.notes.push_back(source + ": " + w);
   run.input_volume = tet_mesh_volume(tets);
   clock.finish("check input tet mesh");
+  finish_baseline(run, tets);
   if (param) {
     if (param->size() != tets.tets.size())
       return Error{"the parameterization has " + std::to_string(param->size()) + " tets, the mesh " +
@@ -97,9 +159,9 @@ Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const Mes
     if (check.value().reoriented || tets.points.size() != points_before)
       run.notes.push_back("the mesh was normalised (re-oriented or compacted): the parameterization still refers to tets by index");
     run.parameterization_used = true;
-    run.notes.push_back("parameterization read and matched to the " + std::to_string(param->size()) + " tets");
+    run.notes.pop_back();  // the baseline note; the hex stages decide below
+    hex_dominant(run, tets, *param, options, clock);
   }
-  finish_baseline(run, tets);
   clock.finish("assemble");
   return run;
 }

@@ -40,6 +40,12 @@ struct MeshRun {
   double tet_size_used = 0;
   std::string tetgen_switches;
   bool parameterization_used = false;
+  struct HexStats {
+    std::size_t usable_tets = 0, charts = 0, candidates = 0, dropped_inverted = 0, dropped_shape = 0,
+                dropped_boundary = 0, dropped_conflict = 0, kept = 0, rounds = 0, round_bound = 0;
+  } hex_stats;
+  std::size_t hybrid_interfaces = 0;
+  double interface_warp_volume = 0;  // see FilledMesh::interface_warp_volume
 };
 
 using ProgressFn = std::function<void(const StageRecord&)>;

@@ -161,6 +161,13 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
         {"counts", summary["cells"]},
         {"hex_volume_share", summary["hex_volume_share"]},
         {"parameterization_used", r.parameterization_used},
+        {"hex_extraction",
+         {{"usable_tets", r.hex_stats.usable_tets}, {"charts", r.hex_stats.charts}, {"candidates", r.hex_stats.candidates},
+          {"dropped_inverted", r.hex_stats.dropped_inverted}, {"dropped_shape", r.hex_stats.dropped_shape},
+          {"dropped_touching_boundary", r.hex_stats.dropped_boundary}, {"dropped_conflict", r.hex_stats.dropped_conflict},
+          {"kept", r.hex_stats.kept}, {"conflict_rounds", r.hex_stats.rounds}, {"conflict_round_bound", r.hex_stats.round_bound}}},
+        {"hybrid_interfaces", r.hybrid_interfaces},
+        {"interface_warp_volume", r.interface_warp_volume},
         {"notes", r.notes}};
     Status st = write_json(j, a.report);
     if (!st) return bad_input(st.error().message);

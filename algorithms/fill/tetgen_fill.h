@@ -1,0 +1,30 @@
+// §6: fill the void with TetGen (contained, -pY: the void boundary is kept,
+// each interface quad comes back as two triangles on its four vertices), then
+// assemble hexes and void tets into one mesh. The interface quads against two
+// triangles are hexgap's documented hybrid interface (DESIGN.md guarantee 2).
+#pragma once
+#include "algorithms/hexes/extract_hexes.h"
+#include "algorithms/tetrahedralize/tetgen_contained.h"
+#include "algorithms/void/void_boundary.h"
+#include "kernel/cell_mesh.h"
+#include "kernel/result.h"
+
+namespace hexgap {
+
+struct FilledMesh {
+  CellMesh mesh;                 // tets of the void + hexes, boundary triangles of the input
+  std::size_t void_tets = 0;
+  std::size_t hybrid_interfaces = 0;
+  double void_volume = 0;        // floating sums, for the volume invariant:
+  double hex_volume = 0;         // hexes as polyhedra bounded by the interface triangles
+  // Sum over interface quads of the volume between their two triangulations:
+  // a bound on how far the trilinear hex faces are from the void's triangles.
+  double interface_warp_volume = 0;
+};
+
+// Errors (an invalid void surface, a TetGen failure) are returned, never
+// swallowed: the caller falls back to the tet baseline.
+Result<FilledMesh> fill_void(const VoidBoundary& void_surface, const HexExtraction& hexes,
+                             const PolySurface& input_boundary, const TetgenOptions& options);
+
+}  // namespace hexgap

@@ -1,0 +1,335 @@
+#include "algorithms/hexes/extract_hexes.h"
+
+#include <CGAL/box_intersection_d.h>
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <set>
+#include <unordered_map>
+
+#include "kernel/cells.h"
+#include "kernel/check.h"
+#include "kernel/contact.h"
+#include "kernel/face_key.h"
+#include "kernel/hex_jacobian.h"
+#include "kernel/param_predicates.h"
+#include "robust/self_intersection.h"
+
+namespace hexgap {
+namespace {
+
+constexpr double kMaxParam = 1 << 26;       // values beyond: the tet is unusable (too distorted)
+constexpr long kMaxPointsPerTet = 4096;      // integer points scanned per tet
+
+struct UnionFind {
+  std::vector<Index> p;
+  explicit UnionFind(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), 0); }
+  Index find(Index x) {
+    while (p[x] != x) x = p[x] = p[p[x]];
+    return x;
+  }
+  void unite(Index a, Index b) { p[find(a)] = find(b); }
+};
+
+bool usable(const std::array<UVW, 4>& c) {
+  for (const auto& q : c)
+    for (double x : q)
+      if (!std::isfinite(x) || std::fabs(x) > kMaxParam) return false;
+  ParamTet t{Vec3{c[0][0], c[0][1], c[0][2]}, Vec3{c[1][0], c[1][1], c[1][2]}, Vec3{c[2][0], c[2][1], c[2][2]},
+             Vec3{c[3][0], c[3][1], c[3][2]}};
+  return orient3d(t[0], t[1], t[2], t[3]) != Sign::Zero;
+}
+
+Vec3 as_vec(const UVW& u) { return {u[0], u[1], u[2]}; }
+
+struct GridKey {
+  Index chart;
+  long i, j, k;
+  bool operator<(const GridKey& o) const { return std::tie(chart, i, j, k) < std::tie(o.chart, o.i, o.j, o.k); }
+};
+
+// Metric tensor condition number at one corner (J = three edge vectors).
+double metric_condition(Vec3 a, Vec3 b, Vec3 c) {
+  Eigen::Matrix3d J;
+  J << a.x, b.x, c.x, a.y, b.y, c.y, a.z, b.z, c.z;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(J.transpose() * J, Eigen::EigenvaluesOnly);
+  double lo = es.eigenvalues().minCoeff(), hi = es.eigenvalues().maxCoeff();
+  return lo > 0 ? hi / lo : HUGE_VAL;
+}
+
+bool positive_hex(const std::vector<Vec3>& pts, const std::array<Index, 8>& h) {
+  const CellTopology& topo = topology(CellType::Hex);
+  for (int c = 0; c < 8; ++c) {
+    const auto& ct = topo.corner_tets[c];
+    if (orient3d(pts[h[ct[0]]], pts[h[ct[1]]], pts[h[ct[2]]], pts[h[ct[3]]]) != Sign::Positive) return false;
+  }
+  std::array<Vec3, 8> P;
+  for (int k = 0; k < 8; ++k) P[k] = pts[h[k]];
+  return hex_jacobian_verdict(P, 3) == JacobianVerdict::Positive;
+}
+
+bool well_shaped(const std::vector<Vec3>& pts, const std::array<Index, 8>& h, double max_condition) {
+  const CellTopology& topo = topology(CellType::Hex);
+  for (int c = 0; c < 8; ++c) {
+    const auto& ct = topo.corner_tets[c];
+    const Vec3 o = pts[h[ct[0]]];
+    if (!(metric_condition(pts[h[ct[1]]] - o, pts[h[ct[2]]] - o, pts[h[ct[3]]] - o) <= max_condition)) return false;
+  }
+  return true;
+}
+
+using BoxD = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+
+BoxD box_of(const std::vector<Vec3>& pts, const Index* v, int n, std::size_t info) {
+  double lo[3], hi[3];
+  for (int c = 0; c < 3; ++c) lo[c] = hi[c] = pts[v[0]][c];
+  for (int k = 1; k < n; ++k)
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = std::min(lo[c], pts[v[k]][c]);
+      hi[c] = std::max(hi[c], pts[v[k]][c]);
+    }
+  return BoxD(lo, hi, info);
+}
+
+// Hexes any of whose faces meets the input boundary (no shared vertices: any contact counts).
+std::vector<char> touching_boundary(const std::vector<Vec3>& pts, const std::vector<std::array<Index, 8>>& hexes,
+                                    const PolySurface& boundary) {
+  std::vector<BoxD> hb, bb;
+  for (std::size_t h = 0; h < hexes.size(); ++h) hb.push_back(box_of(pts, hexes[h].data(), 8, h));
+  for (std::size_t f = 0; f < boundary.facets.size(); ++f)
+    bb.push_back(box_of(boundary.points, boundary.facets[f].v.data(), boundary.facets[f].size(), f));
+  std::vector<char> touch(hexes.size(), 0);
+  const auto& topo = topology(CellType::Hex);
+  const Index offset = static_cast<Index>(boundary.points.size());  // hex ids never equal boundary ids
+  CGAL::box_intersection_d(hb.begin(), hb.end(), bb.begin(), bb.end(), [&](const BoxD& a, const BoxD& b) {
+    const std::size_t h = a.info();
+    if (touch[h]) return;
+    const IndexedFacet g = indexed_facet(boundary, static_cast<Index>(b.info()));
+    for (int f = 0; f < 6 && !touch[h]; ++f) {
+      IndexedFacet q;
+      for (int k = 0; k < 4; ++k) {
+        Index v = hexes[h][topo.faces[f].v[k]];
+        q.p[k] = pts[v];
+        q.id[k] = v + offset;
+      }
+      if (facets_cross(q, g)) touch[h] = 1;
+    }
+  });
+  return touch;
+}
+
+// Facets of a quad surface to blame for non-manifold edges and vertices.
+std::set<Index> nonmanifold_facets(const PolySurface& s) {
+  std::set<Index> blamed;
+  std::map<std::pair<Index, Index>, std::vector<std::pair<Index, bool>>> edges;  // sorted edge -> (facet, forward)
+  for (Index f = 0; f < static_cast<Index>(s.facets.size()); ++f) {
+    const Facet& F = s.facets[f];
+    for (int k = 0; k < F.size(); ++k) {
+      Index a = F.v[k], b = F.v[(k + 1) % F.size()];
+      edges[{std::min(a, b), std::max(a, b)}].push_back({f, a < b});
+    }
+  }
+  UnionFind corners(s.facets.size() * 4);
+  auto corner = [&](Index f, Index v) {
+    const Facet& F = s.facets[f];
+    for (int k = 0; k < F.size(); ++k)
+      if (F.v[k] == v) return 4 * f + k;
+    return Index(0);
+  };
+  for (const auto& [e, list] : edges) {
+    if (list.size() != 2 || list[0].second == list[1].second) {
+      for (auto [f, fw] : list) blamed.insert(f);
+      continue;
+    }
+    for (Index v : {e.first, e.second}) corners.unite(corner(list[0].first, v), corner(list[1].first, v));
+  }
+  std::unordered_map<Index, Index> root;
+  std::unordered_map<Index, std::vector<Index>> around;
+  for (Index f = 0; f < static_cast<Index>(s.facets.size()); ++f) {
+    const Facet& F = s.facets[f];
+    for (int k = 0; k < F.size(); ++k) around[F.v[k]].push_back(f);
+  }
+  for (const auto& [v, fs] : around) {
+    std::set<Index> roots;
+    for (Index f : fs) roots.insert(corners.find(corner(f, v)));
+    if (roots.size() > 1) blamed.insert(fs.begin(), fs.end());
+  }
+  return blamed;
+}
+
+}  // namespace
+
+PolySurface hex_union_boundary(const std::vector<Vec3>& points, const std::vector<std::array<Index, 8>>& hexes,
+                               std::vector<Index>* owner) {
+  const auto& topo = topology(CellType::Hex);
+  std::map<FaceKey, std::pair<int, std::pair<Index, int>>> faces;  // key -> (count, (hex, local face))
+  for (Index h = 0; h < static_cast<Index>(hexes.size()); ++h)
+    for (int f = 0; f < 6; ++f) {
+      std::array<Index, 4> ids{};
+      for (int k = 0; k < 4; ++k) ids[k] = hexes[h][topo.faces[f].v[k]];
+      auto& e = faces[make_key(ids)];
+      e.first++;
+      e.second = {h, f};
+    }
+  PolySurface s;
+  s.points = points;
+  if (owner) owner->clear();
+  for (const auto& [key, e] : faces) {
+    if (e.first != 1) continue;
+    auto [h, f] = e.second;
+    const auto& lf = topo.faces[f];
+    s.facets.push_back(Facet::quad(hexes[h][lf.v[0]], hexes[h][lf.v[1]], hexes[h][lf.v[2]], hexes[h][lf.v[3]]));
+    if (owner) owner->push_back(h);
+  }
+  return s;
+}
+
+HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, const Parameterization& param,
+                            const HexExtractionOptions& options) {
+  HexExtraction out;
+  const std::size_t nt = mesh.tets.size();
+  std::vector<char> ok(nt, 0);
+  for (std::size_t t = 0; t < nt; ++t) ok[t] = t < param.size() && usable(param.corners[t]);
+  out.usable_tets = static_cast<std::size_t>(std::count(ok.begin(), ok.end(), 1));
+
+  // Charts: glue across faces with valid flags on both sides and identical (u,v,w).
+  const auto nb = tet_face_neighbors(mesh);
+  UnionFind charts(nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (!ok[t]) continue;
+    for (int f = 0; f < 4; ++f) {
+      Index n = nb[t][f];
+      if (n == kNone || n < static_cast<Index>(t) || !ok[n] || !param.facet_valid[t][f]) continue;
+      int g = 0;  // n's local face towards t: the corner of n not in t
+      for (; g < 4; ++g)
+        if (std::find(mesh.tets[t].begin(), mesh.tets[t].end(), mesh.tets[n][g]) == mesh.tets[t].end()) break;
+      if (g == 4 || !param.facet_valid[n][g]) continue;
+      bool same = true;
+      for (int a = 0; a < 4 && same; ++a) {
+        if (a == f) continue;
+        Index v = mesh.tets[t][a];
+        int b = static_cast<int>(std::find(mesh.tets[n].begin(), mesh.tets[n].end(), v) - mesh.tets[n].begin());
+        for (int c = 0; c < 3; ++c) same = same && param.corners[t][a][c] == param.corners[n][b][c];
+      }
+      if (same) charts.unite(static_cast<Index>(t), n);
+    }
+  }
+
+  // Integer points per chart, located exactly in (u,v,w), mapped by barycentric coordinates.
+  std::map<GridKey, Index> point_of;
+  std::set<Index> chart_ids;
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (!ok[t]) continue;
+    const auto& c = param.corners[t];
+    const ParamTet ut{as_vec(c[0]), as_vec(c[1]), as_vec(c[2]), as_vec(c[3])};
+    long lo[3], hi[3], count = 1;
+    for (int a = 0; a < 3; ++a) {
+      double mn = std::min({c[0][a], c[1][a], c[2][a], c[3][a]}), mx = std::max({c[0][a], c[1][a], c[2][a], c[3][a]});
+      lo[a] = static_cast<long>(std::ceil(mn));
+      hi[a] = static_cast<long>(std::floor(mx));
+      count *= std::max(0L, hi[a] - lo[a] + 1);
+    }
+    if (count == 0 || count > kMaxPointsPerTet) continue;
+    const Index chart = charts.find(static_cast<Index>(t));
+    chart_ids.insert(chart);
+    // Barycentric coordinates from (u,v,w): solve [c1-c0 c2-c0 c3-c0] l = q - c0.
+    Eigen::Matrix3d A;
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < 3; ++k) A(a, k) = c[k + 1][a] - c[0][a];
+    const Eigen::Matrix3d Ainv = A.inverse();
+    for (long i = lo[0]; i <= hi[0]; ++i)
+      for (long j = lo[1]; j <= hi[1]; ++j)
+        for (long k = lo[2]; k <= hi[2]; ++k) {
+          const Vec3 q{double(i), double(j), double(k)};
+          if (!point_in_tet_closed(q, ut)) continue;
+          GridKey key{chart, i, j, k};
+          if (point_of.count(key)) continue;
+          Eigen::Vector3d l = Ainv * Eigen::Vector3d(q.x - c[0][0], q.y - c[0][1], q.z - c[0][2]);
+          const auto& T = mesh.tets[t];
+          Vec3 x = (1 - l.sum()) * mesh.points[T[0]] + l[0] * mesh.points[T[1]] + l[1] * mesh.points[T[2]] + l[2] * mesh.points[T[3]];
+          if (!is_finite(x)) continue;
+          point_of[key] = static_cast<Index>(out.points.size());
+          out.points.push_back(x);
+        }
+  }
+  out.charts = chart_ids.size();
+
+  // Candidate hexes: unit cells with all 8 corners in the same chart.
+  std::vector<std::array<Index, 8>> cand;
+  const long d[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  for (const auto& [key, id] : point_of) {
+    std::array<Index, 8> h{};
+    bool all = true;
+    for (int c = 0; c < 8 && all; ++c) {
+      auto it = point_of.find(GridKey{key.chart, key.i + d[c][0], key.j + d[c][1], key.k + d[c][2]});
+      all = it != point_of.end();
+      if (all) h[c] = it->second;
+    }
+    if (all) cand.push_back(h);
+  }
+  out.candidates = cand.size();
+
+  std::vector<std::array<Index, 8>> kept;
+  for (const auto& h : cand) {
+    if (!positive_hex(out.points, h)) {
+      ++out.dropped_inverted;
+    } else if (!well_shaped(out.points, h, options.max_condition)) {
+      ++out.dropped_shape;
+    } else {
+      kept.push_back(h);
+    }
+  }
+  {
+    std::vector<char> touch = touching_boundary(out.points, kept, boundary);
+    std::vector<std::array<Index, 8>> inside;
+    for (std::size_t h = 0; h < kept.size(); ++h) {
+      if (touch[h]) ++out.dropped_boundary;
+      else inside.push_back(kept[h]);
+    }
+    kept.swap(inside);
+  }
+
+  // Conflicts on the union boundary, removed until none: each round drops at
+  // least one hex, so rounds <= candidates.
+  out.round_bound = kept.size() + 1;
+  for (;;) {
+    ++out.rounds;
+    HEXGAP_CHECK_MSG(out.rounds <= out.round_bound, "hex conflict rounds exceeded their bound");
+    std::vector<Index> owner;
+    PolySurface ub = hex_union_boundary(out.points, kept, &owner);
+    std::set<Index> blamed_faces = nonmanifold_facets(ub);
+    for (auto [a, b] : intersecting_facet_pairs(ub)) {
+      blamed_faces.insert(a);
+      blamed_faces.insert(b);
+    }
+    if (blamed_faces.empty()) break;
+    std::set<Index> blamed_hexes;
+    for (Index f : blamed_faces) blamed_hexes.insert(owner[f]);
+    std::vector<std::array<Index, 8>> rest;
+    for (Index h = 0; h < static_cast<Index>(kept.size()); ++h)
+      if (!blamed_hexes.count(h)) rest.push_back(kept[h]);
+    out.dropped_conflict += kept.size() - rest.size();
+    HEXGAP_CHECK(rest.size() < kept.size());
+    kept.swap(rest);
+  }
+
+  // Compact the points to those used.
+  std::vector<Index> remap(out.points.size(), kNone);
+  std::vector<Vec3> used;
+  for (auto& h : kept)
+    for (Index& v : h) {
+      if (remap[v] == kNone) {
+        remap[v] = static_cast<Index>(used.size());
+        used.push_back(out.points[v]);
+      }
+      v = remap[v];
+    }
+  out.points = std::move(used);
+  out.hexes = std::move(kept);
+  return out;
+}
+
+}  // namespace hexgap
