@@ -7,8 +7,12 @@
 #include <dirent.h>
 
 #include <algorithm>
+#include <cstdlib>
 
+#include "algorithms/pipeline/mesh_pipeline.h"
 #include "algorithms/tetrahedralize/tetgen_contained.h"
+#include "robust/cell_mesh_checks.h"
+#include "tools/io/param_io.h"
 #include "kernel/exact_volume.h"
 #include "kernel/predicates.h"
 #include "robust/self_intersection.h"
@@ -101,6 +105,39 @@ TEST(SelfIntersection, SharedModelsAgreeWithCgal) {
       PolySurface s = test::perturbed(r.value(), seed, 200, 0.01);
       EXPECT_EQ(test::pairs_only(intersecting_facet_pairs(s)), reference::cgal_intersecting_facet_pairs(s)) << seed;
     }
+  }
+}
+
+// The real, imperfect PGP parameterizations of shared/data/params: every
+// output valid (exact validator, hybrid interfaces allowed), the volume kept,
+// and at least the hexes a boundary-less extraction can give.
+TEST(SharedParams, PgpParameterizationsGiveValidHexDominantMeshes) {
+  HEXGAP_SHARED_MODELS_OR_SKIP(dir);
+  const std::string params = dir + "/../params";
+  struct Case {
+    const char* name;
+    double min_hex_share;  // share of volume in hexes, measured 2026-12-12 (60.8%, 7.0%, 0%)
+  };
+  for (const Case& c : {Case{"hexme_s07u_notch", 0.55}, Case{"hand_tet", 0.05}, Case{"octopus_low_tet", 0.0}}) {
+    SCOPED_TRACE(c.name);
+    const std::string tmp = test::temp_dir();
+    for (const char* ext : {".mesh", ".uvw.txt"}) {
+      std::string cmd = std::string("xz -dc '") + params + "/" + c.name + "_pgp" + ext + ".xz' > '" + tmp + "/m" + ext + "'";
+      ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    }
+    auto tets = io::read_tet_mesh(tmp + "/m.mesh");
+    ASSERT_TRUE(tets.ok()) << tets.error_message();
+    auto p = io::read_parameterization(tmp + "/m.uvw.txt", static_cast<long long>(tets.value().tets.size()));
+    ASSERT_TRUE(p.ok()) << p.error_message();
+    auto run = mesh_tet_mesh(tets.value(), c.name, MeshOptions{}, &p.value(), nullptr);
+    ASSERT_TRUE(run.ok()) << run.error_message();
+    ValidationOptions vo;
+    vo.allow_hybrid = true;
+    CellMeshValidation v = validate_cell_mesh(run.value().mesh, vo);
+    for (const auto& chk : v.checks) EXPECT_TRUE(chk.passed) << chk.id << ": " << (chk.examples.empty() ? "" : chk.examples[0]);
+    EXPECT_NEAR(run.value().output_volume / run.value().input_volume, 1.0, 1e-9);
+    const double share = v.volume_by_type[static_cast<int>(CellType::Hex)] / v.total_volume;
+    EXPECT_GE(share, c.min_hex_share);
   }
 }
 

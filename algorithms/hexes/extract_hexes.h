@@ -1,14 +1,16 @@
 // §4 of the paper: hexahedra from the integer grid of a parameterization.
 //
-// Charts: tets with a usable parameterization (finite, non-flat in (u,v,w),
-// and every facet used for gluing flagged valid) glued across faces where the
-// two tets' (u,v,w) agree bit for bit at the three shared vertices (an
-// identity transition). A transition that is not the identity glues nothing:
-// no hex crosses it (robust to parameterizations that are not
-// grid-compatible). Inside a chart, integer points are found exactly
-// (point_in_tet_closed in (u,v,w)), mapped to 3D by barycentric coordinates
-// (a floating construction) and identified by their integer coordinates; a
-// unit cell with its 8 corners present is a candidate hex.
+// Charts: tets with a usable parameterization (finite, |values| < 2^26,
+// non-flat in (u,v,w)) glued by a breadth-first walk across faces flagged
+// valid on both sides, when a grid map (a rotation of the cube group and an
+// integer translation) sends the neighbour's (u,v,w) onto this tet's at the
+// three shared vertices (within 1e-6: this decides gluing only). A face with
+// no such map glues nothing: no hex crosses it (robust to parameterizations
+// that are not grid-compatible). Integer points are found exactly in each
+// tet's own (u,v,w) (point_in_tet_closed), mapped to 3D by barycentric
+// coordinates (a floating construction) and identified by exact integer keys
+// in the chart's frame; a unit cell with its 8 corners present is a candidate
+// hex (mirrored when the parameterization reverses orientation).
 //
 // Filters (every decision exact): inverted or not-proven-positive hexes
 // (corner tets + Bernstein certificate), badly shaped hexes (metric tensor

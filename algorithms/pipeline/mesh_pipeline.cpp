@@ -90,8 +90,8 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
   run.output_volume = total;
   run.hybrid_interfaces = filled.value().hybrid_interfaces;
   run.interface_warp_volume = filled.value().interface_warp_volume;
-  run.notes.push_back("hexes from the parameterization (identity transitions only; hexes touching the input boundary "
-                      "are dropped until the quad-dominant boundary of section 3 exists); " +
+  run.notes.push_back("hexes from the parameterization (charts glued across grid-map transitions; hexes touching the "
+                      "input boundary are dropped until the quad-dominant boundary of section 3 exists); " +
                       std::to_string(filled.value().hybrid_interfaces) + " hex quads face two void triangles (hybrid interface; "
                       "volume between their two triangulations " + std::to_string(run.interface_warp_volume) + ")");
   clock.finish("validate");
