@@ -1,10 +1,9 @@
-// The pipeline on perturbed parameterizations of a small tet mesh (a 2x2x2
-// cube split into 48 tets). Structured mutations of an exact grid
+// The pipeline on perturbed parameterizations of a small tet mesh (a 4x4x4
+// cube split into 384 tets: the identity parameterization gives 8 interior hexes). Structured mutations of an exact grid
 // parameterization: Gaussian-like noise, snapping exactly onto integers,
 // inverted blocks, axes swapped between neighbouring tets, NaN / infinities,
 // huge values, random validity flags. The output must pass the validator and
-// keep the input volume. (Today the pipeline's output is the tet baseline;
-// the target keeps its teeth for the hex stages of §3-§6.)
+// keep the input volume; the hex conflict loop must stay within its bound.
 #include <cmath>
 #include <limits>
 
@@ -17,8 +16,8 @@ namespace {
 hexgap::TetMesh cube_tets() {
   using namespace hexgap;
   TetMesh m;
-  const int n = 2;
-  auto id = [](int i, int j, int k) { return static_cast<Index>(i + 3 * (j + 3 * k)); };
+  const int n = 4;
+  auto id = [n](int i, int j, int k) { return static_cast<Index>(i + (n + 1) * (j + (n + 1) * k)); };
   for (int k = 0; k <= n; ++k)
     for (int j = 0; j <= n; ++j)
       for (int i = 0; i <= n; ++i) m.points.push_back({double(i), double(j), double(k)});
@@ -47,6 +46,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   std::size_t pos = 0;
   auto next = [&]() -> unsigned { return pos < size ? data[pos++] : 0u; };
+  // First byte: a per-vertex noise amplitude (the same value in every tet, so
+  // charts stay glued and hexes get distorted instead of disappearing).
+  {
+    const double amp = (next() % 64) / 64.0;
+    std::vector<Vec3> d(mesh.points.size());
+    unsigned h = 2166136261u;
+    for (std::size_t i = 0; i < d.size(); ++i)
+      for (int c = 0; c < 3; ++c) {
+        h = (h ^ static_cast<unsigned>(i * 3 + c + (size ? data[0] : 0))) * 16777619u;
+        d[i][c] = amp * ((h % 2001) / 1000.0 - 1.0);
+      }
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+      for (int k = 0; k < 4; ++k)
+        for (int c = 0; c < 3; ++c) p.corners[t][k][c] += d[mesh.tets[t][k]][c];
+  }
   while (pos < size) {
     const std::size_t t = next() % p.size();
     const int corner = static_cast<int>(next() % 4), axis = static_cast<int>(next() % 3);
@@ -64,8 +78,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   auto run = mesh_tet_mesh(mesh, "fuzz", MeshOptions{}, &p, nullptr);
   FUZZ_REQUIRE(run.ok());
-  CellMeshValidation v = validate_cell_mesh(run.value().mesh);
+  ValidationOptions vo;
+  vo.allow_hybrid = true;  // hex quads against two void triangles are the documented interface
+  CellMeshValidation v = validate_cell_mesh(run.value().mesh, vo);
   FUZZ_REQUIRE(v.valid());
-  FUZZ_REQUIRE(std::fabs(v.total_volume - 8.0) <= 1e-12);
+  FUZZ_REQUIRE(std::fabs(run.value().output_volume - 64.0) <= 1e-9 * 64);  // void tets + hexes as polyhedra
+  FUZZ_REQUIRE(std::fabs(v.total_volume - 64.0) <= run.value().interface_warp_volume + 1e-9 * 64);
+  FUZZ_REQUIRE(run.value().hex_stats.rounds <= run.value().hex_stats.round_bound);
   return 0;
 }
