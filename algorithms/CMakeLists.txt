@@ -2,6 +2,7 @@
 add_library(hexgap_algorithms STATIC
   models/builtin_part.cpp
   hexes/extract_hexes.cpp
+  parameterization/axis_aligned.cpp
   void/void_boundary.cpp
   fill/tetgen_fill.cpp
   tetrahedralize/tetgen_contained.cpp

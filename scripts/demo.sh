@@ -11,7 +11,8 @@ mkdir -p "$out"
 "$hexgap" mesh -o "$out/builtin_part.mesh" -o "$out/builtin_part.vtu" -o "$out/builtin_part.msh" \
   --report "$out/builtin_part.report.json"
 echo
-"$hexgap" validate "$out/builtin_part.mesh" --report "$out/builtin_part.validation.json"
+# Hex quads against two void triangles are hexgap's documented hybrid interface.
+"$hexgap" validate --allow-hybrid "$out/builtin_part.mesh" --report "$out/builtin_part.validation.json"
 /usr/bin/python3 - "$out/builtin_part.report.json" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))

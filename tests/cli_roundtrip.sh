@@ -26,7 +26,7 @@ for in in "${inputs[@]}"; do
   args=(mesh -q); [ -n "$in" ] && args+=("$in")
   "$HEXGAP" "${args[@]}" -o "$out.mesh" -o "$out.msh" -o "$out.vtu" -o "$out.vtk" --report "$out.json" || { echo "FAIL: mesh $name"; fail=1; continue; }
   for ext in mesh msh vtu vtk; do
-    "$HEXGAP" validate -q "$out.$ext" || { echo "FAIL: $name.$ext is not valid"; fail=1; }
+    "$HEXGAP" validate -q --allow-hybrid "$out.$ext" || { echo "FAIL: $name.$ext is not valid"; fail=1; }
   done
   "$PY" - "$out" <<'PYEOF' || fail=1
 import json, sys

@@ -28,8 +28,8 @@ CellMesh one_of_each() {
     }
     m.add_cell(t, v.data(), ref);
   };
-  add(CellType::Tet, tet, 0, 7);
-  add(CellType::Pyramid, pyr, 2, 8);
+  add(CellType::Tet, tet, 0, 0);  // refs 0 and negative must survive every format
+  add(CellType::Pyramid, pyr, 2, -3);
   add(CellType::Prism, pri, 4, 9);
   add(CellType::Hex, hex, 6, 10);
   m.triangles.push_back({0, 1, 2});

@@ -61,6 +61,13 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
     m.triangle_refs.push_back(0);
   }
   out.hybrid_interfaces = v.interface_quads;
+  // The interface is recorded in the output as quads with ref kHybridInterfaceRef
+  // (oriented out of the hexes), so a solver or a later pass can find it.
+  for (const Facet& f : surface.facets)
+    if (f.size() == 4) {
+      m.quads.push_back({f.v[3], f.v[2], f.v[1], f.v[0]});
+      m.quad_refs.push_back(kHybridInterfaceRef);
+    }
   // Volume of the hexes as the polyhedron bounded by the void's interface
   // triangles: with the void tets it must add up to the input volume.
   std::vector<std::array<Index, 3>> hex_side;

@@ -11,6 +11,9 @@
 
 namespace hexgap {
 
+// Reference of the quads that record the hybrid interface in output files.
+constexpr int kHybridInterfaceRef = 2;
+
 struct FilledMesh {
   CellMesh mesh;                 // tets of the void + hexes, boundary triangles of the input
   std::size_t void_tets = 0;

@@ -7,6 +7,7 @@
 
 #include "algorithms/fill/tetgen_fill.h"
 #include "algorithms/hexes/extract_hexes.h"
+#include "algorithms/parameterization/axis_aligned.h"
 #include "algorithms/tetrahedralize/tetgen_contained.h"
 #include "algorithms/void/void_boundary.h"
 #include "robust/cell_mesh_checks.h"
@@ -135,6 +136,16 @@ Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, con
   if (!tcheck) return Error{"internal: TetGen's output failed the tet-mesh checks: " + tcheck.error().message};
   clock.finish("check tet mesh");
   finish_baseline(run, tets);
+  if (options.axis_parameterization) {
+    const double h = options.hex_size > 0 ? options.hex_size : box.diagonal() / 20.0;  // the surface's box
+    run.hex_size_used = h;
+    run.parameterization_used = true;
+    run.notes.pop_back();  // the baseline note; the hex stages decide
+    run.notes.push_back("parameterization: axis-aligned, hex edge " + std::to_string(h) +
+                        " (analytic; the frame-field parameterization is not implemented yet)");
+    Parameterization p = axis_aligned_parameterization(tets, h);
+    hex_dominant(run, tets, p, options, clock);
+  }
   clock.finish("assemble");
   return run;
 }

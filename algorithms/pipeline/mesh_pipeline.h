@@ -20,6 +20,7 @@ struct MeshOptions {
   double hex_size = 0;        // target hex edge (used by the hex stages; recorded)
   double hausdorff = -1;      // boundary tolerance (used by the hex stages; recorded)
   double radius_edge = 1.5;   // TetGen quality bound
+  bool axis_parameterization = false;  // surfaces: run sections 4-6 with axis_aligned_parameterization (hex edge: hex_size)
   ContainmentLimits limits;   // for every TetGen call
 };
 
@@ -38,6 +39,7 @@ struct MeshRun {
   double input_volume = 0;         // floating point, reported
   double output_volume = 0;
   double tet_size_used = 0;
+  double hex_size_used = 0;
   std::string tetgen_switches;
   bool parameterization_used = false;
   struct HexStats {

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "algorithms/models/builtin_part.h"
+#include "algorithms/parameterization/axis_aligned.h"
 #include "algorithms/pipeline/mesh_pipeline.h"
 #include "kernel/quality.h"
 #include "tools/cli/commands.h"
@@ -98,7 +99,11 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
       if (!s) return bad_input(s.error().message);
       surface = std::move(s).value();
     }
-    if (!a.param.empty()) return bad_input("--param needs a tet mesh input (the parameterization refers to its tets)");
+    if (a.param == "axis" || (a.input.empty() && a.param.empty())) {
+      opt.axis_parameterization = true;  // the built-in part is axis-aligned: its default
+    } else if (!a.param.empty()) {
+      return bad_input("--param FILE needs a tet mesh input (the parameterization refers to its tets); for a surface use --param axis");
+    }
     BoundingBox box;
     for (const Vec3& p : surface.points) box.add(p);
     if (!parse_size(a.tet_size, box.diagonal(), opt.tet_size)) return bad_input("--tet-size '" + a.tet_size + "' is not a positive length or percentage");
@@ -114,7 +119,9 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
     if (!parse_size(a.size, box.diagonal(), opt.hex_size)) return bad_input("--size '" + a.size + "' is not a positive length or percentage");
     input_info = {{"kind", "tet mesh"}, {"tets", tets.tets.size()}, {"vertices", tets.points.size()}};
     Parameterization param;
-    if (!a.param.empty()) {
+    if (a.param == "axis") {
+      param = axis_aligned_parameterization(tets, opt.hex_size > 0 ? opt.hex_size : box.diagonal() / 20.0);
+    } else if (!a.param.empty()) {
       auto p = io::read_parameterization(a.param, static_cast<long long>(tets.tets.size()));
       if (!p) return bad_input(p.error().message);
       param = std::move(p).value();
@@ -149,7 +156,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
         {"input_info", input_info},
         {"options",
          {{"size", a.size}, {"tet_size", a.tet_size}, {"tet_size_used", r.tet_size_used}, {"hausdorff", a.hausdorff},
-          {"param", a.param}, {"tetgen_switches", r.tetgen_switches}, {"tetgen_seconds", a.tetgen_seconds},
+          {"param", a.param}, {"hex_size_used", r.hex_size_used}, {"tetgen_switches", r.tetgen_switches}, {"tetgen_seconds", a.tetgen_seconds},
           {"tetgen_memory_gib", a.tetgen_memory_gib}}},
         {"outputs", outputs},
         {"stages", stages},
@@ -194,7 +201,9 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
   c->add_option("--size", a->size, "Target hex edge length, in model units or as a percentage of the bounding-box diagonal (e.g. 2%)");
   c->add_option("--tet-size", a->tet_size, "Target tet edge length for surface inputs (default: 4% of the bounding-box diagonal)");
   c->add_option("--hausdorff", a->hausdorff, "Bound on the boundary's Hausdorff distance (used by the hex stages)");
-  c->add_option("--param", a->param, "Parameterization file (docs/formats.md) for a tet mesh input");
+  c->add_option("--param", a->param,
+                 "Parameterization: a file (docs/formats.md, tet mesh inputs), or 'axis' for the analytic axis-aligned one "
+                 "(hex edge --size; the built-in part uses it by default)");
   c->add_option("--report", a->report, "Write a JSON report");
   c->add_option("--tetgen-timeout", a->tetgen_seconds, "Wall-clock limit of each TetGen call, seconds")->check(CLI::PositiveNumber);
   c->add_option("--tetgen-memory", a->tetgen_memory_gib, "Memory limit of each TetGen call, GiB")->check(CLI::PositiveNumber);

@@ -1,4 +1,5 @@
-// Gmsh .msh ASCII, versions 2.2 and 4.1 (read), 4.1 (write). Element types
+// Gmsh .msh ASCII, versions 2.2 and 4.1 (read), 4.1 (write; every block has a
+// physical tag named "hexgap ref R", mapped back to R on reading). Element types
 // 1 line, 2 triangle, 3 quad, 4 tet, 5 hex, 6 prism, 7 pyramid, 15 point;
 // first-order only. Refs: the physical tag when there is one, else the
 // elementary (entity) tag. Node orders equal kernel/cells.h.
@@ -54,6 +55,41 @@ void add_element(TextScanner& sc, CellMesh& m, int type, const std::vector<Index
       (void)sc;
     }
   }
+}
+
+// hexgap writes every block with a physical tag (meshio needs all or none)
+// and names it "hexgap ref R" so that any ref, 0 and negative included, reads back.
+void read_physical_names(TextScanner& sc, std::map<std::pair<int, int>, int>& named) {
+  long long n = sc.integer_in("physical name count", 0, 100000000);
+  for (long long i = 0; i < n; ++i) {
+    int dim = static_cast<int>(sc.integer_in("physical dimension", 0, 3));
+    int tag = static_cast<int>(sc.integer("physical tag"));
+    std::vector<std::string_view> rest = sc.rest_of_line();
+    std::string name;
+    for (auto t : rest) name += (name.empty() ? "" : " ") + std::string(t);
+    const std::string prefix = "\"hexgap ref ";
+    long long ref;
+    if (name.size() > prefix.size() + 1 && name.compare(0, prefix.size(), prefix) == 0 && name.back() == '"' &&
+        parse_integer(std::string_view(name).substr(prefix.size(), name.size() - prefix.size() - 1), ref) &&
+        ref >= -2147483647LL && ref <= 2147483647LL)
+      named[{dim, tag}] = static_cast<int>(ref);
+  }
+  sc.expect("$EndPhysicalNames");
+}
+
+// Refs read as physical tags are mapped through the "hexgap ref R" names.
+void apply_named_refs(CellMesh& m, const std::map<std::pair<int, int>, int>& named) {
+  auto map = [&](int dim, std::vector<int>& refs) {
+    for (int& r : refs) {
+      auto it = named.find({dim, r});
+      if (it != named.end()) r = it->second;
+    }
+  };
+  map(0, m.corner_refs);
+  map(1, m.edge_refs);
+  map(2, m.triangle_refs);
+  map(2, m.quad_refs);
+  for (auto& b : m.cells) map(3, b.refs);
 }
 
 void skip_section(TextScanner& sc, const std::string& name) {
@@ -190,6 +226,7 @@ CellMesh read_gmsh(const std::string& path, const std::string& text) {
   CellMesh m;
   NodeTable nodes;
   std::map<std::pair<int, int>, int> physical;
+  std::map<std::pair<int, int>, int> named_refs;  // (dim, physical tag) -> ref, from names "hexgap ref R"
   bool have_nodes = false, have_elements = false;
   while (!sc.at_end()) {
     std::string sec(sc.token("a section name"));
@@ -204,6 +241,8 @@ CellMesh read_gmsh(const std::string& path, const std::string& text) {
       have_elements = true;
     } else if (sec == "$Entities" && v4) {
       read_entities_41(sc, physical);
+    } else if (sec == "$PhysicalNames") {
+      read_physical_names(sc, named_refs);
     } else if (!sec.empty() && sec[0] == '$' && sec.compare(0, 4, "$End") != 0) {
       skip_section(sc, sec);  // $PhysicalNames, $NodeData, ...
     } else {
@@ -211,6 +250,7 @@ CellMesh read_gmsh(const std::string& path, const std::string& text) {
     }
   }
   if (!have_nodes) throw ParseFailure(path + ": no $Nodes section");
+  if (!named_refs.empty()) apply_named_refs(m, named_refs);
   return m;
 }
 
@@ -241,8 +281,9 @@ std::string write_gmsh41(const CellMesh& m) {
     CellType t = static_cast<CellType>(ti);
     for (std::size_t i = 0; i < m.block(t).size(); ++i) block_for(3, gtype[ti], m.block(t).refs[i]).elems.push_back(m.cell(t, i));
   }
-  // Entity tags: per dimension, one per distinct ref.
-  std::map<std::pair<int, int>, int> entity;  // (dim, ref) -> tag
+  // Entity tags, and physical tags, per dimension: one per distinct ref. Every
+  // block gets a physical tag named "hexgap ref R" (any R reads back).
+  std::map<std::pair<int, int>, int> entity;  // (dim, ref) -> tag (entity tag = physical tag)
   int next[4] = {1, 1, 1, 1};
   for (const Block& b : blocks)
     if (!entity.count({b.dim, b.ref})) entity[{b.dim, b.ref}] = next[b.dim]++;
@@ -255,6 +296,10 @@ std::string write_gmsh41(const CellMesh& m) {
   line(out, "$MeshFormat");
   line(out, "4.1 0 8");
   line(out, "$EndMeshFormat");
+  line(out, "$PhysicalNames");
+  line(out, static_cast<long long>(entity.size()));
+  for (const auto& [key, tag] : entity) line(out, key.first, tag, "\"hexgap ref " + std::to_string(key.second) + "\"");
+  line(out, "$EndPhysicalNames");
   line(out, "$Entities");
   line(out, next[0] - 1, next[1] - 1, next[2] - 1, next[3] - 1);
   for (int dim = 0; dim < 4; ++dim)
@@ -263,14 +308,10 @@ std::string write_gmsh41(const CellMesh& m) {
       put(out, tag);
       if (dim == 0) {
         out += ' ';
-        line(out, box.min.x, box.min.y, box.min.z, key.second > 0 ? 1 : 0, key.second > 0 ? std::to_string(key.second) : std::string());
+        line(out, box.min.x, box.min.y, box.min.z, 1, tag);
       } else {
         out += ' ';
-        put(out, box.min.x); out += ' '; put(out, box.min.y); out += ' '; put(out, box.min.z); out += ' ';
-        put(out, box.max.x); out += ' '; put(out, box.max.y); out += ' '; put(out, box.max.z); out += ' ';
-        if (key.second > 0) { put(out, "1 "); put(out, key.second); out += ' '; }
-        else put(out, "0 ");
-        line(out, 0);
+        line(out, box.min.x, box.min.y, box.min.z, box.max.x, box.max.y, box.max.z, 1, tag, 0);
       }
     }
   line(out, "$EndEntities");
