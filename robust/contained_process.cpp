@@ -30,9 +30,21 @@ bool write_all(int fd, const char* data, std::size_t size) {
 }
 
 // Child side: message framing is [status byte][8-byte length][payload].
+#if defined(__SANITIZE_ADDRESS__)
+#define HEXGAP_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HEXGAP_ASAN 1
+#endif
+#endif
+
 [[noreturn]] void child_main(int fd, const ContainedJob& job, const ContainmentLimits& limits) {
+#ifndef HEXGAP_ASAN
+  // (Under AddressSanitizer the shadow memory already exceeds any sensible
+  // address-space limit: only the time limit applies in sanitizer builds.)
   struct rlimit mem{limits.memory_bytes, limits.memory_bytes};
   setrlimit(RLIMIT_AS, &mem);
+#endif
   struct rlimit core{0, 0};
   setrlimit(RLIMIT_CORE, &core);
   std::string output, error;
