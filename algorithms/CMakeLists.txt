@@ -5,6 +5,7 @@ add_library(hexgap_algorithms STATIC
   parameterization/axis_aligned.cpp
   void/void_boundary.cpp
   fill/tetgen_fill.cpp
+  fill/pyramids.cpp
   tetrahedralize/tetgen_contained.cpp
   pipeline/mesh_pipeline.cpp
 )

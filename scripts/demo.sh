@@ -8,7 +8,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 hexgap="$root/build/release/tools/hexgap"
 out="$root/out"
 mkdir -p "$out"
-"$hexgap" mesh -o "$out/builtin_part.mesh" -o "$out/builtin_part.vtu" -o "$out/builtin_part.msh" \
+"$hexgap" mesh --conforming -o "$out/builtin_part.mesh" -o "$out/builtin_part.vtu" -o "$out/builtin_part.msh" \
   --report "$out/builtin_part.report.json"
 echo
 # Hex quads against two void triangles are hexgap's documented hybrid interface.

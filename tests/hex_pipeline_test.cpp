@@ -57,6 +57,23 @@ TEST(HexPipeline, AxisAlignedBoxGivesEveryInteriorCell) {
   EXPECT_EQ(r.value().hybrid_interfaces, 54u);  // the 3x3x3 block's faces
 }
 
+TEST(HexPipeline, ConformingPyramidsRemoveEveryHybridInterface) {
+  const int n = 5;
+  TetMesh m = box(n);
+  Parameterization p = identity(m);
+  MeshOptions o;
+  o.conforming = true;
+  auto r = mesh_tet_mesh(m, "box", o, &p, nullptr);
+  ASSERT_TRUE(r.ok()) << r.error_message();
+  EXPECT_EQ(r.value().mesh.block(CellType::Hex).size(), 27u);
+  EXPECT_EQ(r.value().mesh.block(CellType::Pyramid).size(), 54u);  // one per face of the 3x3x3 block
+  EXPECT_EQ(r.value().hybrid_interfaces, 0u);
+  CellMeshValidation strict = validate_cell_mesh(r.value().mesh);  // no --allow-hybrid needed
+  for (const auto& c : strict.checks) EXPECT_TRUE(c.passed) << c.id;
+  EXPECT_NEAR(r.value().output_volume, n * n * n, 1e-9 * n * n * n);
+  EXPECT_NEAR(strict.total_volume, n * n * n, 1e-9 * n * n * n);  // planar quads: no warp
+}
+
 TEST(HexPipeline, HalfCellShiftGivesTheShiftedLattice) {
   const int n = 4;
   TetMesh m = box(n);
@@ -140,7 +157,9 @@ TEST(HexPipeline, ConsistentVertexNoiseKeepsChartsAndStaysValid) {
       p.corners.push_back(c);
       p.facet_valid.push_back({1, 1, 1, 1});
     }
-    auto r = mesh_tet_mesh(m, "noisy", MeshOptions{}, &p, nullptr);
+    MeshOptions o;
+    o.conforming = trial % 2 == 1;  // every other trial with pyramids
+    auto r = mesh_tet_mesh(m, "noisy", o, &p, nullptr);
     ASSERT_TRUE(r.ok()) << r.error_message();
     expect_valid(r.value(), n * n * n);
     total_hexes += r.value().mesh.block(CellType::Hex).size();

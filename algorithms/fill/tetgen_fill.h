@@ -16,18 +16,23 @@ constexpr int kHybridInterfaceRef = 2;
 
 struct FilledMesh {
   CellMesh mesh;                 // tets of the void + hexes, boundary triangles of the input
-  std::size_t void_tets = 0;
+  std::size_t void_tets = 0, pyramids = 0;
   std::size_t hybrid_interfaces = 0;
   double void_volume = 0;        // floating sums, for the volume invariant:
-  double hex_volume = 0;         // hexes as polyhedra bounded by the interface triangles
-  // Sum over interface quads of the volume between their two triangulations:
-  // a bound on how far the trilinear hex faces are from the void's triangles.
+  double hex_volume = 0;         // hexes (and pyramids) as polyhedra bounded by the void's inner facets
+  // Sum over interface quads (hybrid ones and pyramid bases) of the volume of
+  // the tet on their 4 corners: it bounds the volume between any two of their
+  // surfaces (two diagonal splits, the hex's bilinear face), so the cells'
+  // volumes add up to the input volume within it.
   double interface_warp_volume = 0;
 };
 
 // Errors (an invalid void surface, a TetGen failure) are returned, never
 // swallowed: the caller falls back to the tet baseline.
+// `pyramids` (optional, from add_pyramids, indices into void_surface's points)
+// become cells of the result.
 Result<FilledMesh> fill_void(const VoidBoundary& void_surface, const HexExtraction& hexes,
-                             const PolySurface& input_boundary, const TetgenOptions& options);
+                             const PolySurface& input_boundary, const TetgenOptions& options,
+                             const std::vector<std::array<Index, 5>>* pyramids = nullptr);
 
 }  // namespace hexgap

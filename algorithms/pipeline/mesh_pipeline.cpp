@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "algorithms/fill/pyramids.h"
 #include "algorithms/fill/tetgen_fill.h"
 #include "algorithms/hexes/extract_hexes.h"
 #include "algorithms/parameterization/axis_aligned.h"
@@ -71,11 +72,17 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
   to.max_edge = options.tet_size > 0 ? options.tet_size : box.diagonal() / 25.0;
   to.radius_edge = options.radius_edge;
   to.limits = options.limits;
-  auto filled = fill_void(v, ex, boundary, to);
+  PyramidLayer layer;
+  if (options.conforming) {
+    layer = add_pyramids(v);
+    v = layer.void_surface;
+    clock.finish("pyramids (--conforming)");
+  }
+  auto filled = fill_void(v, ex, boundary, to, options.conforming ? &layer.pyramids : nullptr);
   clock.finish("fill the void (TetGen, section 6)");
   if (!filled) return baseline(filled.error().message);
   ValidationOptions vo;
-  vo.allow_hybrid = true;
+  vo.allow_hybrid = filled.value().hybrid_interfaces > 0;  // the documented interface, and only if present
   CellMeshValidation check = validate_cell_mesh(filled.value().mesh, vo);
   // Volume invariant: void tets + hexes (as polyhedra with the interface
   // triangles TetGen kept) = the input volume, up to floating summation.
@@ -91,6 +98,9 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
   run.output_volume = total;
   run.hybrid_interfaces = filled.value().hybrid_interfaces;
   run.interface_warp_volume = filled.value().interface_warp_volume;
+  if (options.conforming)
+    run.notes.push_back("--conforming: " + std::to_string(filled.value().pyramids) + " pyramids on the hex faces of the void; " +
+                        std::to_string(filled.value().hybrid_interfaces) + " quads left hybrid (no safe pyramid)");
   run.notes.push_back("hexes from the parameterization (charts glued across grid-map transitions; hexes touching the "
                       "input boundary are dropped until the quad-dominant boundary of section 3 exists); " +
                       std::to_string(filled.value().hybrid_interfaces) + " hex quads face two void triangles (hybrid interface; "

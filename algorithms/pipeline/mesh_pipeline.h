@@ -20,6 +20,7 @@ struct MeshOptions {
   double hex_size = 0;        // target hex edge (used by the hex stages; recorded)
   double hausdorff = -1;      // boundary tolerance (used by the hex stages; recorded)
   double radius_edge = 1.5;   // TetGen quality bound
+  bool conforming = false;    // pyramids on the void's hex faces (no hybrid interface where safe)
   bool axis_parameterization = false;  // surfaces: run sections 4-6 with axis_aligned_parameterization (hex edge: hex_size)
   ContainmentLimits limits;   // for every TetGen call
 };

@@ -23,6 +23,7 @@ struct MeshArgs {
   std::vector<std::string> outputs;
   std::string size, tet_size, param, report;
   double hausdorff = -1;
+  bool conforming = false;
   double tetgen_seconds = 600;
   double tetgen_memory_gib = 8;
 };
@@ -86,6 +87,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
 
   MeshOptions opt;
   opt.hausdorff = a.hausdorff;
+  opt.conforming = a.conforming;
   opt.limits.seconds = a.tetgen_seconds;
   opt.limits.memory_bytes = static_cast<std::size_t>(a.tetgen_memory_gib * double(1ull << 30));
   Result<MeshRun> run = Error{""};
@@ -156,7 +158,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
         {"input_info", input_info},
         {"options",
          {{"size", a.size}, {"tet_size", a.tet_size}, {"tet_size_used", r.tet_size_used}, {"hausdorff", a.hausdorff},
-          {"param", a.param}, {"hex_size_used", r.hex_size_used}, {"tetgen_switches", r.tetgen_switches}, {"tetgen_seconds", a.tetgen_seconds},
+          {"param", a.param}, {"conforming", a.conforming}, {"hex_size_used", r.hex_size_used}, {"tetgen_switches", r.tetgen_switches}, {"tetgen_seconds", a.tetgen_seconds},
           {"tetgen_memory_gib", a.tetgen_memory_gib}}},
         {"outputs", outputs},
         {"stages", stages},
@@ -205,6 +207,7 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
                  "Parameterization: a file (docs/formats.md, tet mesh inputs), or 'axis' for the analytic axis-aligned one "
                  "(hex edge --size; the built-in part uses it by default)");
   c->add_option("--report", a->report, "Write a JSON report");
+  c->add_flag("--conforming", a->conforming, "Pyramids on the hex faces of the void, so that every face matches");
   c->add_option("--tetgen-timeout", a->tetgen_seconds, "Wall-clock limit of each TetGen call, seconds")->check(CLI::PositiveNumber);
   c->add_option("--tetgen-memory", a->tetgen_memory_gib, "Memory limit of each TetGen call, GiB")->check(CLI::PositiveNumber);
   c->add_flag("-q,--quiet", g.quiet, "No progress on stderr");

@@ -1,0 +1,122 @@
+#include "algorithms/fill/pyramids.h"
+
+#include <algorithm>
+#include <set>
+
+#include "kernel/cells.h"
+#include "kernel/check.h"
+#include "kernel/predicates.h"
+#include "robust/self_intersection.h"
+
+namespace hexgap {
+namespace {
+
+bool positive_pyramid(const std::vector<Vec3>& p, const std::array<Index, 5>& y) {
+  const CellTopology& topo = topology(CellType::Pyramid);
+  for (int c = 0; c < topo.corner_tet_count; ++c) {
+    const auto& ct = topo.corner_tets[c];
+    if (orient3d(p[y[ct[0]]], p[y[ct[1]]], p[y[ct[2]]], p[y[ct[3]]]) != Sign::Positive) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+PyramidLayer add_pyramids(const VoidBoundary& v) {
+  PyramidLayer out;
+  const PolySurface& s = v.surface;
+  // Candidates: one pyramid per interface quad. The void's quads are reversed
+  // hex faces, so the hex-side quad (its base, apex on the void side) is the reverse.
+  std::vector<std::size_t> quad_facets;
+  std::vector<std::array<Index, 5>> cand;
+  std::vector<Vec3> points = s.points;
+  std::vector<Vec3> centre, step;  // apex = centre + step / 2^level
+  for (std::size_t f = 0; f < s.facets.size(); ++f) {
+    const Facet& F = s.facets[f];
+    if (F.size() != 4) continue;
+    const std::array<Index, 4> base{F.v[3], F.v[2], F.v[1], F.v[0]};  // outward from the hex
+    Vec3 c{0, 0, 0};
+    double edge = 0;
+    for (int k = 0; k < 4; ++k) {
+      c = c + 0.25 * points[base[k]];
+      edge += 0.25 * norm(points[base[(k + 1) % 4]] - points[base[k]]);
+    }
+    Vec3 n = cross(points[base[2]] - points[base[0]], points[base[3]] - points[base[1]]);
+    const double len = norm(n);
+    if (!(len > 0)) continue;
+    const Vec3 apex = c + (edge / (3.0 * len)) * n;
+    if (!is_finite(apex)) continue;
+    centre.push_back(c);
+    step.push_back((edge / (3.0 * len)) * n);
+    const Index a = static_cast<Index>(points.size());
+    points.push_back(apex);
+    const std::array<Index, 5> y{base[0], base[1], base[2], base[3], a};
+    if (!positive_pyramid(points, y)) {
+      centre.pop_back();
+      step.pop_back();
+      continue;
+    }
+    quad_facets.push_back(f);
+    cand.push_back(y);
+  }
+  // A blamed pyramid is first flattened (apex height halved, up to kLevels
+  // times), then removed: each round changes at least one pyramid for good.
+  constexpr int kLevels = 3;
+  std::vector<int> level(cand.size(), 0);
+  // Remove conflicting pyramids until the void boundary has no crossing.
+  std::vector<char> alive(cand.size(), 1);
+  const std::size_t bound = (kLevels + 1) * cand.size() + 2;
+  for (;;) {
+    ++out.rounds;
+    HEXGAP_CHECK_MSG(out.rounds <= bound, "pyramid conflict rounds exceeded their bound");
+    PolySurface t;
+    t.points = points;
+    std::vector<Index> owner;  // pyramid of each facet, kNone for others
+    std::set<std::size_t> replaced;
+    for (std::size_t p = 0; p < cand.size(); ++p)
+      if (alive[p]) replaced.insert(quad_facets[p]);
+    for (std::size_t f = 0; f < s.facets.size(); ++f)
+      if (!replaced.count(f)) {
+        t.facets.push_back(s.facets[f]);
+        owner.push_back(kNone);
+      }
+    for (std::size_t p = 0; p < cand.size(); ++p) {
+      if (!alive[p]) continue;
+      const auto& y = cand[p];
+      for (int k = 0; k < 4; ++k) {  // side triangles, oriented out of the void (into the pyramid)
+        t.facets.push_back(Facet::triangle(y[(k + 1) % 4], y[k], y[4]));
+        owner.push_back(static_cast<Index>(p));
+      }
+    }
+    std::set<Index> blamed;
+    const auto pairs = intersecting_facet_pairs(t);
+    for (auto [a, b] : pairs) {
+      for (Index f : {a, b})
+        if (owner[f] != kNone) blamed.insert(owner[f]);
+    }
+    if (pairs.empty()) {
+      out.void_surface.surface = std::move(t);
+      break;
+    }
+    if (blamed.empty()) {  // not caused by a pyramid: drop them all (the bare void was checked)
+      std::fill(alive.begin(), alive.end(), 0);
+      continue;
+    }
+    for (Index p : blamed) {
+      if (level[p] < kLevels) {
+        ++level[p];
+        points[cand[p][4]] = centre[p] + std::ldexp(1.0, -level[p]) * step[p];
+        if (positive_pyramid(points, cand[p])) continue;
+      }
+      alive[p] = 0;
+    }
+  }
+  out.void_surface.hex_offset = v.hex_offset;
+  for (std::size_t p = 0; p < cand.size(); ++p)
+    if (alive[p]) out.pyramids.push_back(cand[p]);
+  out.kept_hybrid = v.interface_quads - out.pyramids.size();
+  out.void_surface.interface_quads = out.kept_hybrid;
+  return out;
+}
+
+}  // namespace hexgap
