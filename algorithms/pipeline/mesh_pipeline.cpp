@@ -43,6 +43,18 @@ class StageClock {
   std::chrono::steady_clock::time_point t0_;
 };
 
+// TetGen settings from the options; the default target edge is 4% of the
+// bounding-box diagonal of `points`.
+TetgenOptions tetgen_options(const MeshOptions& options, const std::vector<Vec3>& points) {
+  BoundingBox box;
+  for (const Vec3& p : points) box.add(p);
+  TetgenOptions to;
+  to.max_edge = options.tet_size > 0 ? options.tet_size : box.diagonal() / 25.0;
+  to.radius_edge = options.radius_edge;
+  to.limits = options.limits;
+  return to;
+}
+
 PolySurface boundary_of(const TetMesh& tets) {
   PolySurface b;
   b.points = tets.points;
@@ -66,12 +78,7 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
   if (ex.hexes.empty()) return baseline("the parameterization yields no valid hex strictly inside the boundary");
   VoidBoundary v = void_boundary(boundary, ex);
   clock.finish("void boundary (section 5)");
-  BoundingBox box;
-  for (const Vec3& p : boundary.points) box.add(p);
-  TetgenOptions to;
-  to.max_edge = options.tet_size > 0 ? options.tet_size : box.diagonal() / 25.0;
-  to.radius_edge = options.radius_edge;
-  to.limits = options.limits;
+  const TetgenOptions to = tetgen_options(options, boundary.points);
   PyramidLayer layer;
   if (options.conforming) {
     layer = add_pyramids(v);
@@ -131,10 +138,7 @@ Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, con
 
   BoundingBox box;
   for (const Vec3& p : surface.points) box.add(p);
-  TetgenOptions to;
-  to.max_edge = options.tet_size > 0 ? options.tet_size : box.diagonal() / 25.0;
-  to.radius_edge = options.radius_edge;
-  to.limits = options.limits;
+  const TetgenOptions to = tetgen_options(options, surface.points);
   run.tet_size_used = to.max_edge;
   auto tg = tetrahedralize_surface(surface, to);
   if (!tg) return Error{source + ": tetrahedralization failed: " + tg.error().message};
