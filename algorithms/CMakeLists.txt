@@ -1,6 +1,7 @@
 # algorithms/: one folder per pipeline stage, and the pipeline.
 add_library(hexgap_algorithms STATIC
   models/builtin_part.cpp
+  boundary/restrict.cpp
   hexes/extract_hexes.cpp
   parameterization/axis_aligned.cpp
   void/void_boundary.cpp

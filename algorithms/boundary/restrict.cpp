@@ -1,0 +1,60 @@
+#include "algorithms/boundary/restrict.h"
+
+#include <cmath>
+
+#include "kernel/cells.h"
+
+namespace hexgap {
+namespace {
+
+double snapped(double x) {
+  const double r = std::round(x);
+  return std::fabs(x - r) <= kSnapToInteger ? r : x;
+}
+
+}  // namespace
+
+std::vector<BoundaryParam> restrict_to_boundary(const TetMesh& mesh, const Parameterization& param) {
+  const auto nb = tet_face_neighbors(mesh);
+  const auto& topo = topology(CellType::Tet);
+  std::vector<BoundaryParam> out;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (int f = 0; f < 4; ++f) {
+      if (nb[t][f] != kNone) continue;
+      BoundaryParam b;
+      std::array<int, 3> corner{};
+      for (int i = 0; i < 3; ++i) {
+        corner[i] = topo.faces[f].v[i];
+        b.triangle[i] = mesh.tets[t][corner[i]];
+      }
+      out.push_back(b);
+      BoundaryParam& r = out.back();
+      if (t >= param.size() || !param.facet_valid[t][f]) continue;
+      std::array<std::array<double, 3>, 3> q{};
+      bool finite = true;
+      for (int i = 0; i < 3; ++i)
+        for (int a = 0; a < 3; ++a) {
+          q[i][a] = snapped(param.corners[t][corner[i]][a]);
+          finite = finite && std::isfinite(q[i][a]);
+        }
+      if (!finite) continue;
+      int constant_axes = 0, axis = -1;
+      for (int a = 0; a < 3; ++a)
+        if (q[0][a] == q[1][a] && q[1][a] == q[2][a] && q[0][a] == std::round(q[0][a])) {
+          ++constant_axes;
+          axis = a;
+        }
+      if (constant_axes != 1) continue;
+      r.valid = true;
+      r.axis = axis;
+      r.level = q[0][axis];
+      for (int i = 0; i < 3; ++i) {
+        int k = 0;
+        for (int a = 0; a < 3; ++a)
+          if (a != axis) r.uv[i][k++] = q[i][a];
+      }
+    }
+  return out;
+}
+
+}  // namespace hexgap

@@ -1,0 +1,30 @@
+// §3.1: the 3D parameterization restricted to the boundary. A boundary
+// triangle gets a 2D parameterization when its facet is flagged valid and
+// exactly one of u, v, w is constant on it and an integer (after the paper's
+// snapping of values within 1e-10 of an integer); the two other coordinates
+// are its 2D parameterization. Everything else (flags, non-finite values, no
+// or two constant integer coordinates) is invalid. Deterministic; the
+// snapping is a construction, the later stages decide exactly.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "kernel/parameterization.h"
+#include "kernel/tet_mesh.h"
+
+namespace hexgap {
+
+struct BoundaryParam {
+  std::array<Index, 3> triangle{};            // outward, as tet_boundary_triangles
+  bool valid = false;
+  int axis = -1;                               // the constant coordinate (0 u, 1 v, 2 w)
+  double level = 0;                            // its integer value
+  std::array<std::array<double, 2>, 3> uv{};   // the other two, in increasing axis order
+};
+
+constexpr double kSnapToInteger = 1e-10;  // the paper's snapping distance
+
+// One entry per boundary triangle, in the order of tet_boundary_triangles(mesh).
+std::vector<BoundaryParam> restrict_to_boundary(const TetMesh& mesh, const Parameterization& param);
+
+}  // namespace hexgap
