@@ -2,6 +2,7 @@
 add_library(hexgap_algorithms STATIC
   models/builtin_part.cpp
   boundary/restrict.cpp
+  boundary/imprint.cpp
   hexes/extract_hexes.cpp
   parameterization/axis_aligned.cpp
   void/void_boundary.cpp

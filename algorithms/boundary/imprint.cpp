@@ -1,0 +1,292 @@
+#include "algorithms/boundary/imprint.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "kernel/check.h"
+#include "kernel/predicates.h"
+#include "robust/self_intersection.h"
+
+namespace hexgap {
+namespace {
+
+using UV = std::array<double, 2>;
+
+double snap(double x) {
+  const double r = std::round(x);
+  return std::fabs(x - r) <= kSnapToInteger ? r : x;
+}
+
+// Where a store vertex comes from: an input corner, a point at parameter t
+// on input edge (a, b), or a point inside input facet F with known (u,v).
+struct Origin {
+  enum Kind { Corner, OnEdge, Inside } kind = Corner;
+  Index a = kNone, b = kNone;
+  double t = 0;
+  Index facet = kNone;
+  UV uv{};
+};
+
+class Imprinter {
+ public:
+  Imprinter(MeshStore& store, const std::vector<BoundaryParam>& param, const std::vector<char>& flagged)
+      : s_(store), p_(param), flagged_(flagged) {
+    for (std::size_t f = 0; f < p_.size(); ++f) corners_.push_back(s_.facet(static_cast<Index>(f)).corners);
+  }
+
+  void run() {
+    split_edges();
+    for (Index f = 0; f < static_cast<Index>(p_.size()); ++f)
+      if (usable(f)) cut_facet(f);
+    triangulate_all();
+  }
+
+  const std::map<std::pair<Index, Index>, Index>& edge_owner() const { return edge_owner_; }
+  std::size_t added() const { return added_; }
+
+ private:
+  bool usable(Index f) const {
+    if (!p_[f].valid || flagged_[f]) return false;
+    const auto& q = p_[f].uv;
+    return orient2d(q[0][0], q[0][1], q[1][0], q[1][1], q[2][0], q[2][1]) != Sign::Zero;
+  }
+
+  // The frame of input facet f: its (u,v) when usable, else barycentric coordinates.
+  UV corner_frame(Index f, int k) const {
+    if (usable(f)) return {p_[f].uv[k][0], p_[f].uv[k][1]};
+    return k == 0 ? UV{0, 0} : (k == 1 ? UV{1, 0} : UV{0, 1});
+  }
+  int corner_index(Index f, Index v) const {
+    for (int k = 0; k < 3; ++k)
+      if (corners_[f][k] == v) return k;
+    return -1;
+  }
+  UV frame_of(Index f, Index v) const {
+    auto it = origin_.find(v);
+    if (it == origin_.end()) {
+      int k = corner_index(f, v);
+      HEXGAP_CHECK(k >= 0);
+      return corner_frame(f, k);
+    }
+    const Origin& o = it->second;
+    if (o.kind == Origin::Inside) {
+      HEXGAP_CHECK(o.facet == f);
+      return o.uv;
+    }
+    const UV a = corner_frame(f, corner_index(f, o.a)), b = corner_frame(f, corner_index(f, o.b));
+    UV r{a[0] + o.t * (b[0] - a[0]), a[1] + o.t * (b[1] - a[1])};
+    if (usable(f)) r = {snap(r[0]), snap(r[1])};
+    return r;
+  }
+
+  Vec3 position(Index f, const UV& q) const {
+    // The affine map (u,v) -> 3D of input facet f (a floating construction).
+    const auto& c = corners_[f];
+    const UV u0 = corner_frame(f, 0), u1 = corner_frame(f, 1), u2 = corner_frame(f, 2);
+    const double det = (u1[0] - u0[0]) * (u2[1] - u0[1]) - (u2[0] - u0[0]) * (u1[1] - u0[1]);
+    const double l1 = ((q[0] - u0[0]) * (u2[1] - u0[1]) - (u2[0] - u0[0]) * (q[1] - u0[1])) / det;
+    const double l2 = ((u1[0] - u0[0]) * (q[1] - u0[1]) - (q[0] - u0[0]) * (u1[1] - u0[1])) / det;
+    const auto& P = s_.vertices();
+    return (1 - l1 - l2) * P[c[0]].position + l1 * P[c[1]].position + l2 * P[c[2]].position;
+  }
+
+  void split_edges() {
+    for (Index f = 0; f < static_cast<Index>(p_.size()); ++f) {
+      if (!usable(f)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const Index a = corners_[f][k], b = corners_[f][(k + 1) % 3];
+        const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+        if (edge_owner_.count(key)) continue;
+        edge_owner_[key] = f;
+        const UV ua = corner_frame(f, k), ub = corner_frame(f, (k + 1) % 3);
+        std::vector<double> ts;
+        for (int c = 0; c < 2; ++c) {
+          const double lo = std::min(ua[c], ub[c]), hi = std::max(ua[c], ub[c]);
+          for (double i = std::floor(lo) + 1; i < hi && ts.size() < 4096; i += 1) {
+            const double t = (i - ua[c]) / (ub[c] - ua[c]);
+            if (t > 0 && t < 1) ts.push_back(t);
+          }
+        }
+        std::sort(ts.begin(), ts.end());
+        ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+        const Vec3 A = s_.vertices()[a].position, B = s_.vertices()[b].position;
+        Index cur = a;
+        for (double t : ts) {
+          const Vec3 x = A + t * (B - A);
+          VertexId v = kNone;
+          if (s_.split_edge(cur, b, x, &v) != OpRefusal::None) break;
+          Origin o;
+          o.kind = Origin::OnEdge;
+          o.a = a;
+          o.b = b;
+          o.t = t;
+          origin_[v] = o;
+          ++added_;
+          cur = v;
+        }
+      }
+    }
+  }
+
+  // Store facets descending from input facet f that are alive.
+  std::vector<Index> pieces(Index f) const {
+    std::vector<Index> out;
+    for (Index g : s_.alive_facets())
+      if (s_.facet(g).provenance.input_facet == f) out.push_back(g);
+    return out;
+  }
+
+  void cut_facet(Index f) {
+    std::vector<Index> work{f};
+    for (int guard = 0; !work.empty() && guard < 10000; ++guard) {
+      const Index g = work.back();
+      work.pop_back();
+      const auto c = s_.facet(g).corners;
+      const int n = static_cast<int>(c.size());
+      std::vector<UV> q(n);
+      for (int k = 0; k < n; ++k) q[k] = frame_of(f, c[k]);
+      int ci = -1, cj = -1, axis = -1;
+      for (int ax = 0; ax < 2 && ci < 0; ++ax)
+        for (int i = 0; i < n && ci < 0; ++i)
+          for (int j = i + 2; j < n && ci < 0; ++j) {
+            if (i == 0 && j == n - 1) continue;
+            const double L = q[i][ax];
+            if (q[j][ax] != L || L != std::round(L)) continue;
+            int s1 = 0, s2 = 0;
+            bool ok = true;
+            for (int k = i + 1; k < j && ok; ++k) {
+              int s = q[k][ax] > L ? 1 : (q[k][ax] < L ? -1 : 0);
+              ok = s != 0 && (s1 == 0 || s == s1);
+              s1 = s;
+            }
+            for (int k = (j + 1) % n; k != i && ok; k = (k + 1) % n) {
+              int s = q[k][ax] > L ? 1 : (q[k][ax] < L ? -1 : 0);
+              ok = s != 0 && (s2 == 0 || s == s2);
+              s2 = s;
+            }
+            if (ok && s1 == -s2) {
+              ci = i;
+              cj = j;
+              axis = ax;
+            }
+          }
+      if (ci < 0) continue;
+      FacetId p1 = kNone, p2 = kNone;
+      if (s_.split_facet(g, ci, cj, &p1, &p2) != OpRefusal::None) continue;
+      // Crossings of the other coordinate's integers along the cut.
+      const int other = 1 - axis;
+      const UV qa = q[ci], qb = q[cj];
+      std::vector<double> ts;
+      const double lo = std::min(qa[other], qb[other]), hi = std::max(qa[other], qb[other]);
+      for (double i = std::floor(lo) + 1; i < hi && ts.size() < 4096; i += 1) ts.push_back((i - qa[other]) / (qb[other] - qa[other]));
+      std::sort(ts.begin(), ts.end());
+      Index cur = c[ci];
+      for (double t : ts) {
+        UV uv{qa[0] + t * (qb[0] - qa[0]), qa[1] + t * (qb[1] - qa[1])};
+        uv = {snap(uv[0]), snap(uv[1])};
+        const Vec3 x = position(f, uv);
+        if (!is_finite(x)) break;
+        VertexId v = kNone;
+        if (s_.split_edge(cur, c[cj], x, &v) != OpRefusal::None) break;
+        Origin o;
+        o.kind = Origin::Inside;
+        o.facet = f;
+        o.uv = uv;
+        origin_[v] = o;
+        ++added_;
+        cur = v;
+      }
+      work.push_back(p1);
+      work.push_back(p2);
+    }
+  }
+
+  // Ear clipping in each facet's frame: every ear strictly convex (exact orient2d).
+  void triangulate_all() {
+    for (Index g : s_.alive_facets()) {
+      const auto c = s_.facet(g).corners;
+      const int n = static_cast<int>(c.size());
+      if (n == 3) continue;
+      const Index f = s_.facet(g).provenance.input_facet;
+      const UV u0 = corner_frame(f, 0), u1 = corner_frame(f, 1), u2 = corner_frame(f, 2);
+      const Sign orientation = orient2d(u0[0], u0[1], u1[0], u1[1], u2[0], u2[1]);
+      std::vector<int> ring(n);
+      std::vector<UV> q(n);
+      for (int k = 0; k < n; ++k) {
+        ring[k] = k;
+        q[k] = frame_of(f, c[k]);
+      }
+      std::vector<std::array<int, 3>> tris;
+      while (ring.size() > 3) {
+        bool clipped = false;
+        for (std::size_t r = 0; r < ring.size() && !clipped; ++r) {
+          const int a = ring[(r + ring.size() - 1) % ring.size()], b = ring[r], d = ring[(r + 1) % ring.size()];
+          if (orient2d(q[a][0], q[a][1], q[b][0], q[b][1], q[d][0], q[d][1]) != orientation) continue;
+          tris.push_back({a, b, d});
+          ring.erase(ring.begin() + static_cast<long>(r));
+          clipped = true;
+        }
+        if (!clipped) break;  // no strictly convex ear: leave the polygon to the caller's fallback
+      }
+      if (ring.size() != 3) {
+        tris.clear();  // fan: may be degenerate, then the intersection check blames it
+        for (int k = 1; k + 1 < n; ++k) tris.push_back({0, k, k + 1});
+      } else {
+        tris.push_back({ring[0], ring[1], ring[2]});
+      }
+      s_.triangulate_facet(g, tris);
+    }
+  }
+
+  MeshStore& s_;
+  const std::vector<BoundaryParam>& p_;
+  const std::vector<char>& flagged_;
+  std::vector<std::vector<VertexId>> corners_;
+  std::map<VertexId, Origin> origin_;
+  std::map<std::pair<Index, Index>, Index> edge_owner_;
+  std::size_t added_ = 0;
+};
+
+}  // namespace
+
+ImprintResult imprint_isolines(MeshStore& store, const std::vector<BoundaryParam>& param) {
+  ImprintResult result;
+  HEXGAP_CHECK(store.facets().size() >= param.size());
+  std::vector<char> flagged(param.size(), 0);
+  std::map<std::pair<Index, Index>, Index> owners;
+  RestartLoop loop;
+  loop.lockable_items = param.size();
+  loop.is_locked = [&](Index f) { return flagged[f] != 0; };
+  loop.lock = [&](Index f) { flagged[f] = 1; };
+  loop.step = [&](MeshStore& s) {
+    Imprinter imp(s, param, flagged);
+    imp.run();
+    owners = imp.edge_owner();
+    result.vertices_added = imp.added();
+  };
+  loop.blame = [&](const MeshStore& s) {
+    std::vector<FacetId> ids;
+    PolySurface t = s.triangle_quad_surface(&ids);
+    std::set<Index> blamed;
+    for (auto [a, b] : intersecting_facet_pairs(t))
+      for (Index f : {a, b}) blamed.insert(s.facet(ids[f]).provenance.input_facet);
+    std::vector<Index> out(blamed.begin(), blamed.end());
+    // A flagged facet is not cut any more: the vertices on its edges come from
+    // the neighbours that own those edges, so blame them too (progress).
+    for (Index f : blamed) {
+      if (!flagged[f]) continue;
+      const auto& corners = s.facet(f).corners;  // the input facet's record, with edge vertices inserted
+      auto has = [&](Index v) { return std::find(corners.begin(), corners.end(), v) != corners.end(); };
+      for (const auto& [edge, owner] : owners)
+        if (has(edge.first) && has(edge.second) && !flagged[owner]) out.push_back(owner);
+    }
+    return out;
+  };
+  result.restarts = run_restart_loop(store, loop);
+  result.flagged_invalid = static_cast<std::size_t>(std::count(flagged.begin(), flagged.end(), 1));
+  return result;
+}
+
+}  // namespace hexgap
