@@ -61,10 +61,10 @@ TEST(Imprint, RandomParameterizationsStayClosedAndIntersectionFree) {
   const int n = 2;
   TetMesh m = box(n);
   std::mt19937 rng(5);
-  for (int trial = 0; trial < 10; ++trial) {
+  for (int trial = 0; trial < 40; ++trial) {
     SCOPED_TRACE(trial);
-    Parameterization p = scaled(m, 1.0 + trial * 0.7);
-    std::normal_distribution<double> noise(0.0, 0.02 * trial);
+    Parameterization p = scaled(m, 1.0 + (trial % 10) * 0.7);
+    std::normal_distribution<double> noise(0.0, 0.02 * (trial % 10) + (trial >= 20 ? 0.3 : 0.0));
     for (auto& c : p.corners)
       for (auto& q : c)
         for (double& x : q) x = std::round(x) == x && trial % 2 ? x : x + noise(rng);
@@ -99,7 +99,7 @@ TEST(Imprint, RotatedIsolinesCrossTrianglesAnywhere) {
   EXPECT_EQ(valid, 2u * 9 * 2);  // the two z faces
   MeshStore store(boundary_of(m));
   ImprintResult r = imprint_isolines(store, rp);
-  EXPECT_GT(r.vertices_added, 20u);
+  EXPECT_GT(r.vertices_added, 20u) << "restarts " << r.restarts.restarts << " flagged " << r.flagged_invalid;
   EXPECT_EQ(store.manifold_problem(), "");
   PolySurface s = store.triangle_quad_surface();
   EXPECT_TRUE(intersecting_facet_pairs(s).empty());

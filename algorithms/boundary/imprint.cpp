@@ -203,7 +203,54 @@ class Imprinter {
     }
   }
 
-  // Ear clipping in each facet's frame: every ear strictly convex (exact orient2d).
+  // Triangles of a convex polygon (collinear corners allowed) in its frame,
+  // none degenerate (exact orient2d): strictly convex ears, smallest first
+  // (they eat the collinear chains before the corners they need); else a fan
+  // from a corner that makes no flat triangle; else any fan (then the
+  // intersection check blames the facet and the loop flags it).
+  static std::vector<std::array<int, 3>> clip_ears(const std::vector<UV>& q, Sign orientation) {
+    const int n = static_cast<int>(q.size());
+    auto convex = [&](int a, int b, int d) { return orient2d(q[a][0], q[a][1], q[b][0], q[b][1], q[d][0], q[d][1]) == orientation; };
+    auto area = [&](int a, int b, int d) {
+      return std::fabs((q[b][0] - q[a][0]) * (q[d][1] - q[a][1]) - (q[d][0] - q[a][0]) * (q[b][1] - q[a][1]));
+    };
+    std::vector<int> ring(n);
+    for (int k = 0; k < n; ++k) ring[k] = k;
+    std::vector<std::array<int, 3>> tris;
+    while (ring.size() > 3) {
+      int best = -1;
+      double best_area = HUGE_VAL;
+      for (std::size_t r = 0; r < ring.size(); ++r) {
+        const int a = ring[(r + ring.size() - 1) % ring.size()], b = ring[r], d = ring[(r + 1) % ring.size()];
+        if (convex(a, b, d) && area(a, b, d) < best_area) {
+          best = static_cast<int>(r);
+          best_area = area(a, b, d);
+        }
+      }
+      if (best < 0) break;
+      const std::size_t r = static_cast<std::size_t>(best);
+      tris.push_back({ring[(r + ring.size() - 1) % ring.size()], ring[r], ring[(r + 1) % ring.size()]});
+      ring.erase(ring.begin() + best);
+    }
+    if (ring.size() == 3 && convex(ring[0], ring[1], ring[2])) {
+      tris.push_back({ring[0], ring[1], ring[2]});
+      return tris;
+    }
+    for (int v = 0; v < n; ++v) {  // a fan from v without a flat triangle
+      std::vector<std::array<int, 3>> fan;
+      bool ok = true;
+      for (int k = 1; k + 1 < n && ok; ++k) {
+        const int a = v, b = (v + k) % n, d = (v + k + 1) % n;
+        ok = convex(a, b, d);
+        fan.push_back({a, b, d});
+      }
+      if (ok) return fan;
+    }
+    std::vector<std::array<int, 3>> fan;
+    for (int k = 1; k + 1 < n; ++k) fan.push_back({0, k, k + 1});
+    return fan;
+  }
+
   void triangulate_all() {
     for (Index g : s_.alive_facets()) {
       const auto c = s_.facet(g).corners;
@@ -212,31 +259,17 @@ class Imprinter {
       const Index f = s_.facet(g).provenance.input_facet;
       const UV u0 = corner_frame(f, 0), u1 = corner_frame(f, 1), u2 = corner_frame(f, 2);
       const Sign orientation = orient2d(u0[0], u0[1], u1[0], u1[1], u2[0], u2[1]);
-      std::vector<int> ring(n);
       std::vector<UV> q(n);
-      for (int k = 0; k < n; ++k) {
-        ring[k] = k;
-        q[k] = frame_of(f, c[k]);
+      for (int k = 0; k < n; ++k) q[k] = frame_of(f, c[k]);
+      std::vector<std::array<int, 3>> tris = clip_ears(q, orientation);
+      if (s_.triangulate_facet(g, tris) == OpRefusal::None) continue;
+      // Refused (an edge it would create exists elsewhere): try every fan; a
+      // polygon left untriangulated is blamed by the check and its facet flagged.
+      for (int v = 0; v < n; ++v) {
+        std::vector<std::array<int, 3>> fan;
+        for (int k = 1; k + 1 < n; ++k) fan.push_back({v, (v + k) % n, (v + k + 1) % n});
+        if (s_.triangulate_facet(g, fan) == OpRefusal::None) break;
       }
-      std::vector<std::array<int, 3>> tris;
-      while (ring.size() > 3) {
-        bool clipped = false;
-        for (std::size_t r = 0; r < ring.size() && !clipped; ++r) {
-          const int a = ring[(r + ring.size() - 1) % ring.size()], b = ring[r], d = ring[(r + 1) % ring.size()];
-          if (orient2d(q[a][0], q[a][1], q[b][0], q[b][1], q[d][0], q[d][1]) != orientation) continue;
-          tris.push_back({a, b, d});
-          ring.erase(ring.begin() + static_cast<long>(r));
-          clipped = true;
-        }
-        if (!clipped) break;  // no strictly convex ear: leave the polygon to the caller's fallback
-      }
-      if (ring.size() != 3) {
-        tris.clear();  // fan: may be degenerate, then the intersection check blames it
-        for (int k = 1; k + 1 < n; ++k) tris.push_back({0, k, k + 1});
-      } else {
-        tris.push_back({ring[0], ring[1], ring[2]});
-      }
-      s_.triangulate_facet(g, tris);
     }
   }
 
@@ -267,11 +300,15 @@ ImprintResult imprint_isolines(MeshStore& store, const std::vector<BoundaryParam
     result.vertices_added = imp.added();
   };
   loop.blame = [&](const MeshStore& s) {
-    std::vector<FacetId> ids;
-    PolySurface t = s.triangle_quad_surface(&ids);
     std::set<Index> blamed;
-    for (auto [a, b] : intersecting_facet_pairs(t))
-      for (Index f : {a, b}) blamed.insert(s.facet(ids[f]).provenance.input_facet);
+    for (FacetId g : s.alive_facets())
+      if (s.facet(g).corners.size() > 4) blamed.insert(s.facet(g).provenance.input_facet);  // left untriangulated
+    if (blamed.empty()) {
+      std::vector<FacetId> ids;
+      PolySurface t = s.triangle_quad_surface(&ids);
+      for (auto [a, b] : intersecting_facet_pairs(t))
+        for (Index f : {a, b}) blamed.insert(s.facet(ids[f]).provenance.input_facet);
+    }
     std::vector<Index> out(blamed.begin(), blamed.end());
     // A flagged facet is not cut any more: the vertices on its edges come from
     // the neighbours that own those edges, so blame them too (progress).
