@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Sections 4-6 on the shared tet models with their PGP parameterizations
+# (shared/data/params) and on the shared surfaces with --param axis: share of
+# volume in hexes, hex quality and time per stage, as a table (Release build).
+#   scripts/bench_pipeline.sh [SHARED_DIR]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+shared="${1:-$root/../shared/data}"
+"$root/scripts/build.sh" Release "$root/build/release" >&2
+hexgap="$root/build/release/tools/hexgap"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+run() {  # run NAME ARGS...
+  local name="$1"; shift
+  "$hexgap" mesh -q "$@" --conforming -o "$tmp/$name.mesh" --report "$tmp/$name.json"
+  "$hexgap" stats -q "$tmp/$name.mesh" --report "$tmp/$name.stats.json"
+  /usr/bin/python3 - "$tmp/$name.json" "$tmp/$name.stats.json" "$name" <<'PY'
+import json, sys
+r, q, name = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), sys.argv[3]
+hexq = q["quality"].get("hex", {})
+stages = {s["name"]: s["seconds"] for s in r["stages"]}
+total = sum(stages.values())
+print(f"{name:28s} hexes {r['counts']['hex']:6d}  tets {r['counts']['tet']:7d}  pyramids {r['counts']['pyramid']:6d}  "
+      f"hex volume {100 * r['hex_volume_share']:5.1f}%  SJ min {hexq.get('scaled_jacobian_min', float('nan')):.2f} "
+      f"median {hexq.get('scaled_jacobian_median', float('nan')):.2f}  time {total:6.2f} s "
+      f"(extract {stages.get('extract hexes (section 4)', 0):.2f}, fill {stages.get('fill the void (TetGen, section 6)', 0):.2f})  "
+      f"peak {r['peak_rss_kib'] // 1024} MiB")
+PY
+}
+for m in octopus_low_tet hand_tet hexme_s07u_notch; do
+  xz -dc "$shared/params/${m}_pgp.mesh.xz" > "$tmp/$m.mesh"
+  xz -dc "$shared/params/${m}_pgp.uvw.txt.xz" > "$tmp/$m.uvw.txt"
+  run "${m}_pgp" "$tmp/$m.mesh" --param "$tmp/$m.uvw.txt"
+done
+for m in fandisk.off bunny.off rockerarm.obj fertility.off bone.obj; do
+  run "${m%.*}_axis" "$shared/models/$m" --param axis --size 3%
+done
