@@ -47,7 +47,16 @@ for ext in ["mesh", "msh", "vtu", "vtk"]:
     if len(m.points) != report["summary"]["vertices"]:
         print(f"FAIL: meshio reads {len(m.points)} points from {ext}")
         sys.exit(1)
+# Another program's binary legacy VTK (meshio, version 5.1) must read back in hexgap.
+m = meshio.read(base + ".mesh")
+meshio.write(base + ".bin.vtk", m, binary=True)
 PYEOF
+  "$HEXGAP" stats -q "$out.bin.vtk" --report "$out.bin.json" || { echo "FAIL: hexgap cannot read meshio's binary VTK"; fail=1; }
+  "$PY" -c "
+import json, sys
+a, b = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert a['cells'] == b['counts'], (a['cells'], b['counts'])
+" "$out.bin.json" "$out.json" || { echo "FAIL: binary VTK counts differ"; fail=1; }
   if command -v gmsh >/dev/null; then
     gmsh -check "$out.msh" > "$dir/gmsh.log" 2>&1 || { echo "FAIL: gmsh cannot load $name.msh"; cat "$dir/gmsh.log"; fail=1; }
     grep -q "Error" "$dir/gmsh.log" && { echo "FAIL: gmsh reports errors on $name.msh"; fail=1; }

@@ -68,7 +68,7 @@ std::vector<Broken> broken_files() {
       {"dup.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n2\n1 0 0 0\n1 1 0 0\n$EndNodes\n", "node 1 is defined twice"},
       // VTK
       {"header.vtk", "hello\n", "not a legacy VTK file"},
-      {"binary.vtk", "# vtk DataFile Version 2.0\nx\nBINARY\n", "binary legacy VTK files are not supported"},
+      {"binary.vtk", "# vtk DataFile Version 2.0\nx\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n\x01\x02", "do not fit in the rest of the file"},
       {"poly.vtk", "# vtk DataFile Version 2.0\nx\nASCII\nDATASET POLYDATA\n", "only DATASET UNSTRUCTURED_GRID"},
       {"count.vtk", "# vtk DataFile Version 2.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\n"
                     "CELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n10\n", "has 3 nodes, expected 4"},

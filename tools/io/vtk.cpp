@@ -1,4 +1,5 @@
-// Legacy VTK (ASCII, DataFile versions 2.0-5.1) UNSTRUCTURED_GRID and VTK XML
+// Legacy VTK (ASCII 2.0-5.1, binary 5.x with OFFSETS/CONNECTIVITY, as meshio
+// and VTK 9 write it) UNSTRUCTURED_GRID and VTK XML
 // .vtu with ASCII data. Cell types 1 vertex, 3 line, 5 triangle, 9 quad,
 // 10 tet, 12 hex, 13 wedge, 14 pyramid. Refs come from the cell array
 // CellEntityIds (gmsh's and HexMe's convention). Wedges are permuted
@@ -7,6 +8,7 @@
 #include <cmath>
 
 #include "kernel/quality.h"
+#include "tools/io/binary.h"
 #include "tools/io/formats.h"
 #include "tools/io/node_order.h"
 #include "tools/io/text_scanner.h"
@@ -113,13 +115,182 @@ std::vector<double> field_on_flat(const CellMesh& m, const CellField& f) {
 
 }  // namespace
 
+namespace {
+
+// Binary legacy VTK: ASCII keyword lines, big-endian arrays right after them.
+class BinaryVtk {
+ public:
+  BinaryVtk(const std::string& path, const std::string& data) : path_(path), data_(data) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw ParseFailure(path_ + ": byte offset " + std::to_string(pos_) + ": " + what);
+  }
+  // Next keyword line (leading white space skipped), split into tokens; false at the end.
+  bool header(std::vector<std::string>& tok) {
+    while (pos_ < data_.size() && std::isspace(static_cast<unsigned char>(data_[pos_]))) ++pos_;
+    if (pos_ >= data_.size()) return false;
+    std::size_t end = data_.find('\n', pos_);
+    if (end == std::string::npos) end = data_.size();
+    std::string line = data_.substr(pos_, std::min<std::size_t>(end - pos_, 256));
+    pos_ = end < data_.size() ? end + 1 : end;
+    tok.clear();
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+      std::size_t j = i;
+      while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
+      if (j > i) tok.push_back(line.substr(i, j - i));
+      i = j;
+    }
+    if (tok.empty()) fail("an empty keyword line");
+    return true;
+  }
+  long long count(const std::string& t, const char* what) const {
+    long long v;
+    if (!parse_integer(t, v) || v < 0 || v > 4000000000LL) fail(std::string("invalid ") + what + " '" + t.substr(0, 40) + "'");
+    return v;
+  }
+  // n values of a VTK type name, as doubles (integers are exact below 2^53).
+  std::vector<double> values(long long n, const std::string& type) {
+    int size = 0;
+    if (type == "float") size = -4;
+    else if (type == "double") size = -8;
+    else if (type == "char" || type == "unsigned_char") size = 1;
+    else if (type == "short" || type == "unsigned_short") size = 2;
+    else if (type == "int" || type == "unsigned_int" || type == "vtktypeint32" || type == "vtktypeuint32") size = 4;
+    else if (type == "long" || type == "unsigned_long" || type == "vtktypeint64" || type == "vtktypeuint64" || type == "vtkIdType") size = 8;
+    else fail("unsupported data type '" + type.substr(0, 40) + "'");
+    const std::size_t bytes = static_cast<std::size_t>(std::abs(size));
+    if (static_cast<unsigned long long>(n) > (data_.size() - pos_) / bytes)
+      fail(std::to_string(n) + " values of type " + type + " do not fit in the rest of the file (truncated?)");
+    std::vector<double> out(static_cast<std::size_t>(n));
+    BinaryCursor c(path_, data_, pos_, true);
+    const bool is_signed = type.find("unsigned") == std::string::npos && type.find("uint") == std::string::npos;
+    for (auto& v : out) {
+      switch (size) {
+        case -4: v = c.read<float>("float"); break;
+        case -8: v = c.read<double>("double"); break;
+        case 1: v = is_signed ? c.read<std::int8_t>("char") : c.read<std::uint8_t>("uchar"); break;
+        case 2: v = is_signed ? c.read<std::int16_t>("short") : c.read<std::uint16_t>("ushort"); break;
+        case 4: v = is_signed ? c.read<std::int32_t>("int") : c.read<std::uint32_t>("uint"); break;
+        default: v = is_signed ? static_cast<double>(c.read<std::int64_t>("long")) : static_cast<double>(c.read<std::uint64_t>("ulong"));
+      }
+    }
+    pos_ = c.offset();
+    return out;
+  }
+  std::vector<long long> integers(long long n, const std::string& type, const char* what) {
+    std::vector<long long> out;
+    out.reserve(static_cast<std::size_t>(n));
+    for (double v : values(n, type)) {
+      if (!(v == std::floor(v)) || std::fabs(v) > 4e18) fail(std::string(what) + " holds a value that is not an integer in range");
+      out.push_back(static_cast<long long>(v));
+    }
+    return out;
+  }
+
+ private:
+  const std::string& path_;
+  const std::string& data_;
+  std::size_t pos_ = 0;
+};
+
+CellMesh read_vtk_legacy_binary(const std::string& path, const std::string& data) {
+  BinaryVtk b(path, data);
+  std::vector<std::string> tok;
+  for (int i = 0; i < 3; ++i)  // "# vtk DataFile...", the title, "BINARY"
+    if (!b.header(tok)) b.fail("truncated header");
+  std::vector<Vec3> points;
+  std::vector<long long> conn, offsets, types, refs;
+  bool have_points = false, have_cells = false;
+  long long cell_data = -1;
+  bool in_cell_data = false;
+  while (b.header(tok)) {
+    const std::string& kw = tok[0];
+    if (kw == "DATASET") {
+      if (tok.size() < 2 || tok[1] != "UNSTRUCTURED_GRID") b.fail("only DATASET UNSTRUCTURED_GRID is supported");
+    } else if (kw == "POINTS" && tok.size() >= 3) {
+      const long long n = b.count(tok[1], "point count");
+      std::vector<double> xyz = b.values(3 * n, tok[2]);
+      points.resize(static_cast<std::size_t>(n));
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        points[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+        if (!is_finite(points[i])) b.fail("point " + std::to_string(i) + " has a coordinate that is not a finite number");
+      }
+      have_points = true;
+    } else if (kw == "CELLS" && tok.size() >= 3) {
+      const long long n = b.count(tok[1], "cell count"), size = b.count(tok[2], "cell list size");
+      std::vector<std::string> sub;
+      // 5.x: OFFSETS type / CONNECTIVITY type; older: counts and ids as int32.
+      if (!b.header(sub)) b.fail("truncated CELLS");
+      if (sub[0] == "OFFSETS" && sub.size() >= 2) {
+        offsets = b.integers(n, sub[1], "OFFSETS");
+        if (!b.header(sub) || sub[0] != "CONNECTIVITY" || sub.size() < 2) b.fail("expected CONNECTIVITY after OFFSETS");
+        conn = b.integers(size, sub[1], "CONNECTIVITY");
+        if (offsets.empty() || offsets.front() != 0 || offsets.back() != size || !std::is_sorted(offsets.begin(), offsets.end()))
+          b.fail("OFFSETS are not a non-decreasing list from 0 to the connectivity size");
+      } else {
+        b.fail("binary CELLS without OFFSETS (VTK files before version 5) are not supported; save as ASCII");
+      }
+      have_cells = true;
+    } else if (kw == "CELL_TYPES" && tok.size() >= 2) {
+      types = b.integers(b.count(tok[1], "cell type count"), "int", "CELL_TYPES");
+    } else if ((kw == "CELL_DATA" || kw == "POINT_DATA") && tok.size() >= 2) {
+      in_cell_data = kw == "CELL_DATA";
+      if (in_cell_data) cell_data = b.count(tok[1], "cell data count");
+      else b.count(tok[1], "point data count");  // point arrays are skipped below by size
+    } else if (kw == "SCALARS" && tok.size() >= 3) {
+      const long long ncomp = tok.size() >= 4 ? b.count(tok[3], "component count") : 1;
+      std::vector<std::string> lut;
+      if (!b.header(lut) || lut[0] != "LOOKUP_TABLE") b.fail("expected LOOKUP_TABLE");
+      const long long n = in_cell_data ? cell_data : static_cast<long long>(points.size());
+      std::vector<double> v = b.values(n * ncomp, tok[2]);
+      if (in_cell_data && tok[1] == "CellEntityIds" && ncomp == 1) {
+        refs.clear();
+        for (double x : v) {
+          if (x != std::floor(x) || std::fabs(x) > 2147483647.0) b.fail("CellEntityIds holds a value that is not an integer");
+          refs.push_back(static_cast<long long>(x));
+        }
+      }
+    } else if (kw == "FIELD" && tok.size() >= 3) {
+      const long long arrays = b.count(tok[2], "array count");
+      for (long long k = 0; k < arrays; ++k) {
+        std::vector<std::string> a;
+        if (!b.header(a) || a.size() < 4) b.fail("malformed FIELD array header");
+        const long long ncomp = b.count(a[1], "component count"), ntup = b.count(a[2], "tuple count");
+        std::vector<double> v = b.values(ncomp * ntup, a[3]);
+        if (in_cell_data && a[0] == "CellEntityIds" && ncomp == 1) {
+          refs.clear();
+          for (double x : v) {
+            if (x != std::floor(x) || std::fabs(x) > 2147483647.0) b.fail("CellEntityIds holds a value that is not an integer");
+            refs.push_back(static_cast<long long>(x));
+          }
+        }
+      }
+    } else if (kw == "METADATA") {
+      b.fail("METADATA blocks are not supported");
+    } else {
+      b.fail("unexpected keyword '" + kw.substr(0, 40) + "' in a binary unstructured grid");
+    }
+  }
+  if (!have_points) throw ParseFailure(path + ": no POINTS section");
+  if (!have_cells) throw ParseFailure(path + ": no CELLS section");
+  if (types.size() + 1 != offsets.size())
+    throw ParseFailure(path + ": CELL_TYPES has " + std::to_string(types.size()) + " entries for " + std::to_string(offsets.size() - 1) + " cells");
+  if (!refs.empty() && refs.size() != types.size())
+    throw ParseFailure(path + ": CellEntityIds has " + std::to_string(refs.size()) + " values for " + std::to_string(types.size()) + " cells");
+  return assemble(std::move(points), conn, offsets, types, refs, [&](const std::string& msg) { throw ParseFailure(path + ": " + msg); });
+}
+
+}  // namespace
+
 CellMesh read_vtk_legacy(const std::string& path, const std::string& text) {
   TextScanner sc(path, text, 0);
   std::vector<std::string_view> tok;
   if (!sc.next_line(tok) || tok.size() < 2 || tok[0] != "#" || tok[1] != "vtk") sc.fail("not a legacy VTK file (missing '# vtk DataFile Version' header)");
   sc.next_line(tok);  // title (may be anything)
   if (!sc.next_line(tok)) sc.fail("missing ASCII/BINARY line");
-  if (tok[0] == "BINARY") sc.fail("binary legacy VTK files are not supported (save as ASCII)");
+  if (tok[0] == "BINARY") return read_vtk_legacy_binary(path, text);
   if (tok[0] != "ASCII") sc.fail("expected ASCII or BINARY, found '" + std::string(tok[0].substr(0, 40)) + "'");
   sc.expect("DATASET");
   if (sc.token("dataset type") != "UNSTRUCTURED_GRID") sc.fail("only DATASET UNSTRUCTURED_GRID is supported");
