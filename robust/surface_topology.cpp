@@ -1,10 +1,10 @@
 #include "robust/surface_topology.h"
 
 #include <algorithm>
-#include <numeric>
 #include <set>
 
 #include "kernel/face_key.h"
+#include "kernel/union_find.h"
 #include "kernel/predicates.h"
 
 namespace hexgap {
@@ -20,15 +20,6 @@ struct HalfEdge {
   }
 };
 
-struct UnionFind {
-  std::vector<Index> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  Index find(Index x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(Index a, Index b) { parent[find(a)] = find(b); }
-};
 
 std::string edge_name(Index a, Index b) {
   return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")";
@@ -49,6 +40,8 @@ SurfaceTopology analyse_surface_topology(const PolySurface& s, std::size_t max_p
   std::vector<HalfEdge> half;
   half.reserve(s.facets.size() * 4);
   std::set<FaceKey> seen_sets;
+  std::set<Index> problem;           // facets named in r.problem_facets
+  std::vector<Index> bad_vertices;   // non-manifold vertices
   for (Index f = 0; f < nf; ++f) {
     const Facet& F = s.facets[f];
     int n = F.size();
@@ -57,11 +50,13 @@ SurfaceTopology analyse_surface_topology(const PolySurface& s, std::size_t max_p
       for (int j = i + 1; j < n; ++j) repeated |= F.v[i] == F.v[j];
     for (int i = 0; i < n; ++i) used[F.v[i]] = 1;
     if (repeated) {
+      problem.insert(f);
       ++r.repeated_vertex_facets;
       note("facet " + std::to_string(f) + " has a repeated vertex");
       continue;
     }
     if (!seen_sets.insert(make_key(F.v, n)).second) {
+      problem.insert(f);
       ++r.duplicated_facets;
       note("facet " + std::to_string(f) + " duplicates an earlier facet on the same vertices");
     }
@@ -73,6 +68,7 @@ SurfaceTopology analyse_surface_topology(const PolySurface& s, std::size_t max_p
         degenerate = collinear3d(s.points[F.v[k]], s.points[F.v[(k + 1) % 4]], s.points[F.v[(k + 2) % 4]]);
     }
     if (degenerate) {
+      problem.insert(f);
       ++r.degenerate_facets;
       note("facet " + std::to_string(f) + " is degenerate (collinear corners)");
     }
@@ -97,6 +93,9 @@ SurfaceTopology analyse_surface_topology(const PolySurface& s, std::size_t max_p
     ++r.edges;
     const std::size_t count = j - i;
     const HalfEdge& e = half[i];
+    const bool bad_edge = count != 2 || half[i].forward == half[i + 1].forward;
+    if (bad_edge)
+      for (std::size_t k = i; k < j; ++k) problem.insert(half[k].facet);
     if (count == 1) {
       ++r.border_edges;
       note(edge_name(e.lo, e.hi) + " of facet " + std::to_string(e.facet) + " is on a border: the surface is not closed");
@@ -128,11 +127,21 @@ SurfaceTopology analyse_surface_topology(const PolySurface& s, std::size_t max_p
       if (root_of_vertex[v] == kNone) root_of_vertex[v] = root;
       else if (root_of_vertex[v] != root && !reported[v]) {
         reported[v] = 1;
+        bad_vertices.push_back(v);
         ++r.nonmanifold_vertices;
         note("vertex " + std::to_string(v) + " is non-manifold (its facets form more than one fan)");
       }
     }
   }
+
+  if (!bad_vertices.empty()) {
+    std::vector<char> bad(s.points.size(), 0);
+    for (Index v : bad_vertices) bad[v] = 1;
+    for (Index f = 0; f < nf; ++f)
+      for (int k = 0; k < s.facets[f].size(); ++k)
+        if (bad[s.facets[f].v[k]]) problem.insert(f);
+  }
+  r.problem_facets.assign(problem.begin(), problem.end());
 
   std::set<Index> roots;
   for (Index f = 0; f < nf; ++f) roots.insert(facet_sets.find(f));

@@ -21,6 +21,9 @@ struct SurfaceTopology {
   std::size_t components = 0;
   long euler_characteristic = 0;        // V - E + F over used vertices
   std::vector<std::string> problems;    // first few, each naming an element
+  // Every facet on a border, non-manifold or misoriented edge, around a
+  // non-manifold vertex, or itself repeated/degenerate/duplicated (sorted).
+  std::vector<Index> problem_facets;
 
   bool closed() const { return border_edges == 0; }
   bool manifold() const { return nonmanifold_edges == 0 && nonmanifold_vertices == 0; }

@@ -24,6 +24,7 @@ TEST(SurfaceTopology, MissingFacetIsABorder) {
   SurfaceTopology t = analyse_surface_topology(s);
   EXPECT_FALSE(t.closed());
   EXPECT_EQ(t.border_edges, 3u);
+  EXPECT_EQ(t.problem_facets.size(), 3u);  // the three neighbours of the hole
   ASSERT_FALSE(t.problems.empty());
   EXPECT_NE(t.problems[0].find("border"), std::string::npos);
 }
@@ -66,6 +67,9 @@ TEST(SurfaceTopology, TwoCubesSharingOneVertexAreNonManifoldAtIt) {
   EXPECT_TRUE(t.closed());
   EXPECT_EQ(t.nonmanifold_edges, 0u);
   EXPECT_EQ(t.nonmanifold_vertices, 1u);
+  // The problem facets: the triangles around the shared vertex, 5 in each cube
+  // (a cube corner lies in 5 of the 12 triangles when every face is split 0-2).
+  EXPECT_EQ(t.problem_facets.size(), 10u);
 }
 
 TEST(SurfaceTopology, RepeatedDuplicatedAndDegenerateFacets) {

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <set>
 #include <unordered_map>
 
@@ -17,6 +16,7 @@
 #include "kernel/hex_jacobian.h"
 #include "kernel/param_predicates.h"
 #include "robust/self_intersection.h"
+#include "robust/surface_topology.h"
 
 namespace hexgap {
 namespace {
@@ -24,15 +24,6 @@ namespace {
 constexpr double kMaxParam = 1 << 26;       // values beyond: the tet is unusable (too distorted)
 constexpr long kMaxPointsPerTet = 4096;      // integer points scanned per tet
 
-struct UnionFind {
-  std::vector<Index> p;
-  explicit UnionFind(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), 0); }
-  Index find(Index x) {
-    while (p[x] != x) x = p[x] = p[p[x]];
-    return x;
-  }
-  void unite(Index a, Index b) { p[find(a)] = find(b); }
-};
 
 bool usable(const std::array<UVW, 4>& c) {
   for (const auto& q : c)
@@ -187,45 +178,6 @@ std::vector<char> touching_boundary(const std::vector<Vec3>& pts, const std::vec
     }
   });
   return touch;
-}
-
-// Facets of a quad surface to blame for non-manifold edges and vertices.
-std::set<Index> nonmanifold_facets(const PolySurface& s) {
-  std::set<Index> blamed;
-  std::map<std::pair<Index, Index>, std::vector<std::pair<Index, bool>>> edges;  // sorted edge -> (facet, forward)
-  for (Index f = 0; f < static_cast<Index>(s.facets.size()); ++f) {
-    const Facet& F = s.facets[f];
-    for (int k = 0; k < F.size(); ++k) {
-      Index a = F.v[k], b = F.v[(k + 1) % F.size()];
-      edges[{std::min(a, b), std::max(a, b)}].push_back({f, a < b});
-    }
-  }
-  UnionFind corners(s.facets.size() * 4);
-  auto corner = [&](Index f, Index v) {
-    const Facet& F = s.facets[f];
-    for (int k = 0; k < F.size(); ++k)
-      if (F.v[k] == v) return 4 * f + k;
-    return Index(0);
-  };
-  for (const auto& [e, list] : edges) {
-    if (list.size() != 2 || list[0].second == list[1].second) {
-      for (auto [f, fw] : list) blamed.insert(f);
-      continue;
-    }
-    for (Index v : {e.first, e.second}) corners.unite(corner(list[0].first, v), corner(list[1].first, v));
-  }
-  std::unordered_map<Index, Index> root;
-  std::unordered_map<Index, std::vector<Index>> around;
-  for (Index f = 0; f < static_cast<Index>(s.facets.size()); ++f) {
-    const Facet& F = s.facets[f];
-    for (int k = 0; k < F.size(); ++k) around[F.v[k]].push_back(f);
-  }
-  for (const auto& [v, fs] : around) {
-    std::set<Index> roots;
-    for (Index f : fs) roots.insert(corners.find(corner(f, v)));
-    if (roots.size() > 1) blamed.insert(fs.begin(), fs.end());
-  }
-  return blamed;
 }
 
 }  // namespace
@@ -395,7 +347,8 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
     HEXGAP_CHECK_MSG(out.rounds <= out.round_bound, "hex conflict rounds exceeded their bound");
     std::vector<Index> owner;
     PolySurface ub = hex_union_boundary(out.points, kept, &owner);
-    std::set<Index> blamed_faces = nonmanifold_facets(ub);
+    const std::vector<Index> nonmanifold = analyse_surface_topology(ub, 0).problem_facets;
+    std::set<Index> blamed_faces(nonmanifold.begin(), nonmanifold.end());
     for (auto [a, b] : intersecting_facet_pairs(ub)) {
       blamed_faces.insert(a);
       blamed_faces.insert(b);
