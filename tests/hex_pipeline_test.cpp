@@ -12,25 +12,14 @@
 namespace hexgap {
 namespace {
 
-// The n x n x n box [0,n]^3 as 6 n^3 tets, and the identity parameterization.
-TetMesh box(int n) {
-  CellMesh c = test::tet_grid(n);
-  for (Vec3& p : c.points) p = double(n) * p;
-  return tet_mesh_from_cells(c);
-}
+using test::box_tets;
 
+// The identity parameterization (optionally scaled and shifted).
 Parameterization identity(const TetMesh& m, double scale = 1.0, Vec3 shift = {}) {
-  Parameterization p;
-  for (const auto& t : m.tets) {
-    std::array<UVW, 4> c;
-    for (int k = 0; k < 4; ++k) {
-      Vec3 q = scale * m.points[t[k]] + shift;
-      c[k] = {q.x, q.y, q.z};
-    }
-    p.corners.push_back(c);
-    p.facet_valid.push_back({1, 1, 1, 1});
-  }
-  return p;
+  return test::parameterization_of(m, [&](Vec3 x) {
+    Vec3 q = scale * x + shift;
+    return UVW{q.x, q.y, q.z};
+  });
 }
 
 // Valid by the validator; the volume invariant (void tets + hexes bounded by
@@ -47,7 +36,7 @@ void expect_valid(const MeshRun& r, double volume) {
 
 TEST(HexPipeline, AxisAlignedBoxGivesEveryInteriorCell) {
   const int n = 5;
-  TetMesh m = box(n);
+  TetMesh m = box_tets(n);
   Parameterization p = identity(m);
   auto r = mesh_tet_mesh(m, "box", MeshOptions{}, &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
@@ -59,7 +48,7 @@ TEST(HexPipeline, AxisAlignedBoxGivesEveryInteriorCell) {
 
 TEST(HexPipeline, ConformingPyramidsRemoveEveryHybridInterface) {
   const int n = 5;
-  TetMesh m = box(n);
+  TetMesh m = box_tets(n);
   Parameterization p = identity(m);
   MeshOptions o;
   o.conforming = true;
@@ -76,7 +65,7 @@ TEST(HexPipeline, ConformingPyramidsRemoveEveryHybridInterface) {
 
 TEST(HexPipeline, HalfCellShiftGivesTheShiftedLattice) {
   const int n = 4;
-  TetMesh m = box(n);
+  TetMesh m = box_tets(n);
   Parameterization p = identity(m, 1.0, {0.5, 0.5, 0.5});  // integer points at half-integers of the box
   auto r = mesh_tet_mesh(m, "box", MeshOptions{}, &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
@@ -87,18 +76,10 @@ TEST(HexPipeline, HalfCellShiftGivesTheShiftedLattice) {
 
 TEST(HexPipeline, RotatedParameterizationGivesValidHexesInside) {
   const int n = 6;
-  TetMesh m = box(n);
-  Parameterization p;
+  TetMesh m = box_tets(n);
   const double a = 0.3, c = std::cos(a), s = std::sin(a);
-  for (const auto& t : m.tets) {
-    std::array<UVW, 4> q;
-    for (int k = 0; k < 4; ++k) {
-      const Vec3& x = m.points[t[k]];
-      q[k] = {c * x.x - s * x.y + 0.1, s * x.x + c * x.y + 0.2, x.z + 0.3};
-    }
-    p.corners.push_back(q);
-    p.facet_valid.push_back({1, 1, 1, 1});
-  }
+  Parameterization p =
+      test::parameterization_of(m, [&](Vec3 x) { return UVW{c * x.x - s * x.y + 0.1, s * x.x + c * x.y + 0.2, x.z + 0.3}; });
   auto r = mesh_tet_mesh(m, "rotated", MeshOptions{}, &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
   EXPECT_GT(r.value().mesh.block(CellType::Hex).size(), 20u);
@@ -107,7 +88,7 @@ TEST(HexPipeline, RotatedParameterizationGivesValidHexesInside) {
 
 TEST(HexPipeline, PerturbedParameterizationsAlwaysGiveValidMeshes) {
   const int n = 4;
-  TetMesh m = box(n);
+  TetMesh m = box_tets(n);
   std::mt19937 rng(3);
   for (int trial = 0; trial < 12; ++trial) {
     SCOPED_TRACE(trial);
@@ -139,7 +120,7 @@ TEST(HexPipeline, ConsistentVertexNoiseKeepsChartsAndStaysValid) {
   // chart stays glued, hexes get distorted, inverted or snapped; the filters
   // and the final validation keep the output valid.
   const int n = 6;
-  TetMesh m = box(n);
+  TetMesh m = box_tets(n);
   std::mt19937 rng(9);
   std::size_t total_hexes = 0;
   for (int trial = 0; trial < 8; ++trial) {
@@ -151,7 +132,7 @@ TEST(HexPipeline, ConsistentVertexNoiseKeepsChartsAndStaysValid) {
       if (trial % 3 == 2) uvw[i] = Vec3{std::round(uvw[i].x), std::round(uvw[i].y), uvw[i].z};  // exact degeneracies
     }
     Parameterization p;
-    for (const auto& t : m.tets) {
+    for (const auto& t : m.tets) {  // per vertex: the same value in every tet
       std::array<UVW, 4> c;
       for (int k = 0; k < 4; ++k) c[k] = {uvw[t[k]].x, uvw[t[k]].y, uvw[t[k]].z};
       p.corners.push_back(c);

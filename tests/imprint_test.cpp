@@ -14,36 +14,18 @@
 namespace hexgap {
 namespace {
 
-TetMesh box(int n) {
-  CellMesh c = test::tet_grid(n);
-  for (Vec3& p : c.points) p = double(n) * p;
-  return tet_mesh_from_cells(c);
-}
-
-PolySurface boundary_of(const TetMesh& m) {
-  PolySurface b;
-  b.points = m.points;
-  for (const auto& t : tet_boundary_triangles(m)) b.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
-  return b;
-}
+using test::box_tets;
+using test::boundary_surface;
 
 Parameterization scaled(const TetMesh& m, double k) {
-  Parameterization p;
-  for (const auto& t : m.tets) {
-    std::array<UVW, 4> c;
-    for (int i = 0; i < 4; ++i)
-      for (int a = 0; a < 3; ++a) c[i][a] = k * m.points[t[i]][a];
-    p.corners.push_back(c);
-    p.facet_valid.push_back({1, 1, 1, 1});
-  }
-  return p;
+  return test::parameterization_of(m, [k](Vec3 x) { return UVW{k * x.x, k * x.y, k * x.z}; });
 }
 
 TEST(Imprint, FinerGridOnABoxIsImprintedExactlyOnItsFaces) {
   const int n = 2;
-  TetMesh m = box(n);
+  TetMesh m = box_tets(n);
   auto rp = restrict_to_boundary(m, scaled(m, 2.0));  // isolines every 0.5
-  MeshStore store(boundary_of(m));
+  MeshStore store(boundary_surface(m));
   ImprintResult r = imprint_isolines(store, rp);
   EXPECT_EQ(r.restarts.restarts, 0u);
   EXPECT_EQ(store.manifold_problem(), "");
@@ -59,7 +41,7 @@ TEST(Imprint, FinerGridOnABoxIsImprintedExactlyOnItsFaces) {
 
 TEST(Imprint, RandomParameterizationsStayClosedAndIntersectionFree) {
   const int n = 2;
-  TetMesh m = box(n);
+  TetMesh m = box_tets(n);
   std::mt19937 rng(5);
   for (int trial = 0; trial < 40; ++trial) {
     SCOPED_TRACE(trial);
@@ -69,7 +51,7 @@ TEST(Imprint, RandomParameterizationsStayClosedAndIntersectionFree) {
       for (auto& q : c)
         for (double& x : q) x = std::round(x) == x && trial % 2 ? x : x + noise(rng);
     auto rp = restrict_to_boundary(m, p);
-    MeshStore store(boundary_of(m));
+    MeshStore store(boundary_surface(m));
     ImprintResult r = imprint_isolines(store, rp);
     EXPECT_LE(r.restarts.restarts, r.restarts.bound);
     EXPECT_EQ(store.manifold_problem(), "");
@@ -81,23 +63,16 @@ TEST(Imprint, RandomParameterizationsStayClosedAndIntersectionFree) {
 
 TEST(Imprint, RotatedIsolinesCrossTrianglesAnywhere) {
   const int n = 3;
-  TetMesh m = box(n);
-  Parameterization p;
+  TetMesh m = box_tets(n);
   const double a = 0.4, c = std::cos(a), sn = std::sin(a);
-  for (const auto& t : m.tets) {
-    std::array<UVW, 4> q;
-    for (int k = 0; k < 4; ++k) {
-      const Vec3& x = m.points[t[k]];
-      q[k] = {1.7 * (c * x.x - sn * x.y) + 0.1, 1.7 * (sn * x.x + c * x.y) + 0.3, x.z};  // w integer on z faces
-    }
-    p.corners.push_back(q);
-    p.facet_valid.push_back({1, 1, 1, 1});
-  }
+  Parameterization p = test::parameterization_of(m, [&](Vec3 x) {  // w integer on z faces
+    return UVW{1.7 * (c * x.x - sn * x.y) + 0.1, 1.7 * (sn * x.x + c * x.y) + 0.3, x.z};
+  });
   auto rp = restrict_to_boundary(m, p);
   std::size_t valid = 0;
   for (const auto& b : rp) valid += b.valid;
   EXPECT_EQ(valid, 2u * 9 * 2);  // the two z faces
-  MeshStore store(boundary_of(m));
+  MeshStore store(boundary_surface(m));
   ImprintResult r = imprint_isolines(store, rp);
   EXPECT_GT(r.vertices_added, 20u) << "restarts " << r.restarts.restarts << " flagged " << r.flagged_invalid;
   EXPECT_EQ(store.manifold_problem(), "");

@@ -9,26 +9,15 @@
 namespace hexgap {
 namespace {
 
-TetMesh box(int n) {
-  CellMesh c = test::tet_grid(n);
-  for (Vec3& p : c.points) p = double(n) * p;
-  return tet_mesh_from_cells(c);
-}
+using test::box_tets;
 
+// u, v, w = f(x, 0), f(x, 1), f(x, 2).
 Parameterization affine(const TetMesh& m, double (*f)(Vec3, int)) {
-  Parameterization p;
-  for (const auto& t : m.tets) {
-    std::array<UVW, 4> c;
-    for (int k = 0; k < 4; ++k)
-      for (int a = 0; a < 3; ++a) c[k][a] = f(m.points[t[k]], a);
-    p.corners.push_back(c);
-    p.facet_valid.push_back({1, 1, 1, 1});
-  }
-  return p;
+  return test::parameterization_of(m, [f](Vec3 x) { return UVW{f(x, 0), f(x, 1), f(x, 2)}; });
 }
 
 TEST(Restrict, IdentityOnABoxMakesEveryBoundaryTriangleValid) {
-  TetMesh m = box(3);
+  TetMesh m = box_tets(3);
   auto r = restrict_to_boundary(m, affine(m, [](Vec3 x, int a) { return x[a]; }));
   ASSERT_EQ(r.size(), 6u * 9 * 2);
   for (const auto& b : r) {
@@ -48,7 +37,7 @@ TEST(Restrict, IdentityOnABoxMakesEveryBoundaryTriangleValid) {
 }
 
 TEST(Restrict, NonIntegerOrNonConstantLevelsAreInvalid) {
-  TetMesh m = box(2);
+  TetMesh m = box_tets(2);
   auto half = restrict_to_boundary(m, affine(m, [](Vec3 x, int a) { return x[a] + 0.5; }));
   for (const auto& b : half) EXPECT_FALSE(b.valid);
   auto rotated = restrict_to_boundary(m, affine(m, [](Vec3 x, int a) {
@@ -60,7 +49,7 @@ TEST(Restrict, NonIntegerOrNonConstantLevelsAreInvalid) {
 }
 
 TEST(Restrict, SnappingWithinTheTolerance) {
-  TetMesh m = box(1);
+  TetMesh m = box_tets(1);
   auto close = restrict_to_boundary(m, affine(m, [](Vec3 x, int a) { return x[a] + 1e-12; }));
   for (const auto& b : close) EXPECT_TRUE(b.valid);
   auto far = restrict_to_boundary(m, affine(m, [](Vec3 x, int a) { return x[a] + 1e-8; }));
@@ -68,7 +57,7 @@ TEST(Restrict, SnappingWithinTheTolerance) {
 }
 
 TEST(Restrict, FlagsAndNonFiniteValuesMakeTrianglesInvalid) {
-  TetMesh m = box(1);
+  TetMesh m = box_tets(1);
   Parameterization p = affine(m, [](Vec3 x, int a) { return x[a]; });
   for (auto& f : p.facet_valid) f = {0, 0, 0, 0};
   for (const auto& b : restrict_to_boundary(m, p)) EXPECT_FALSE(b.valid);

@@ -91,6 +91,30 @@ CellMesh tet_grid(int n) {
   return m;
 }
 
+TetMesh box_tets(int n) {
+  CellMesh c = tet_grid(n);
+  for (Vec3& p : c.points) p = double(n) * p;
+  return tet_mesh_from_cells(c);
+}
+
+PolySurface boundary_surface(const TetMesh& m) {
+  PolySurface b;
+  b.points = m.points;
+  for (const auto& t : tet_boundary_triangles(m)) b.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
+  return b;
+}
+
+Parameterization parameterization_of(const TetMesh& m, const std::function<UVW(Vec3)>& f) {
+  Parameterization p;
+  for (const auto& t : m.tets) {
+    std::array<UVW, 4> c;
+    for (int k = 0; k < 4; ++k) c[k] = f(m.points[t[k]]);
+    p.corners.push_back(c);
+    p.facet_valid.push_back({1, 1, 1, 1});
+  }
+  return p;
+}
+
 PolySurface perturbed(PolySurface s, unsigned seed, int moves, double amount) {
   std::mt19937 rng(seed);
   BoundingBox box;

@@ -2,9 +2,12 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <string>
 
 #include "kernel/cell_mesh.h"
+#include "kernel/parameterization.h"
+#include "kernel/tet_mesh.h"
 #include "kernel/surface.h"
 
 namespace hexgap::test {
@@ -32,6 +35,14 @@ PolySurface unit_cube_quads();
 CellMesh hex_grid(int n);
 // The same cube split into 6 tets per hex (conforming, positive).
 CellMesh tet_grid(int n);
+
+// The box [0,n]^3 as 6 n^3 positive tets (tet_grid scaled by n).
+TetMesh box_tets(int n);
+// The boundary of a tet mesh as a triangle surface (all mesh points kept).
+PolySurface boundary_surface(const TetMesh& m);
+// The parameterization u,v,w = f(x) at every tet corner (the same in every
+// tet: identity transitions), every facet valid.
+Parameterization parameterization_of(const TetMesh& m, const std::function<UVW(Vec3)>& f);
 
 // Moves `moves` random vertices by Gaussian amounts (sigma = amount x the
 // bounding-box diagonal): same topology, usually many self-intersections.
