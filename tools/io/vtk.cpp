@@ -31,6 +31,9 @@ int vtk_node_count(int type) {
   }
 }
 
+// A CellEntityIds value: an integer that fits a ref (int).
+bool is_entity_id(double v) { return v == std::floor(v) && std::fabs(v) <= 2147483647.0; }
+
 int vtk_type_of(CellType t) { return t == CellType::Tet ? 10 : t == CellType::Pyramid ? 14 : t == CellType::Prism ? 13 : 12; }
 
 // Builds the CellMesh from flat cell arrays; `fail` names the element at fault.
@@ -205,6 +208,13 @@ CellMesh read_vtk_legacy_binary(const std::string& path, const std::string& data
   bool have_points = false, have_cells = false;
   long long cell_data = -1;
   bool in_cell_data = false;
+  auto take_ids = [&](const std::vector<double>& v) {
+    refs.clear();
+    for (double x : v) {
+      if (!is_entity_id(x)) b.fail("CellEntityIds holds a value that is not an integer");
+      refs.push_back(static_cast<long long>(x));
+    }
+  };
   while (b.header(tok)) {
     const std::string& kw = tok[0];
     if (kw == "DATASET") {
@@ -245,13 +255,7 @@ CellMesh read_vtk_legacy_binary(const std::string& path, const std::string& data
       if (!b.header(lut) || lut[0] != "LOOKUP_TABLE") b.fail("expected LOOKUP_TABLE");
       const long long n = in_cell_data ? cell_data : static_cast<long long>(points.size());
       std::vector<double> v = b.values(n * ncomp, tok[2]);
-      if (in_cell_data && tok[1] == "CellEntityIds" && ncomp == 1) {
-        refs.clear();
-        for (double x : v) {
-          if (x != std::floor(x) || std::fabs(x) > 2147483647.0) b.fail("CellEntityIds holds a value that is not an integer");
-          refs.push_back(static_cast<long long>(x));
-        }
-      }
+      if (in_cell_data && tok[1] == "CellEntityIds" && ncomp == 1) take_ids(v);
     } else if (kw == "FIELD" && tok.size() >= 3) {
       const long long arrays = b.count(tok[2], "array count");
       for (long long k = 0; k < arrays; ++k) {
@@ -259,13 +263,7 @@ CellMesh read_vtk_legacy_binary(const std::string& path, const std::string& data
         if (!b.header(a) || a.size() < 4) b.fail("malformed FIELD array header");
         const long long ncomp = b.count(a[1], "component count"), ntup = b.count(a[2], "tuple count");
         std::vector<double> v = b.values(ncomp * ntup, a[3]);
-        if (in_cell_data && a[0] == "CellEntityIds" && ncomp == 1) {
-          refs.clear();
-          for (double x : v) {
-            if (x != std::floor(x) || std::fabs(x) > 2147483647.0) b.fail("CellEntityIds holds a value that is not an integer");
-            refs.push_back(static_cast<long long>(x));
-          }
-        }
+        if (in_cell_data && a[0] == "CellEntityIds" && ncomp == 1) take_ids(v);
       }
     } else if (kw == "METADATA") {
       b.fail("METADATA blocks are not supported");
@@ -369,7 +367,7 @@ CellMesh read_vtk_legacy(const std::string& path, const std::string& text) {
           for (long long i = 0; i < n * ncomp; ++i) {
             double v = sc.real("data value");
             if (ids) {
-              if (v != std::floor(v) || std::fabs(v) > 2147483647.0) sc.fail("CellEntityIds value " + std::to_string(v) + " is not an integer");
+              if (!is_entity_id(v)) sc.fail("CellEntityIds value " + std::to_string(v) + " is not an integer");
               refs[static_cast<std::size_t>(i)] = static_cast<long long>(v);
             }
           }
@@ -387,7 +385,7 @@ CellMesh read_vtk_legacy(const std::string& path, const std::string& text) {
             for (long long i = 0; i < ncomp * ntup; ++i) {
               double v = sc.real("data value");
               if (!ids) continue;
-              if (v != std::floor(v) || std::fabs(v) > 2147483647.0) sc.fail("CellEntityIds value " + std::to_string(v) + " is not an integer");
+              if (!is_entity_id(v)) sc.fail("CellEntityIds value " + std::to_string(v) + " is not an integer");
               refs[static_cast<std::size_t>(i)] = static_cast<long long>(v);
             }
           }
