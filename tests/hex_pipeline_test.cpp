@@ -63,6 +63,27 @@ TEST(HexPipeline, ConformingPyramidsRemoveEveryHybridInterface) {
   EXPECT_NEAR(strict.total_volume, n * n * n, 1e-9 * n * n * n);  // planar quads: no warp
 }
 
+TEST(HexPipeline, FlippedInputKeepsItsParameterizationAndNotes) {
+  // An all-negative input is flipped by the check; its parameterization must
+  // follow the swapped corners (same hexes as the positive input), and the
+  // notes saying so must survive the hex stages.
+  const int n = 5;
+  TetMesh m = box_tets(n);
+  for (auto& t : m.tets) std::swap(t[2], t[3]);
+  Parameterization p = identity(m);
+  auto r = mesh_tet_mesh(m, "flipped", MeshOptions{}, &p, nullptr);
+  ASSERT_TRUE(r.ok()) << r.error_message();
+  EXPECT_EQ(r.value().mesh.block(CellType::Hex).size(), 27u);
+  expect_valid(r.value(), n * n * n);
+  bool flipped = false, reordered = false;
+  for (const auto& note : r.value().notes) {
+    flipped = flipped || note.find("all were flipped") != std::string::npos;
+    reordered = reordered || note.find("re-ordered") != std::string::npos;
+  }
+  EXPECT_TRUE(flipped);
+  EXPECT_TRUE(reordered);
+}
+
 TEST(HexPipeline, HalfCellShiftGivesTheShiftedLattice) {
   const int n = 4;
   TetMesh m = box_tets(n);

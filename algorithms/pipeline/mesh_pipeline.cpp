@@ -115,12 +115,16 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
   clock.finish("validate");
 }
 
+// The guaranteed output: the checked tet mesh. The hex stages replace it only
+// with a mesh that passed their own validation.
 void finish_baseline(MeshRun& run, const TetMesh& tets) {
   run.mesh = cell_mesh_from_tets(tets, true);
   run.output_volume = tet_mesh_volume(tets);
-  run.notes.push_back("hex extraction (paper sections 3-6) is not implemented yet: the output is the guaranteed "
-                      "tetrahedral baseline, 0% of the volume in hexes");
 }
+
+const char* kNoParameterization =
+    "no parameterization (--param FILE for a tet mesh, or --param axis): the output is the guaranteed tetrahedral "
+    "baseline, 0% of the volume in hexes";
 
 }  // namespace
 
@@ -154,11 +158,12 @@ Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, con
     const double h = options.hex_size > 0 ? options.hex_size : box.diagonal() / 20.0;  // the surface's box
     run.hex_size_used = h;
     run.parameterization_used = true;
-    run.notes.pop_back();  // the baseline note; the hex stages decide
     run.notes.push_back("parameterization: axis-aligned, hex edge " + std::to_string(h) +
                         " (analytic; the frame-field parameterization is not implemented yet)");
     Parameterization p = axis_aligned_parameterization(tets, h);
     hex_dominant(run, tets, p, options, clock);
+  } else {
+    run.notes.push_back(kNoParameterization);
   }
   clock.finish("assemble");
   return run;
@@ -166,11 +171,9 @@ Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, con
 
 Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const MeshOptions& options,
                               const Parameterization* param, const ProgressFn& progress) {
-  (void)options;
   MeshRun run;
   StageClock clock(run, progress);
   clock.start();
-  const std::size_t points_before = tets.points.size();
   auto check = check_and_normalise_tet_mesh(tets, source);
   if (!check) return check.error();
   for (const auto& w : check.value().warnings) run.notes.push_back(source + ": " + w);
@@ -181,11 +184,22 @@ Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const Mes
     if (param->size() != tets.tets.size())
       return Error{"the parameterization has " + std::to_string(param->size()) + " tets, the mesh " +
                    std::to_string(tets.tets.size())};
-    if (check.value().reoriented || tets.points.size() != points_before)
-      run.notes.push_back("the mesh was normalised (re-oriented or compacted): the parameterization still refers to tets by index");
     run.parameterization_used = true;
-    run.notes.pop_back();  // the baseline note; the hex stages decide below
-    hex_dominant(run, tets, *param, options, clock);
+    if (check.value().reoriented) {
+      // The check flipped every tet by swapping its corners 2 and 3: the
+      // parameterization follows (corner k and the facet opposite it).
+      Parameterization flipped = *param;
+      for (std::size_t t = 0; t < flipped.size(); ++t) {
+        std::swap(flipped.corners[t][2], flipped.corners[t][3]);
+        std::swap(flipped.facet_valid[t][2], flipped.facet_valid[t][3]);
+      }
+      run.notes.push_back("the parameterization's corners were re-ordered with the flipped tets");
+      hex_dominant(run, tets, flipped, options, clock);
+    } else {
+      hex_dominant(run, tets, *param, options, clock);
+    }
+  } else {
+    run.notes.push_back(kNoParameterization);
   }
   clock.finish("assemble");
   return run;
