@@ -6,12 +6,13 @@ add_executable(hexgap
   cli/cmd_stats.cpp
   cli/cmd_surface_check.cpp
   cli/report.cpp
+  cli/run_command.cpp
 )
 target_link_libraries(hexgap PRIVATE hexgap_algorithms hexgap_robust hexgap_io hexgap_kernel
   CLI11::CLI11 nlohmann_json::nlohmann_json hexgap_warnings)
 target_compile_definitions(hexgap PRIVATE HEXGAP_VERSION="${PROJECT_VERSION}")
 # The validator alone: kernel + robust + io, never the algorithms it judges.
-add_executable(hexgap-validate cli/validate_main.cpp cli/cmd_validate.cpp cli/report.cpp)
+add_executable(hexgap-validate cli/validate_main.cpp cli/cmd_validate.cpp cli/report.cpp cli/run_command.cpp)
 target_link_libraries(hexgap-validate PRIVATE hexgap_robust hexgap_io hexgap_kernel
   CLI11::CLI11 nlohmann_json::nlohmann_json hexgap_warnings)
 

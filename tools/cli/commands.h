@@ -1,6 +1,7 @@
 // Subcommands of the hexgap program. Each returns the process exit code:
 //   0 success / valid, 1 internal failure, 2 bad input or arguments, 3 invalid.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,9 @@ void add_surface_check_command(CLI::App& app, GlobalOptions& g, std::function<in
 
 // Prints "hexgap: error: <message>" on stderr and returns kBadInput.
 int bad_input(const std::string& message);
+
+// Runs the chosen subcommand; exceptions stop here and become exit code 1
+// (tier 3 of the error model), printed under `program`.
+int run_command(const std::function<int()>& run, const char* program);
 
 }  // namespace hexgap::cli

@@ -2,7 +2,6 @@
 // become exit codes (tier 3 of the error model).
 #include <iostream>
 
-#include "kernel/check.h"
 #include "tools/cli/commands.h"
 
 #ifndef HEXGAP_VERSION
@@ -49,16 +48,5 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return bad_input(std::string(e.what()) + " (see hexgap --help)");
   }
-  try {
-    return run ? run() : kBadInput;
-  } catch (const hexgap::InternalError& e) {
-    std::cerr << "hexgap: " << e.what() << "\n";
-    return kInternal;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "hexgap: internal error: out of memory\n";
-    return kInternal;
-  } catch (const std::exception& e) {
-    std::cerr << "hexgap: internal error: " << e.what() << "\n";
-    return kInternal;
-  }
+  return run_command(run, "hexgap");
 }

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <iostream>
 
-#include "kernel/check.h"
 #include "tools/cli/commands.h"
 
 namespace hexgap::cli {
@@ -32,13 +31,5 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return bad_input(std::string(e.what()) + " (see hexgap-validate --help)");
   }
-  try {
-    return run ? run() : kBadInput;
-  } catch (const hexgap::InternalError& e) {
-    std::cerr << "hexgap-validate: " << e.what() << "\n";
-    return kInternal;
-  } catch (const std::exception& e) {
-    std::cerr << "hexgap-validate: internal error: " << e.what() << "\n";
-    return kInternal;
-  }
+  return run_command(run, "hexgap-validate");
 }
