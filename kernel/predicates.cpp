@@ -20,7 +20,7 @@ struct AtomicCounter {
     degenerate = 0;
   }
 };
-AtomicCounter g_orient3d, g_orient2d, g_collinear3d;
+AtomicCounter g_orient3d, g_orient2d, g_collinear3d, g_coplanar;
 std::atomic<std::uint64_t> g_filter[4];
 
 Sign to_sign(CGAL::Orientation o) {
@@ -60,6 +60,16 @@ bool collinear3d(Vec3 a, Vec3 b, Vec3 c) {
   return result;
 }
 
+Sign coplanar_orientation(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+  HEXGAP_CHECK(is_finite(a) && is_finite(b) && is_finite(c) && is_finite(d));
+  const auto A = cgal::to_cgal(a), B = cgal::to_cgal(b), C = cgal::to_cgal(c), D = cgal::to_cgal(d);
+  HEXGAP_CHECK_MSG(!CGAL::collinear(A, B, C) && CGAL::orientation(A, B, C, D) == CGAL::COPLANAR,
+                   "coplanar_orientation needs a non-collinear a, b, c and a coplanar d");
+  Sign s = to_sign(CGAL::coplanar_orientation(A, B, C, D));
+  g_coplanar.count(s == Sign::Zero);
+  return s;
+}
+
 int compare_lexicographic(Vec3 a, Vec3 b) {
   for (int i = 0; i < 3; ++i) {
     if (a[i] < b[i]) return -1;
@@ -71,7 +81,7 @@ int compare_lexicographic(Vec3 a, Vec3 b) {
 void note_filter_failure(FilterSite site) { g_filter[static_cast<int>(site)].fetch_add(1, std::memory_order_relaxed); }
 
 PredicateStats predicate_stats() {
-  PredicateStats s{g_orient3d.read(), g_orient2d.read(), g_collinear3d.read()};
+  PredicateStats s{g_orient3d.read(), g_orient2d.read(), g_collinear3d.read(), g_coplanar.read()};
   s.filter_failures_det3 = g_filter[0].load();
   s.filter_failures_points_within = g_filter[1].load();
   s.filter_failures_volume_sign = g_filter[2].load();
@@ -83,6 +93,7 @@ void reset_predicate_stats() {
   g_orient3d.reset();
   g_orient2d.reset();
   g_collinear3d.reset();
+  g_coplanar.reset();
   for (auto& f : g_filter) f = 0;
 }
 

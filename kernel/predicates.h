@@ -20,9 +20,14 @@ Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d);
 // sign of det(b-a, c-a) in 2D: Positive when a,b,c turn counter-clockwise.
 Sign orient2d(double ax, double ay, double bx, double by, double cx, double cy);
 
-// Orientation of three coplanar points projected on the plane they span
-// (CGAL::coplanar_orientation with a reference point): exact.
+// a, b, c collinear: exact.
 bool collinear3d(Vec3 a, Vec3 b, Vec3 c);
+
+// For coplanar a, b, c, d with a, b, c not collinear: Positive when d and c
+// lie on the same side of line ab in their plane, Negative on opposite
+// sides, Zero when d is on the line (CGAL::coplanar_orientation): exact.
+// Precondition violations are invariant failures.
+Sign coplanar_orientation(Vec3 a, Vec3 b, Vec3 c, Vec3 d);
 
 // Lexicographic comparison of (x, y, z): exact (plain double comparison is exact).
 int compare_lexicographic(Vec3 a, Vec3 b);
@@ -33,7 +38,7 @@ struct PredicateCounter {
   std::uint64_t degenerate = 0;  // result was Zero / collinear
 };
 struct PredicateStats {
-  PredicateCounter orient3d, orient2d, collinear3d;
+  PredicateCounter orient3d, orient2d, collinear3d, coplanar_orientation;
   // Interval filters of hexgap's own exact predicates that could not decide
   // and fell back to rationals (CGAL's own filters are not instrumented).
   std::uint64_t filter_failures_det3 = 0, filter_failures_points_within = 0, filter_failures_volume_sign = 0,

@@ -47,6 +47,17 @@ TEST(Predicates, Orient2dAndCollinear) {
   EXPECT_EQ(compare_lexicographic({1, 2, 3}, {1, 2, 3}), 0);
 }
 
+TEST(Predicates, CoplanarOrientationInATiltedPlane) {
+  // Points on the plane z = x + y (exact), far from the origin.
+  const double big = 1e12;
+  auto P = [big](double x, double y) { return Vec3{big + x, big + y, 2 * big + x + y}; };
+  EXPECT_EQ(coplanar_orientation(P(0, 0), P(1, 0), P(0, 1), P(3, 5)), Sign::Positive);
+  EXPECT_EQ(coplanar_orientation(P(0, 0), P(1, 0), P(0, 1), P(3, -5)), Sign::Negative);
+  EXPECT_EQ(coplanar_orientation(P(0, 0), P(1, 0), P(0, 1), P(7, 0)), Sign::Zero);
+  EXPECT_THROW(coplanar_orientation(P(0, 0), P(1, 0), P(2, 0), P(0, 1)), InternalError);  // collinear a, b, c
+  EXPECT_THROW(coplanar_orientation(P(0, 0), P(1, 0), P(0, 1), Vec3{0, 0, 1}), InternalError);  // d off the plane z = x + y
+}
+
 TEST(Predicates, CountersCountCallsAndDegenerateOutcomes) {
   reset_predicate_stats();
   orient3d({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1});
