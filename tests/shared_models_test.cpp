@@ -17,6 +17,7 @@
 #include "kernel/predicates.h"
 #include "robust/self_intersection.h"
 #include "robust/surface_checks.h"
+#include "robust/surface_topology.h"
 #include "robust/reference/cgal_self_intersections.h"
 #include "robust/tet_mesh_checks.h"
 #include "tests/test_util.h"
@@ -94,18 +95,42 @@ TEST(SharedModels, EveryTetMeshIsReadWithTagsAndChecked) {
   }
 }
 
-TEST(SelfIntersection, SharedModelsAgreeWithCgal) {
+// Every shared model: surfaces as given, tet meshes by their boundary, intact
+// and with random vertex moves; hexgap's pairs equal CGAL's exactly. CGAL's
+// Surface_mesh needs a manifold surface: a model whose boundary is not one
+// (the cracked defect file) is compared with the brute force instead.
+TEST(SelfIntersection, EverySharedModelAgreesWithCgal) {
   HEXGAP_SHARED_MODELS_OR_SKIP(dir);
-  for (const char* name : {"bunny.off", "fandisk.off", "rockerarm.obj", "joint.obj", "screwdriver.off", "double_torus.obj"}) {
-    SCOPED_TRACE(name);
-    auto r = io::read_surface(dir + "/" + name);
-    ASSERT_TRUE(r.ok()) << r.error_message();
-    EXPECT_TRUE(intersecting_facet_pairs(r.value()).empty());
-    for (unsigned seed = 1; seed <= 2; ++seed) {
-      PolySurface s = test::perturbed(r.value(), seed, 200, 0.01);
-      EXPECT_EQ(test::pairs_only(intersecting_facet_pairs(s)), reference::cgal_intersecting_facet_pairs(s)) << seed;
+  std::size_t models = 0, intersecting = 0;
+  for (bool surfaces : {true, false})
+    for (const std::string& name : models_with(dir, surfaces)) {
+      SCOPED_TRACE(name);
+      PolySurface base;
+      if (surfaces) {
+        auto r = io::read_surface(dir + "/" + name);
+        ASSERT_TRUE(r.ok()) << r.error_message();
+        base = std::move(r).value();
+      } else {
+        auto r = io::read_tet_mesh(dir + "/" + name);
+        ASSERT_TRUE(r.ok()) << r.error_message();
+        base = test::boundary_surface(r.value());
+      }
+      ++models;
+      if (!analyse_surface_topology(base, 0).manifold()) {
+        EXPECT_EQ(name.rfind("defect_", 0), 0u) << "only the defect file is expected to be non-manifold";
+        EXPECT_EQ(intersecting_facet_pairs(base), intersecting_facet_pairs_brute_force(base));
+        continue;
+      }
+      EXPECT_EQ(test::pairs_only(intersecting_facet_pairs(base)), reference::cgal_intersecting_facet_pairs(base));
+      for (unsigned seed = 1; seed <= 2; ++seed) {
+        PolySurface s = test::perturbed(base, seed, 200, 0.01);
+        auto ours = test::pairs_only(intersecting_facet_pairs(s));
+        EXPECT_EQ(ours, reference::cgal_intersecting_facet_pairs(s)) << seed;
+        intersecting += ours.size();
+      }
     }
-  }
+  EXPECT_GE(models, 25u);
+  EXPECT_GT(intersecting, 1000u);  // the moves really create intersections
 }
 
 // The real, imperfect PGP parameterizations of shared/data/params: every
