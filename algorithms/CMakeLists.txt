@@ -3,9 +3,12 @@ add_library(hexgap_algorithms STATIC
   models/builtin_part.cpp
   boundary/restrict.cpp
   boundary/imprint.cpp
+  boundary/paint_charts.cpp
+  boundary/simplify.cpp
   hexes/extract_hexes.cpp
   parameterization/axis_aligned.cpp
   void/void_boundary.cpp
+  void/void_surface.cpp
   fill/tetgen_fill.cpp
   fill/pyramids.cpp
   tetrahedralize/tetgen_contained.cpp

@@ -11,6 +11,7 @@
 #include "fuzz/fuzz_target.h"
 #include "kernel/cell_mesh.h"
 #include "robust/cell_mesh_checks.h"
+#include "robust/hausdorff.h"
 
 namespace {
 hexgap::TetMesh cube_tets() {
@@ -82,8 +83,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   vo.allow_hybrid = true;  // hex quads against two void triangles are the documented interface
   CellMeshValidation v = validate_cell_mesh(run.value().mesh, vo);
   FUZZ_REQUIRE(v.valid());
-  FUZZ_REQUIRE(std::fabs(run.value().output_volume - 64.0) <= 1e-9 * 64);  // void tets + hexes as polyhedra
-  FUZZ_REQUIRE(std::fabs(v.total_volume - 64.0) <= run.value().interface_warp_volume + 1e-9 * 64);
+  const MeshRun& r = run.value();
+  // The cells fill the output's boundary (void tets + hexes as polyhedra) ...
+  FUZZ_REQUIRE(std::fabs(r.output_volume - r.boundary_volume) <= 1e-9 * 64);
+  FUZZ_REQUIRE(std::fabs(v.total_volume - r.boundary_volume) <= r.interface_warp_volume + 1e-9 * 64);
+  // ... which is the input's boundary, or proven within the Hausdorff bound of it.
+  if (r.boundary_stats.used) {
+    PolySurface input;
+    input.points = mesh.points;
+    for (const auto& t : tet_boundary_triangles(mesh)) input.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
+    FUZZ_REQUIRE(certify_hausdorff(v.boundary, input, r.hausdorff_used).certified);
+    FUZZ_REQUIRE(std::fabs(r.boundary_volume - 64.0) <= 96 * r.hausdorff_used + 1e-9 * 64);  // area x eps
+    FUZZ_REQUIRE(r.boundary_stats.simplify_restarts <= r.boundary_stats.simplify_bound);
+    FUZZ_REQUIRE(r.boundary_stats.imprint_restarts <= r.boundary_stats.imprint_bound);
+  } else {
+    FUZZ_REQUIRE(std::fabs(r.boundary_volume - 64.0) <= 1e-9 * 64);
+  }
   FUZZ_REQUIRE(run.value().hex_stats.rounds <= run.value().hex_stats.round_bound);
   return 0;
 }

@@ -19,16 +19,27 @@ std::size_t PolySurface::triangle_count() const {
 
 std::size_t PolySurface::quad_count() const { return facets.size() - triangle_count(); }
 
+std::array<std::array<Index, 3>, 2> split_quad(const Facet& q) {
+  int m = 0;
+  for (int k = 1; k < 4; ++k)
+    if (q.v[k] < q.v[m]) m = k;
+  const Index a = q.v[m], b = q.v[(m + 1) % 4], c = q.v[(m + 2) % 4], d = q.v[(m + 3) % 4];
+  return {{{a, b, c}, {a, c, d}}};
+}
+
 std::vector<std::array<Index, 3>> triangulate(const PolySurface& s, std::vector<Index>* facet_of) {
   std::vector<std::array<Index, 3>> out;
   out.reserve(s.facets.size() * 2);
   if (facet_of) facet_of->clear();
   for (Index i = 0; i < static_cast<Index>(s.facets.size()); ++i) {
     const Facet& f = s.facets[i];
-    out.push_back({f.v[0], f.v[1], f.v[2]});
-    if (facet_of) facet_of->push_back(i);
-    if (f.size() == 4) {
-      out.push_back({f.v[0], f.v[2], f.v[3]});
+    if (f.size() == 3) {
+      out.push_back({f.v[0], f.v[1], f.v[2]});
+      if (facet_of) facet_of->push_back(i);
+      continue;
+    }
+    for (const auto& t : split_quad(f)) {
+      out.push_back(t);
       if (facet_of) facet_of->push_back(i);
     }
   }

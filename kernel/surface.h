@@ -29,8 +29,13 @@ struct PolySurface {
   std::size_t quad_count() const;
 };
 
-// Triangles of the surface: each quad (a,b,c,d) split along diagonal a-c into
-// (a,b,c),(a,c,d). `facet_of` (optional) receives the facet of each triangle.
+// The canonical split of a quad: along the diagonal through its smallest
+// vertex id, so every copy of one quad (any starting corner, either
+// orientation) is split the same way (volumes of adjacent cells then agree).
+std::array<std::array<Index, 3>, 2> split_quad(const Facet& quad);
+
+// Triangles of the surface: triangles as they are, quads by split_quad.
+// `facet_of` (optional) receives the facet of each triangle.
 std::vector<std::array<Index, 3>> triangulate(const PolySurface& s, std::vector<Index>* facet_of = nullptr);
 
 // Reverses the orientation of every facet.

@@ -30,26 +30,57 @@ void expect_valid(const MeshRun& r, double volume) {
   vo.allow_hybrid = true;
   CellMeshValidation v = validate_cell_mesh(r.mesh, vo);
   for (const auto& c : v.checks) EXPECT_TRUE(c.passed) << c.id << ": " << (c.examples.empty() ? "" : c.examples[0]);
-  EXPECT_NEAR(r.output_volume, volume, 1e-9 * volume);
-  EXPECT_LE(std::fabs(v.total_volume - volume), r.interface_warp_volume + 1e-9 * volume);
+  EXPECT_NEAR(r.output_volume, r.boundary_volume, 1e-9 * volume);
+  EXPECT_LE(std::fabs(v.total_volume - r.boundary_volume), r.interface_warp_volume + 1e-9 * volume);
+  // The output's boundary: the input's, or certified within the Hausdorff bound of it.
+  const double eps = r.boundary_stats.used ? r.hausdorff_used : 0.0;
+  EXPECT_LE(std::fabs(r.boundary_volume - volume), 1e-9 * volume + 6 * std::cbrt(volume) * std::cbrt(volume) * eps);
 }
 
-TEST(HexPipeline, AxisAlignedBoxGivesEveryInteriorCell) {
+TEST(HexPipeline, AxisAlignedBoxIsAllHexes) {
+  // Sides of whole numbers of cells: the quad-dominant boundary is the n x n
+  // grid on each side, every cell is a hex, no tet, the boundary unchanged.
   const int n = 5;
   TetMesh m = box_tets(n);
   Parameterization p = identity(m);
   auto r = mesh_tet_mesh(m, "box", MeshOptions{}, &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
-  // Hexes touching the boundary are dropped (no quad boundary yet): (n-2)^3.
+  const MeshRun& run = r.value();
+  EXPECT_TRUE(run.boundary_stats.used) << run.boundary_stats.fallback;
+  EXPECT_EQ(run.mesh.block(CellType::Hex).size(), 125u);
+  EXPECT_EQ(run.mesh.block(CellType::Tet).size(), 0u);
+  EXPECT_EQ(run.boundary_stats.quads, 6u * n * n);
+  EXPECT_EQ(run.mesh.quads.size(), 6u * n * n);
+  EXPECT_EQ(run.mesh.triangles.size(), 0u);
+  EXPECT_EQ(run.hybrid_interfaces, 0u);
+  expect_valid(run, n * n * n);
+  CellMeshValidation strict = validate_cell_mesh(run.mesh);  // conforming: no hybrid face at all
+  for (const auto& c : strict.checks) EXPECT_TRUE(c.passed) << c.id;
+  // Every output vertex is a grid point of the box (the boundary kept exactly).
+  for (const Vec3& x : run.mesh.points)
+    for (int a = 0; a < 3; ++a) EXPECT_EQ(x[a], std::round(x[a]));
+}
+
+TEST(HexPipeline, InputBoundaryFallbackKeepsInteriorCells) {
+  // A parameterization whose boundary is not on integer isovalues (shifted
+  // by a quarter): no quad chart, so hexes are extracted inside the input
+  // boundary: lattice points at 0.75 .. 3.75, 3 cells per axis, all inside.
+  const int n = 4;
+  TetMesh m = box_tets(n);
+  Parameterization p = identity(m, 1.0, {0.25, 0.25, 0.25});
+  auto r = mesh_tet_mesh(m, "box", MeshOptions{}, &p, nullptr);
+  ASSERT_TRUE(r.ok()) << r.error_message();
+  EXPECT_FALSE(r.value().boundary_stats.used);
   EXPECT_EQ(r.value().mesh.block(CellType::Hex).size(), 27u);
   expect_valid(r.value(), n * n * n);
-  EXPECT_EQ(r.value().hybrid_interfaces, 54u);  // the 3x3x3 block's faces
 }
 
 TEST(HexPipeline, ConformingPyramidsRemoveEveryHybridInterface) {
-  const int n = 5;
+  // Shifted by half a cell: the boundary is not an isovalue, so the 3x3x3
+  // lattice block sits inside a tet layer and gets a pyramid on each face.
+  const int n = 4;
   TetMesh m = box_tets(n);
-  Parameterization p = identity(m);
+  Parameterization p = identity(m, 1.0, {0.5, 0.5, 0.5});
   MeshOptions o;
   o.conforming = true;
   auto r = mesh_tet_mesh(m, "box", o, &p, nullptr);
@@ -73,7 +104,7 @@ TEST(HexPipeline, FlippedInputKeepsItsParameterizationAndNotes) {
   Parameterization p = identity(m);
   auto r = mesh_tet_mesh(m, "flipped", MeshOptions{}, &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
-  EXPECT_EQ(r.value().mesh.block(CellType::Hex).size(), 27u);
+  EXPECT_EQ(r.value().mesh.block(CellType::Hex).size(), 125u);
   expect_valid(r.value(), n * n * n);
   bool flipped = false, reordered = false;
   for (const auto& note : r.value().notes) {

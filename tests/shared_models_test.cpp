@@ -12,6 +12,7 @@
 #include "algorithms/pipeline/mesh_pipeline.h"
 #include "algorithms/tetrahedralize/tetgen_contained.h"
 #include "robust/cell_mesh_checks.h"
+#include "robust/hausdorff.h"
 #include "tools/io/param_io.h"
 #include "kernel/exact_volume.h"
 #include "kernel/predicates.h"
@@ -160,7 +161,18 @@ TEST(SharedParams, PgpParameterizationsGiveValidHexDominantMeshes) {
     vo.allow_hybrid = true;
     CellMeshValidation v = validate_cell_mesh(run.value().mesh, vo);
     for (const auto& chk : v.checks) EXPECT_TRUE(chk.passed) << chk.id << ": " << (chk.examples.empty() ? "" : chk.examples[0]);
-    EXPECT_NEAR(run.value().output_volume / run.value().input_volume, 1.0, 1e-9);
+    // The cells fill the output's boundary; that boundary is the input's or
+    // certified within the Hausdorff bound of it (re-proven here).
+    EXPECT_NEAR(run.value().output_volume / run.value().boundary_volume, 1.0, 1e-9);
+    PolySurface input;
+    input.points = tets.value().points;
+    for (const auto& t : tet_boundary_triangles(tets.value())) input.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
+    if (run.value().boundary_stats.used) {
+      EXPECT_TRUE(certify_hausdorff(v.boundary, input, run.value().hausdorff_used).certified);
+      EXPECT_NEAR(run.value().boundary_volume / run.value().input_volume, 1.0, 1e-2);
+    } else {
+      EXPECT_NEAR(run.value().output_volume / run.value().input_volume, 1.0, 1e-9);
+    }
     const double share = v.volume_by_type[static_cast<int>(CellType::Hex)] / v.total_volume;
     EXPECT_GE(share, c.min_hex_share);
   }

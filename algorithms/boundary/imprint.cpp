@@ -19,6 +19,20 @@ double snap(double x) {
   return std::fabs(x - r) <= kSnapToInteger ? r : x;
 }
 
+// The integers strictly between lo and hi, none when there would be more than
+// kMaxIsolines (a distorted or huge parameterization: the edge is left
+// uncut, and a facet it leaves untriangulable is flagged by the loop) or
+// when either bound is not finite. A counted loop: no `i += 1` on doubles
+// that stops moving at 2^53.
+constexpr double kMaxIsolines = 4096;
+std::vector<double> integers_between(double lo, double hi) {
+  std::vector<double> out;
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi - lo <= kMaxIsolines)) return out;
+  const double first = std::floor(lo) + 1;
+  for (int m = 0; m <= static_cast<int>(kMaxIsolines) && first + m < hi; ++m) out.push_back(first + m);
+  return out;
+}
+
 // Where a store vertex comes from: an input corner, a point at parameter t
 // on input edge (a, b), or a point inside input facet F with known (u,v).
 struct Origin {
@@ -46,7 +60,18 @@ class Imprinter {
   const std::map<std::pair<Index, Index>, Index>& edge_owner() const { return edge_owner_; }
   std::size_t added() const { return added_; }
 
- private:
+  // (u,v) of every alive facet's corners in its input facet's frame (empty
+  // for facets whose input facet has no usable parameterization).
+  std::vector<std::vector<std::array<double, 2>>> facet_uv() const {
+    std::vector<std::vector<std::array<double, 2>>> out(s_.facets().size());
+    for (Index g : s_.alive_facets()) {
+      const Index f = s_.facet(g).provenance.input_facet;
+      if (f == kNone || f >= static_cast<Index>(p_.size()) || !usable(f)) continue;
+      for (VertexId v : s_.facet(g).corners) out[g].push_back(frame_of(f, v));
+    }
+    return out;
+  }
+
   bool usable(Index f) const {
     if (!p_[f].valid || flagged_[f]) return false;
     const auto& q = p_[f].uv;
@@ -104,7 +129,7 @@ class Imprinter {
         std::vector<double> ts;
         for (int c = 0; c < 2; ++c) {
           const double lo = std::min(ua[c], ub[c]), hi = std::max(ua[c], ub[c]);
-          for (double i = std::floor(lo) + 1; i < hi && ts.size() < 4096; i += 1) {
+          for (double i : integers_between(lo, hi)) {
             const double t = (i - ua[c]) / (ub[c] - ua[c]);
             if (t > 0 && t < 1) ts.push_back(t);
           }
@@ -180,7 +205,7 @@ class Imprinter {
       const UV qa = q[ci], qb = q[cj];
       std::vector<double> ts;
       const double lo = std::min(qa[other], qb[other]), hi = std::max(qa[other], qb[other]);
-      for (double i = std::floor(lo) + 1; i < hi && ts.size() < 4096; i += 1) ts.push_back((i - qa[other]) / (qb[other] - qa[other]));
+      for (double i : integers_between(lo, hi)) ts.push_back((i - qa[other]) / (qb[other] - qa[other]));
       std::sort(ts.begin(), ts.end());
       Index cur = c[ci];
       for (double t : ts) {
@@ -298,6 +323,7 @@ ImprintResult imprint_isolines(MeshStore& store, const std::vector<BoundaryParam
     imp.run();
     owners = imp.edge_owner();
     result.vertices_added = imp.added();
+    result.facet_uv = imp.facet_uv();
   };
   loop.blame = [&](const MeshStore& s) {
     std::set<Index> blamed;

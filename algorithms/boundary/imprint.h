@@ -26,6 +26,9 @@ struct ImprintResult {
   RestartStats restarts;
   std::size_t flagged_invalid = 0;   // input facets flagged by the loop
   std::size_t vertices_added = 0;
+  // Per store facet id: the (u,v) of its corners in its input facet's frame,
+  // after the accepted pass (empty for facets without a usable parameterization).
+  std::vector<std::vector<std::array<double, 2>>> facet_uv;
 };
 
 // `store` holds the boundary surface (one facet per entry of `param`, same

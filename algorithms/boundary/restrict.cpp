@@ -27,6 +27,7 @@ std::vector<BoundaryParam> restrict_to_boundary(const TetMesh& mesh, const Param
         corner[i] = topo.faces[f].v[i];
         b.triangle[i] = mesh.tets[t][corner[i]];
       }
+      b.tet = static_cast<Index>(t);
       out.push_back(b);
       BoundaryParam& r = out.back();
       if (t >= param.size() || !param.facet_valid[t][f]) continue;

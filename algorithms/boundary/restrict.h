@@ -16,6 +16,7 @@ namespace hexgap {
 
 struct BoundaryParam {
   std::array<Index, 3> triangle{};            // outward, as tet_boundary_triangles
+  Index tet = kNone;                           // the tet owning it
   bool valid = false;
   int axis = -1;                               // the constant coordinate (0 u, 1 v, 2 w)
   double level = 0;                            // its integer value

@@ -33,7 +33,7 @@ PyramidLayer add_pyramids(const VoidBoundary& v) {
   std::vector<Vec3> centre, step;  // apex = centre + step / 2^level
   for (std::size_t f = 0; f < s.facets.size(); ++f) {
     const Facet& F = s.facets[f];
-    if (F.size() != 4) continue;
+    if (F.size() != 4 || v.hex_owner[f] == kNone) continue;  // only hex faces of the interface
     const std::array<Index, 4> base{F.v[3], F.v[2], F.v[1], F.v[0]};  // outward from the hex
     Vec3 c{0, 0, 0};
     double edge = 0;
@@ -72,6 +72,7 @@ PyramidLayer add_pyramids(const VoidBoundary& v) {
     PolySurface t;
     t.points = points;
     std::vector<Index> owner;  // pyramid of each facet, kNone for others
+    std::vector<Index> hex_owner;  // as VoidSurface::hex_owner
     std::set<std::size_t> replaced;
     for (std::size_t p = 0; p < cand.size(); ++p)
       if (alive[p]) replaced.insert(quad_facets[p]);
@@ -79,6 +80,7 @@ PyramidLayer add_pyramids(const VoidBoundary& v) {
       if (!replaced.count(f)) {
         t.facets.push_back(s.facets[f]);
         owner.push_back(kNone);
+        hex_owner.push_back(v.hex_owner[f]);
       }
     for (std::size_t p = 0; p < cand.size(); ++p) {
       if (!alive[p]) continue;
@@ -86,6 +88,7 @@ PyramidLayer add_pyramids(const VoidBoundary& v) {
       for (int k = 0; k < 4; ++k) {  // side triangles, oriented out of the void (into the pyramid)
         t.facets.push_back(Facet::triangle(y[(k + 1) % 4], y[k], y[4]));
         owner.push_back(static_cast<Index>(p));
+        hex_owner.push_back(v.hex_owner[quad_facets[p]]);
       }
     }
     std::set<Index> blamed;
@@ -95,7 +98,9 @@ PyramidLayer add_pyramids(const VoidBoundary& v) {
         if (owner[f] != kNone) blamed.insert(owner[f]);
     }
     if (pairs.empty()) {
+      out.void_surface = v;
       out.void_surface.surface = std::move(t);
+      out.void_surface.hex_owner = std::move(hex_owner);
       break;
     }
     if (blamed.empty()) {  // not caused by a pyramid: drop them all (the bare void was checked)
@@ -111,7 +116,6 @@ PyramidLayer add_pyramids(const VoidBoundary& v) {
       alive[p] = 0;
     }
   }
-  out.void_surface.hex_offset = v.hex_offset;
   for (std::size_t p = 0; p < cand.size(); ++p)
     if (alive[p]) out.pyramids.push_back(cand[p]);
   out.kept_hybrid = v.interface_quads - out.pyramids.size();

@@ -15,11 +15,12 @@ namespace hexgap {
 constexpr int kHybridInterfaceRef = 2;
 
 struct FilledMesh {
-  CellMesh mesh;                 // tets of the void + hexes, boundary triangles of the input
+  CellMesh mesh;                 // tets of the void + hexes; boundary facets of the quad-dominant boundary
   std::size_t void_tets = 0, pyramids = 0;
   std::size_t hybrid_interfaces = 0;
   double void_volume = 0;        // floating sums, for the volume invariant:
-  double hex_volume = 0;         // hexes (and pyramids) as polyhedra bounded by the void's inner facets
+  double hex_volume = 0;         // hexes (and pyramids) as polyhedra, their faces split as the void's
+  double boundary_volume = 0;    // enclosed by the output's boundary (quads split as everywhere: split_quad)
   // Sum over interface quads (hybrid ones and pyramid bases) of the volume of
   // the tet on their 4 corners: it bounds the volume between any two of their
   // surfaces (two diagonal splits, the hex's bilinear face), so the cells'
@@ -31,8 +32,9 @@ struct FilledMesh {
 // swallowed: the caller falls back to the tet baseline.
 // `pyramids` (optional, from add_pyramids, indices into void_surface's points)
 // become cells of the result.
+// An empty void (hexes fill the whole domain) needs no TetGen run.
 Result<FilledMesh> fill_void(const VoidBoundary& void_surface, const HexExtraction& hexes,
-                             const PolySurface& input_boundary, const TetgenOptions& options,
+                             const PolySurface& quad_boundary, const TetgenOptions& options,
                              const std::vector<std::array<Index, 5>>* pyramids = nullptr);
 
 }  // namespace hexgap

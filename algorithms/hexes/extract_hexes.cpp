@@ -17,6 +17,7 @@
 #include "kernel/param_predicates.h"
 #include "robust/self_intersection.h"
 #include "robust/surface_topology.h"
+#include "algorithms/void/void_surface.h"
 
 namespace hexgap {
 namespace {
@@ -153,27 +154,32 @@ BoxD box_of(const std::vector<Vec3>& pts, const Index* v, int n, std::size_t inf
   return BoxD(lo, hi, info);
 }
 
-// Hexes any of whose faces meets the input boundary (no shared vertices: any contact counts).
+// Hexes any of whose faces meets the boundary other than in a vertex, an edge
+// or a quad they share with it (ids: `id_of` maps hex points to the
+// boundary's ids when anchored, to ids past the boundary's otherwise).
 std::vector<char> touching_boundary(const std::vector<Vec3>& pts, const std::vector<std::array<Index, 8>>& hexes,
-                                    const PolySurface& boundary) {
+                                    const PolySurface& boundary, const std::vector<Index>& id_of) {
   std::vector<BoxD> hb, bb;
   for (std::size_t h = 0; h < hexes.size(); ++h) hb.push_back(box_of(pts, hexes[h].data(), 8, h));
   for (std::size_t f = 0; f < boundary.facets.size(); ++f)
     bb.push_back(box_of(boundary.points, boundary.facets[f].v.data(), boundary.facets[f].size(), f));
   std::vector<char> touch(hexes.size(), 0);
   const auto& topo = topology(CellType::Hex);
-  const Index offset = static_cast<Index>(boundary.points.size());  // hex ids never equal boundary ids
   CGAL::box_intersection_d(hb.begin(), hb.end(), bb.begin(), bb.end(), [&](const BoxD& a, const BoxD& b) {
     const std::size_t h = a.info();
     if (touch[h]) return;
+    const Facet& bf = boundary.facets[b.info()];
     const IndexedFacet g = indexed_facet(boundary, static_cast<Index>(b.info()));
     for (int f = 0; f < 6 && !touch[h]; ++f) {
       IndexedFacet q;
+      std::array<Index, 4> ids{};
       for (int k = 0; k < 4; ++k) {
         Index v = hexes[h][topo.faces[f].v[k]];
         q.p[k] = pts[v];
-        q.id[k] = v + offset;
+        q.id[k] = ids[k] = id_of[v];
       }
+      if (bf.size() == 4 && make_key(ids) == make_key(std::array<Index, 4>{bf.v[0], bf.v[1], bf.v[2], bf.v[3]}))
+        continue;  // the boundary quad itself
       if (facets_cross(q, g)) touch[h] = 1;
     }
   });
@@ -208,7 +214,7 @@ PolySurface hex_union_boundary(const std::vector<Vec3>& points, const std::vecto
 }
 
 HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, const Parameterization& param,
-                            const HexExtractionOptions& options) {
+                            const HexExtractionOptions& options, const std::vector<BoundaryAnchor>& anchors) {
   HexExtraction out;
   const std::size_t nt = mesh.tets.size();
   std::vector<char> ok(nt, 0);
@@ -298,6 +304,39 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
   }
   out.charts = chart_ids.size();
 
+  // Anchors: boundary vertices that are grid points of a chart.
+  out.boundary_vertex.assign(out.points.size(), kNone);
+  {
+    std::map<GridKey, Index> vertex_of_key;
+    std::map<Index, GridKey> key_of_vertex;
+    std::set<GridKey> bad_keys;
+    std::set<Index> bad_vertices;
+    for (const BoundaryAnchor& a : anchors) {
+      if (a.tet < 0 || a.tet >= static_cast<Index>(nt) || !ok[a.tet] || chart_of[a.tet] == kNone || a.vertex < 0 ||
+          a.vertex >= static_cast<Index>(boundary.points.size()))
+        continue;
+      const std::array<long, 3> g = to_chart[a.tet].apply(a.grid);
+      const GridKey key{chart_of[a.tet], g[0], g[1], g[2]};
+      auto [kit, knew] = vertex_of_key.emplace(key, a.vertex);
+      if (!knew && kit->second != a.vertex) bad_keys.insert(key);
+      auto [vit, vnew] = key_of_vertex.emplace(a.vertex, key);
+      if (!vnew && (vit->second < key || key < vit->second)) bad_vertices.insert(a.vertex);
+    }
+    for (const auto& [key, v] : vertex_of_key) {
+      auto it = point_of.find(key);
+      if (bad_keys.count(key) || bad_vertices.count(v) || it == point_of.end()) {
+        ++out.anchors_refused;
+        continue;
+      }
+      out.points[it->second] = boundary.points[v];
+      out.boundary_vertex[it->second] = v;
+      ++out.anchored_points;
+    }
+  }
+  std::vector<Index> id_of(out.points.size());
+  for (std::size_t i = 0; i < out.points.size(); ++i)
+    id_of[i] = out.boundary_vertex[i] != kNone ? out.boundary_vertex[i] : static_cast<Index>(boundary.points.size() + i);
+
   // Candidate hexes: unit cells with all 8 corners in the same chart.
   std::vector<std::array<Index, 8>> cand;
   const long d[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
@@ -330,7 +369,7 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
     }
   }
   {
-    std::vector<char> touch = touching_boundary(out.points, kept, boundary);
+    std::vector<char> touch = touching_boundary(out.points, kept, boundary, id_of);
     std::vector<std::array<Index, 8>> inside;
     for (std::size_t h = 0; h < kept.size(); ++h) {
       if (touch[h]) ++out.dropped_boundary;
@@ -339,43 +378,58 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
     kept.swap(inside);
   }
 
-  // Conflicts on the union boundary, removed until none: each round drops at
-  // least one hex, so rounds <= candidates.
+  // Conflicts on the void's boundary (the boundary minus the hexes, as
+  // void_surface.h builds it): facets crossing each other and non-manifold
+  // edges or vertices blame the hexes owning the faces involved, removed
+  // until none: each round drops at least one hex, so rounds <= candidates.
   out.round_bound = kept.size() + 1;
   for (;;) {
     ++out.rounds;
     HEXGAP_CHECK_MSG(out.rounds <= out.round_bound, "hex conflict rounds exceeded their bound");
-    std::vector<Index> owner;
-    PolySurface ub = hex_union_boundary(out.points, kept, &owner);
-    const std::vector<Index> nonmanifold = analyse_surface_topology(ub, 0).problem_facets;
-    std::set<Index> blamed_faces(nonmanifold.begin(), nonmanifold.end());
-    for (auto [a, b] : intersecting_facet_pairs(ub)) {
-      blamed_faces.insert(a);
-      blamed_faces.insert(b);
+    const VoidSurface vs = combine_boundary_and_hexes(boundary, out.points, out.boundary_vertex, kept);
+    std::vector<Index> problems = analyse_surface_topology(vs.surface, 0).problem_facets;
+    for (auto [a, b] : intersecting_facet_pairs(vs.surface)) {
+      problems.push_back(a);
+      problems.push_back(b);
     }
-    if (blamed_faces.empty()) break;
+    if (problems.empty()) break;
     std::set<Index> blamed_hexes;
-    for (Index f : blamed_faces) blamed_hexes.insert(owner[f]);
+    for (Index f : problems)
+      if (vs.hex_owner[f] != kNone) blamed_hexes.insert(vs.hex_owner[f]);
+    if (blamed_hexes.empty()) {
+      // Only boundary facets are involved (e.g. a boundary vertex in the
+      // middle of a fully covered region pinched by hexes): drop the hexes
+      // that use anchored vertices of those facets.
+      std::set<Index> vertices;
+      for (Index f : problems)
+        for (int k = 0; k < vs.surface.facets[f].size(); ++k) vertices.insert(vs.surface.facets[f].v[k]);
+      for (Index h = 0; h < static_cast<Index>(kept.size()); ++h)
+        for (Index v : kept[h])
+          if (vertices.count(id_of[v])) blamed_hexes.insert(h);
+    }
+    HEXGAP_CHECK_MSG(!blamed_hexes.empty(), "a conflict on the void boundary that no hex causes");
     std::vector<std::array<Index, 8>> rest;
     for (Index h = 0; h < static_cast<Index>(kept.size()); ++h)
       if (!blamed_hexes.count(h)) rest.push_back(kept[h]);
     out.dropped_conflict += kept.size() - rest.size();
-    HEXGAP_CHECK(rest.size() < kept.size());
     kept.swap(rest);
   }
 
   // Compact the points to those used.
   std::vector<Index> remap(out.points.size(), kNone);
   std::vector<Vec3> used;
+  std::vector<Index> used_anchor;
   for (auto& h : kept)
     for (Index& v : h) {
       if (remap[v] == kNone) {
         remap[v] = static_cast<Index>(used.size());
         used.push_back(out.points[v]);
+        used_anchor.push_back(out.boundary_vertex[v]);
       }
       v = remap[v];
     }
   out.points = std::move(used);
+  out.boundary_vertex = std::move(used_anchor);
   out.hexes = std::move(kept);
   return out;
 }

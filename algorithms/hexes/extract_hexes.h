@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/boundary/boundary_anchor.h"
 #include "kernel/cell_mesh.h"
 #include "kernel/parameterization.h"
 #include "kernel/surface.h"
@@ -37,15 +38,24 @@ struct HexExtractionOptions {
 struct HexExtraction {
   std::vector<Vec3> points;                 // hex vertices (new points)
   std::vector<std::array<Index, 8>> hexes;  // cells.h order, all positive
+  std::vector<Index> boundary_vertex;       // per point: the boundary vertex it is anchored on, or kNone
   std::size_t candidates = 0, charts = 0, usable_tets = 0;
   std::size_t dropped_inverted = 0, dropped_shape = 0, dropped_boundary = 0, dropped_conflict = 0;
   std::size_t rounds = 0, round_bound = 0;
+  std::size_t anchored_points = 0, anchors_refused = 0;
 };
 
-// `boundary` is the boundary surface of `mesh` (outward). Precondition: `mesh`
-// passed check_and_normalise_tet_mesh; `param` has one entry per tet.
+// `boundary` is the surface the hexes must stay inside: the boundary of
+// `mesh` or the quad-dominant boundary of §3 (outward, closed, manifold,
+// intersection-free). `anchors` (optional) name boundary vertices that are
+// grid points: the grid point with the same key in the chart of the anchor's
+// tet takes that vertex's position and id, so a hex may share vertices, edges
+// and quads with the boundary; any other contact still drops it. An anchor
+// that disagrees with another (one key, two vertices; one vertex, two keys)
+// is ignored. Precondition: `mesh` passed check_and_normalise_tet_mesh;
+// `param` has one entry per tet.
 HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, const Parameterization& param,
-                            const HexExtractionOptions& options = {});
+                            const HexExtractionOptions& options = {}, const std::vector<BoundaryAnchor>& anchors = {});
 
 // The boundary faces of a set of hexes (faces used once), outward, as quads.
 PolySurface hex_union_boundary(const std::vector<Vec3>& points, const std::vector<std::array<Index, 8>>& hexes,

@@ -5,12 +5,17 @@
 #include <chrono>
 #include <cmath>
 
+#include "algorithms/boundary/imprint.h"
+#include "algorithms/boundary/paint_charts.h"
+#include "algorithms/boundary/restrict.h"
+#include "algorithms/boundary/simplify.h"
 #include "algorithms/fill/pyramids.h"
 #include "algorithms/fill/tetgen_fill.h"
 #include "algorithms/hexes/extract_hexes.h"
 #include "algorithms/parameterization/axis_aligned.h"
 #include "algorithms/tetrahedralize/tetgen_contained.h"
 #include "algorithms/void/void_boundary.h"
+#include "kernel/check.h"
 #include "robust/cell_mesh_checks.h"
 #include "kernel/exact_volume.h"
 #include "robust/surface_checks.h"
@@ -62,57 +67,131 @@ PolySurface boundary_of(const TetMesh& tets) {
   return b;
 }
 
-// §4-§6 from a parameterization: hexes inside, the void filled by TetGen, the
-// result checked by the validator; on any failure the baseline stays, with
-// the reason in the notes (never a lost volume, never an invalid mesh).
-void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& param, const MeshOptions& options,
-                  StageClock& clock) {
-  const PolySurface boundary = boundary_of(tets);
-  HexExtraction ex = extract_hexes(tets, boundary, param);
+// §4-§6 against `q` (the quad-dominant boundary with its anchors, or the
+// input boundary without): hexes, the void filled by TetGen, the result
+// checked by the validator. Returns "" on success (run.mesh replaced), else
+// the reason (run.mesh untouched).
+std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameterization& param, const PolySurface& q,
+                           const std::vector<BoundaryAnchor>& anchors, const MeshOptions& options, StageClock& clock) {
+  HexExtraction ex = extract_hexes(tets, q, param, {}, anchors);
   run.hex_stats = {ex.usable_tets, ex.charts, ex.candidates, ex.dropped_inverted, ex.dropped_shape, ex.dropped_boundary,
                    ex.dropped_conflict, ex.hexes.size(), ex.rounds, ex.round_bound};
+  run.boundary_stats.anchored_points = ex.anchored_points;
   clock.finish("extract hexes (section 4)");
-  auto baseline = [&](const std::string& why) {
-    run.notes.push_back(why + ": the output is the tetrahedral baseline, 0% of the volume in hexes");
-  };
-  if (ex.hexes.empty()) return baseline("the parameterization yields no valid hex strictly inside the boundary");
-  VoidBoundary v = void_boundary(boundary, ex);
+  if (ex.hexes.empty()) return "the parameterization yields no valid hex inside the boundary";
+  VoidBoundary v = void_boundary(q, ex);
   clock.finish("void boundary (section 5)");
-  const TetgenOptions to = tetgen_options(options, boundary.points);
+  const TetgenOptions to = tetgen_options(options, q.points);
   PyramidLayer layer;
   if (options.conforming) {
     layer = add_pyramids(v);
     v = layer.void_surface;
     clock.finish("pyramids (--conforming)");
   }
-  auto filled = fill_void(v, ex, boundary, to, options.conforming ? &layer.pyramids : nullptr);
+  auto filled = fill_void(v, ex, q, to, options.conforming ? &layer.pyramids : nullptr);
   clock.finish("fill the void (TetGen, section 6)");
-  if (!filled) return baseline(filled.error().message);
+  if (!filled) return filled.error().message;
   ValidationOptions vo;
   vo.allow_hybrid = filled.value().hybrid_interfaces > 0;  // the documented interface, and only if present
   CellMeshValidation check = validate_cell_mesh(filled.value().mesh, vo);
-  // Volume invariant: void tets + hexes (as polyhedra with the interface
-  // triangles TetGen kept) = the input volume, up to floating summation.
-  const double total = filled.value().void_volume + filled.value().hex_volume;
-  const double rel = std::fabs(total - run.input_volume) / std::max(std::fabs(run.input_volume), 1e-300);
+  // Volume invariant: void tets + hexes (+ pyramids), their shared quads split
+  // the same way, = the volume inside the output's boundary.
+  const FilledMesh& f = filled.value();
+  const double total = f.void_volume + f.hex_volume;
+  const double rel = std::fabs(total - f.boundary_volume) / std::max(std::fabs(f.boundary_volume), 1e-300);
   if (!check.valid() || !(rel <= 1e-9)) {
     std::string failed;
     for (const auto& c : check.checks)
       if (!c.passed) failed += " " + c.id;
-    return baseline("internal: the hex-dominant mesh failed its own validation (" + (failed.empty() ? "volume" : failed) + ")");
+    return "internal: the hex-dominant mesh failed its own validation (" + (failed.empty() ? " volume" : failed) + ")";
   }
-  run.mesh = std::move(filled.value().mesh);
   run.output_volume = total;
-  run.hybrid_interfaces = filled.value().hybrid_interfaces;
-  run.interface_warp_volume = filled.value().interface_warp_volume;
+  run.boundary_volume = f.boundary_volume;
+  run.hybrid_interfaces = f.hybrid_interfaces;
+  run.interface_warp_volume = f.interface_warp_volume;
   if (options.conforming)
-    run.notes.push_back("--conforming: " + std::to_string(filled.value().pyramids) + " pyramids on the hex faces of the void; " +
-                        std::to_string(filled.value().hybrid_interfaces) + " quads left hybrid (no safe pyramid)");
-  run.notes.push_back("hexes from the parameterization (charts glued across grid-map transitions; hexes touching the "
-                      "input boundary are dropped until the quad-dominant boundary of section 3 exists); " +
-                      std::to_string(filled.value().hybrid_interfaces) + " hex quads face two void triangles (hybrid interface; "
+    run.notes.push_back("--conforming: " + std::to_string(f.pyramids) + " pyramids on the hex faces of the void; " +
+                        std::to_string(f.hybrid_interfaces) + " quads left hybrid (no safe pyramid)");
+  run.notes.push_back(std::to_string(f.hybrid_interfaces) + " hex quads face two void triangles (hybrid interface; "
                       "volume between their two triangulations " + std::to_string(run.interface_warp_volume) + ")");
+  run.mesh = std::move(filled.value().mesh);
   clock.finish("validate");
+  return "";
+}
+
+// §3: restrict, imprint, paint, simplify. The result is certified (closed,
+// manifold, no self-intersection, Hausdorff <= eps); `ok` false when a
+// conflict could not be mended.
+QuadDominantBoundary quad_dominant_boundary(MeshRun& run, const TetMesh& tets, const Parameterization& param,
+                                            const PolySurface& boundary, double eps, StageClock& clock) {
+  const std::vector<BoundaryParam> bp = restrict_to_boundary(tets, param);
+  clock.finish("restrict to the boundary (section 3.1)");
+  MeshStore store(boundary);
+  const ImprintResult imp = imprint_isolines(store, bp);
+  auto& b = run.boundary_stats;
+  b.imprint_restarts = imp.restarts.restarts;
+  b.imprint_bound = imp.restarts.bound;
+  b.flagged_invalid = imp.flagged_invalid;
+  b.vertices_added = imp.vertices_added;
+  clock.finish("imprint isolines (section 3.2)");
+  const ChartPainting charts = paint_charts(store, bp, imp.facet_uv);
+  b.quad_charts = charts.quads.size();
+  clock.finish("paint charts (section 3.3)");
+  QuadDominantBoundary q = simplify_charts(store, charts, boundary, eps);
+  b.quads = q.quads;
+  b.demoted_quads = q.demoted_quads;
+  b.removed_vertices = q.removed_vertices;
+  b.simplify_restarts = q.restarts.restarts;
+  b.simplify_bound = q.restarts.bound;
+  b.hausdorff = eps;
+  b.triangles = q.surface.triangle_count();
+  b.volume = enclosed_volume(q.surface.points, triangulate(q.surface));
+  clock.finish("simplify (section 3.4)");
+  return q;
+}
+
+// §3-§6 from a parameterization. The hexes are first extracted against the
+// quad-dominant boundary (so they may reach it); if that cannot be made or
+// fails, against the input boundary; if that fails too, the baseline stays,
+// with the reasons in the notes (never a lost volume, never an invalid mesh).
+void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& param, const MeshOptions& options,
+                  StageClock& clock) {
+  const PolySurface boundary = boundary_of(tets);
+  BoundingBox box;
+  for (const Vec3& p : boundary.points) box.add(p);
+  const double eps = options.hausdorff >= 0 ? options.hausdorff : kDefaultHausdorff * box.diagonal();
+  std::string why;
+  try {
+    QuadDominantBoundary q = quad_dominant_boundary(run, tets, param, boundary, eps, clock);
+    if (q.unresolved) {
+      why = "the quad-dominant boundary: " + q.unresolved_reason;
+    } else if (q.quads == 0) {
+      why = "the quad-dominant boundary has no quad";
+    } else {
+      why = hexes_and_fill(run, tets, param, q.surface, q.anchors, options, clock);
+      if (why.empty()) {
+        run.boundary_stats.used = true;
+        run.hausdorff_used = eps;
+        run.notes.push_back("boundary: quad-dominant (" + std::to_string(q.quads) + " quads, " +
+                            std::to_string(run.boundary_stats.triangles) + " triangles), certified within " +
+                            std::to_string(eps) + " of the input boundary (Hausdorff)");
+        return;
+      }
+      why = "hexes against the quad-dominant boundary: " + why;
+    }
+  } catch (const InternalError& e) {
+    why = std::string("internal error in section 3-6 (") + e.what() + ")";
+  }
+  run.boundary_stats.fallback = why;
+  run.notes.push_back(why + "; hexes are extracted inside the input boundary instead (hexes touching it are dropped)");
+  std::string why_input;
+  try {
+    why_input = hexes_and_fill(run, tets, param, boundary, {}, options, clock);
+  } catch (const InternalError& e) {
+    why_input = std::string("internal error in sections 4-6 (") + e.what() + ")";
+  }
+  if (!why_input.empty())
+    run.notes.push_back(why_input + ": the output is the tetrahedral baseline, 0% of the volume in hexes");
 }
 
 // The guaranteed output: the checked tet mesh. The hex stages replace it only
@@ -120,6 +199,8 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
 void finish_baseline(MeshRun& run, const TetMesh& tets) {
   run.mesh = cell_mesh_from_tets(tets, true);
   run.output_volume = tet_mesh_volume(tets);
+  run.boundary_volume = run.output_volume;
+  run.hausdorff_used = 0;
 }
 
 const char* kNoParameterization =

@@ -18,12 +18,15 @@ namespace hexgap {
 struct MeshOptions {
   double tet_size = 0;        // TetGen target edge; 0 = default (bounding-box diagonal / 25)
   double hex_size = 0;        // target hex edge (used by the hex stages; recorded)
-  double hausdorff = -1;      // boundary tolerance (used by the hex stages; recorded)
+  double hausdorff = -1;      // certified bound on the boundary's Hausdorff distance; < 0: kDefaultHausdorff of the diagonal
   double radius_edge = 1.5;   // TetGen quality bound
   bool conforming = false;    // pyramids on the void's hex faces (no hybrid interface where safe)
   bool axis_parameterization = false;  // surfaces: run sections 4-6 with axis_aligned_parameterization (hex edge: hex_size)
   ContainmentLimits limits;   // for every TetGen call
 };
+
+// The default Hausdorff bound, as a fraction of the bounding-box diagonal.
+constexpr double kDefaultHausdorff = 1e-3;
 
 struct StageRecord {
   std::string name;
@@ -38,7 +41,9 @@ struct MeshRun {
   std::vector<std::string> notes;  // warnings and decisions, one line each
   bool input_was_surface = false;
   double input_volume = 0;         // floating point, reported
-  double output_volume = 0;
+  double output_volume = 0;        // the cells' volume (floating sum)
+  double boundary_volume = 0;      // enclosed by the output's boundary: output_volume equals it to 1e-9
+  double hausdorff_used = 0;       // the bound the output boundary is certified within (0: the input boundary)
   double tet_size_used = 0;
   double hex_size_used = 0;
   std::string tetgen_switches;
@@ -47,6 +52,16 @@ struct MeshRun {
     std::size_t usable_tets = 0, charts = 0, candidates = 0, dropped_inverted = 0, dropped_shape = 0,
                 dropped_boundary = 0, dropped_conflict = 0, kept = 0, rounds = 0, round_bound = 0;
   } hex_stats;
+  struct BoundaryStats {          // §3: the quad-dominant boundary
+    bool used = false;            // the hexes were extracted against it (else: the input boundary)
+    std::string fallback;         // why not, when not
+    double hausdorff = 0;         // the certified bound
+    std::size_t imprint_restarts = 0, imprint_bound = 0, flagged_invalid = 0, vertices_added = 0;
+    std::size_t quad_charts = 0, quads = 0, demoted_quads = 0, removed_vertices = 0;
+    std::size_t simplify_restarts = 0, simplify_bound = 0, anchored_points = 0;
+    std::size_t triangles = 0;
+    double volume = 0;            // enclosed by it (floating)
+  } boundary_stats;
   std::size_t hybrid_interfaces = 0;
   double interface_warp_volume = 0;  // see FilledMesh::interface_warp_volume
 };

@@ -1,22 +1,18 @@
-// §5: the boundary of the void, purely combinatorial: the input boundary
-// (outward) plus the boundary quads of the kept hexes, reversed (the void's
-// outward side faces into the hexes). Their vertex sets are disjoint (hex
-// vertices are new points), and the hexes touch neither the boundary nor
-// each other except along shared faces (extract_hexes), so the result is a
-// closed, oriented 2-manifold without self-intersection; fill_void checks it
-// again exactly before TetGen sees it.
+// §5: the boundary of the void, purely combinatorial (void_surface.h): the
+// quad-dominant boundary minus the hex faces that are its quads, plus the
+// other boundary faces of the kept hexes, reversed. extract_hexes removed
+// every hex that made it cross itself or lose manifoldness, so it is closed,
+// oriented, 2-manifold and free of self-intersections; fill_void checks it
+// again exactly before TetGen sees it (a failure there is a bug, reported).
 #pragma once
 #include "algorithms/hexes/extract_hexes.h"
+#include "algorithms/void/void_surface.h"
 #include "kernel/surface.h"
 
 namespace hexgap {
 
-struct VoidBoundary {
-  PolySurface surface;     // points: boundary points, then hex points (offset)
-  Index hex_offset = 0;    // hex point i is surface point hex_offset + i
-  std::size_t interface_quads = 0;
-};
+using VoidBoundary = VoidSurface;
 
-VoidBoundary void_boundary(const PolySurface& input_boundary, const HexExtraction& hexes);
+VoidBoundary void_boundary(const PolySurface& quad_boundary, const HexExtraction& hexes);
 
 }  // namespace hexgap

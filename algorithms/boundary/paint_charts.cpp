@@ -1,0 +1,221 @@
+#include "algorithms/boundary/paint_charts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+#include "kernel/union_find.h"
+
+namespace hexgap {
+namespace {
+
+using UV = std::array<double, 2>;
+
+bool is_integer(double x) { return std::isfinite(x) && x == std::round(x); }
+
+struct HalfEdge {
+  FacetId facet;
+  int k;  // corner index of the edge's start in the facet
+};
+
+class Painter {
+ public:
+  Painter(const MeshStore& s, const std::vector<BoundaryParam>& p, const std::vector<std::vector<UV>>& uv)
+      : s_(s), p_(p), uv_(uv) {
+    for (FacetId g : s_.alive_facets()) {
+      alive_.push_back(g);
+      const auto& c = s_.facet(g).corners;
+      for (int k = 0; k < static_cast<int>(c.size()); ++k) half_[key(c[k], c[(k + 1) % c.size()])] = {g, k};
+    }
+  }
+
+  ChartPainting run() {
+    ChartPainting out;
+    const std::size_t nf = s_.facets().size();
+    out.chart_of.assign(nf, kNone);
+    out.quad_corner.assign(s_.vertices().size(), 0);
+    // Groups of valid facets not separated by an isovalue edge.
+    UnionFind groups(nf);
+    for (FacetId g : alive_)
+      for_each_edge(g, [&](VertexId a, VertexId b, int k, FacetId h, int kh) {
+        if (g < h && glued(g, k, h, kh) && !separated(g, k) && !separated(h, kh)) groups.unite(g, h);
+        (void)a;
+        (void)b;
+      });
+    std::map<Index, std::vector<FacetId>> members;
+    for (FacetId g : alive_)
+      if (has_uv(g)) members[groups.find(g)].push_back(g);
+    std::vector<char> in_quad(nf, 0);
+    for (auto& [root, facets] : members) {
+      ++out.valid_groups;
+      QuadChart q;
+      if (!as_quad(facets, groups, root, q)) continue;
+      const Index id = static_cast<Index>(out.quads.size());
+      for (FacetId g : facets) {
+        out.chart_of[g] = id;
+        in_quad[g] = 1;
+      }
+      for (VertexId v : q.corners) out.quad_corner[v] = 1;
+      out.quads.push_back(std::move(q));
+    }
+    // Triangle charts: by input triangle, then relaxed next to the quads.
+    std::vector<char> on_quad(s_.vertices().size(), 0);
+    for (FacetId g : alive_)
+      if (in_quad[g])
+        for (VertexId v : s_.facet(g).corners) on_quad[v] = 1;
+    UnionFind tri(nf);
+    for (FacetId g : alive_)
+      for_each_edge(g, [&](VertexId, VertexId, int, FacetId h, int) {
+        if (!in_quad[g] && !in_quad[h] && s_.facet(g).provenance.input_facet == s_.facet(h).provenance.input_facet)
+          tri.unite(g, h);
+      });
+    for (FacetId g : alive_)
+      for_each_edge(g, [&](VertexId a, VertexId b, int k, FacetId h, int kh) {
+        if (in_quad[g] || in_quad[h] || separated(g, k) || separated(h, kh)) return;
+        if (on_quad[a] || on_quad[b]) tri.unite(g, h);
+      });
+    std::map<Index, Index> tri_id;
+    Index next = static_cast<Index>(out.quads.size());
+    for (FacetId g : alive_) {
+      if (in_quad[g]) continue;
+      auto it = tri_id.emplace(tri.find(g), next);
+      if (it.second) ++next;
+      out.chart_of[g] = it.first->second;
+    }
+    out.chart_count = static_cast<std::size_t>(next);
+    return out;
+  }
+
+ private:
+  static std::uint64_t key(VertexId a, VertexId b) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+  }
+  bool has_uv(FacetId g) const { return g < static_cast<FacetId>(uv_.size()) && !uv_[g].empty(); }
+  const BoundaryParam& param_of(FacetId g) const { return p_.at(s_.facet(g).provenance.input_facet); }
+
+  // f(a, b, k, h, kh) for each edge a -> b (corner k of g) whose twin b -> a is corner kh of h.
+  template <class F>
+  void for_each_edge(FacetId g, F&& f) const {
+    const auto& c = s_.facet(g).corners;
+    const int n = static_cast<int>(c.size());
+    for (int k = 0; k < n; ++k) {
+      const VertexId a = c[k], b = c[(k + 1) % n];
+      auto it = half_.find(key(b, a));
+      if (it != half_.end()) f(a, b, k, it->second.facet, it->second.k);
+    }
+  }
+
+  UV uv_at(FacetId g, int k) const { return uv_[g][static_cast<std::size_t>(k) % uv_[g].size()]; }
+
+  // Edge k of g is an isovalue edge of g's (u,v).
+  bool separated(FacetId g, int k) const { return has_uv(g) && isovalue_edge(uv_at(g, k), uv_at(g, k + 1)); }
+
+  // The two sides of an edge share one 2D chart of the parameterization.
+  bool glued(FacetId g, int k, FacetId h, int kh) const {
+    if (!has_uv(g) || !has_uv(h)) return false;
+    const BoundaryParam &pg = param_of(g), &ph = param_of(h);
+    if (pg.axis != ph.axis || pg.level != ph.level) return false;
+    auto close = [](const UV& x, const UV& y) {
+      return std::fabs(x[0] - y[0]) <= kChartGlue && std::fabs(x[1] - y[1]) <= kChartGlue;
+    };
+    // g: a = k, b = k+1; h: b = kh, a = kh+1.
+    return close(uv_at(g, k), uv_at(h, kh + 1)) && close(uv_at(g, k + 1), uv_at(h, kh));
+  }
+
+  bool as_quad(const std::vector<FacetId>& facets, UnionFind& groups, Index root, QuadChart& q) {
+    struct BoundaryEdge {
+      VertexId a, b;
+      FacetId g;
+      int k, axis;
+    };
+    std::map<VertexId, BoundaryEdge> from;
+    std::set<VertexId> verts;
+    std::set<std::pair<VertexId, VertexId>> edges;
+    std::size_t boundary_edges = 0;
+    for (FacetId g : facets) {
+      const auto& c = s_.facet(g).corners;
+      const int n = static_cast<int>(c.size());
+      for (int k = 0; k < n; ++k) {
+        const VertexId a = c[k], b = c[(k + 1) % n];
+        verts.insert(a);
+        edges.insert({std::min(a, b), std::max(a, b)});
+        auto it = half_.find(key(b, a));
+        if (it != half_.end() && groups.find(it->second.facet) == root) continue;
+        int axis = -1;
+        if (!isovalue_edge(uv_at(g, k), uv_at(g, k + 1), &axis)) return false;
+        if (!from.emplace(a, BoundaryEdge{a, b, g, k, axis}).second) return false;  // boundary not one simple loop
+        ++boundary_edges;
+      }
+    }
+    // A disk: V - E + F = 1, with one boundary loop.
+    if (static_cast<long>(verts.size()) - static_cast<long>(edges.size()) + static_cast<long>(facets.size()) != 1)
+      return false;
+    std::vector<BoundaryEdge> loop;
+    for (BoundaryEdge e = from.begin()->second; loop.size() <= boundary_edges;) {
+      loop.push_back(e);
+      auto it = from.find(e.b);
+      if (it == from.end()) return false;
+      e = it->second;
+      if (e.a == loop.front().a) break;
+    }
+    if (loop.size() != boundary_edges) return false;
+    int found = 0;
+    const BoundaryParam& p0 = param_of(facets.front());
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const BoundaryEdge& in = loop[(i + loop.size() - 1) % loop.size()];
+      const BoundaryEdge& out = loop[i];
+      if (in.axis == out.axis) continue;
+      if (found == 4) return false;
+      const UV c = uv_at(out.g, out.k);
+      if (!is_integer(c[0]) || !is_integer(c[1])) return false;
+      q.corners[found] = out.a;
+      const BoundaryParam& p = param_of(out.g);
+      if (p.axis != p0.axis) return false;
+      std::array<long, 3> g{};
+      int m = 0;
+      for (int a = 0; a < 3; ++a) g[a] = a == p.axis ? static_cast<long>(p.level) : static_cast<long>(c[m++]);
+      q.grid[found] = g;
+      q.corner_tet[found] = p.tet;
+      ++found;
+    }
+    if (found != 4) return false;
+    // The four corners are those of one unit square, in loop order.
+    const int a0 = p0.axis == 0 ? 1 : 0, a1 = p0.axis == 2 ? 1 : 2;
+    for (int k = 0; k < 4; ++k) {
+      const auto &x = q.grid[k], &y = q.grid[(k + 1) % 4];
+      const long du = std::labs(x[a0] - y[a0]), dv = std::labs(x[a1] - y[a1]);
+      if (du + dv != 1) return false;
+    }
+    if (q.grid[0] == q.grid[2]) return false;
+    q.facets = facets;
+    return true;
+  }
+
+  const MeshStore& s_;
+  const std::vector<BoundaryParam>& p_;
+  const std::vector<std::vector<UV>>& uv_;
+  std::vector<FacetId> alive_;
+  std::unordered_map<std::uint64_t, HalfEdge> half_;
+};
+
+}  // namespace
+
+bool isovalue_edge(const std::array<double, 2>& a, const std::array<double, 2>& b, int* axis) {
+  int found = -1, count = 0;
+  for (int c = 0; c < 2; ++c)
+    if (a[c] == b[c] && is_integer(a[c])) {
+      found = c;
+      ++count;
+    }
+  if (axis) *axis = found;
+  return count == 1;
+}
+
+ChartPainting paint_charts(const MeshStore& store, const std::vector<BoundaryParam>& param,
+                           const std::vector<std::vector<std::array<double, 2>>>& facet_uv) {
+  return Painter(store, param, facet_uv).run();
+}
+
+}  // namespace hexgap

@@ -1,0 +1,51 @@
+// §3.3: "paint" the quad-dominant surface to be. After the imprint, every
+// alive facet of the store belongs to one chart:
+//  - quad charts: facets with a usable parameterization glued across edges
+//    that are not isovalue edges (same constant axis and level on both sides,
+//    the same (u,v) at the edge's ends within kChartGlue: a gluing decision
+//    only, later checks are exact); such a group is a quad when it is a disk
+//    whose boundary is one loop of isovalue edges with exactly four corners,
+//    the corners of one unit square of the integer grid;
+//  - triangle charts: every other facet, grouped by the input triangle it
+//    descends from, then merged across edges that are not isovalue edges and
+//    have an end on a quad chart's boundary (the paper's relaxation, which
+//    lets simplification move the geometry next to the quads).
+// Purely combinatorial on the store; nothing is modified.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "algorithms/boundary/restrict.h"
+#include "robust/mesh_store.h"
+
+namespace hexgap {
+
+constexpr double kChartGlue = 1e-9;
+
+struct QuadChart {
+  std::array<VertexId, 4> corners{};           // oriented like the surface
+  std::vector<FacetId> facets;                 // store facets of the chart
+  // The integer (u,v,w) of each corner in the frame of the tet owning the
+  // input facet of `corner_facet[k]` (restrict.h: BoundaryParam::tet).
+  std::array<std::array<long, 3>, 4> grid{};
+  std::array<Index, 4> corner_tet{};
+};
+
+struct ChartPainting {
+  std::vector<Index> chart_of;      // per store facet id (kNone for dead facets); quad charts first
+  std::size_t chart_count = 0;
+  std::vector<QuadChart> quads;     // chart id q < quads.size() is quads[q]
+  std::vector<char> quad_corner;    // per store vertex: a corner of some quad chart
+  std::size_t valid_groups = 0;     // groups of valid facets examined (quads + rejected)
+};
+
+// `facet_uv` as returned by imprint_isolines; `param` the §3.1 restriction
+// (one entry per input facet).
+ChartPainting paint_charts(const MeshStore& store, const std::vector<BoundaryParam>& param,
+                           const std::vector<std::vector<std::array<double, 2>>>& facet_uv);
+
+// True when edge (a -> b) of a facet is an isovalue edge in its (u,v): both
+// ends on the same integer line u = i or v = j. `axis` receives which (0, 1).
+bool isovalue_edge(const std::array<double, 2>& a, const std::array<double, 2>& b, int* axis = nullptr);
+
+}  // namespace hexgap

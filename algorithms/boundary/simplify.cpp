@@ -1,0 +1,306 @@
+#include "algorithms/boundary/simplify.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "kernel/check.h"
+#include "kernel/predicates.h"
+#include "robust/hausdorff.h"
+#include "robust/self_intersection.h"
+
+namespace hexgap {
+namespace {
+
+bool has_edge(const MeshStore& s, VertexId a, VertexId b) {
+  for (FacetId f : s.facets_around(a)) {
+    const auto& c = s.facet(f).corners;
+    if (std::find(c.begin(), c.end(), b) != c.end()) {
+      const int n = static_cast<int>(c.size());
+      for (int k = 0; k < n; ++k)
+        if ((c[k] == a && c[(k + 1) % n] == b) || (c[k] == b && c[(k + 1) % n] == a)) return true;
+    }
+  }
+  return false;
+}
+
+// MWT of loop[i..j] (a sub-polygon, indices into loop), chords that already
+// exist as edges of the surface excluded (the store would refuse them).
+std::vector<std::array<VertexId, 3>> mwt(const MeshStore* s, const std::vector<Vec3>& P, const std::vector<VertexId>& loop) {
+  const int n = static_cast<int>(loop.size());
+  if (n < 3) return {};
+  const double inf = HUGE_VAL;
+  std::vector<double> W(static_cast<std::size_t>(n * n), inf);
+  std::vector<int> split(static_cast<std::size_t>(n * n), -1);
+  auto at = [n](int i, int j) { return static_cast<std::size_t>(i * n + j); };
+  auto len = [&](int i, int j) { return norm(P[loop[j]] - P[loop[i]]); };
+  std::vector<char> chord_ok(static_cast<std::size_t>(n * n), 1);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // a loop edge
+      chord_ok[at(i, j)] = !(s && has_edge(*s, loop[i], loop[j]));
+    }
+  for (int i = 0; i + 1 < n; ++i) W[at(i, i + 1)] = 0;
+  for (int gap = 2; gap < n; ++gap)
+    for (int i = 0; i + gap < n; ++i) {
+      const int j = i + gap;
+      if (!chord_ok[at(i, j)]) continue;
+      for (int k = i + 1; k < j; ++k) {
+        if (W[at(i, k)] == inf || W[at(k, j)] == inf) continue;
+        if (collinear3d(P[loop[i]], P[loop[k]], P[loop[j]])) continue;
+        const double w = W[at(i, k)] + W[at(k, j)] + len(i, k) + len(k, j) + len(i, j);
+        if (w < W[at(i, j)]) {
+          W[at(i, j)] = w;
+          split[at(i, j)] = k;
+        }
+      }
+    }
+  if (W[at(0, n - 1)] == inf) return {};
+  std::vector<std::array<VertexId, 3>> out;
+  std::vector<std::pair<int, int>> todo{{0, n - 1}};
+  while (!todo.empty()) {
+    auto [i, j] = todo.back();
+    todo.pop_back();
+    if (j - i < 2) continue;
+    const int k = split[at(i, j)];
+    out.push_back({loop[i], loop[k], loop[j]});
+    todo.push_back({i, k});
+    todo.push_back({k, j});
+  }
+  return out;
+}
+
+std::vector<Vec3> positions(const MeshStore& s) {
+  std::vector<Vec3> P;
+  P.reserve(s.vertices().size());
+  for (const auto& v : s.vertices()) P.push_back(v.position);
+  return P;
+}
+
+// One pass over the vertices; `chart_of` is extended with the new facets.
+std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector<Index>& chart_of) {
+
+  const std::vector<Vec3> P = positions(s);  // no vertex moves or is created here
+  std::size_t removed = 0;
+  const VertexId nv = static_cast<VertexId>(charts.quad_corner.size());
+  for (VertexId v = 0; v < nv; ++v) {
+    if (!s.vertices()[v].alive || charts.quad_corner[v] || s.is_locked(v)) continue;
+    const std::vector<FacetId> star = s.facets_around(v);
+    if (star.empty()) continue;
+    std::map<VertexId, Index> chart_after;  // loop vertex -> chart of the facet that follows it
+    bool triangles = true;
+    for (FacetId f : star) {
+      const auto& c = s.facet(f).corners;
+      if (c.size() != 3) triangles = false;
+      const int k = static_cast<int>(std::find(c.begin(), c.end(), v) - c.begin());
+      chart_after[c[(k + 1) % 3]] = f < static_cast<FacetId>(chart_of.size()) ? chart_of[f] : kNone;
+    }
+    if (!triangles) continue;
+    const std::vector<VertexId> loop = s.link_loop(v);
+    if (loop.size() != star.size()) continue;
+    std::vector<Index> ch;
+    for (VertexId a : loop) ch.push_back(chart_after.at(a));
+    if (std::find(ch.begin(), ch.end(), kNone) != ch.end()) continue;
+    const int n = static_cast<int>(loop.size());
+    std::vector<int> changes;
+    for (int i = 0; i < n; ++i)
+      if (ch[i] != ch[(i + n - 1) % n]) changes.push_back(i);
+    std::vector<std::array<VertexId, 3>> tris;
+    std::vector<Index> tri_chart;
+    if (changes.empty()) {
+      tris = mwt(&s, P, loop);
+      tri_chart.assign(tris.size(), ch[0]);
+    } else if (changes.size() == 2) {
+      // Two charts: the chord loop[p] - loop[q] follows the chart boundary.
+      const int p = changes[0], q = changes[1];
+      std::vector<VertexId> side_a, side_b;
+      for (int i = p; i != q; i = (i + 1) % n) side_a.push_back(loop[i]);
+      side_a.push_back(loop[q]);
+      for (int i = q; i != p; i = (i + 1) % n) side_b.push_back(loop[i]);
+      side_b.push_back(loop[p]);
+      if (side_a.size() < 2 || side_b.size() < 2 || (side_a.size() > 2 && side_b.size() > 2 && has_edge(s, loop[p], loop[q]))) continue;
+      auto ta = side_a.size() > 2 ? mwt(&s, P, side_a) : std::vector<std::array<VertexId, 3>>{};
+      auto tb = side_b.size() > 2 ? mwt(&s, P, side_b) : std::vector<std::array<VertexId, 3>>{};
+      if ((side_a.size() > 2 && ta.empty()) || (side_b.size() > 2 && tb.empty())) continue;
+      tris = ta;
+      tri_chart.assign(ta.size(), ch[p]);
+      tris.insert(tris.end(), tb.begin(), tb.end());
+      tri_chart.resize(tris.size(), ch[q]);
+    } else {
+      continue;
+    }
+    if (tris.empty()) continue;
+    const std::size_t before = s.facets().size();
+    if (s.remove_vertex(v, tris) != OpRefusal::None) continue;
+    HEXGAP_CHECK(s.facets().size() == before + tris.size());
+    chart_of.resize(s.facets().size(), kNone);
+    for (std::size_t i = 0; i < tris.size(); ++i) chart_of[before + i] = tri_chart[i];
+    ++removed;
+  }
+  return removed;
+}
+
+// The quad-dominant surface of the store's current state: quad charts that
+// are two triangles on their four corners (and not demoted) become quads.
+struct Assembled {
+  PolySurface surface;                        // points: every store vertex (ids kept)
+  std::vector<std::vector<FacetId>> pieces;   // store facets of each output facet
+  std::vector<Index> quad_chart;              // per output facet: the quad chart, or kNone
+};
+
+Assembled assemble(const MeshStore& s, const ChartPainting& charts, const std::vector<Index>& chart_of,
+                   const std::vector<char>& demoted) {
+  Assembled out;
+  out.surface.points = positions(s);
+  std::map<Index, std::vector<FacetId>> by_quad;
+  for (FacetId f : s.alive_facets()) {
+    const Index c = f < static_cast<FacetId>(chart_of.size()) ? chart_of[f] : kNone;
+    if (c != kNone && c < static_cast<Index>(charts.quads.size()) && !demoted[c]) by_quad[c].push_back(f);
+  }
+  std::set<FacetId> merged;
+  for (const auto& [q, facets] : by_quad) {
+    if (facets.size() != 2) continue;
+    std::set<VertexId> vs;
+    for (FacetId f : facets)
+      for (VertexId v : s.facet(f).corners) vs.insert(v);
+    const auto& c = charts.quads[q].corners;
+    if (vs != std::set<VertexId>(c.begin(), c.end())) continue;
+    out.surface.facets.push_back(Facet::quad(c[0], c[1], c[2], c[3]));
+    out.pieces.push_back(facets);
+    out.quad_chart.push_back(q);
+    merged.insert(facets.begin(), facets.end());
+  }
+  for (FacetId f : s.alive_facets()) {
+    if (merged.count(f)) continue;
+    const auto& c = s.facet(f).corners;
+    HEXGAP_CHECK(c.size() == 3);
+    out.surface.facets.push_back(Facet::triangle(c[0], c[1], c[2]));
+    out.pieces.push_back({f});
+    out.quad_chart.push_back(kNone);
+  }
+  return out;
+}
+
+BoundingBox facet_box(const PolySurface& s, const Facet& f, double grow) {
+  BoundingBox b;
+  for (int k = 0; k < f.size(); ++k) b.add(s.points[f.v[k]]);
+  b.min = b.min - Vec3{grow, grow, grow};
+  b.max = b.max + Vec3{grow, grow, grow};
+  return b;
+}
+
+bool overlap(const BoundingBox& a, const BoundingBox& b) {
+  for (int c = 0; c < 3; ++c)
+    if (a.max[c] < b.min[c] || b.max[c] < a.min[c]) return false;
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::array<VertexId, 3>> min_weight_triangulation(const std::vector<Vec3>& points,
+                                                             const std::vector<VertexId>& loop) {
+  return mwt(nullptr, points, loop);
+}
+
+QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& charts, const PolySurface& input,
+                                     double hausdorff) {
+  QuadDominantBoundary out;
+  out.hausdorff = hausdorff;
+  const std::size_t nv = store.vertices().size(), nq = charts.quads.size();
+  std::vector<char> demoted(nq, 0);
+  std::vector<Index> chart_of;
+  constexpr int kLocalRounds = 6;
+  int conflict_rounds = 0;
+  RestartLoop loop;
+  loop.lockable_items = nv + nq;
+  loop.is_locked = [&](Index i) {
+    return static_cast<std::size_t>(i) < nv ? store.is_locked(i) : demoted[static_cast<std::size_t>(i) - nv] != 0;
+  };
+  loop.lock = [&](Index i) {
+    if (static_cast<std::size_t>(i) < nv) store.lock_vertex(i);
+    else demoted[static_cast<std::size_t>(i) - nv] = 1;
+  };
+  loop.step = [&](MeshStore& s) {
+    chart_of = charts.chart_of;
+    out.removed_vertices = simplify_pass(s, charts, chart_of);
+  };
+  loop.blame = [&](const MeshStore& s) {
+    const Assembled a = assemble(s, charts, chart_of, demoted);
+    std::set<Index> items;
+    bool conflict = false;
+    auto blame_facet = [&](Index f) {
+      conflict = true;
+      for (FacetId g : a.pieces[f]) {
+        const VertexId rv = s.facet(g).provenance.removed_vertex;
+        if (rv != kNone) items.insert(rv);
+      }
+      if (a.quad_chart[f] != kNone) items.insert(static_cast<Index>(nv) + a.quad_chart[f]);
+    };
+    for (auto [f, g] : intersecting_facet_pairs(a.surface)) {
+      blame_facet(f);
+      blame_facet(g);
+    }
+    if (!conflict) {
+      const HausdorffCertificate cert = certify_hausdorff(a.surface, input, hausdorff);
+      for (Index f : cert.far_facets_a) blame_facet(f);
+      for (Index f : cert.far_facets_b) {
+        conflict = true;
+        const Facet& F = input.facets[f];
+        for (int k = 0; k < F.size(); ++k) items.insert(F.v[k]);
+        const BoundingBox box = facet_box(input, F, hausdorff);
+        for (std::size_t g = 0; g < a.surface.facets.size(); ++g)
+          if (overlap(box, facet_box(a.surface, a.surface.facets[g], 0))) {
+            for (FacetId piece : a.pieces[g]) {
+              const VertexId rv = s.facet(piece).provenance.removed_vertex;
+              if (rv != kNone) items.insert(rv);
+            }
+          }
+      }
+    }
+    if (conflict && ++conflict_rounds > kLocalRounds) {
+      // Escalation bounds the work: after kLocalRounds local restarts, every
+      // removal of this pass is undone for good (the imprinted surface, whose
+      // quads are merged only where they already were two triangles).
+      for (VertexId v = 0; v < static_cast<VertexId>(charts.quad_corner.size()); ++v)
+        if (!s.vertices()[v].alive) items.insert(v);
+    }
+    std::vector<Index> fresh;
+    for (Index i : items)
+      if (!loop.is_locked(i)) fresh.push_back(i);
+    if (conflict && fresh.empty()) {
+      out.unresolved = true;
+      out.unresolved_reason = "a conflict that no vertex lock can mend (the imprinted surface itself is not within the "
+                              "Hausdorff bound, or crosses itself)";
+    }
+    return fresh;
+  };
+  out.restarts = run_restart_loop(store, loop);
+
+  // The accepted state, compacted to the vertices used.
+  Assembled a = assemble(store, charts, chart_of, demoted);
+  std::vector<Index> remap(a.surface.points.size(), kNone);
+  PolySurface& q = out.surface;
+  for (Facet f : a.surface.facets) {
+    for (int k = 0; k < f.size(); ++k) {
+      Index& r = remap[f.v[k]];
+      if (r == kNone) {
+        r = static_cast<Index>(q.points.size());
+        q.points.push_back(a.surface.points[f.v[k]]);
+      }
+      f.v[k] = r;
+    }
+    q.facets.push_back(f);
+  }
+  for (std::size_t f = 0; f < a.surface.facets.size(); ++f) {
+    const Index c = a.quad_chart[f];
+    if (c == kNone) continue;
+    ++out.quads;
+    const QuadChart& chart = charts.quads[c];
+    for (int k = 0; k < 4; ++k) out.anchors.push_back({remap[chart.corners[k]], chart.corner_tet[k], chart.grid[k]});
+  }
+  out.demoted_quads = static_cast<std::size_t>(std::count(demoted.begin(), demoted.end(), 1));
+  return out;
+}
+
+}  // namespace hexgap

@@ -1,0 +1,54 @@
+// §3.4: simplify the painted surface into the quad-dominant boundary.
+//
+// Every vertex that is not a quad corner and touches one chart is removed and
+// its hole re-triangulated by a minimum-weight triangulation (total edge
+// length; triangles with collinear corners, decided exactly, are excluded);
+// one touching two charts is removed with the two halves triangulated apart,
+// so that one new edge follows the chart boundary; others stay. Each new
+// facet remembers the removed vertex (store provenance). Quad charts left as
+// two triangles on their four corners become quad facets.
+//
+// Then the result is checked: self-intersection with every quad tested with
+// both diagonals, and the certified Hausdorff distance to the input boundary
+// (robust/hausdorff.h) at most `hausdorff`. On failure the pass is rolled
+// back and the blamed items are locked (robust/restart_loop.h): the removed
+// vertex of each offending facet (and the quad chart, which is then kept as
+// triangles), and for an input triangle not proven close, its three vertices
+// and the removed vertices of the facets overlapping it. Termination: every
+// restart locks a new vertex or quad chart, so restarts <= vertices + quads.
+// A conflict that no lock can mend (the imprinted surface itself farther than
+// eps, e.g. eps = 0 on a curved input) is reported as `unresolved`; the caller
+// then uses the input boundary instead.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "algorithms/boundary/boundary_anchor.h"
+#include "algorithms/boundary/paint_charts.h"
+#include "robust/restart_loop.h"
+
+namespace hexgap {
+
+struct QuadDominantBoundary {
+  PolySurface surface;                  // closed, manifold, intersection-free; triangles and quads
+  std::vector<BoundaryAnchor> anchors;  // the quads' corners
+  RestartStats restarts;
+  std::size_t removed_vertices = 0, quads = 0, demoted_quads = 0;
+  bool unresolved = false;              // a conflict no lock could mend (see above)
+  std::string unresolved_reason;
+  double hausdorff = 0;                 // the certified bound
+};
+
+// `store` holds the imprinted surface (imprint_isolines); `input` is the
+// boundary it came from (the Hausdorff reference). The store is left in the
+// simplified state.
+QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& charts, const PolySurface& input,
+                                     double hausdorff);
+
+// A minimum-weight triangulation of the closed polygon `loop` (total length of
+// the triangles' edges; no triangle with exactly collinear corners), oriented
+// like the loop. Empty when none exists. O(n^3); n is a vertex's degree.
+std::vector<std::array<VertexId, 3>> min_weight_triangulation(const std::vector<Vec3>& points,
+                                                             const std::vector<VertexId>& loop);
+
+}  // namespace hexgap

@@ -1,0 +1,60 @@
+#include "algorithms/void/void_surface.h"
+
+#include <map>
+
+#include "kernel/cells.h"
+#include "kernel/face_key.h"
+
+namespace hexgap {
+
+VoidSurface combine_boundary_and_hexes(const PolySurface& q, const std::vector<Vec3>& hex_points,
+                                       const std::vector<Index>& boundary_vertex,
+                                       const std::vector<std::array<Index, 8>>& hexes) {
+  VoidSurface out;
+  out.surface.points = q.points;
+  out.hex_offset = static_cast<Index>(q.points.size());
+  out.surface.points.insert(out.surface.points.end(), hex_points.begin(), hex_points.end());
+  out.hex_point_id.resize(hex_points.size());
+  for (std::size_t i = 0; i < hex_points.size(); ++i) {
+    const Index b = i < boundary_vertex.size() ? boundary_vertex[i] : kNone;
+    out.hex_point_id[i] = b != kNone ? b : out.hex_offset + static_cast<Index>(i);
+  }
+  // Hex faces used once, in surface ids.
+  const auto& topo = topology(CellType::Hex);
+  std::map<FaceKey, std::pair<int, std::pair<Index, std::array<Index, 4>>>> faces;
+  for (Index h = 0; h < static_cast<Index>(hexes.size()); ++h)
+    for (int f = 0; f < 6; ++f) {
+      std::array<Index, 4> ids{};
+      for (int k = 0; k < 4; ++k) ids[k] = out.hex_point_id[hexes[h][topo.faces[f].v[k]]];
+      auto& e = faces[make_key(ids)];
+      e.first++;
+      e.second = {h, ids};
+    }
+  std::map<FaceKey, Index> q_quads;
+  for (Index f = 0; f < static_cast<Index>(q.facets.size()); ++f)
+    if (q.facets[f].size() == 4) {
+      const Facet& F = q.facets[f];
+      q_quads[make_key(std::array<Index, 4>{F.v[0], F.v[1], F.v[2], F.v[3]})] = f;
+    }
+  out.covered_quad.assign(q.facets.size(), 0);
+  for (const auto& [key, e] : faces)
+    if (e.first == 1) {
+      auto it = q_quads.find(key);
+      if (it != q_quads.end()) out.covered_quad[it->second] = 1;
+    }
+  for (Index f = 0; f < static_cast<Index>(q.facets.size()); ++f)
+    if (!out.covered_quad[f]) {
+      out.surface.facets.push_back(q.facets[f]);
+      out.hex_owner.push_back(kNone);
+    }
+  for (const auto& [key, e] : faces) {
+    if (e.first != 1 || q_quads.count(key)) continue;
+    const auto& v = e.second.second;
+    out.surface.facets.push_back(Facet::quad(v[3], v[2], v[1], v[0]));
+    out.hex_owner.push_back(e.second.first);
+    ++out.interface_quads;
+  }
+  return out;
+}
+
+}  // namespace hexgap
