@@ -339,6 +339,16 @@ struct Certifier {
     const double diam = diameter_upper(c);
     if (!exact_mode && diam + 3 * d <= eps && point_close(c[0], near, nn, eps - diam - 3 * d)) return true;
     if (depth >= max_depth) return false;
+    // A corner proven farther than eps + 2 delta from every candidate (the
+    // exact child corner is within delta of it, and every triangle within
+    // eps of the child is a candidate) can never be covered: stop here
+    // rather than subdividing to the depth limit (soundness does not depend
+    // on this test, only the time does).
+    {
+      bool near_one = false;
+      for (std::size_t k = 0; k < nn && !near_one; ++k) near_one = within(c[0], to[near[k]], eps + 2 * d);
+      if (!near_one) return false;
+    }
     double m[3][3];
     for (int k = 0; k < 3; ++k)
       for (int i = 0; i < 3; ++i) m[i][k] = 0.5 * (bary[i][k] + bary[(i + 1) % 3][k]);  // midpoints of edges i,i+1

@@ -19,10 +19,13 @@ r, q, name = json.load(open(sys.argv[1])), json.load(open(sys.argv[2])), sys.arg
 hexq = q["quality"].get("hex", {})
 stages = {s["name"]: s["seconds"] for s in r["stages"]}
 total = sum(stages.values())
+s3 = sum(v for k, v in stages.items() if "section 3" in k)
+qb = r.get("quad_dominant_boundary", {})
 print(f"{name:28s} hexes {r['counts']['hex']:6d}  tets {r['counts']['tet']:7d}  pyramids {r['counts']['pyramid']:6d}  "
       f"hex volume {100 * r['hex_volume_share']:5.1f}%  SJ min {hexq.get('scaled_jacobian_min', float('nan')):.2f} "
       f"median {hexq.get('scaled_jacobian_median', float('nan')):.2f}  time {total:6.2f} s "
-      f"(extract {stages.get('extract hexes (section 4)', 0):.2f}, fill {stages.get('fill the void (TetGen, section 6)', 0):.2f})  "
+      f"(section 3 {s3:.2f}, extract {stages.get('extract hexes (section 4)', 0):.2f}, fill {stages.get('fill the void (TetGen, section 6)', 0):.2f})  "
+      f"quads {qb.get('quads', 0)} {'used' if qb.get('used') else 'not used'}  "
       f"peak {r['peak_rss_kib'] // 1024} MiB")
 PY
 }

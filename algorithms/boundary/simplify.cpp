@@ -6,12 +6,15 @@
 #include <set>
 
 #include "kernel/check.h"
+#include "kernel/contact.h"
 #include "kernel/predicates.h"
 #include "robust/hausdorff.h"
 #include "robust/self_intersection.h"
 
 namespace hexgap {
 namespace {
+
+constexpr double kRoundingScale = 1e-9;  // of the diagonal: "below the imprint's rounding"
 
 bool has_edge(const MeshStore& s, VertexId a, VertexId b) {
   for (FacetId f : s.facets_around(a)) {
@@ -208,6 +211,27 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
   QuadDominantBoundary out;
   out.hausdorff = hausdorff;
   const std::size_t nv = store.vertices().size(), nq = charts.quads.size();
+  // Below the imprint's rounding, no proof can succeed unless every imprinted
+  // vertex lies exactly on its input triangle (decided exactly): then say so
+  // at once instead of subdividing to the certifier's depth limit.
+  {
+    BoundingBox box;
+    for (const Vec3& p : input.points) box.add(p);
+    if (hausdorff < kRoundingScale * box.diagonal()) {
+      for (VertexId v = static_cast<VertexId>(input.points.size()); v < static_cast<VertexId>(nv); ++v) {
+        if (!store.vertices()[v].alive) continue;
+        const auto around = store.facets_around(v);
+        if (around.empty()) continue;
+        const Facet& F = input.facets.at(store.facet(around.front()).provenance.input_facet);
+        if (!point_on_triangle(store.vertices()[v].position, input.points[F.v[0]], input.points[F.v[1]], input.points[F.v[2]])) {
+          out.unresolved = true;
+          out.unresolved_reason = "the Hausdorff bound is below the rounding of the imprinted vertices (vertex " +
+                                  std::to_string(v) + " is not exactly on its input triangle)";
+          return out;
+        }
+      }
+    }
+  }
   std::vector<char> demoted(nq, 0);
   std::vector<Index> chart_of;
   constexpr int kLocalRounds = 6;

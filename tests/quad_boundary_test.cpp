@@ -1,0 +1,163 @@
+// §3.3 paint charts and §3.4 simplify: exact counts on analytic
+// parameterizations, the minimum-weight triangulation against a brute force,
+// and random parameterizations that must keep a closed, manifold,
+// intersection-free boundary certified within the Hausdorff bound.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include "algorithms/boundary/imprint.h"
+#include "algorithms/boundary/paint_charts.h"
+#include "algorithms/boundary/restrict.h"
+#include "algorithms/boundary/simplify.h"
+#include "kernel/predicates.h"
+#include "robust/hausdorff.h"
+#include "robust/self_intersection.h"
+#include "robust/surface_topology.h"
+#include "tests/test_util.h"
+
+namespace hexgap {
+namespace {
+
+using test::boundary_surface;
+using test::box_tets;
+
+struct Built {
+  ChartPainting charts;
+  QuadDominantBoundary q;
+};
+
+Built build(const TetMesh& m, const Parameterization& p, double eps) {
+  const PolySurface input = boundary_surface(m);
+  auto bp = restrict_to_boundary(m, p);
+  MeshStore store(input);
+  ImprintResult imp = imprint_isolines(store, bp);
+  Built b;
+  b.charts = paint_charts(store, bp, imp.facet_uv);
+  b.q = simplify_charts(store, b.charts, input, eps);
+  return b;
+}
+
+Parameterization scaled(const TetMesh& m, double k, Vec3 shift = {}) {
+  return test::parameterization_of(m, [=](Vec3 x) { return UVW{k * x.x + shift.x, k * x.y + shift.y, k * x.z + shift.z}; });
+}
+
+// Closed, manifold, no self-intersection, certified within eps of the input.
+void expect_sound(const QuadDominantBoundary& q, const PolySurface& input, double eps) {
+  EXPECT_TRUE(analyse_surface_topology(q.surface).problem_facets.empty());
+  EXPECT_TRUE(intersecting_facet_pairs(q.surface).empty());
+  EXPECT_TRUE(certify_hausdorff(q.surface, input, eps).certified);
+  EXPECT_LE(q.restarts.restarts, q.restarts.bound);
+}
+
+TEST(QuadBoundary, BoxWithWholeCellsBecomesItsGridOfQuads) {
+  for (double k : {1.0, 2.0}) {  // 3 and 6 cells per side of a 3-box
+    SCOPED_TRACE(k);
+    TetMesh m = box_tets(3);
+    Built b = build(m, scaled(m, k), 0.0);  // eps = 0: nothing may move
+    const std::size_t cells = static_cast<std::size_t>(3 * k);
+    EXPECT_EQ(b.charts.quads.size(), 6 * cells * cells);
+    EXPECT_EQ(b.q.quads, 6 * cells * cells);
+    EXPECT_EQ(b.q.surface.triangle_count(), 0u);
+    EXPECT_FALSE(b.q.unresolved);
+    EXPECT_EQ(b.q.anchors.size(), 4 * b.q.quads);
+    // Euler characteristic of a sphere: V - E + F = 2 with E = 2F for quads.
+    const std::size_t f = b.q.surface.facets.size();
+    EXPECT_EQ(b.q.surface.points.size() + f - 2 * f, 2u);
+    expect_sound(b.q, boundary_surface(m), 0.0);
+  }
+}
+
+TEST(QuadBoundary, OffGridBoundaryKeepsTrianglesAndTheInputShape) {
+  // Faces at u = 0.25 + 3k: no constant integer coordinate anywhere, so no
+  // quad; simplification may only merge the pieces of each input triangle.
+  TetMesh m = box_tets(3);
+  const PolySurface input = boundary_surface(m);
+  Built b = build(m, scaled(m, 1.0, {0.25, 0.25, 0.25}), 0.0);
+  EXPECT_EQ(b.q.quads, 0u);
+  EXPECT_EQ(b.q.surface.facets.size(), input.facets.size());
+  expect_sound(b.q, input, 0.0);
+}
+
+TEST(QuadBoundary, RotatedGridOnABoxGivesQuadsOnlyOnItsIsovalueFaces) {
+  TetMesh m = box_tets(4);
+  const double a = 0.3, c = std::cos(a), s = std::sin(a);
+  Parameterization p = test::parameterization_of(m, [&](Vec3 x) { return UVW{c * x.x - s * x.y, s * x.x + c * x.y, x.z}; });
+  const double eps = 1e-3 * 4 * std::sqrt(3.0);
+  Built b = build(m, p, eps);
+  // The faces z = 0 and z = 4 are isovalues: their rotated grid gives quads
+  // where whole unit squares fit inside the face.
+  EXPECT_GT(b.q.quads, 0u);
+  expect_sound(b.q, boundary_surface(m), eps);
+}
+
+TEST(QuadBoundary, RandomParameterizationsStayClosedManifoldAndClose) {
+  TetMesh m = box_tets(3);
+  const PolySurface input = boundary_surface(m);
+  std::mt19937 rng(11);
+  int resolved = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    SCOPED_TRACE(trial);
+    Parameterization p = scaled(m, 1.0 + 0.25 * (trial % 4));
+    std::normal_distribution<double> noise(0.0, 0.02 * (trial % 5));
+    std::uniform_int_distribution<int> coin(0, 9);
+    for (auto& corners : p.corners)
+      for (auto& q : corners)
+        for (double& x : q)
+          if (coin(rng) == 0) x += noise(rng);
+    const double eps = 0.01 * (1 + trial % 3);
+    Built b = build(m, p, eps);
+    if (!b.q.unresolved) {
+      expect_sound(b.q, input, eps);
+      ++resolved;
+    }
+  }
+  EXPECT_GE(resolved, 8);  // an unresolved boundary is a fallback, not an error, but it must stay rare
+}
+
+// Every triangulation of a convex polygon (by recursion on the triangle on edge 0-(n-1)).
+double brute_min_weight(const std::vector<Vec3>& P, int i, int j) {
+  if (j - i < 2) return 0;
+  double best = HUGE_VAL;
+  for (int k = i + 1; k < j; ++k)
+    best = std::min(best, brute_min_weight(P, i, k) + brute_min_weight(P, k, j) + norm(P[k] - P[i]) + norm(P[j] - P[k]) +
+                              norm(P[j] - P[i]));
+  return best;
+}
+
+TEST(QuadBoundary, MinWeightTriangulationEqualsTheBruteForce) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> r(0.5, 1.5);
+  for (int n = 3; n <= 9; ++n) {
+    std::vector<Vec3> P;
+    std::vector<VertexId> loop;
+    for (int k = 0; k < n; ++k) {
+      const double a = 2 * M_PI * (k + 0.3 * r(rng)) / n;
+      P.push_back({r(rng) * std::cos(a), r(rng) * std::sin(a), 0.1 * r(rng)});
+      loop.push_back(k);
+    }
+    auto tris = min_weight_triangulation(P, loop);
+    ASSERT_EQ(tris.size(), static_cast<std::size_t>(n - 2));
+    double w = 0;
+    for (const auto& t : tris) w += norm(P[t[1]] - P[t[0]]) + norm(P[t[2]] - P[t[1]]) + norm(P[t[0]] - P[t[2]]);
+    EXPECT_NEAR(w, brute_min_weight(P, 0, n - 1), 1e-12 * w);
+  }
+}
+
+TEST(QuadBoundary, MinWeightTriangulationNeverMakesAFlatTriangle) {
+  // A square with two collinear points on one side: the only non-degenerate
+  // triangulations avoid triangles along that side.
+  std::vector<Vec3> P{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {3, 3, 0}, {0, 3, 0}};
+  std::vector<VertexId> loop{0, 1, 2, 3, 4, 5};
+  auto tris = min_weight_triangulation(P, loop);
+  ASSERT_EQ(tris.size(), 4u);
+  for (const auto& t : tris) EXPECT_FALSE(collinear3d(P[t[0]], P[t[1]], P[t[2]]));
+  // Collinear only: no triangulation.
+  std::vector<Vec3> L{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  EXPECT_TRUE(min_weight_triangulation(L, {0, 1, 2}).empty());
+}
+
+}  // namespace
+}  // namespace hexgap
