@@ -7,6 +7,9 @@ add_library(hexgap_algorithms STATIC
   boundary/simplify.cpp
   hexes/extract_hexes.cpp
   parameterization/axis_aligned.cpp
+  frame_field/frame_basis.cpp
+  frame_field/frame_field.cpp
+  parameterization/frame_aligned.cpp
   void/void_boundary.cpp
   void/void_surface.cpp
   fill/tetgen_fill.cpp

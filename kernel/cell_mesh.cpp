@@ -84,4 +84,44 @@ double cell_volume(const CellMesh& mesh, CellType t, std::size_t i) {
   return 0;
 }
 
+void remove_unused_points(CellMesh& m) {
+  std::vector<Index> remap(m.points.size(), kNone);
+  for (const CellBlock& b : m.cells)
+    for (Index v : b.vertices) remap[v] = 0;
+  std::vector<Vec3> kept;
+  for (std::size_t i = 0; i < remap.size(); ++i)
+    if (remap[i] == 0) {
+      remap[i] = static_cast<Index>(kept.size());
+      kept.push_back(m.points[i]);
+    }
+  m.points = std::move(kept);
+  for (CellBlock& b : m.cells)
+    for (Index& v : b.vertices) v = remap[v];
+  auto faces = [&](auto& list, std::vector<int>& refs) {
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      bool ok = true;
+      for (Index& v : list[i]) ok = ok && remap[v] != kNone;
+      if (!ok) continue;
+      for (Index& v : list[i]) v = remap[v];
+      list[out] = list[i];
+      if (i < refs.size()) refs[out] = refs[i];
+      ++out;
+    }
+    list.resize(out);
+    refs.resize(std::min(refs.size(), out));
+  };
+  faces(m.triangles, m.triangle_refs);
+  faces(m.quads, m.quad_refs);
+  faces(m.edges, m.edge_refs);
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < m.corners.size(); ++i)
+    if (remap[m.corners[i]] != kNone) {
+      if (i < m.corner_refs.size()) m.corner_refs[out] = m.corner_refs[i];
+      m.corners[out++] = remap[m.corners[i]];
+    }
+  m.corners.resize(out);
+  m.corner_refs.resize(std::min(m.corner_refs.size(), out));
+}
+
 }  // namespace hexgap

@@ -41,6 +41,10 @@ CellMesh cell_mesh_from_tets(const TetMesh& tets, bool with_boundary);
 // Moves tets, points and tags across; other cell types must be absent (caller checks).
 TetMesh tet_mesh_from_cells(const CellMesh& mesh);
 
+// Drops the points no cell uses and renumbers (faces, edges and corners on
+// dropped points are dropped too; combinatorial).
+void remove_unused_points(CellMesh& mesh);
+
 // Floating-point volume of a cell from its corner-tet decomposition (reported only).
 double cell_volume(const CellMesh& mesh, CellType t, std::size_t i);
 

@@ -53,7 +53,7 @@ ls "$dir" | grep -q tmp- && { echo "FAIL: temporary file left behind"; fail=1; }
 err=$("$HEXGAP" mesh "$dir/inward.off" -o "$dir/good.mesh" 2>&1); rc=$?
 [ $rc -eq 0 ] || { echo "FAIL: inward.off -> $rc: $err"; fail=1; }
 grep -q "flipped" <<<"$err" || { echo "FAIL: re-orientation not reported: $err"; fail=1; }
-"$HEXGAP" validate -q "$dir/good.mesh" || { echo "FAIL: output of inward.off is not valid"; fail=1; }
+"$HEXGAP" validate -q --allow-hybrid "$dir/good.mesh" || { echo "FAIL: output of inward.off is not valid"; fail=1; }
 # surface-check's JSON: the overlapping tetrahedra intersect in facet pairs, named.
 "$HEXGAP" surface-check -q "$dir/overlap.off" --report "$dir/sc.json"; rc=$?
 [ $rc -eq 3 ] || { echo "FAIL: surface-check overlap.off -> $rc"; fail=1; }

@@ -234,7 +234,7 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
   }
   std::vector<char> demoted(nq, 0);
   std::vector<Index> chart_of;
-  constexpr int kLocalRounds = 6;
+  constexpr int kLocalRounds = 12;
   int conflict_rounds = 0;
   RestartLoop loop;
   loop.lockable_items = nv + nq;
@@ -253,13 +253,29 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
     const Assembled a = assemble(s, charts, chart_of, demoted);
     std::set<Index> items;
     bool conflict = false;
-    auto blame_facet = [&](Index f) {
-      conflict = true;
+    // From the third conflicting round on, the blame widens to the facets
+    // around each offending one (faster convergence where many removals
+    // interact; still only items the conflict involves).
+    const bool widen = conflict_rounds >= 2;
+    std::vector<std::vector<Index>> facets_at;
+    if (widen) {
+      facets_at.resize(a.surface.points.size());
+      for (Index f = 0; f < static_cast<Index>(a.surface.facets.size()); ++f)
+        for (int k = 0; k < a.surface.facets[f].size(); ++k) facets_at[a.surface.facets[f].v[k]].push_back(f);
+    }
+    auto blame_one = [&](Index f) {
       for (FacetId g : a.pieces[f]) {
         const VertexId rv = s.facet(g).provenance.removed_vertex;
         if (rv != kNone) items.insert(rv);
       }
       if (a.quad_chart[f] != kNone) items.insert(static_cast<Index>(nv) + a.quad_chart[f]);
+    };
+    auto blame_facet = [&](Index f) {
+      conflict = true;
+      blame_one(f);
+      if (widen)
+        for (int k = 0; k < a.surface.facets[f].size(); ++k)
+          for (Index g : facets_at[a.surface.facets[f].v[k]]) blame_one(g);
     };
     for (auto [f, g] : intersecting_facet_pairs(a.surface)) {
       blame_facet(f);

@@ -111,6 +111,7 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
         std::fabs(tet_volume(m.points[renumber[F.v[0]]], m.points[renumber[F.v[1]]], m.points[renumber[F.v[2]]],
                              m.points[renumber[F.v[3]]]));
   }
+  remove_unused_points(m);
   return out;
 }
 

@@ -12,7 +12,9 @@
 #include "algorithms/fill/pyramids.h"
 #include "algorithms/fill/tetgen_fill.h"
 #include "algorithms/hexes/extract_hexes.h"
+#include "algorithms/frame_field/frame_field.h"
 #include "algorithms/parameterization/axis_aligned.h"
+#include "algorithms/parameterization/frame_aligned.h"
 #include "algorithms/tetrahedralize/tetgen_contained.h"
 #include "algorithms/void/void_boundary.h"
 #include "kernel/check.h"
@@ -194,6 +196,51 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
     run.notes.push_back(why_input + ": the output is the tetrahedral baseline, 0% of the volume in hexes");
 }
 
+// The parameterization named by options.param_source (hex edge: hex_size,
+// default 1/20 of the bounding-box diagonal).
+Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, const MeshOptions& options, StageClock& clock) {
+  BoundingBox box;
+  for (const Vec3& p : tets.points) box.add(p);
+  const double h = options.hex_size > 0 ? options.hex_size : box.diagonal() / 20.0;
+  run.hex_size_used = h;
+  run.parameterization_used = true;
+  if (options.param_source == MeshOptions::ParamSource::Axis) {
+    run.notes.push_back("parameterization: axis-aligned (analytic, whole cells across the bounding box), hex edge " +
+                        std::to_string(h));
+    Parameterization p = axis_aligned_parameterization(tets, h);
+    clock.finish("parameterization (axis-aligned)");
+    return p;
+  }
+  FrameFieldOptions fo;
+  fo.nonlinear = options.ff_nonlinear;
+  const FrameField field = compute_frame_field(tets, fo);
+  clock.finish(std::string("frame field (") + (fo.nonlinear ? "non-linear" : "linear") + ")");
+  FrameAlignedStats st;
+  Parameterization p = frame_aligned_parameterization(tets, field, h, &st);
+  clock.finish("parameterization (frame-aligned, no cuts)");
+  auto& f = run.frame_stats;
+  f.used = true;
+  f.relaxed_energy = field.relaxed_energy;
+  f.energy = field.energy;
+  f.boundary_vertices = field.boundary_vertices;
+  f.feature_vertices = field.feature_vertices;
+  f.singular_edges = field.singular_edges.size();
+  f.singular_length = field.singular_length;
+  f.nonlinear_sweeps = field.nonlinear_sweeps_done;
+  f.patches = st.patches;
+  f.invalid_tets = st.invalid_tets;
+  f.matching_failures = st.matching_failures;
+  f.max_rounding = st.max_rounding;
+  f.distortion_median = st.distortion_median;
+  f.distortion_max = std::isfinite(st.distortion_max) ? st.distortion_max : -1;
+  f.valid_tet_share = tets.tets.empty() ? 0 : 1.0 - double(st.invalid_tets) / double(tets.tets.size());
+  run.notes.push_back("parameterization: frame-field aligned without cuts (not CubeCover/PGP), hex edge " +
+                      std::to_string(h) + "; " + std::to_string(field.singular_edges.size()) +
+                      " singular edges; tets around them and inverted ones flagged invalid (" +
+                      std::to_string(st.invalid_tets) + ")");
+  return p;
+}
+
 // The guaranteed output: the checked tet mesh. The hex stages replace it only
 // with a mesh that passed their own validation.
 void finish_baseline(MeshRun& run, const TetMesh& tets) {
@@ -204,8 +251,7 @@ void finish_baseline(MeshRun& run, const TetMesh& tets) {
 }
 
 const char* kNoParameterization =
-    "no parameterization (--param FILE for a tet mesh, or --param axis): the output is the guaranteed tetrahedral "
-    "baseline, 0% of the volume in hexes";
+    "no parameterization (--param none): the output is the guaranteed tetrahedral baseline, 0% of the volume in hexes";
 
 }  // namespace
 
@@ -235,14 +281,9 @@ Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, con
   if (!tcheck) return Error{"internal: TetGen's output failed the tet-mesh checks: " + tcheck.error().message};
   clock.finish("check tet mesh");
   finish_baseline(run, tets);
-  if (options.axis_parameterization) {
-    const double h = options.hex_size > 0 ? options.hex_size : box.diagonal() / 20.0;  // the surface's box
-    run.hex_size_used = h;
-    run.parameterization_used = true;
-    run.notes.push_back("parameterization: axis-aligned, hex edge " + std::to_string(h) +
-                        " (analytic; the frame-field parameterization is not implemented yet)");
-    Parameterization p = axis_aligned_parameterization(tets, h);
-    hex_dominant(run, tets, p, options, clock);
+  if (options.param_source != MeshOptions::ParamSource::None) {
+    run.parameterization = computed_parameterization(run, tets, options, clock);
+    hex_dominant(run, tets, run.parameterization, options, clock);
   } else {
     run.notes.push_back(kNoParameterization);
   }
@@ -261,12 +302,17 @@ Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const Mes
   run.input_volume = tet_mesh_volume(tets);
   clock.finish("check input tet mesh");
   finish_baseline(run, tets);
+  Parameterization computed;
+  if (!param && options.param_source != MeshOptions::ParamSource::None) {
+    computed = computed_parameterization(run, tets, options, clock);
+    param = &computed;
+  }
   if (param) {
     if (param->size() != tets.tets.size())
       return Error{"the parameterization has " + std::to_string(param->size()) + " tets, the mesh " +
                    std::to_string(tets.tets.size())};
     run.parameterization_used = true;
-    if (check.value().reoriented) {
+    if (check.value().reoriented && param != &computed) {
       // The check flipped every tet by swapping its corners 2 and 3: the
       // parameterization follows (corner k and the facet opposite it).
       Parameterization flipped = *param;
@@ -275,10 +321,11 @@ Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const Mes
         std::swap(flipped.facet_valid[t][2], flipped.facet_valid[t][3]);
       }
       run.notes.push_back("the parameterization's corners were re-ordered with the flipped tets");
-      hex_dominant(run, tets, flipped, options, clock);
+      run.parameterization = flipped;
     } else {
-      hex_dominant(run, tets, *param, options, clock);
+      run.parameterization = param == &computed ? std::move(computed) : *param;
     }
+    hex_dominant(run, tets, run.parameterization, options, clock);
   } else {
     run.notes.push_back(kNoParameterization);
   }

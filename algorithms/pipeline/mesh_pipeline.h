@@ -21,7 +21,9 @@ struct MeshOptions {
   double hausdorff = -1;      // certified bound on the boundary's Hausdorff distance; < 0: kDefaultHausdorff of the diagonal
   double radius_edge = 1.5;   // TetGen quality bound
   bool conforming = false;    // pyramids on the void's hex faces (no hybrid interface where safe)
-  bool axis_parameterization = false;  // surfaces: run sections 4-6 with axis_aligned_parameterization (hex edge: hex_size)
+  // Where the parameterization comes from when the caller passes none.
+  enum class ParamSource { None, Axis, FrameField } param_source = ParamSource::None;
+  bool ff_nonlinear = false;  // FrameField: the non-linear improvement of the projected field
   ContainmentLimits limits;   // for every TetGen call
 };
 
@@ -52,6 +54,16 @@ struct MeshRun {
     std::size_t usable_tets = 0, charts = 0, candidates = 0, dropped_inverted = 0, dropped_shape = 0,
                 dropped_boundary = 0, dropped_conflict = 0, kept = 0, rounds = 0, round_bound = 0;
   } hex_stats;
+  struct FrameStats {             // when the frame field made the parameterization
+    bool used = false;
+    double relaxed_energy = 0, energy = 0;
+    std::size_t boundary_vertices = 0, feature_vertices = 0, singular_edges = 0, nonlinear_sweeps = 0;
+    double singular_length = 0;
+    std::size_t patches = 0, invalid_tets = 0, matching_failures = 0;
+    double max_rounding = 0, distortion_median = 0, distortion_max = 0;
+    double valid_tet_share = 0;
+  } frame_stats;
+  Parameterization parameterization;  // the one used (when computed or given)
   struct BoundaryStats {          // §3: the quad-dominant boundary
     bool used = false;            // the hexes were extracted against it (else: the input boundary)
     std::string fallback;         // why not, when not

@@ -7,7 +7,6 @@
 #include <iostream>
 
 #include "algorithms/models/builtin_part.h"
-#include "algorithms/parameterization/axis_aligned.h"
 #include "algorithms/pipeline/mesh_pipeline.h"
 #include "kernel/quality.h"
 #include "tools/cli/commands.h"
@@ -21,7 +20,7 @@ namespace {
 struct MeshArgs {
   std::string input;
   std::vector<std::string> outputs;
-  std::string size, tet_size, param, report;
+  std::string size, tet_size, param, report, ff = "linear", save_param;
   double hausdorff = -1;
   bool conforming = false;
   double tetgen_seconds = 600;
@@ -85,7 +84,17 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
     if (::access(folder.c_str(), W_OK) != 0) return bad_input(o + ": cannot write there (folder '" + folder + "' is missing or read-only)");
   }
 
+  if (a.param == "cubecover" || a.param == "pgp" || a.param == "pgp-nocurl")
+    return bad_input("--param " + a.param + ": not implemented in this version; use --param ff (frame-field aligned, "
+                     "no cuts), axis, none or a parameterization file");
+  if (a.ff != "linear" && a.ff != "nonlinear") return bad_input("--ff '" + a.ff + "': expected linear or nonlinear");
+  if (!a.save_param.empty()) {
+    auto slash = a.save_param.find_last_of('/');
+    std::string folder = slash == std::string::npos ? "." : (slash == 0 ? "/" : a.save_param.substr(0, slash));
+    if (::access(folder.c_str(), W_OK) != 0) return bad_input(a.save_param + ": cannot write there");
+  }
   MeshOptions opt;
+  opt.ff_nonlinear = a.ff == "nonlinear";
   opt.hausdorff = a.hausdorff;
   opt.conforming = a.conforming;
   opt.limits.seconds = a.tetgen_seconds;
@@ -102,9 +111,14 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
       surface = std::move(s).value();
     }
     if (a.param == "axis" || (a.input.empty() && a.param.empty())) {
-      opt.axis_parameterization = true;  // the built-in part is axis-aligned: its default
-    } else if (!a.param.empty()) {
-      return bad_input("--param FILE needs a tet mesh input (the parameterization refers to its tets); for a surface use --param axis");
+      opt.param_source = MeshOptions::ParamSource::Axis;  // the built-in part is axis-aligned: its default
+    } else if (a.param.empty() || a.param == "ff") {
+      opt.param_source = MeshOptions::ParamSource::FrameField;
+    } else if (a.param == "none") {
+      opt.param_source = MeshOptions::ParamSource::None;
+    } else {
+      return bad_input("--param FILE needs a tet mesh input (the parameterization refers to its tets); for a surface use "
+                       "--param ff, axis or none");
     }
     BoundingBox box;
     for (const Vec3& p : surface.points) box.add(p);
@@ -121,20 +135,32 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
     if (!parse_size(a.size, box.diagonal(), opt.hex_size)) return bad_input("--size '" + a.size + "' is not a positive length or percentage");
     input_info = {{"kind", "tet mesh"}, {"tets", tets.tets.size()}, {"vertices", tets.points.size()}};
     Parameterization param;
+    bool from_file = false;
     if (a.param == "axis") {
-      param = axis_aligned_parameterization(tets, opt.hex_size > 0 ? opt.hex_size : box.diagonal() / 20.0);
-    } else if (!a.param.empty()) {
+      opt.param_source = MeshOptions::ParamSource::Axis;
+    } else if (a.param.empty() || a.param == "ff") {
+      opt.param_source = MeshOptions::ParamSource::FrameField;
+    } else if (a.param == "none") {
+      opt.param_source = MeshOptions::ParamSource::None;
+    } else {
       auto p = io::read_parameterization(a.param, static_cast<long long>(tets.tets.size()));
       if (!p) return bad_input(p.error().message);
       param = std::move(p).value();
+      from_file = true;
     }
-    run = mesh_tet_mesh(std::move(tets), source, opt, a.param.empty() ? nullptr : &param, progress);
+    run = mesh_tet_mesh(std::move(tets), source, opt, from_file ? &param : nullptr, progress);
   } else {
     return bad_input(a.input + ": unknown input format '" + io::extension_of(a.input) +
                      "' (surfaces: .obj .off .stl .ply; tet meshes: .mesh .msh .vtk .vtu .node .ele)");
   }
   if (!run) return bad_input(run.error().message);
   MeshRun& r = run.value();
+  if (!a.save_param.empty()) {
+    if (r.parameterization.size() == 0) return bad_input("--save-param: no parameterization was used (--param none)");
+    Status st = io::write_parameterization(r.parameterization, a.save_param);
+    if (!st) return bad_input(st.error().message);
+    if (!g.quiet) std::fprintf(stderr, "[hexgap] wrote %s\n", a.save_param.c_str());
+  }
 
   const auto tw = std::chrono::steady_clock::now();
   std::vector<io::CellField> fields = quality_fields(r.mesh);
@@ -175,6 +201,16 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
           {"dropped_inverted", r.hex_stats.dropped_inverted}, {"dropped_shape", r.hex_stats.dropped_shape},
           {"dropped_touching_boundary", r.hex_stats.dropped_boundary}, {"dropped_conflict", r.hex_stats.dropped_conflict},
           {"kept", r.hex_stats.kept}, {"conflict_rounds", r.hex_stats.rounds}, {"conflict_round_bound", r.hex_stats.round_bound}}},
+        {"frame_field",
+         {{"used", r.frame_stats.used}, {"mode", a.ff}, {"relaxed_energy", r.frame_stats.relaxed_energy},
+          {"energy", r.frame_stats.energy}, {"boundary_vertices", r.frame_stats.boundary_vertices},
+          {"feature_vertices", r.frame_stats.feature_vertices}, {"singular_edges", r.frame_stats.singular_edges},
+          {"singular_length", r.frame_stats.singular_length}, {"nonlinear_sweeps", r.frame_stats.nonlinear_sweeps}}},
+        {"parameterization",
+         {{"boundary_patches", r.frame_stats.patches}, {"invalid_tets", r.frame_stats.invalid_tets},
+          {"valid_tet_share", r.frame_stats.valid_tet_share}, {"matching_failures", r.frame_stats.matching_failures},
+          {"max_rounding", r.frame_stats.max_rounding}, {"distortion_median", r.frame_stats.distortion_median},
+          {"distortion_max", r.frame_stats.distortion_max}}},
         {"quad_dominant_boundary",
          {{"used", r.boundary_stats.used}, {"fallback", r.boundary_stats.fallback},
           {"hausdorff_certified", r.boundary_stats.hausdorff}, {"imprint_restarts", r.boundary_stats.imprint_restarts},
@@ -211,10 +247,15 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
   c->add_option("-o,--output", a->outputs, "Output file(s); format from the extension: .mesh .msh .vtu .vtk (repeatable)");
   c->add_option("--size", a->size, "Target hex edge length, in model units or as a percentage of the bounding-box diagonal (e.g. 2%)");
   c->add_option("--tet-size", a->tet_size, "Target tet edge length for surface inputs (default: 4% of the bounding-box diagonal)");
-  c->add_option("--hausdorff", a->hausdorff, "Bound on the boundary's Hausdorff distance (used by the hex stages)");
+  c->add_option("--hausdorff", a->hausdorff,
+                 "Certified bound on the distance between the output's boundary and the input's (default 0.1% of the "
+                 "bounding-box diagonal; 0 keeps the input boundary wherever it would move)");
   c->add_option("--param", a->param,
-                 "Parameterization: a file (docs/formats.md, tet mesh inputs), or 'axis' for the analytic axis-aligned one "
-                 "(hex edge --size; the built-in part uses it by default)");
+                 "Parameterization: 'ff' (default: frame field, then a frame-aligned parameterization without cuts), "
+                 "'axis' (analytic, axis-aligned; the built-in part's default), 'none' (tetrahedral baseline), or a "
+                 "file (docs/formats.md, tet mesh inputs)");
+  c->add_option("--ff", a->ff, "Frame field: linear (default) or nonlinear (improves the projected field)");
+  c->add_option("--save-param", a->save_param, "Write the parameterization used (docs/formats.md), to read back with --param");
   c->add_option("--report", a->report, "Write a JSON report");
   c->add_flag("--conforming", a->conforming, "Pyramids on the hex faces of the void, so that every face matches");
   c->add_option("--tetgen-timeout", a->tetgen_seconds, "Wall-clock limit of each TetGen call, seconds")->check(CLI::PositiveNumber);

@@ -1,0 +1,212 @@
+#include "algorithms/frame_field/frame_basis.h"
+
+#include <cmath>
+#include <vector>
+
+namespace hexgap {
+namespace {
+
+// The nine harmonic quartic polynomials (unnormalised real spherical
+// harmonics of degree 4, m = -4..4), at a point.
+std::array<double, 9> harmonic_quartics(Vec3 p) {
+  const double x = p.x, y = p.y, z = p.z, r2 = x * x + y * y + z * z, z2 = z * z;
+  return {x * y * (x * x - y * y),
+          y * z * (3 * x * x - y * y),
+          x * y * (7 * z2 - r2),
+          y * z * (7 * z2 - 3 * r2),
+          35 * z2 * z2 - 30 * z2 * r2 + 3 * r2 * r2,
+          x * z * (7 * z2 - 3 * r2),
+          (x * x - y * y) * (7 * z2 - r2),
+          x * z * (x * x - 3 * y * y),
+          x * x * x * x - 6 * x * x * y * y + y * y * y * y};
+}
+
+// A product quadrature on the sphere: Gauss-Legendre in z (10 nodes, exact to
+// degree 19) times 20 equally spaced longitudes (exact for trigonometric
+// degree < 20): exact for every product of two quartics.
+struct Quadrature {
+  std::vector<Vec3> x;
+  std::vector<double> w;
+  std::array<double, 9> norm{};  // 1 / L2 norm of each harmonic quartic
+  Quadrature() {
+    const int nz = 10, nphi = 20;
+    std::vector<double> nodes, weights;
+    for (int i = 1; i <= nz; ++i) {  // Newton on the Legendre polynomial P_nz
+      double t = std::cos(M_PI * (i - 0.25) / (nz + 0.5)), dp = 0;
+      for (int it = 0; it < 100; ++it) {
+        double p0 = 1, p1 = t;
+        for (int k = 2; k <= nz; ++k) {
+          const double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
+          p0 = p1;
+          p1 = p2;
+        }
+        dp = nz * (t * p1 - p0) / (t * t - 1);
+        const double step = p1 / dp;
+        t -= step;
+        if (std::fabs(step) < 1e-15) break;
+      }
+      nodes.push_back(t);
+      weights.push_back(2 / ((1 - t * t) * dp * dp));
+    }
+    for (int i = 0; i < nz; ++i)
+      for (int j = 0; j < nphi; ++j) {
+        const double phi = 2 * M_PI * j / nphi, s = std::sqrt(1 - nodes[i] * nodes[i]);
+        x.push_back({s * std::cos(phi), s * std::sin(phi), nodes[i]});
+        w.push_back(weights[i] * 2 * M_PI / nphi);
+      }
+    std::array<double, 9> n2{};
+    for (std::size_t q = 0; q < x.size(); ++q) {
+      const auto h = harmonic_quartics(x[q]);
+      for (int k = 0; k < 9; ++k) n2[k] += w[q] * h[k] * h[k];
+    }
+    for (int k = 0; k < 9; ++k) norm[k] = 1 / std::sqrt(n2[k]);
+  }
+};
+
+const Quadrature& quadrature() {
+  static const Quadrature q;
+  return q;
+}
+
+std::array<double, 9> basis(Vec3 p) {
+  auto h = harmonic_quartics(p);
+  const auto& q = quadrature();
+  for (int k = 0; k < 9; ++k) h[k] *= q.norm[k];
+  return h;
+}
+
+double frame_function(const Frame& f, Vec3 x) {
+  double s = 0;
+  for (const Vec3& a : f) {
+    const double d = dot(a, x);
+    s += d * d * d * d;
+  }
+  return s;
+}
+
+Vec3 normalized(Vec3 v) {
+  const double n = norm(v);
+  return n > 0 ? (1 / n) * v : Vec3{1, 0, 0};
+}
+
+// Gradient of the band-4 function (as a quartic polynomial) at x, numerically.
+Vec3 sh_gradient(const SH9& f, Vec3 x) {
+  const double h = 1e-6;
+  Vec3 g;
+  for (int c = 0; c < 3; ++c) {
+    Vec3 a = x, b = x;
+    a[c] += h;
+    b[c] -= h;
+    g[c] = (evaluate_sh(f, a) - evaluate_sh(f, b)) / (2 * h);
+  }
+  return g;
+}
+
+// Local maximum of the function on the unit sphere from `x` (projected gradient ascent).
+Vec3 ascend(const SH9& f, Vec3 x, Vec3 keep_orthogonal_to = {0, 0, 0}) {
+  double step = 0.2;
+  double value = evaluate_sh(f, x);
+  for (int it = 0; it < 60 && step > 1e-9; ++it) {
+    Vec3 g = sh_gradient(f, x);
+    g = g - dot(g, x) * x;
+    g = g - dot(g, keep_orthogonal_to) * keep_orthogonal_to;
+    const double gn = norm(g);
+    if (!(gn > 1e-14)) break;
+    Vec3 y = x + (step / gn) * g;
+    y = normalized(y - dot(y, keep_orthogonal_to) * keep_orthogonal_to);
+    const double vy = evaluate_sh(f, y);
+    if (vy > value) {
+      x = y;
+      value = vy;
+      step *= 1.2;
+    } else {
+      step *= 0.5;
+    }
+  }
+  return x;
+}
+
+const std::vector<Vec3>& search_directions() {
+  static const std::vector<Vec3> dirs = [] {
+    std::vector<Vec3> d;
+    const int n = 200;  // a Fibonacci sphere; antipodes are equivalent
+    for (int i = 0; i < n; ++i) {
+      const double z = 1 - (2.0 * i + 1) / n, r = std::sqrt(1 - z * z), phi = i * M_PI * (3 - std::sqrt(5.0));
+      if (z >= 0) d.push_back({r * std::cos(phi), r * std::sin(phi), z});
+    }
+    return d;
+  }();
+  return dirs;
+}
+
+}  // namespace
+
+double evaluate_sh(const SH9& f, Vec3 x) {
+  const auto b = basis(x);
+  double s = 0;
+  for (int k = 0; k < 9; ++k) s += f[k] * b[k];
+  return s;
+}
+
+SH9 sh_of_frame(const Frame& f) {
+  const auto& q = quadrature();
+  SH9 out{};
+  for (std::size_t i = 0; i < q.x.size(); ++i) {
+    const double F = q.w[i] * frame_function(f, q.x[i]);
+    const auto b = basis(q.x[i]);
+    for (int k = 0; k < 9; ++k) out[k] += F * b[k];
+  }
+  return out;
+}
+
+NormalFrameFamily frames_around(Vec3 n) {
+  n = normalized(n);
+  const Vec3 helper = std::fabs(n.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 a = normalized(cross(n, helper)), b = cross(n, a);
+  auto at = [&](double t) {
+    const Vec3 t1 = std::cos(t) * a + std::sin(t) * b, t2 = -std::sin(t) * a + std::cos(t) * b;
+    return sh_of_frame({n, t1, t2});
+  };
+  const SH9 f0 = at(0), f45 = at(M_PI / 4), f22 = at(M_PI / 8);
+  NormalFrameFamily out;
+  for (int k = 0; k < 9; ++k) {
+    out.s0[k] = 0.5 * (f0[k] + f45[k]);  // cos(4t) = 1 at 0, -1 at pi/4
+    out.s1[k] = 0.5 * (f0[k] - f45[k]);
+    out.s2[k] = f22[k] - out.s0[k];        // sin(4t) = 1 at pi/8
+  }
+  return out;
+}
+
+Frame nearest_frame(const SH9& f) {
+  double n2 = 0;
+  for (double c : f) n2 += c * c;
+  if (!(n2 > 1e-24) || !std::isfinite(n2)) return {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+  Vec3 best{0, 0, 1};
+  double best_value = -HUGE_VAL;
+  for (const Vec3& d : search_directions()) {
+    const double v = evaluate_sh(f, d);
+    if (v > best_value) {
+      best_value = v;
+      best = d;
+    }
+  }
+  const Vec3 a1 = ascend(f, best);
+  // Second axis: the best direction orthogonal to the first.
+  const Vec3 helper = std::fabs(a1.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 p = normalized(cross(a1, helper)), q = cross(a1, p);
+  Vec3 b = p;
+  best_value = -HUGE_VAL;
+  for (int i = 0; i < 45; ++i) {  // 0..90 degrees suffices by symmetry
+    const double t = M_PI / 2 * i / 45;
+    const Vec3 d = std::cos(t) * p + std::sin(t) * q;
+    const double v = evaluate_sh(f, d);
+    if (v > best_value) {
+      best_value = v;
+      b = d;
+    }
+  }
+  const Vec3 a2 = normalized(ascend(f, b, a1));
+  return {a1, a2, normalized(cross(a1, a2))};
+}
+
+}  // namespace hexgap

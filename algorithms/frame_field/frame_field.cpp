@@ -1,0 +1,308 @@
+#include "algorithms/frame_field/frame_field.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace hexgap {
+namespace {
+
+std::vector<std::array<Index, 2>> mesh_edges(const TetMesh& m) {
+  std::set<std::array<Index, 2>> e;
+  for (const auto& t : m.tets)
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) e.insert({std::min(t[a], t[b]), std::max(t[a], t[b])});
+  return {e.begin(), e.end()};
+}
+
+Vec3 unit(Vec3 v) {
+  const double n = norm(v);
+  return n > 0 ? (1 / n) * v : Vec3{0, 0, 0};
+}
+
+// Per boundary vertex: the groups of incident boundary normals (area-weighted
+// means of normals within the feature angle of each other).
+std::vector<std::vector<Vec3>> normal_groups(const TetMesh& m, double cos_feature) {
+  std::vector<std::vector<Vec3>> groups(m.points.size());
+  std::vector<std::vector<Vec3>> sums(m.points.size());
+  for (const auto& t : tet_boundary_triangles(m)) {
+    const Vec3 n = cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]]);
+    const Vec3 u = unit(n);
+    if (norm(u) == 0) continue;
+    for (Index v : t) {
+      auto& g = sums[v];
+      bool placed = false;
+      for (Vec3& s : g)
+        if (dot(unit(s), u) >= cos_feature) {
+          s = s + n;
+          placed = true;
+          break;
+        }
+      if (!placed) g.push_back(n);
+    }
+  }
+  for (std::size_t v = 0; v < sums.size(); ++v)
+    for (const Vec3& s : sums[v]) groups[v].push_back(unit(s));
+  return groups;
+}
+
+Frame frame_of_normals(Vec3 n1, Vec3 n2) {
+  const Vec3 a1 = unit(n1);
+  Vec3 a2 = unit(n2 - dot(n2, a1) * a1);
+  if (norm(a2) == 0) {
+    const Vec3 h = std::fabs(a1.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    a2 = unit(cross(a1, h));
+  }
+  return {a1, a2, cross(a1, a2)};
+}
+
+double sq_dist(const SH9& a, const SH9& b) {
+  double s = 0;
+  for (int k = 0; k < 9; ++k) s += (a[k] - b[k]) * (a[k] - b[k]);
+  return s;
+}
+
+}  // namespace
+
+double frame_field_energy(const TetMesh& mesh, const std::vector<SH9>& sh) {
+  double e = 0;
+  for (const auto& ed : mesh_edges(mesh)) e += sq_dist(sh[ed[0]], sh[ed[1]]);
+  return e;
+}
+
+bool match_frames(const Frame& a, const Frame& b, std::array<int, 3>& perm, std::array<int, 3>& sign) {
+  std::array<bool, 3> used{false, false, false};
+  std::array<double, 3> strength{};
+  for (int k = 0; k < 3; ++k) {
+    int best = 0;
+    double bd = -1;
+    for (int j = 0; j < 3; ++j) {
+      const double d = std::fabs(dot(a[k], b[j]));
+      if (d > bd) {
+        bd = d;
+        best = j;
+      }
+    }
+    if (used[best]) return false;
+    used[best] = true;
+    perm[k] = best;
+    sign[k] = dot(a[k], b[best]) >= 0 ? 1 : -1;
+    strength[k] = bd;
+  }
+  // A rotation only (b is right-handed like a): a reflection flips the
+  // weakest axis, whose sign is the least certain.
+  const int parity = (perm[0] == 0 ? (perm[1] == 1 ? 1 : -1) : perm[0] == 1 ? (perm[1] == 2 ? 1 : -1) : (perm[1] == 0 ? 1 : -1));
+  const Vec3 a3 = cross(a[0], a[1]), b3 = cross(b[0], b[1]);
+  const int handed = dot(a3, a[2]) * dot(b3, b[2]) >= 0 ? 1 : -1;
+  if (parity * sign[0] * sign[1] * sign[2] != handed) {
+    const int weakest = static_cast<int>(std::min_element(strength.begin(), strength.end()) - strength.begin());
+    sign[weakest] = -sign[weakest];
+  }
+  return true;
+}
+
+FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& options) {
+  FrameField out;
+  const std::size_t nv = mesh.points.size();
+  const double cos_feature = std::cos(options.feature_angle_degrees * M_PI / 180);
+  const auto groups = normal_groups(mesh, cos_feature);
+  std::set<Index> tagged;  // feature vertices named by the input's tags
+  for (const auto& e : mesh.tags.edges) tagged.insert(e.begin(), e.end());
+  tagged.insert(mesh.tags.corners.begin(), mesh.tags.corners.end());
+
+  // Each vertex's coefficients: f = base + B y, with y its unknowns (9 inside,
+  // 2 on a smooth boundary, none on a feature).
+  enum Kind { Inside, Smooth, Fixed };
+  std::vector<Kind> kind(nv, Inside);
+  std::vector<SH9> base(nv, SH9{});
+  std::vector<NormalFrameFamily> family(nv);
+  std::vector<Index> first(nv, -1);
+  Index unknowns = 0;
+  for (std::size_t v = 0; v < nv; ++v) {
+    const auto& g = groups[v];
+    if (g.empty()) {
+      kind[v] = Inside;
+      first[v] = unknowns;
+      unknowns += 9;
+      continue;
+    }
+    ++out.boundary_vertices;
+    if (g.size() >= 2) {
+      kind[v] = Fixed;
+      ++out.feature_vertices;
+      base[v] = sh_of_frame(frame_of_normals(g[0], g[1]));
+    } else {
+      kind[v] = Smooth;
+      family[v] = frames_around(g[0]);
+      base[v] = family[v].s0;
+      first[v] = unknowns;
+      unknowns += 2;
+    }
+    (void)tagged;
+  }
+  // Columns of B for vertex v (dense 9 x k).
+  auto column = [&](std::size_t v, int c, int k) -> double {
+    if (kind[v] == Inside) return c == k ? 1.0 : 0.0;
+    return c == 0 ? family[v].s1[k] : family[v].s2[k];
+  };
+  auto count = [&](std::size_t v) { return kind[v] == Inside ? 9 : (kind[v] == Smooth ? 2 : 0); };
+
+  std::vector<Eigen::Triplet<double>> trip;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
+  const auto edges = mesh_edges(mesh);
+  for (const auto& e : edges) {
+    // |base_i + B_i y_i - base_j - B_j y_j|^2
+    const std::size_t i = static_cast<std::size_t>(e[0]), j = static_cast<std::size_t>(e[1]);
+    SH9 d{};
+    for (int k = 0; k < 9; ++k) d[k] = base[i][k] - base[j][k];
+    const std::size_t ends[2] = {i, j};
+    const double sgn[2] = {1, -1};
+    for (int a = 0; a < 2; ++a)
+      for (int ca = 0; ca < count(ends[a]); ++ca) {
+        const Index ra = first[ends[a]] + ca;
+        double r = 0;
+        for (int k = 0; k < 9; ++k) r += sgn[a] * column(ends[a], ca, k) * d[k];
+        rhs[ra] -= r;
+        for (int b = 0; b < 2; ++b)
+          for (int cb = 0; cb < count(ends[b]); ++cb) {
+            double v = 0;
+            for (int k = 0; k < 9; ++k) v += column(ends[a], ca, k) * column(ends[b], cb, k);
+            trip.emplace_back(ra, first[ends[b]] + cb, sgn[a] * sgn[b] * v);
+          }
+      }
+  }
+  for (Index r = 0; r < unknowns; ++r) trip.emplace_back(r, r, 1e-9);  // a tiny regularisation: SPD always
+  Eigen::SparseMatrix<double> K(unknowns, unknowns);
+  K.setFromTriplets(trip.begin(), trip.end());
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(unknowns);
+  if (unknowns > 0) {
+    // Conjugate gradients with an incomplete Cholesky preconditioner: the
+    // 9-coefficient blocks make a direct factorisation fill in badly (measured
+    // on fandisk, 36k tets: SimplicialLDLT 18 s).
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
+    cg.setTolerance(1e-10);
+    cg.setMaxIterations(2000);
+    cg.compute(K);
+    if (cg.info() == Eigen::Success) y = cg.solve(rhs);
+    out.solver_iterations = static_cast<std::size_t>(cg.iterations());
+    if (!y.allFinite()) y.setZero();
+  }
+  std::vector<SH9> relaxed(nv);
+  for (std::size_t v = 0; v < nv; ++v)
+    for (int k = 0; k < 9; ++k) {
+      double s = base[v][k];
+      for (int c = 0; c < count(v); ++c) s += column(v, c, k) * y[first[v] + c];
+      relaxed[v][k] = s;
+    }
+  out.relaxed_energy = frame_field_energy(mesh, relaxed);
+
+  // Projection onto frames (smooth boundary vertices: onto their family).
+  auto project = [&](std::size_t v, const SH9& f) -> SH9 {
+    if (kind[v] == Fixed) return base[v];
+    if (kind[v] == Smooth) {
+      double a = 0, b = 0;
+      for (int k = 0; k < 9; ++k) {
+        a += (f[k] - family[v].s0[k]) * family[v].s1[k];
+        b += (f[k] - family[v].s0[k]) * family[v].s2[k];
+      }
+      const double t = std::atan2(b, a);
+      SH9 g;
+      for (int k = 0; k < 9; ++k) g[k] = family[v].s0[k] + std::cos(t) * family[v].s1[k] + std::sin(t) * family[v].s2[k];
+      return g;
+    }
+    return sh_of_frame(nearest_frame(f));
+  };
+  out.vertex_sh.resize(nv);
+  for (std::size_t v = 0; v < nv; ++v) out.vertex_sh[v] = project(v, relaxed[v]);
+
+  if (options.nonlinear) {
+    std::vector<std::vector<Index>> nbr(nv);
+    for (const auto& e : edges) {
+      nbr[e[0]].push_back(e[1]);
+      nbr[e[1]].push_back(e[0]);
+    }
+    for (int sweep = 0; sweep < options.nonlinear_sweeps; ++sweep) {
+      ++out.nonlinear_sweeps_done;
+      for (std::size_t v = 0; v < nv; ++v) {
+        if (kind[v] == Fixed || nbr[v].empty()) continue;
+        SH9 mean{};
+        for (Index u : nbr[v])
+          for (int k = 0; k < 9; ++k) mean[k] += out.vertex_sh[u][k] / static_cast<double>(nbr[v].size());
+        const SH9 candidate = project(v, mean);
+        double before = 0, after = 0;
+        for (Index u : nbr[v]) {
+          before += sq_dist(out.vertex_sh[v], out.vertex_sh[u]);
+          after += sq_dist(candidate, out.vertex_sh[u]);
+        }
+        if (after < before) out.vertex_sh[v] = candidate;  // every accepted step lowers the energy
+      }
+    }
+  }
+  out.energy = frame_field_energy(mesh, out.vertex_sh);
+  out.vertex_frames.resize(nv);
+  for (std::size_t v = 0; v < nv; ++v) out.vertex_frames[v] = nearest_frame(out.vertex_sh[v]);
+  out.tet_frames.resize(mesh.tets.size());
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    SH9 mean{};
+    for (Index v : mesh.tets[t])
+      for (int k = 0; k < 9; ++k) mean[k] += 0.25 * out.vertex_sh[v][k];
+    out.tet_frames[t] = nearest_frame(mean);
+  }
+
+  // Singular edges: the matchings around an interior edge do not compose to the identity.
+  std::map<std::array<Index, 2>, std::vector<Index>> around;
+  for (Index t = 0; t < static_cast<Index>(mesh.tets.size()); ++t)
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) {
+        const Index p = mesh.tets[t][a], q = mesh.tets[t][b];
+        around[{std::min(p, q), std::max(p, q)}].push_back(t);
+      }
+  std::vector<char> on_boundary(nv, 0);
+  for (std::size_t v = 0; v < nv; ++v) on_boundary[v] = !groups[v].empty();
+  for (const auto& [e, tets] : around) {
+    if (on_boundary[e[0]] && on_boundary[e[1]]) continue;  // boundary edges (and some interior chords) skipped
+    // Order the ring: consecutive tets share a face containing the edge.
+    std::vector<Index> ring{tets[0]};
+    std::vector<char> used(tets.size(), 0);
+    used[0] = 1;
+    for (std::size_t step = 1; step < tets.size(); ++step) {
+      const auto& cur = mesh.tets[ring.back()];
+      bool found = false;
+      for (std::size_t k = 0; k < tets.size() && !found; ++k) {
+        if (used[k]) continue;
+        int shared = 0;
+        for (Index v : mesh.tets[tets[k]]) shared += std::count(cur.begin(), cur.end(), v) ? 1 : 0;
+        if (shared == 3) {
+          ring.push_back(tets[k]);
+          used[k] = 1;
+          found = true;
+        }
+      }
+      if (!found) break;
+    }
+    if (ring.size() != tets.size()) continue;
+    // Compose: carry axis k of the first frame around the ring.
+    std::array<int, 3> axis{0, 1, 2}, sign{1, 1, 1};
+    bool ok = true;
+    for (std::size_t k = 0; k < ring.size() && ok; ++k) {
+      std::array<int, 3> p{}, s{};
+      ok = match_frames(out.tet_frames[ring[k]], out.tet_frames[ring[(k + 1) % ring.size()]], p, s);
+      for (int c = 0; c < 3 && ok; ++c) {
+        sign[c] *= s[axis[c]];
+        axis[c] = p[axis[c]];
+      }
+    }
+    if (!ok || axis != std::array<int, 3>{0, 1, 2} || sign != std::array<int, 3>{1, 1, 1}) {
+      out.singular_edges.push_back(e);
+      out.singular_length += norm(mesh.points[e[1]] - mesh.points[e[0]]);
+    }
+  }
+  return out;
+}
+
+}  // namespace hexgap

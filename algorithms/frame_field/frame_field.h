@@ -1,0 +1,58 @@
+// §2 of the paper: a smooth frame field on a tet mesh (Ray et al. 2016).
+//
+// Frames live at the vertices as band-4 spherical harmonics (frame_basis.h).
+// Boundary vertices are constrained: on a smooth part of the boundary to the
+// frames with one axis along the normal (two free coefficients, the linear
+// relaxation of the paper); on a sharp feature (incident boundary normals in
+// two or more groups more than `feature_angle` apart, or a feature edge or
+// corner tagged in the input) to the frame of the feature (its normals). The
+// smoothness energy, sum over mesh edges of |f_i - f_j|^2, is minimised by
+// preconditioned conjugate gradients (Eigen, incomplete Cholesky), then every vertex
+// is projected onto the nearest frame. `nonlinear` then improves the
+// projected field by local steps that each lower the energy (a Gauss-Seidel
+// on the frame manifold), which the relaxation alone cannot do for objects
+// of revolution (§7.2.1).
+//
+// Singular edges: interior edges around which the matchings between the
+// frames of consecutive tets (the closest of the 24 cube rotations) do not
+// compose to the identity. Floating point throughout: the field is an input
+// of the parameterization, never a topological decision.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "algorithms/frame_field/frame_basis.h"
+#include "kernel/tet_mesh.h"
+
+namespace hexgap {
+
+struct FrameFieldOptions {
+  bool nonlinear = false;
+  int nonlinear_sweeps = 10;
+  double feature_angle_degrees = 35;  // between boundary normals: above it, a sharp feature
+};
+
+struct FrameField {
+  std::vector<SH9> vertex_sh;          // projected, per vertex
+  std::vector<Frame> vertex_frames;
+  std::vector<Frame> tet_frames;       // nearest frame of the mean of the tet's corners
+  double relaxed_energy = 0;           // of the linear solution
+  double energy = 0;                   // of the projected (and optimised) field
+  std::size_t boundary_vertices = 0, feature_vertices = 0;
+  std::vector<std::array<Index, 2>> singular_edges;
+  double singular_length = 0;
+  std::size_t nonlinear_sweeps_done = 0;
+  std::size_t solver_iterations = 0;   // conjugate gradient iterations of the linear solve
+};
+
+FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& options = {});
+
+// The energy sum over edges of |f_i - f_j|^2 of per-vertex coefficients.
+double frame_field_energy(const TetMesh& mesh, const std::vector<SH9>& sh);
+
+// The matching of frame b to frame a: perm[k] is the axis of b closest to
+// axis k of a, sign[k] the sign of their dot product; false when the closest
+// axes are not a permutation.
+bool match_frames(const Frame& a, const Frame& b, std::array<int, 3>& perm, std::array<int, 3>& sign);
+
+}  // namespace hexgap
