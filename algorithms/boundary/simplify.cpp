@@ -234,7 +234,7 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
   }
   std::vector<char> demoted(nq, 0);
   std::vector<Index> chart_of;
-  constexpr int kLocalRounds = 12;
+  constexpr int kLocalRounds = 24;
   int conflict_rounds = 0;
   RestartLoop loop;
   loop.lockable_items = nv + nq;
