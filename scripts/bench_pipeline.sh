@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sections 4-6 on the shared tet models with their PGP parameterizations
-# (shared/data/params) and on the shared surfaces with --param axis: share of
+# (shared/data/params) and on the shared surfaces with --param axis and --param ff: share of
 # volume in hexes, hex quality and time per stage, as a table (Release build).
 #   scripts/bench_pipeline.sh [SHARED_DIR]
 set -euo pipefail
@@ -36,4 +36,7 @@ for m in octopus_low_tet hand_tet hexme_s07u_notch; do
 done
 for m in fandisk.off bunny.off rockerarm.obj fertility.off bone.obj; do
   run "${m%.*}_axis" "$shared/models/$m" --param axis --size 3%
+done
+for m in fandisk.off bunny.off rockerarm.obj fertility.off bone.obj; do
+  run "${m%.*}_ff" "$shared/models/$m" --param ff --size 3%
 done

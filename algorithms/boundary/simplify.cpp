@@ -39,11 +39,25 @@ std::vector<std::array<VertexId, 3>> mwt(const MeshStore* s, const std::vector<V
   auto at = [n](int i, int j) { return static_cast<std::size_t>(i * n + j); };
   auto len = [&](int i, int j) { return norm(P[loop[j]] - P[loop[i]]); };
   std::vector<char> chord_ok(static_cast<std::size_t>(n * n), 1);
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 2; j < n; ++j) {
-      if (i == 0 && j == n - 1) continue;  // a loop edge
-      chord_ok[at(i, j)] = !(s && has_edge(*s, loop[i], loop[j]));
-    }
+  if (s) {
+    // The existing neighbours of each loop vertex, gathered once.
+    std::vector<std::vector<VertexId>> adjacent(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+      for (FacetId f : s->facets_around(loop[i])) {
+        const auto& c = s->facet(f).corners;
+        const int m = static_cast<int>(c.size());
+        for (int k = 0; k < m; ++k)
+          if (c[k] == loop[i]) {
+            adjacent[i].push_back(c[(k + 1) % m]);
+            adjacent[i].push_back(c[(k + m - 1) % m]);
+          }
+      }
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 2; j < n; ++j) {
+        if (i == 0 && j == n - 1) continue;  // a loop edge
+        chord_ok[at(i, j)] = std::find(adjacent[i].begin(), adjacent[i].end(), loop[j]) == adjacent[i].end();
+      }
+  }
   for (int i = 0; i + 1 < n; ++i) W[at(i, i + 1)] = 0;
   for (int gap = 2; gap < n; ++gap)
     for (int i = 0; i + gap < n; ++i) {
@@ -51,9 +65,9 @@ std::vector<std::array<VertexId, 3>> mwt(const MeshStore* s, const std::vector<V
       if (!chord_ok[at(i, j)]) continue;
       for (int k = i + 1; k < j; ++k) {
         if (W[at(i, k)] == inf || W[at(k, j)] == inf) continue;
-        if (collinear3d(P[loop[i]], P[loop[k]], P[loop[j]])) continue;
         const double w = W[at(i, k)] + W[at(k, j)] + len(i, k) + len(k, j) + len(i, j);
-        if (w < W[at(i, j)]) {
+        // The exact test only for a candidate that would win (it is the costly part).
+        if (w < W[at(i, j)] && !collinear3d(P[loop[i]], P[loop[k]], P[loop[j]])) {
           W[at(i, j)] = w;
           split[at(i, j)] = k;
         }

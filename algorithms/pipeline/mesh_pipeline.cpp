@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "algorithms/boundary/imprint.h"
 #include "algorithms/boundary/paint_charts.h"
@@ -197,11 +198,11 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
 }
 
 // The parameterization named by options.param_source (hex edge: hex_size,
-// default 1/20 of the bounding-box diagonal).
+// default kDefaultHexSize of the bounding-box diagonal).
 Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, const MeshOptions& options, StageClock& clock) {
   BoundingBox box;
   for (const Vec3& p : tets.points) box.add(p);
-  const double h = options.hex_size > 0 ? options.hex_size : box.diagonal() / 20.0;
+  const double h = options.hex_size > 0 ? options.hex_size : kDefaultHexSize * box.diagonal();
   run.hex_size_used = h;
   run.parameterization_used = true;
   if (options.param_source == MeshOptions::ParamSource::Axis) {
@@ -239,6 +240,54 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
                       " singular edges; tets around them and inverted ones flagged invalid (" +
                       std::to_string(st.invalid_tets) + ")");
   return p;
+}
+
+double hex_volume_share(const CellMesh& m) {
+  double hex = 0, total = 0;
+  for (int ti = 0; ti < kCellTypeCount; ++ti) {
+    const CellType t = static_cast<CellType>(ti);
+    for (std::size_t i = 0; i < m.block(t).size(); ++i) {
+      const double v = cell_volume(m, t, i);
+      total += v;
+      if (t == CellType::Hex) hex += v;
+    }
+  }
+  return total > 0 ? hex / total : 0;
+}
+
+void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& param, const MeshOptions& options,
+                  StageClock& clock);
+
+// §2 + §3-§6 with the parameterization the options name. Auto runs the
+// frame-field and the axis-aligned ones and keeps the output with more of
+// its volume in hexes (both validated; the other's figure is in the notes).
+void computed_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions& options, const ProgressFn& progress,
+                           StageClock& clock) {
+  if (options.param_source != MeshOptions::ParamSource::Auto) {
+    run.parameterization = computed_parameterization(run, tets, options, clock);
+    hex_dominant(run, tets, run.parameterization, options, clock);
+    return;
+  }
+  MeshRun runs[2] = {run, run};
+  const MeshOptions::ParamSource sources[2] = {MeshOptions::ParamSource::FrameField, MeshOptions::ParamSource::Axis};
+  double share[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    MeshOptions o = options;
+    o.param_source = sources[k];
+    StageClock c(runs[k], progress);
+    c.start();
+    runs[k].parameterization = computed_parameterization(runs[k], tets, o, c);
+    hex_dominant(runs[k], tets, runs[k].parameterization, o, c);
+    share[k] = hex_volume_share(runs[k].mesh);
+  }
+  const int keep = share[1] > share[0] ? 1 : 0;
+  run = std::move(runs[keep]);
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "--param auto: frame-field %.1f%% of the volume in hexes, axis-aligned %.1f%%: kept the %s one",
+                100 * share[0], 100 * share[1], keep ? "axis-aligned" : "frame-field");
+  run.notes.push_back(line);
+  clock.start();
 }
 
 // The guaranteed output: the checked tet mesh. The hex stages replace it only
@@ -282,8 +331,7 @@ Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, con
   clock.finish("check tet mesh");
   finish_baseline(run, tets);
   if (options.param_source != MeshOptions::ParamSource::None) {
-    run.parameterization = computed_parameterization(run, tets, options, clock);
-    hex_dominant(run, tets, run.parameterization, options, clock);
+    computed_hex_dominant(run, tets, options, progress, clock);
   } else {
     run.notes.push_back(kNoParameterization);
   }
@@ -302,17 +350,17 @@ Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const Mes
   run.input_volume = tet_mesh_volume(tets);
   clock.finish("check input tet mesh");
   finish_baseline(run, tets);
-  Parameterization computed;
   if (!param && options.param_source != MeshOptions::ParamSource::None) {
-    computed = computed_parameterization(run, tets, options, clock);
-    param = &computed;
+    computed_hex_dominant(run, tets, options, progress, clock);
+    clock.finish("assemble");
+    return run;
   }
   if (param) {
     if (param->size() != tets.tets.size())
       return Error{"the parameterization has " + std::to_string(param->size()) + " tets, the mesh " +
                    std::to_string(tets.tets.size())};
     run.parameterization_used = true;
-    if (check.value().reoriented && param != &computed) {
+    if (check.value().reoriented) {
       // The check flipped every tet by swapping its corners 2 and 3: the
       // parameterization follows (corner k and the facet opposite it).
       Parameterization flipped = *param;
@@ -323,7 +371,7 @@ Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const Mes
       run.notes.push_back("the parameterization's corners were re-ordered with the flipped tets");
       run.parameterization = flipped;
     } else {
-      run.parameterization = param == &computed ? std::move(computed) : *param;
+      run.parameterization = *param;
     }
     hex_dominant(run, tets, run.parameterization, options, clock);
   } else {

@@ -22,11 +22,13 @@ struct MeshOptions {
   double radius_edge = 1.5;   // TetGen quality bound
   bool conforming = false;    // pyramids on the void's hex faces (no hybrid interface where safe)
   // Where the parameterization comes from when the caller passes none.
-  enum class ParamSource { None, Axis, FrameField } param_source = ParamSource::None;
+  enum class ParamSource { None, Axis, FrameField, Auto } param_source = ParamSource::None;
   bool ff_nonlinear = false;  // FrameField: the non-linear improvement of the projected field
   ContainmentLimits limits;   // for every TetGen call
 };
 
+// The default hex edge, as a fraction of the bounding-box diagonal.
+constexpr double kDefaultHexSize = 0.03;
 // The default Hausdorff bound, as a fraction of the bounding-box diagonal.
 constexpr double kDefaultHausdorff = 1e-3;
 

@@ -85,8 +85,8 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   }
 
   if (a.param == "cubecover" || a.param == "pgp" || a.param == "pgp-nocurl")
-    return bad_input("--param " + a.param + ": not implemented in this version; use --param ff (frame-field aligned, "
-                     "no cuts), axis, none or a parameterization file");
+    return bad_input("--param " + a.param + ": not implemented in this version; use --param auto, ff (frame-field "
+                     "aligned, with seams), axis, none or a parameterization file");
   if (a.ff != "linear" && a.ff != "nonlinear") return bad_input("--ff '" + a.ff + "': expected linear or nonlinear");
   if (!a.save_param.empty()) {
     auto slash = a.save_param.find_last_of('/');
@@ -112,13 +112,15 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
     }
     if (a.param == "axis" || (a.input.empty() && a.param.empty())) {
       opt.param_source = MeshOptions::ParamSource::Axis;  // the built-in part is axis-aligned: its default
-    } else if (a.param.empty() || a.param == "ff") {
+    } else if (a.param == "ff") {
       opt.param_source = MeshOptions::ParamSource::FrameField;
+    } else if (a.param.empty() || a.param == "auto") {
+      opt.param_source = MeshOptions::ParamSource::Auto;
     } else if (a.param == "none") {
       opt.param_source = MeshOptions::ParamSource::None;
     } else {
       return bad_input("--param FILE needs a tet mesh input (the parameterization refers to its tets); for a surface use "
-                       "--param ff, axis or none");
+                       "--param auto, ff, axis or none");
     }
     BoundingBox box;
     for (const Vec3& p : surface.points) box.add(p);
@@ -138,8 +140,10 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
     bool from_file = false;
     if (a.param == "axis") {
       opt.param_source = MeshOptions::ParamSource::Axis;
-    } else if (a.param.empty() || a.param == "ff") {
+    } else if (a.param == "ff") {
       opt.param_source = MeshOptions::ParamSource::FrameField;
+    } else if (a.param.empty() || a.param == "auto") {
+      opt.param_source = MeshOptions::ParamSource::Auto;
     } else if (a.param == "none") {
       opt.param_source = MeshOptions::ParamSource::None;
     } else {
@@ -245,15 +249,16 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
   CLI::App* c = app.add_subcommand("mesh", "Mesh a closed surface or a tet mesh (default input: the built-in part)");
   c->add_option("input", a->input, "Surface (.obj .off .stl .ply) or tet mesh (.mesh .msh .vtk .vtu .node/.ele); omit for the built-in part");
   c->add_option("-o,--output", a->outputs, "Output file(s); format from the extension: .mesh .msh .vtu .vtk (repeatable)");
-  c->add_option("--size", a->size, "Target hex edge length, in model units or as a percentage of the bounding-box diagonal (e.g. 2%)");
+  c->add_option("--size", a->size, "Target hex edge length, in model units or as a percentage of the bounding-box diagonal (e.g. 2%; default 3%)");
   c->add_option("--tet-size", a->tet_size, "Target tet edge length for surface inputs (default: 4% of the bounding-box diagonal)");
   c->add_option("--hausdorff", a->hausdorff,
                  "Certified bound on the distance between the output's boundary and the input's (default 0.1% of the "
                  "bounding-box diagonal; 0 keeps the input boundary wherever it would move)");
   c->add_option("--param", a->param,
-                 "Parameterization: 'ff' (default: frame field, then a frame-aligned parameterization without cuts), "
-                 "'axis' (analytic, axis-aligned; the built-in part's default), 'none' (tetrahedral baseline), or a "
-                 "file (docs/formats.md, tet mesh inputs)");
+                 "Parameterization: 'auto' (default: runs 'ff' and 'axis', keeps the output with more volume in hexes), "
+                 "'ff' (frame field, then a frame-aligned parameterization with seams), 'axis' (analytic, "
+                 "axis-aligned; the built-in part's default), 'none' (tetrahedral baseline), or a file "
+                 "(docs/formats.md, tet mesh inputs)");
   c->add_option("--ff", a->ff, "Frame field: linear (default) or nonlinear (improves the projected field)");
   c->add_option("--save-param", a->save_param, "Write the parameterization used (docs/formats.md), to read back with --param");
   c->add_option("--report", a->report, "Write a JSON report");
