@@ -1,5 +1,7 @@
 #include "algorithms/boundary/simplify.h"
 
+#include <CGAL/box_intersection_d.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -213,6 +215,107 @@ bool overlap(const BoundingBox& a, const BoundingBox& b) {
   return true;
 }
 
+
+// The certified Hausdorff test of the loop, with memory across rounds (every
+// answer is still the certifier's): a facet of Q proven within eps of the
+// input stays proven (store vertices never move, so the same corner ids are
+// the same triangle or quad); an input facet proven within eps of Q stays
+// proven while the facets of Q near it (those whose box meets its box grown
+// by eps: exactly the certifier's candidates) are the same ones.
+class CachedHausdorff {
+ public:
+  CachedHausdorff(const PolySurface& input, double eps) : input_(input), eps_(eps), input_near_(input.facets.size()) {}
+
+  void check(const PolySurface& q, std::vector<Index>& far_q, std::vector<Index>& far_input) {
+    far_q.clear();
+    far_input.clear();
+    std::vector<Key> key(q.facets.size());
+    PolySurface sub;
+    sub.points = q.points;
+    std::vector<Index> sub_of;
+    for (Index f = 0; f < static_cast<Index>(q.facets.size()); ++f) {
+      key[f] = key_of(q.facets[f]);
+      if (!q_ok_.count(key[f])) {
+        sub.facets.push_back(q.facets[f]);
+        sub_of.push_back(f);
+      }
+    }
+    if (!sub.facets.empty()) {
+      std::vector<char> far(sub.facets.size(), 0);
+      for (Index i : facets_not_within(sub, input_, eps_).far_facets) far[i] = 1;
+      for (std::size_t i = 0; i < far.size(); ++i) {
+        if (far[i]) far_q.push_back(sub_of[i]);
+        else q_ok_.insert(key[sub_of[i]]);
+      }
+    }
+    // The facets of Q near each input facet.
+    std::vector<std::vector<Key>> near(input_.facets.size());
+    {
+      using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+      auto box = [](const PolySurface& s, const Facet& f, double grow, std::size_t info) {
+        double lo[3], hi[3];
+        for (int c = 0; c < 3; ++c) lo[c] = hi[c] = s.points[f.v[0]][c];
+        for (int k = 1; k < f.size(); ++k)
+          for (int c = 0; c < 3; ++c) {
+            lo[c] = std::min(lo[c], s.points[f.v[k]][c]);
+            hi[c] = std::max(hi[c], s.points[f.v[k]][c]);
+          }
+        for (int c = 0; c < 3; ++c) {
+          lo[c] -= grow;  // a little more than eps: a superset of the certifier's candidates
+          hi[c] += grow;
+        }
+        return Box(lo, hi, info);
+      };
+      std::vector<Box> bi, bq;
+      const double grow = eps_ * (1 + 1e-9) + 1e-300;
+      for (std::size_t f = 0; f < input_.facets.size(); ++f) bi.push_back(box(input_, input_.facets[f], grow, f));
+      for (std::size_t f = 0; f < q.facets.size(); ++f) bq.push_back(box(q, q.facets[f], 0, f));
+      CGAL::box_intersection_d(bi.begin(), bi.end(), bq.begin(), bq.end(),
+                               [&](const Box& a, const Box& b) { near[a.info()].push_back(key[b.info()]); });
+      for (auto& n : near) std::sort(n.begin(), n.end());
+    }
+    PolySurface sub_in;
+    sub_in.points = input_.points;
+    std::vector<Index> in_of;
+    for (Index f = 0; f < static_cast<Index>(input_.facets.size()); ++f)
+      if (!(input_proven_.size() > static_cast<std::size_t>(f) && input_proven_[f] && input_near_[f] == near[f])) {
+        sub_in.facets.push_back(input_.facets[f]);
+        in_of.push_back(f);
+      }
+    input_proven_.resize(input_.facets.size(), 0);
+    if (!sub_in.facets.empty()) {
+      std::vector<char> far(sub_in.facets.size(), 0);
+      for (Index i : facets_not_within(sub_in, q, eps_).far_facets) far[i] = 1;
+      for (std::size_t i = 0; i < far.size(); ++i) {
+        const Index f = in_of[i];
+        if (far[i]) {
+          far_input.push_back(f);
+          input_proven_[f] = 0;
+        } else {
+          input_proven_[f] = 1;
+          input_near_[f] = std::move(near[f]);
+        }
+      }
+    }
+  }
+
+ private:
+  using Key = std::array<Index, 4>;  // corners from the smallest id, in order (kNone-padded)
+  static Key key_of(const Facet& f) {
+    Key k{kNone, kNone, kNone, kNone};
+    int m = 0;
+    for (int i = 1; i < f.size(); ++i)
+      if (f.v[i] < f.v[m]) m = i;
+    for (int i = 0; i < f.size(); ++i) k[i] = f.v[(m + i) % f.size()];
+    return k;
+  }
+  const PolySurface& input_;
+  double eps_;
+  std::set<Key> q_ok_;
+  std::vector<std::vector<Key>> input_near_;
+  std::vector<char> input_proven_;
+};
+
 }  // namespace
 
 std::vector<std::array<VertexId, 3>> min_weight_triangulation(const std::vector<Vec3>& points,
@@ -249,6 +352,7 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
   std::vector<char> demoted(nq, 0);
   std::vector<Index> chart_of;
   constexpr int kLocalRounds = 24;
+  CachedHausdorff cached_hausdorff(input, hausdorff);
   int conflict_rounds = 0;
   RestartLoop loop;
   loop.lockable_items = nv + nq;
@@ -296,9 +400,10 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
       blame_facet(g);
     }
     if (!conflict) {
-      const HausdorffCertificate cert = certify_hausdorff(a.surface, input, hausdorff);
-      for (Index f : cert.far_facets_a) blame_facet(f);
-      for (Index f : cert.far_facets_b) {
+      std::vector<Index> far_q, far_input;
+      cached_hausdorff.check(a.surface, far_q, far_input);
+      for (Index f : far_q) blame_facet(f);
+      for (Index f : far_input) {
         conflict = true;
         const Facet& F = input.facets[f];
         for (int k = 0; k < F.size(); ++k) items.insert(F.v[k]);

@@ -32,7 +32,17 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
     triangles.points = surface.points;
     for (const auto& t : triangulate(surface)) triangles.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
     auto tg = tetrahedralize_surface(triangles, options);
-    if (!tg) return Error{"filling the void failed: " + tg.error().message};
+    if (!tg) {
+      // The next safer TetGen call: no quality or size refinement (-pY only),
+      // which measured here survives void boundaries that crash -q.
+      TetgenOptions plain = options;
+      plain.radius_edge = 0;
+      plain.max_edge = 0;
+      auto retry = tetrahedralize_surface(triangles, plain);
+      if (!retry) return Error{"filling the void failed: " + tg.error().message + "; without refinement: " + retry.error().message};
+      tg = std::move(retry);
+      out.plain_retry = true;
+    }
     const TetMesh& tets = tg.value().mesh;
     m.points = tets.points;  // void surface points first (renumbered), then TetGen's Steiner points
     for (const auto& t : tets.tets) m.add_cell(CellType::Tet, t.data(), 0);

@@ -17,6 +17,7 @@ constexpr int kHybridInterfaceRef = 2;
 struct FilledMesh {
   CellMesh mesh;                 // tets of the void + hexes; boundary facets of the quad-dominant boundary
   std::size_t void_tets = 0, pyramids = 0;
+  bool plain_retry = false;      // TetGen with refinement failed; the void was filled without (-pY)
   std::size_t hybrid_interfaces = 0;
   double void_volume = 0;        // floating sums, for the volume invariant:
   double hex_volume = 0;         // hexes (and pyramids) as polyhedra, their faces split as the void's

@@ -110,6 +110,8 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
   }
   run.output_volume = total;
   run.boundary_volume = f.boundary_volume;
+  if (f.plain_retry)
+    run.notes.push_back("TetGen with quality refinement failed on the void; it was filled without refinement (-pY)");
   run.hybrid_interfaces = f.hybrid_interfaces;
   run.interface_warp_volume = f.interface_warp_volume;
   if (options.conforming)
@@ -231,6 +233,7 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
   f.patches = st.patches;
   f.invalid_tets = st.invalid_tets;
   f.matching_failures = st.matching_failures;
+  f.seam_faces = st.seam_faces;
   f.max_rounding = st.max_rounding;
   f.distortion_median = st.distortion_median;
   f.distortion_max = std::isfinite(st.distortion_max) ? st.distortion_max : -1;

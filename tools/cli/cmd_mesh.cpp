@@ -212,7 +212,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
           {"singular_length", r.frame_stats.singular_length}, {"nonlinear_sweeps", r.frame_stats.nonlinear_sweeps}}},
         {"parameterization",
          {{"boundary_patches", r.frame_stats.patches}, {"invalid_tets", r.frame_stats.invalid_tets},
-          {"valid_tet_share", r.frame_stats.valid_tet_share}, {"matching_failures", r.frame_stats.matching_failures},
+          {"valid_tet_share", r.frame_stats.valid_tet_share}, {"matching_failures", r.frame_stats.matching_failures}, {"seam_faces", r.frame_stats.seam_faces},
           {"max_rounding", r.frame_stats.max_rounding}, {"distortion_median", r.frame_stats.distortion_median},
           {"distortion_max", r.frame_stats.distortion_max}}},
         {"quad_dominant_boundary",
