@@ -201,5 +201,67 @@ TEST(HexPipeline, ConsistentVertexNoiseKeepsChartsAndStaysValid) {
   EXPECT_GT(total_hexes, 64u);
 }
 
+
+// A cylinder of radius 2.5 and height 3 around the z axis, closed by two caps.
+PolySurface cylinder_surface(int segments) {
+  PolySurface s;
+  for (int z = 0; z < 2; ++z)
+    for (int k = 0; k < segments; ++k) {
+      const double a = 2 * M_PI * k / segments;
+      s.points.push_back({2.5 * std::cos(a), 2.5 * std::sin(a), 3.0 * z});
+    }
+  const Index bottom = static_cast<Index>(s.points.size()), top = bottom + 1;
+  s.points.push_back({0, 0, 0});
+  s.points.push_back({0, 0, 3});
+  for (Index k = 0; k < segments; ++k) {
+    const Index k1 = (k + 1) % segments;
+    s.facets.push_back(Facet::triangle(k, k1, segments + k1));
+    s.facets.push_back(Facet::triangle(k, segments + k1, segments + k));
+    s.facets.push_back(Facet::triangle(bottom, k1, k));
+    s.facets.push_back(Facet::triangle(top, segments + k, segments + k1));
+  }
+  return s;
+}
+
+TEST(HexPipeline, CylinderWithASingularAxisStaysValid) {
+  // Five sectors of 72 degrees around the axis, each mapped onto a quarter
+  // turn of the (u,v) plane (angles stretched by 5/4) and turned back by its
+  // own multiple of 90 degrees: neighbouring sectors meet through a quarter
+  // turn (a grid-preserving transition), and the five compose to a quarter
+  // turn around the axis: the axis is a singular line of the map.
+  MeshOptions o;
+  o.tet_size = 0.4;
+  auto tets = mesh_surface(cylinder_surface(48), "cylinder", o, nullptr);
+  ASSERT_TRUE(tets.ok()) << tets.error_message();
+  const TetMesh m = tet_mesh_from_cells(tets.value().mesh);
+  Parameterization p;
+  for (const auto& t : m.tets) {
+    Vec3 c{0, 0, 0};
+    for (Index v : t) c = c + 0.25 * m.points[v];
+    double tc = std::atan2(c.y, c.x);
+    if (tc < 0) tc += 2 * M_PI;
+    const int sector = std::min(4, static_cast<int>(tc / (2 * M_PI / 5)));
+    std::array<UVW, 4> q;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 x = m.points[t[k]];
+      double a = std::atan2(x.y, x.x);
+      a = tc + std::remainder(a - tc, 2 * M_PI);  // no branch cut inside a tet
+      const double phi = a * 1.25 - sector * M_PI / 2, r = std::hypot(x.x, x.y);
+      q[k] = {1.25 * r * std::cos(phi), 1.25 * r * std::sin(phi), x.z};
+    }
+    p.corners.push_back(q);
+    p.facet_valid.push_back({1, 1, 1, 1});
+  }
+  auto r = mesh_tet_mesh(m, "cylinder", MeshOptions{}, &p, nullptr);
+  ASSERT_TRUE(r.ok()) << r.error_message();
+  expect_valid(r.value(), r.value().input_volume);
+  // The sectors glue across their quarter-turn transitions (the gluing walk
+  // is a tree, so the singularity only shows where two branches meet), and
+  // cells away from the axis and the boundary become hexes.
+  EXPECT_GT(r.value().hex_stats.candidates, 30u);                 // measured: 48
+  EXPECT_GE(r.value().mesh.block(CellType::Hex).size(), 10u);     // measured: 19
+  EXPECT_LE(r.value().boundary_stats.imprint_restarts, r.value().boundary_stats.imprint_bound);
+}
+
 }  // namespace
 }  // namespace hexgap
