@@ -22,6 +22,12 @@ print("summary")
 print(f"  cells: {c['tet']} tets, {c['pyramid']} pyramids, {c['prism']} prisms, {c['hex']} hexes")
 print(f"  share of volume in hexes: {100 * r['hex_volume_share']:.1f}%")
 print(f"  volume: input {r['input_volume']:.9g}, output {r['output_volume']:.9g}")
+q = r["quad_dominant_boundary"]
+if q["used"]:
+    print(f"  boundary: quad-dominant, {q['quads']} quads and {q['triangles']} triangles, "
+          f"certified within {q['hausdorff_certified']:.3g} of the input (Hausdorff)")
+else:
+    print(f"  boundary: the input's ({q['fallback']})")
 print("  time per stage: " + ", ".join(f"{s['name']} {s['seconds']:.3f} s" for s in r["stages"]))
 for n in r["notes"]:
     print(f"  note: {n}")
