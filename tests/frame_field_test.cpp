@@ -102,6 +102,28 @@ TEST(FrameField, BoxGivesTheAxisFramesEverywhereWithoutSingularities) {
   EXPECT_EQ(f.feature_vertices, 8u + 12u * 2u);  // box corners and edge vertices (3 cells: 2 inner per edge)
 }
 
+TEST(FrameField, TaggedFeatureCurveFixesItsFrames) {
+  // A tagged curve across the face z = 0 along x (through (0,1,0)..(3,1,0)):
+  // its two inner vertices have smooth normals, so only the tag makes them
+  // features; their frames have an axis along the curve.
+  TetMesh m = box_tets(3);
+  auto id = [&](Vec3 p) {
+    for (Index v = 0; v < static_cast<Index>(m.points.size()); ++v)
+      if (norm(m.points[v] - p) < 1e-12) return v;
+    return kNone;
+  };
+  for (int x = 0; x < 3; ++x) m.tags.edges.push_back({id({double(x), 1, 0}), id({double(x + 1), 1, 0})});
+  m.tags.edge_refs.assign(3, 1);
+  const FrameField f = compute_frame_field(m);
+  EXPECT_EQ(f.tagged_feature_vertices, 2u);
+  for (double x : {1.0, 2.0}) {
+    const Frame& fr = f.vertex_frames[id({x, 1, 0})];
+    double best = 0;
+    for (const Vec3& a : fr) best = std::max(best, std::fabs(a.x));
+    EXPECT_NEAR(best, 1.0, 1e-9);
+  }
+}
+
 TEST(FrameField, RotatedBoxGivesTheRotatedFrames) {
   TetMesh m = box_tets(3);
   const Frame r = rotation(0.4, -0.7, 0.2);

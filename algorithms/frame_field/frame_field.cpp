@@ -111,9 +111,14 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
   const std::size_t nv = mesh.points.size();
   const double cos_feature = std::cos(options.feature_angle_degrees * M_PI / 180);
   const auto groups = normal_groups(mesh, cos_feature);
-  std::set<Index> tagged;  // feature vertices named by the input's tags
-  for (const auto& e : mesh.tags.edges) tagged.insert(e.begin(), e.end());
-  tagged.insert(mesh.tags.corners.begin(), mesh.tags.corners.end());
+  // Tagged feature curves (e.g. the HexMe models' CAD curves): the mean
+  // direction of the tagged edges at each vertex (sign-aligned).
+  std::vector<Vec3> tangent(nv, Vec3{0, 0, 0});
+  for (const auto& e : mesh.tags.edges) {
+    if (e[0] < 0 || e[1] < 0 || static_cast<std::size_t>(e[0]) >= nv || static_cast<std::size_t>(e[1]) >= nv) continue;
+    const Vec3 d = unit(mesh.points[e[1]] - mesh.points[e[0]]);
+    for (Index v : e) tangent[v] = tangent[v] + (dot(tangent[v], d) < 0 ? -1.0 : 1.0) * d;
+  }
 
   // Each vertex's coefficients: f = base + B y, with y its unknowns (9 inside,
   // 2 on a smooth boundary, none on a feature).
@@ -136,6 +141,12 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
       kind[v] = Fixed;
       ++out.feature_vertices;
       base[v] = sh_of_frame(frame_of_normals(g[0], g[1]));
+    } else if (norm(unit(tangent[v] - dot(tangent[v], g[0]) * g[0])) > 0) {
+      // On a tagged feature curve: one axis along the normal, one along the curve.
+      kind[v] = Fixed;
+      ++out.feature_vertices;
+      ++out.tagged_feature_vertices;
+      base[v] = sh_of_frame(frame_of_normals(g[0], tangent[v]));
     } else {
       kind[v] = Smooth;
       family[v] = frames_around(g[0]);
@@ -143,7 +154,6 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
       first[v] = unknowns;
       unknowns += 2;
     }
-    (void)tagged;
   }
   // Columns of B for vertex v (dense 9 x k).
   auto column = [&](std::size_t v, int c, int k) -> double {

@@ -4,8 +4,9 @@
 // Boundary vertices are constrained: on a smooth part of the boundary to the
 // frames with one axis along the normal (two free coefficients, the linear
 // relaxation of the paper); on a sharp feature (incident boundary normals in
-// two or more groups more than `feature_angle` apart, or a feature edge or
-// corner tagged in the input) to the frame of the feature (its normals). The
+// two or more groups more than `feature_angle` apart) to the frame of its
+// two normals, and on a feature curve tagged in the input (TetMesh::tags) to
+// the frame with one axis along the normal and one along the curve. The
 // smoothness energy, sum over mesh edges of |f_i - f_j|^2, is minimised by
 // preconditioned conjugate gradients (Eigen, incomplete Cholesky), then every vertex
 // is projected onto the nearest frame. `nonlinear` then improves the
@@ -39,6 +40,7 @@ struct FrameField {
   double relaxed_energy = 0;           // of the linear solution
   double energy = 0;                   // of the projected (and optimised) field
   std::size_t boundary_vertices = 0, feature_vertices = 0;
+  std::size_t tagged_feature_vertices = 0;  // on a feature curve tagged in the input (smooth normals)
   std::vector<std::array<Index, 2>> singular_edges;
   double singular_length = 0;
   std::size_t nonlinear_sweeps_done = 0;

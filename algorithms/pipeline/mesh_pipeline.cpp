@@ -227,6 +227,7 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
   f.energy = field.energy;
   f.boundary_vertices = field.boundary_vertices;
   f.feature_vertices = field.feature_vertices;
+  f.tagged_feature_vertices = field.tagged_feature_vertices;
   f.singular_edges = field.singular_edges.size();
   f.singular_length = field.singular_length;
   f.nonlinear_sweeps = field.nonlinear_sweeps_done;

@@ -208,7 +208,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
         {"frame_field",
          {{"used", r.frame_stats.used}, {"mode", a.ff}, {"relaxed_energy", r.frame_stats.relaxed_energy},
           {"energy", r.frame_stats.energy}, {"boundary_vertices", r.frame_stats.boundary_vertices},
-          {"feature_vertices", r.frame_stats.feature_vertices}, {"singular_edges", r.frame_stats.singular_edges},
+          {"feature_vertices", r.frame_stats.feature_vertices}, {"tagged_feature_vertices", r.frame_stats.tagged_feature_vertices}, {"singular_edges", r.frame_stats.singular_edges},
           {"singular_length", r.frame_stats.singular_length}, {"nonlinear_sweeps", r.frame_stats.nonlinear_sweeps}}},
         {"parameterization",
          {{"boundary_patches", r.frame_stats.patches}, {"invalid_tets", r.frame_stats.invalid_tets},
