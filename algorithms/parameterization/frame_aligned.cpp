@@ -16,6 +16,8 @@
 namespace hexgap {
 namespace {
 
+constexpr double kSnap = 1e-6;  // in cells
+
 // Gradients of the four barycentric functions of a tet, and its volume.
 bool tet_gradients(const TetMesh& m, Index t, std::array<Vec3, 4>& g, double& vol) {
   const auto& T = m.tets[t];
@@ -217,7 +219,13 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
       x = solve(&fixed);
       for (Index p = 0; p < patch_count[k]; ++p) x[nfree + p] = fixed[p];  // exactly the integers
     }
-    for (std::size_t v = 0; v < nc; ++v) value[v][k] = x[var[v]];
+    // Values within kSnap of an integer are made that integer: the solver's
+    // residual would otherwise put isolines a rounding away from vertices
+    // (slivers in §3.2, which §3.4 refuses to remove).
+    for (std::size_t v = 0; v < nc; ++v) {
+      const double y = x[var[v]], r = std::round(y);
+      value[v][k] = std::fabs(y - r) <= kSnap ? r : y;
+    }
   }
   // Per tet corner values; invalid: inverted or flat in (u,v,w), or around a singular edge.
   std::set<Index> singular_vertices;

@@ -74,6 +74,8 @@ PolySurface boundary_of(const TetMesh& tets) {
 // input boundary without): hexes, the void filled by TetGen, the result
 // checked by the validator. Returns "" on success (run.mesh replaced), else
 // the reason (run.mesh untouched).
+double hex_volume_share(const CellMesh& m);
+
 std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameterization& param, const PolySurface& q,
                            const std::vector<BoundaryAnchor>& anchors, const MeshOptions& options, StageClock& clock) {
   HexExtraction ex = extract_hexes(tets, q, param, {}, anchors);
@@ -166,6 +168,7 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
   for (const Vec3& p : boundary.points) box.add(p);
   const double eps = options.hausdorff >= 0 ? options.hausdorff : kDefaultHausdorff * box.diagonal();
   std::string why;
+  const MeshRun before = run;
   try {
     QuadDominantBoundary q = quad_dominant_boundary(run, tets, param, boundary, eps, clock);
     if (q.unresolved) {
@@ -180,6 +183,31 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
         run.notes.push_back("boundary: quad-dominant (" + std::to_string(q.quads) + " quads, " +
                             std::to_string(run.boundary_stats.triangles) + " triangles), certified within " +
                             std::to_string(eps) + " of the input boundary (Hausdorff)");
+        // Hexes inside the input boundary can hold more volume (the
+        // simplified boundary may cut cells the input one leaves whole): both
+        // are validated, the one with more volume in hexes is kept.
+        MeshRun inside = before;
+        inside.boundary_stats = run.boundary_stats;
+        std::string w;
+        try {
+          w = hexes_and_fill(inside, tets, param, boundary, {}, options, clock);
+        } catch (const InternalError& e) {
+          w = e.what();
+        }
+        const double with_q = hex_volume_share(run.mesh), without = w.empty() ? hex_volume_share(inside.mesh) : -1;
+        if (without > with_q) {
+          char line[200];
+          std::snprintf(line, sizeof line,
+                        "the quad-dominant boundary gave %.1f%% of the volume in hexes, the input boundary %.1f%%: kept "
+                        "the latter (boundary = input)",
+                        100 * with_q, 100 * without);
+          inside.stages = run.stages;
+          inside.boundary_stats.used = false;
+          inside.boundary_stats.fallback = line;
+          inside.hausdorff_used = 0;
+          inside.notes.push_back(line);
+          run = std::move(inside);
+        }
         return;
       }
       why = "hexes against the quad-dominant boundary: " + why;
