@@ -40,3 +40,4 @@ done
 for m in fandisk.off bunny.off rockerarm.obj fertility.off bone.obj; do
   run "${m%.*}_ff" "$shared/models/$m" --param ff --size 3%
 done
+run hexme_s07c_notch_ff "$shared/models/hexme_s07c_notch.vtk" --param ff

@@ -178,5 +178,27 @@ TEST(SharedParams, PgpParameterizationsGiveValidHexDominantMeshes) {
   }
 }
 
+
+// The frame-field pipeline end to end on a feature-tagged HexMe model: its
+// CAD curves are followed (tagged feature vertices), the output is valid, and
+// most of the volume is in hexes (measured 2026-12-12: 62.8%).
+TEST(SharedFrameField, TaggedHexMeNotchMeshesEndToEnd) {
+  HEXGAP_SHARED_MODELS_OR_SKIP(dir);
+  auto tets = io::read_tet_mesh(dir + "/hexme_s07c_notch.vtk");
+  ASSERT_TRUE(tets.ok()) << tets.error_message();
+  ASSERT_FALSE(tets.value().tags.edges.empty());
+  MeshOptions o;
+  o.param_source = MeshOptions::ParamSource::FrameField;
+  auto run = mesh_tet_mesh(tets.value(), "notch", o, nullptr, nullptr);
+  ASSERT_TRUE(run.ok()) << run.error_message();
+  EXPECT_GT(run.value().frame_stats.tagged_feature_vertices + run.value().frame_stats.feature_vertices, 0u);
+  ValidationOptions vo;
+  vo.allow_hybrid = true;
+  CellMeshValidation v = validate_cell_mesh(run.value().mesh, vo);
+  for (const auto& chk : v.checks) EXPECT_TRUE(chk.passed) << chk.id;
+  EXPECT_NEAR(run.value().output_volume / run.value().boundary_volume, 1.0, 1e-9);
+  EXPECT_GE(v.volume_by_type[static_cast<int>(CellType::Hex)] / v.total_volume, 0.5);
+}
+
 }  // namespace
 }  // namespace hexgap
