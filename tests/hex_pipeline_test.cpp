@@ -263,5 +263,69 @@ TEST(HexPipeline, CylinderWithASingularAxisStaysValid) {
   EXPECT_LE(r.value().boundary_stats.imprint_restarts, r.value().boundary_stats.imprint_bound);
 }
 
+
+// A tube (radii 2 and 3, height 2) as a closed surface, `segments` around.
+PolySurface tube_surface(int segments) {
+  PolySurface s;
+  const double radius[2] = {2.0, 3.0};
+  for (int ring = 0; ring < 4; ++ring)  // inner bottom, inner top, outer bottom, outer top
+    for (int k = 0; k < segments; ++k) {
+      const double a = 2 * M_PI * k / segments, r = radius[ring / 2];
+      s.points.push_back({r * std::cos(a), r * std::sin(a), 2.0 * (ring % 2)});
+    }
+  auto at = [segments](int ring, int k) { return static_cast<Index>(ring * segments + (k % segments)); };
+  for (int k = 0; k < segments; ++k) {
+    // outer wall (outward), inner wall (inward), bottom (down), top (up)
+    s.facets.push_back(Facet::triangle(at(2, k), at(2, k + 1), at(3, k + 1)));
+    s.facets.push_back(Facet::triangle(at(2, k), at(3, k + 1), at(3, k)));
+    s.facets.push_back(Facet::triangle(at(0, k), at(1, k + 1), at(0, k + 1)));
+    s.facets.push_back(Facet::triangle(at(0, k), at(1, k), at(1, k + 1)));
+    s.facets.push_back(Facet::triangle(at(0, k), at(0, k + 1), at(2, k + 1)));
+    s.facets.push_back(Facet::triangle(at(0, k), at(2, k + 1), at(2, k)));
+    s.facets.push_back(Facet::triangle(at(1, k), at(3, k + 1), at(1, k + 1)));
+    s.facets.push_back(Facet::triangle(at(1, k), at(3, k), at(3, k + 1)));
+  }
+  return s;
+}
+
+TEST(HexPipeline, ConcentricCurvedFeaturesGiveBoundaryQuadsAndHexes) {
+  // Fig. 7's situation: isovalues following concentric curved walls. A tube
+  // with u = radial distance (walls at u = 4 and u = 6), v = arc length
+  // (periodic: 2 pi x 2.5 / 0.5 = 31.4 is not whole, so the map has a seam
+  // where v jumps, and no hex crosses it), w = height (caps at 0 and 4): all of
+  // the boundary lies on isovalues, so hexes reach it through boundary quads.
+  MeshOptions o;
+  o.tet_size = 0.35;
+  auto tets = mesh_surface(tube_surface(64), "tube", o, nullptr);
+  ASSERT_TRUE(tets.ok()) << tets.error_message();
+  const TetMesh m = tet_mesh_from_cells(tets.value().mesh);
+  Parameterization p;
+  for (const auto& t : m.tets) {
+    Vec3 c{0, 0, 0};
+    for (Index v : t) c = c + 0.25 * m.points[v];
+    const double tc = std::atan2(c.y, c.x);
+    std::array<UVW, 4> q;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 x = m.points[t[k]];
+      const double a = tc + std::remainder(std::atan2(x.y, x.x) - tc, 2 * M_PI);
+      q[k] = {2 * std::hypot(x.x, x.y), 2 * 2.5 * a, 2 * x.z};
+    }
+    p.corners.push_back(q);
+    p.facet_valid.push_back({1, 1, 1, 1});
+  }
+  MeshOptions loose;
+  // A quad spanning 0.2 rad of the outer wall is about 0.015 off the input's
+  // facets: the default bound (0.1% of the diagonal, 0.0087) refuses every
+  // wall quad (measured: 360 quad charts, 0 quads, 2 hexes); 0.02 allows them.
+  loose.hausdorff = 0.02;
+  auto r = mesh_tet_mesh(m, "tube", loose, &p, nullptr);
+  ASSERT_TRUE(r.ok()) << r.error_message();
+  expect_valid(r.value(), r.value().input_volume);
+  EXPECT_TRUE(r.value().boundary_stats.used) << r.value().boundary_stats.fallback;
+  EXPECT_GT(r.value().boundary_stats.quads, 200u);             // measured: 269
+  EXPECT_GE(r.value().mesh.block(CellType::Hex).size(), 60u);  // measured: 90 of 188 cells
+  EXPECT_LE(r.value().boundary_stats.simplify_restarts, r.value().boundary_stats.simplify_bound);
+}
+
 }  // namespace
 }  // namespace hexgap
