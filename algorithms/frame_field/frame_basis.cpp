@@ -177,32 +177,49 @@ NormalFrameFamily frames_around(Vec3 n) {
   return out;
 }
 
-Frame nearest_frame(const SH9& f) {
+Frame nearest_frame(const SH9& f, const Frame* hint) {
   double n2 = 0;
   for (double c : f) n2 += c * c;
   if (!(n2 > 1e-24) || !std::isfinite(n2)) return {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+  // First axis: the best sampled direction (or the best axis of the hint),
+  // refined by ascent.
   Vec3 best{0, 0, 1};
   double best_value = -HUGE_VAL;
-  for (const Vec3& d : search_directions()) {
+  auto consider = [&](Vec3 d) {
     const double v = evaluate_sh(f, d);
     if (v > best_value) {
       best_value = v;
       best = d;
     }
+  };
+  if (hint) {
+    for (const Vec3& a : *hint) consider(normalized(a));
+  } else {
+    for (const Vec3& d : search_directions()) consider(d);
   }
   const Vec3 a1 = ascend(f, best);
   // Second axis: the best direction orthogonal to the first.
-  const Vec3 helper = std::fabs(a1.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  const Vec3 p = normalized(cross(a1, helper)), q = cross(a1, p);
-  Vec3 b = p;
+  Vec3 b;
   best_value = -HUGE_VAL;
-  for (int i = 0; i < 45; ++i) {  // 0..90 degrees suffices by symmetry
-    const double t = M_PI / 2 * i / 45;
-    const Vec3 d = std::cos(t) * p + std::sin(t) * q;
+  auto consider2 = [&](Vec3 d) {
     const double v = evaluate_sh(f, d);
     if (v > best_value) {
       best_value = v;
       b = d;
+    }
+  };
+  if (hint) {
+    for (const Vec3& a : *hint) {
+      const Vec3 d = a - dot(a, a1) * a1;
+      if (norm(d) > 1e-6) consider2(normalized(d));
+    }
+  }
+  if (best_value == -HUGE_VAL) {
+    const Vec3 helper = std::fabs(a1.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    const Vec3 p = normalized(cross(a1, helper)), q = cross(a1, p);
+    for (int i = 0; i < 45; ++i) {  // 0..90 degrees suffices by symmetry
+      const double t = M_PI / 2 * i / 45;
+      consider2(std::cos(t) * p + std::sin(t) * q);
     }
   }
   const Vec3 a2 = normalized(ascend(f, b, a1));

@@ -29,8 +29,11 @@ NormalFrameFamily frames_around(Vec3 n);
 
 // The frame whose coefficients are closest to `f` in direction (the three
 // maxima of the quartic on the sphere, found by a sampled search refined by
-// gradient ascent). A zero vector gives the identity frame.
-Frame nearest_frame(const SH9& f);
+// gradient ascent). A zero vector gives the identity frame. With `hint` (a
+// frame known to be close, e.g. a neighbour's), the search starts from its
+// axes instead of sampling the sphere (much faster; the same maxima when the
+// hint is within their basins).
+Frame nearest_frame(const SH9& f, const Frame* hint = nullptr);
 
 // The band-4 function with coefficients f at the unit vector x.
 double evaluate_sh(const SH9& f, Vec3 x);

@@ -182,7 +182,7 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
           for (int cb = 0; cb < count(ends[b]); ++cb) {
             double v = 0;
             for (int k = 0; k < 9; ++k) v += column(ends[a], ca, k) * column(ends[b], cb, k);
-            trip.emplace_back(ra, first[ends[b]] + cb, sgn[a] * sgn[b] * v);
+            if (v != 0) trip.emplace_back(ra, first[ends[b]] + cb, sgn[a] * sgn[b] * v);  // inside: 9 of 81
           }
       }
   }
@@ -261,7 +261,7 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
     SH9 mean{};
     for (Index v : mesh.tets[t])
       for (int k = 0; k < 9; ++k) mean[k] += 0.25 * out.vertex_sh[v][k];
-    out.tet_frames[t] = nearest_frame(mean);
+    out.tet_frames[t] = nearest_frame(mean, &out.vertex_frames[mesh.tets[t][0]]);
   }
 
   // Singular edges: the matchings around an interior edge do not compose to the identity.
