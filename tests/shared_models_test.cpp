@@ -181,7 +181,7 @@ TEST(SharedParams, PgpParameterizationsGiveValidHexDominantMeshes) {
 
 // The frame-field pipeline end to end on a feature-tagged HexMe model: its
 // CAD curves are followed (tagged feature vertices), the output is valid, and
-// most of the volume is in hexes (measured 2026-12-12: 62.8%).
+// most of the volume is in hexes (measured 2026-12-12: 86.4% with the quad-dominant boundary).
 TEST(SharedFrameField, TaggedHexMeNotchMeshesEndToEnd) {
   HEXGAP_SHARED_MODELS_OR_SKIP(dir);
   auto tets = io::read_tet_mesh(dir + "/hexme_s07c_notch.vtk");

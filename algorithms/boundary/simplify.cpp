@@ -30,21 +30,9 @@ bool has_edge(const MeshStore& s, VertexId a, VertexId b) {
   return false;
 }
 
-// No new triangle with an angle under about 2 degrees: a floating shape test
-// that only makes removals rarer (TetGen's constrained recovery fails on
-// such slivers in the void's boundary, measured on the HexMe notch).
-constexpr double kMinSine = 0.035;
-bool not_sliver(Vec3 a, Vec3 b, Vec3 c) {
-  double l[3] = {norm(b - a), norm(c - b), norm(a - c)};
-  std::sort(l, l + 3);
-  // sin(smallest angle) = twice the area / the product of the two longer sides.
-  return l[1] * l[2] > 0 && norm(cross(b - a, c - a)) >= kMinSine * l[1] * l[2];
-}
-
 // MWT of loop[i..j] (a sub-polygon, indices into loop), chords that already
 // exist as edges of the surface excluded (the store would refuse them).
-std::vector<std::array<VertexId, 3>> mwt(const MeshStore* s, const std::vector<Vec3>& P, const std::vector<VertexId>& loop,
-                                         bool avoid_slivers) {
+std::vector<std::array<VertexId, 3>> mwt(const MeshStore* s, const std::vector<Vec3>& P, const std::vector<VertexId>& loop) {
   const int n = static_cast<int>(loop.size());
   if (n < 3) return {};
   const double inf = HUGE_VAL;
@@ -81,8 +69,7 @@ std::vector<std::array<VertexId, 3>> mwt(const MeshStore* s, const std::vector<V
         if (W[at(i, k)] == inf || W[at(k, j)] == inf) continue;
         const double w = W[at(i, k)] + W[at(k, j)] + len(i, k) + len(k, j) + len(i, j);
         // The exact test only for a candidate that would win (it is the costly part).
-        if (w < W[at(i, j)] && (!avoid_slivers || not_sliver(P[loop[i]], P[loop[k]], P[loop[j]])) &&
-            !collinear3d(P[loop[i]], P[loop[k]], P[loop[j]])) {
+        if (w < W[at(i, j)] && !collinear3d(P[loop[i]], P[loop[k]], P[loop[j]])) {
           W[at(i, j)] = w;
           split[at(i, j)] = k;
         }
@@ -101,11 +88,6 @@ std::vector<std::array<VertexId, 3>> mwt(const MeshStore* s, const std::vector<V
     todo.push_back({k, j});
   }
   return out;
-}
-
-// Slivers are never created: a hole that needs one keeps its vertex.
-std::vector<std::array<VertexId, 3>> mwt(const MeshStore* s, const std::vector<Vec3>& P, const std::vector<VertexId>& loop) {
-  return mwt(s, P, loop, true);
 }
 
 std::vector<Vec3> positions(const MeshStore& s) {

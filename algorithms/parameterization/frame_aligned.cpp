@@ -221,7 +221,7 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
     }
     // Values within kSnap of an integer are made that integer: the solver's
     // residual would otherwise put isolines a rounding away from vertices
-    // (slivers in §3.2, which §3.4 refuses to remove).
+    // (near-degenerate pieces in §3.2 and isovalue corners missed by §3.3).
     for (std::size_t v = 0; v < nc; ++v) {
       const double y = x[var[v]], r = std::round(y);
       value[v][k] = std::fabs(y - r) <= kSnap ? r : y;
