@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "algorithms/pipeline/mesh_pipeline.h"
@@ -202,6 +203,38 @@ TEST(HexPipeline, ConsistentVertexNoiseKeepsChartsAndStaysValid) {
 }
 
 
+// TetGen's mesh of a test solid (the pipeline's checked tetrahedralization).
+TetMesh tetrahedralized(const PolySurface& s, double tet_size) {
+  MeshOptions o;
+  o.tet_size = tet_size;
+  auto run = mesh_surface(s, "solid", o, nullptr);
+  EXPECT_TRUE(run.ok()) << run.error_message();
+  return run.ok() ? tet_mesh_from_cells(run.value().mesh) : TetMesh{};
+}
+
+// A parameterization in cylindrical coordinates around the z axis: for each
+// tet, `centre(angle of its centroid)` picks the tet's reference angle tc,
+// and each corner gets uvw(tc, a, r, z) with its angle a unwrapped to within
+// pi of tc (no branch cut inside a tet). Every facet valid.
+Parameterization polar_parameterization(const TetMesh& m, const std::function<double(double)>& centre,
+                                        const std::function<UVW(double tc, double a, double r, double z)>& uvw) {
+  Parameterization p;
+  for (const auto& t : m.tets) {
+    Vec3 c{0, 0, 0};
+    for (Index v : t) c = c + 0.25 * m.points[v];
+    const double tc = centre(std::atan2(c.y, c.x));
+    std::array<UVW, 4> q;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 x = m.points[t[k]];
+      const double a = tc + std::remainder(std::atan2(x.y, x.x) - tc, 2 * M_PI);
+      q[k] = uvw(tc, a, std::hypot(x.x, x.y), x.z);
+    }
+    p.corners.push_back(q);
+    p.facet_valid.push_back({1, 1, 1, 1});
+  }
+  return p;
+}
+
 // A cylinder of radius 2.5 and height 3 around the z axis, closed by two caps.
 PolySurface cylinder_surface(int segments) {
   PolySurface s;
@@ -229,29 +262,15 @@ TEST(HexPipeline, CylinderWithASingularAxisStaysValid) {
   // own multiple of 90 degrees: neighbouring sectors meet through a quarter
   // turn (a grid-preserving transition), and the five compose to a quarter
   // turn around the axis: the axis is a singular line of the map.
-  MeshOptions o;
-  o.tet_size = 0.4;
-  auto tets = mesh_surface(cylinder_surface(48), "cylinder", o, nullptr);
-  ASSERT_TRUE(tets.ok()) << tets.error_message();
-  const TetMesh m = tet_mesh_from_cells(tets.value().mesh);
-  Parameterization p;
-  for (const auto& t : m.tets) {
-    Vec3 c{0, 0, 0};
-    for (Index v : t) c = c + 0.25 * m.points[v];
-    double tc = std::atan2(c.y, c.x);
-    if (tc < 0) tc += 2 * M_PI;
-    const int sector = std::min(4, static_cast<int>(tc / (2 * M_PI / 5)));
-    std::array<UVW, 4> q;
-    for (int k = 0; k < 4; ++k) {
-      const Vec3 x = m.points[t[k]];
-      double a = std::atan2(x.y, x.x);
-      a = tc + std::remainder(a - tc, 2 * M_PI);  // no branch cut inside a tet
-      const double phi = a * 1.25 - sector * M_PI / 2, r = std::hypot(x.x, x.y);
-      q[k] = {1.25 * r * std::cos(phi), 1.25 * r * std::sin(phi), x.z};
-    }
-    p.corners.push_back(q);
-    p.facet_valid.push_back({1, 1, 1, 1});
-  }
+  const TetMesh m = tetrahedralized(cylinder_surface(48), 0.4);
+  ASSERT_FALSE(m.tets.empty());
+  const Parameterization p = polar_parameterization(
+      m, [](double tc) { return tc < 0 ? tc + 2 * M_PI : tc; },
+      [](double tc, double a, double r, double z) {
+        const int sector = std::min(4, static_cast<int>(tc / (2 * M_PI / 5)));
+        const double phi = a * 1.25 - sector * M_PI / 2;
+        return UVW{1.25 * r * std::cos(phi), 1.25 * r * std::sin(phi), z};
+      });
   auto r = mesh_tet_mesh(m, "cylinder", MeshOptions{}, &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
   expect_valid(r.value(), r.value().input_volume);
@@ -294,25 +313,10 @@ TEST(HexPipeline, ConcentricCurvedFeaturesGiveBoundaryQuadsAndHexes) {
   // (periodic: 2 pi x 2.5 / 0.5 = 31.4 is not whole, so the map has a seam
   // where v jumps, and no hex crosses it), w = height (caps at 0 and 4): all of
   // the boundary lies on isovalues, so hexes reach it through boundary quads.
-  MeshOptions o;
-  o.tet_size = 0.35;
-  auto tets = mesh_surface(tube_surface(64), "tube", o, nullptr);
-  ASSERT_TRUE(tets.ok()) << tets.error_message();
-  const TetMesh m = tet_mesh_from_cells(tets.value().mesh);
-  Parameterization p;
-  for (const auto& t : m.tets) {
-    Vec3 c{0, 0, 0};
-    for (Index v : t) c = c + 0.25 * m.points[v];
-    const double tc = std::atan2(c.y, c.x);
-    std::array<UVW, 4> q;
-    for (int k = 0; k < 4; ++k) {
-      const Vec3 x = m.points[t[k]];
-      const double a = tc + std::remainder(std::atan2(x.y, x.x) - tc, 2 * M_PI);
-      q[k] = {2 * std::hypot(x.x, x.y), 2 * 2.5 * a, 2 * x.z};
-    }
-    p.corners.push_back(q);
-    p.facet_valid.push_back({1, 1, 1, 1});
-  }
+  const TetMesh m = tetrahedralized(tube_surface(64), 0.35);
+  ASSERT_FALSE(m.tets.empty());
+  const Parameterization p = polar_parameterization(
+      m, [](double tc) { return tc; }, [](double, double a, double r, double z) { return UVW{2 * r, 2 * 2.5 * a, 2 * z}; });
   MeshOptions loose;
   // A quad spanning 0.2 rad of the outer wall is about 0.015 off the input's
   // facets: the default bound (0.1% of the diagonal, 0.0087) refuses every

@@ -181,48 +181,45 @@ Frame nearest_frame(const SH9& f, const Frame* hint) {
   double n2 = 0;
   for (double c : f) n2 += c * c;
   if (!(n2 > 1e-24) || !std::isfinite(n2)) return {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+  // The direction of highest value among those considered.
+  struct Best {
+    const SH9& f;
+    Vec3 direction{0, 0, 1};
+    double value = -HUGE_VAL;
+    void consider(Vec3 d) {
+      const double v = evaluate_sh(f, d);
+      if (v > value) {
+        value = v;
+        direction = d;
+      }
+    }
+  };
   // First axis: the best sampled direction (or the best axis of the hint),
   // refined by ascent.
-  Vec3 best{0, 0, 1};
-  double best_value = -HUGE_VAL;
-  auto consider = [&](Vec3 d) {
-    const double v = evaluate_sh(f, d);
-    if (v > best_value) {
-      best_value = v;
-      best = d;
-    }
-  };
+  Best first{f};
   if (hint) {
-    for (const Vec3& a : *hint) consider(normalized(a));
+    for (const Vec3& a : *hint) first.consider(normalized(a));
   } else {
-    for (const Vec3& d : search_directions()) consider(d);
+    for (const Vec3& d : search_directions()) first.consider(d);
   }
-  const Vec3 a1 = ascend(f, best);
+  const Vec3 a1 = ascend(f, first.direction);
   // Second axis: the best direction orthogonal to the first.
-  Vec3 b;
-  best_value = -HUGE_VAL;
-  auto consider2 = [&](Vec3 d) {
-    const double v = evaluate_sh(f, d);
-    if (v > best_value) {
-      best_value = v;
-      b = d;
-    }
-  };
+  Best second{f};
   if (hint) {
     for (const Vec3& a : *hint) {
       const Vec3 d = a - dot(a, a1) * a1;
-      if (norm(d) > 1e-6) consider2(normalized(d));
+      if (norm(d) > 1e-6) second.consider(normalized(d));
     }
   }
-  if (best_value == -HUGE_VAL) {
+  if (second.value == -HUGE_VAL) {
     const Vec3 helper = std::fabs(a1.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
     const Vec3 p = normalized(cross(a1, helper)), q = cross(a1, p);
     for (int i = 0; i < 45; ++i) {  // 0..90 degrees suffices by symmetry
       const double t = M_PI / 2 * i / 45;
-      consider2(std::cos(t) * p + std::sin(t) * q);
+      second.consider(std::cos(t) * p + std::sin(t) * q);
     }
   }
-  const Vec3 a2 = normalized(ascend(f, b, a1));
+  const Vec3 a2 = normalized(ascend(f, second.direction, a1));
   return {a1, a2, normalized(cross(a1, a2))};
 }
 

@@ -45,6 +45,17 @@ bool parse_size(const std::string& text, double diagonal, double& out) {
   }
 }
 
+// The parameterizations named on the command line ("" is auto); false for
+// anything else, which is a file name.
+bool named_param_source(const std::string& name, MeshOptions::ParamSource& out) {
+  if (name.empty() || name == "auto") out = MeshOptions::ParamSource::Auto;
+  else if (name == "ff") out = MeshOptions::ParamSource::FrameField;
+  else if (name == "axis") out = MeshOptions::ParamSource::Axis;
+  else if (name == "none") out = MeshOptions::ParamSource::None;
+  else return false;
+  return true;
+}
+
 std::vector<io::CellField> quality_fields(const CellMesh& m) {
   io::CellField sj{"scaled_jacobian", {}}, type{"hexgap_cell_type", {}};
   for (int ti = 0; ti < kCellTypeCount; ++ti) {
@@ -110,15 +121,9 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
       if (!s) return bad_input(s.error().message);
       surface = std::move(s).value();
     }
-    if (a.param == "axis" || (a.input.empty() && a.param.empty())) {
+    if (a.input.empty() && a.param.empty()) {
       opt.param_source = MeshOptions::ParamSource::Axis;  // the built-in part is axis-aligned: its default
-    } else if (a.param == "ff") {
-      opt.param_source = MeshOptions::ParamSource::FrameField;
-    } else if (a.param.empty() || a.param == "auto") {
-      opt.param_source = MeshOptions::ParamSource::Auto;
-    } else if (a.param == "none") {
-      opt.param_source = MeshOptions::ParamSource::None;
-    } else {
+    } else if (!named_param_source(a.param, opt.param_source)) {
       return bad_input("--param FILE needs a tet mesh input (the parameterization refers to its tets); for a surface use "
                        "--param auto, ff, axis or none");
     }
@@ -138,15 +143,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
     input_info = {{"kind", "tet mesh"}, {"tets", tets.tets.size()}, {"vertices", tets.points.size()}};
     Parameterization param;
     bool from_file = false;
-    if (a.param == "axis") {
-      opt.param_source = MeshOptions::ParamSource::Axis;
-    } else if (a.param == "ff") {
-      opt.param_source = MeshOptions::ParamSource::FrameField;
-    } else if (a.param.empty() || a.param == "auto") {
-      opt.param_source = MeshOptions::ParamSource::Auto;
-    } else if (a.param == "none") {
-      opt.param_source = MeshOptions::ParamSource::None;
-    } else {
+    if (!named_param_source(a.param, opt.param_source)) {
       auto p = io::read_parameterization(a.param, static_cast<long long>(tets.tets.size()));
       if (!p) return bad_input(p.error().message);
       param = std::move(p).value();
