@@ -148,7 +148,14 @@ Result<TetMesh> keep_material_regions(TetMesh m, const PolySurface& surface) {
 }
 
 std::string make_switches(const TetgenOptions& o) {
-  std::string s = "pQA";  // A: region numbers, to drop cavities (keep_material_regions)
+  // A: region numbers, to drop cavities (keep_material_regions). M: no merging
+  // of coplanar facets or close vertices: TetGen otherwise merges nearly
+  // coplanar neighbours and re-triangulates them, dropping input facets even
+  // with -Y (measured on a rocker-arm void: 1535 of 12272 facets lost, regions
+  // leaking; fandisk's void likewise). Tried and rejected: -T1e-16 (a near-exact
+  // coplanarity tolerance) also fixed fandisk but made one rotated-box fill
+  // grow past 4 GiB.
+  std::string s = "pQAM";
   if (o.preserve_boundary) s += "Y";
   if (o.radius_edge > 0) {
     char buf[32];
