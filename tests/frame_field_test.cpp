@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
 
 #include "algorithms/frame_field/frame_field.h"
 #include "algorithms/models/builtin_part.h"
 #include "algorithms/parameterization/frame_aligned.h"
+#include "algorithms/parameterization/relation_union_find.h"
 #include "algorithms/pipeline/mesh_pipeline.h"
 #include "robust/cell_mesh_checks.h"
 #include "tests/test_util.h"
@@ -186,6 +188,161 @@ TEST(FrameAligned, CurvedPartEndToEndIsValid) {
     EXPECT_NEAR(run.value().output_volume, run.value().boundary_volume, 1e-9 * run.value().boundary_volume);
     EXPECT_GT(run.value().mesh.block(CellType::Hex).size(), 0u);
     EXPECT_GT(run.value().frame_stats.valid_tet_share, 0.5);
+  }
+}
+
+// Relations x_a = s x_b + o accepted or refused exactly as a brute force
+// over explicit value assignments says: accepted ones hold for every value
+// of the set's root; a refused one contradicts the accepted ones.
+TEST(RelationUnionFind, AgreesWithBruteForce) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 8;
+    RelationUnionFind uf(n);
+    struct Rel {
+      Index a, b;
+      int s;
+      double o;
+    };
+    std::vector<Rel> accepted;
+    for (int r = 0; r < 12; ++r) {
+      Rel q{Index(rng() % n), Index(rng() % n), rng() % 2 ? 1 : -1, double(int(rng() % 5) - 2)};
+      // Brute force: the accepted relations determine x in terms of free
+      // values; test two random assignments of the roots.
+      const bool ok = uf.relate(q.a, q.b, q.s, q.o);
+      auto holds_for = [&](const std::vector<Rel>& rels, double seed) {
+        std::vector<double> root_value(n);
+        for (int i = 0; i < n; ++i) root_value[i] = seed * (i + 1) + 0.25 * i * i;
+        auto x = [&](Index i) {
+          const auto e = uf.find(i);
+          return e.sign * root_value[e.root] + e.offset;
+        };
+        for (const Rel& rel : rels)
+          if (x(rel.a) != rel.s * x(rel.b) + rel.o) return false;
+        return true;
+      };
+      if (ok) {
+        accepted.push_back(q);
+        EXPECT_TRUE(holds_for(accepted, 1.5));
+        EXPECT_TRUE(holds_for(accepted, -3.25));
+      } else {
+        // Refused: a and b were already tied, by a different relation.
+        EXPECT_TRUE(uf.same_set(q.a, q.b));
+        std::vector<Rel> with = accepted;
+        with.push_back(q);
+        EXPECT_TRUE(holds_for(accepted, 1.5));
+        EXPECT_FALSE(holds_for(with, 1.5) && holds_for(with, -3.25));
+      }
+    }
+  }
+}
+
+// A sphere's frame field has singular curves, so the breadth-first matching
+// leaves seams. Glued, every face valid on both sides carries an exact grid
+// map (a cube rotation and an integer shift, checked here by brute force over
+// the 24 rotations); cut, no seam is glued. Both mesh end to end validly.
+PolySurface icosphere(int levels) {
+  const double t = (1 + std::sqrt(5.0)) / 2;
+  PolySurface s;
+  s.points = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+              {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  const int faces[20][3] = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                            {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
+                            {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  std::vector<std::array<Index, 3>> tris;
+  for (const auto& f : faces) tris.push_back({f[0], f[1], f[2]});
+  for (int l = 0; l < levels; ++l) {
+    std::map<std::pair<Index, Index>, Index> mid;
+    auto midpoint = [&](Index a, Index b) {
+      auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      s.points.push_back(0.5 * (s.points[a] + s.points[b]));
+      return mid[key] = static_cast<Index>(s.points.size() - 1);
+    };
+    std::vector<std::array<Index, 3>> next;
+    for (const auto& f : tris) {
+      const Index ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
+      next.push_back({f[0], ab, ca});
+      next.push_back({f[1], bc, ab});
+      next.push_back({f[2], ca, bc});
+      next.push_back({ab, bc, ca});
+    }
+    tris = next;
+  }
+  for (Vec3& p : s.points) p = (1 / norm(p)) * p;
+  for (const auto& f : tris) s.facets.push_back(Facet::triangle(f[0], f[1], f[2]));
+  return s;
+}
+
+TEST(FrameAligned, GluedSeamsAreExactGridMaps) {
+  MeshOptions o;
+  o.param_source = MeshOptions::ParamSource::None;
+  o.tet_size = 0.25;
+  auto tets_run = mesh_surface(icosphere(3), "sphere", o, nullptr);
+  ASSERT_TRUE(tets_run.ok()) << tets_run.error_message();
+  const TetMesh m = tet_mesh_from_cells(tets_run.value().mesh);
+  const FrameField field = compute_frame_field(m, FrameFieldOptions{});
+  ASSERT_GT(field.singular_edges.size(), 0u);
+  const auto nb = tet_face_neighbors(m);
+  for (bool glue : {true, false}) {
+    SCOPED_TRACE(glue);
+    FrameAlignedOptions fo;
+    fo.glue_seams = glue;
+    FrameAlignedStats st;
+    const Parameterization p = frame_aligned_parameterization(m, field, 0.3, fo, &st);
+    EXPECT_GT(st.seam_faces, 0u);
+    if (glue) EXPECT_GT(st.seams_glued, 0u);
+    else EXPECT_EQ(st.seams_glued, 0u);
+    std::size_t valid_faces = 0, non_identity = 0;
+    for (Index t = 0; t < static_cast<Index>(m.tets.size()); ++t)
+      for (int f = 0; f < 4; ++f) {
+        const Index n = nb[t][f];
+        if (n == kNone || n < t || !p.facet_valid[t][f]) continue;
+        int g = 0;
+        while (std::find(m.tets[t].begin(), m.tets[t].end(), m.tets[n][g]) != m.tets[t].end()) ++g;
+        if (!p.facet_valid[n][g]) continue;
+        ++valid_faces;
+        std::vector<std::pair<UVW, UVW>> pairs;
+        for (int a = 0; a < 4; ++a) {
+          if (a == f) continue;
+          const int b = int(std::find(m.tets[n].begin(), m.tets[n].end(), m.tets[t][a]) - m.tets[n].begin());
+          pairs.push_back({p.corners[n][b], p.corners[t][a]});
+        }
+        bool found = false, identity = true;
+        for (const auto& pr : pairs)
+          for (int k = 0; k < 3; ++k) identity = identity && pr.first[k] == pr.second[k];
+        const int perms[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
+        for (int q = 0; q < 6 && !found; ++q)
+          for (int sg = 0; sg < 8 && !found; ++sg) {
+            bool fits = true;
+            for (int k = 0; k < 3 && fits; ++k) {
+              const double sign = (sg >> k) & 1 ? -1 : 1;
+              const double shift = pairs[0].second[k] - sign * pairs[0].first[perms[q][k]];
+              fits = std::fabs(shift - std::round(shift)) <= 1e-6;
+              for (const auto& pr : pairs) fits = fits && std::fabs(pr.second[k] - sign * pr.first[perms[q][k]] - shift) <= 1e-6;
+            }
+            found = fits;
+          }
+        EXPECT_TRUE(found) << "tets " << t << " and " << n;
+        non_identity += identity ? 0 : 1;
+      }
+    EXPECT_GT(valid_faces, m.tets.size());
+    if (glue) EXPECT_GT(non_identity, 0u);  // some valid faces are glued seams
+    else EXPECT_EQ(non_identity, 0u);
+  }
+  for (bool glue : {true, false}) {
+    MeshOptions e;
+    e.param_source = MeshOptions::ParamSource::FrameField;
+    e.glue_seams = glue;
+    e.hex_size = 0.3;
+    auto run = mesh_tet_mesh(m, "sphere", e, nullptr, nullptr);
+    ASSERT_TRUE(run.ok()) << run.error_message();
+    ValidationOptions vo;
+    vo.allow_hybrid = true;
+    CellMeshValidation v = validate_cell_mesh(run.value().mesh, vo);
+    for (const auto& c : v.checks) EXPECT_TRUE(c.passed) << c.id;
+    EXPECT_NEAR(run.value().output_volume, run.value().boundary_volume, 1e-9 * run.value().boundary_volume);
   }
 }
 

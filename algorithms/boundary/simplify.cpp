@@ -60,6 +60,50 @@ std::vector<std::array<VertexId, 3>> mwt(const MeshStore* s, const std::vector<V
         chord_ok[at(i, j)] = std::find(adjacent[i].begin(), adjacent[i].end(), loop[j]) == adjacent[i].end();
       }
   }
+  // Chords outside the loop, seen along the loop's mean normal (Newell), are
+  // excluded too: a minimum-weight triangulation of a non-convex hole would
+  // otherwise fold over its neighbours (measured: most of the removals the
+  // exact check rejected). Floating point: it only chooses; the exact
+  // intersection check decides.
+  {
+    Vec3 normal{0, 0, 0};
+    for (int i = 0; i < n; ++i) {
+      const Vec3 a = P[loop[i]], b = P[loop[(i + 1) % n]];
+      normal = normal + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+    }
+    const double len = norm(normal);
+    if (len > 0) {
+      normal = (1 / len) * normal;
+      const Vec3 helper = std::fabs(normal.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+      const Vec3 e1 = (1 / norm(cross(normal, helper))) * cross(normal, helper), e2 = cross(normal, e1);
+      std::vector<std::array<double, 2>> q(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) q[i] = {dot(P[loop[i]], e1), dot(P[loop[i]], e2)};
+      auto cross2 = [](std::array<double, 2> o, std::array<double, 2> a, std::array<double, 2> b) {
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+      };
+      auto inside = [&](std::array<double, 2> m) {  // even-odd rule
+        bool in = false;
+        for (int k = 0; k < n; ++k) {
+          const auto a = q[k], b = q[(k + 1) % n];
+          if ((a[1] > m[1]) != (b[1] > m[1]) && m[0] < a[0] + (m[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1])) in = !in;
+        }
+        return in;
+      };
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 2; j < n; ++j) {
+          if ((i == 0 && j == n - 1) || !chord_ok[at(i, j)]) continue;
+          bool ok = inside({(q[i][0] + q[j][0]) / 2, (q[i][1] + q[j][1]) / 2});
+          for (int k = 0; k < n && ok; ++k) {
+            const int l = (k + 1) % n;
+            if (k == i || k == j || l == i || l == j) continue;
+            const double d1 = cross2(q[i], q[j], q[k]), d2 = cross2(q[i], q[j], q[l]);
+            const double d3 = cross2(q[k], q[l], q[i]), d4 = cross2(q[k], q[l], q[j]);
+            if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) ok = false;
+          }
+          chord_ok[at(i, j)] = ok;
+        }
+    }
+  }
   for (int i = 0; i + 1 < n; ++i) W[at(i, i + 1)] = 0;
   for (int gap = 2; gap < n; ++gap)
     for (int i = 0; i + gap < n; ++i) {
@@ -98,10 +142,31 @@ std::vector<Vec3> positions(const MeshStore& s) {
 }
 
 // One pass over the vertices; `chart_of` is extended with the new facets.
-std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector<Index>& chart_of) {
+// Each removal is checked at once against the facets around it (exact,
+// incremental index) and rolled back in the store when a new triangle would
+// cross or touch the rest of the surface: the global rounds are left with the
+// conflicts only the whole surface shows (a quad's other diagonal, the
+// Hausdorff bound). Measured on fandisk with the frame field: without this,
+// locks moved the crossings around for 24 rounds until every removal was
+// undone. `rejected` counts the removals rolled back here.
+std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector<Index>& chart_of, std::size_t& rejected) {
 
   const std::vector<Vec3> P = positions(s);  // no vertex moves or is created here
   std::size_t removed = 0;
+  // A mirror of the store's facets (ids = store facet ids; dead ones unindexed).
+  PolySurface mirror;
+  mirror.points = P;
+  for (const auto& f : s.facets()) {
+    const auto& c = f.corners;
+    mirror.facets.push_back(c.size() == 3 ? Facet::triangle(c[0], c[1], c[2]) : Facet::quad(c[0], c[1], c[2], c[3]));
+  }
+  IncrementalIntersectionIndex index(mirror);
+  {
+    std::vector<Index> dead;
+    for (FacetId f = 0; f < static_cast<FacetId>(s.facets().size()); ++f)
+      if (!s.facet(f).alive) dead.push_back(f);
+    index.update(mirror, dead, {});
+  }
   const VertexId nv = static_cast<VertexId>(charts.quad_corner.size());
   for (VertexId v = 0; v < nv; ++v) {
     if (!s.vertices()[v].alive || charts.quad_corner[v] || s.is_locked(v)) continue;
@@ -151,8 +216,24 @@ std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector
     }
     if (tris.empty()) continue;
     const std::size_t before = s.facets().size();
+    const std::size_t mark = s.begin();
     if (s.remove_vertex(v, tris) != OpRefusal::None) continue;
     HEXGAP_CHECK(s.facets().size() == before + tris.size());
+    std::vector<Index> added;
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+      added.push_back(static_cast<Index>(before + i));
+      mirror.facets.push_back(Facet::triangle(tris[i][0], tris[i][1], tris[i][2]));
+    }
+    const std::vector<Index> old_star(star.begin(), star.end());
+    index.update(mirror, old_star, added);
+    if (!index.intersections_of(mirror, added).empty()) {
+      index.update(mirror, added, old_star);
+      mirror.facets.resize(before);
+      s.rollback(mark);
+      ++rejected;
+      continue;
+    }
+    s.commit(mark);
     chart_of.resize(s.facets().size(), kNone);
     for (std::size_t i = 0; i < tris.size(); ++i) chart_of[before + i] = tri_chart[i];
     ++removed;
@@ -365,7 +446,7 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
   };
   loop.step = [&](MeshStore& s) {
     chart_of = charts.chart_of;
-    out.removed_vertices = simplify_pass(s, charts, chart_of);
+    out.removed_vertices = simplify_pass(s, charts, chart_of, out.rejected_removals);
   };
   loop.blame = [&](const MeshStore& s) {
     const Assembled a = assemble(s, charts, chart_of, demoted);
@@ -381,19 +462,23 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
       for (Index f = 0; f < static_cast<Index>(a.surface.facets.size()); ++f)
         for (int k = 0; k < a.surface.facets[f].size(); ++k) facets_at[a.surface.facets[f].v[k]].push_back(f);
     }
-    auto blame_one = [&](Index f) {
+    // A quad is demoted only when it is itself an offending facet (its other
+    // diagonal is what a quad adds); the widened blame locks removals only,
+    // else the 1-rings of a few conflicts demote every quad around them
+    // (measured: fandisk with the frame field lost all its quads that way).
+    auto blame_one = [&](Index f, bool with_quad) {
       for (FacetId g : a.pieces[f]) {
         const VertexId rv = s.facet(g).provenance.removed_vertex;
         if (rv != kNone) items.insert(rv);
       }
-      if (a.quad_chart[f] != kNone) items.insert(static_cast<Index>(nv) + a.quad_chart[f]);
+      if (with_quad && a.quad_chart[f] != kNone) items.insert(static_cast<Index>(nv) + a.quad_chart[f]);
     };
     auto blame_facet = [&](Index f) {
       conflict = true;
-      blame_one(f);
+      blame_one(f, true);
       if (widen)
         for (int k = 0; k < a.surface.facets[f].size(); ++k)
-          for (Index g : facets_at[a.surface.facets[f].v[k]]) blame_one(g);
+          for (Index g : facets_at[a.surface.facets[f].v[k]]) blame_one(g, false);
     };
     for (auto [f, g] : intersecting_facet_pairs(a.surface)) {
       blame_facet(f);

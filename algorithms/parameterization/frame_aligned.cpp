@@ -1,22 +1,25 @@
 #include "algorithms/parameterization/frame_aligned.h"
 
 #include <Eigen/Dense>
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <set>
 
+#include "algorithms/parameterization/relation_union_find.h"
 #include "kernel/cells.h"
 #include "kernel/predicates.h"
-#include "kernel/union_find.h"
 
 namespace hexgap {
 namespace {
 
-constexpr double kSnap = 1e-6;  // in cells
+constexpr double kSnap = 1e-6;        // in cells: root values this close to an integer become it
+constexpr double kMaxShift = 1e9;     // seam shifts beyond this are not glued (exactness of the offsets)
+
+// The scalar unknown of coordinate k at corner c of tet t.
+Index scalar_id(Index t, int c, int k) { return static_cast<Index>((4 * t + c) * 3 + k); }
 
 // Gradients of the four barycentric functions of a tet, and its volume.
 bool tet_gradients(const TetMesh& m, Index t, std::array<Vec3, 4>& g, double& vol) {
@@ -32,14 +35,15 @@ bool tet_gradients(const TetMesh& m, Index t, std::array<Vec3, 4>& g, double& vo
   return true;
 }
 
-}  // namespace
+int local_index(const TetMesh& m, Index t, Index v) {
+  return static_cast<int>(std::find(m.tets[t].begin(), m.tets[t].end(), v) - m.tets[t].begin());
+}
 
-Parameterization frame_aligned_parameterization(const TetMesh& mesh, const FrameField& field, double hex_edge,
-                                                FrameAlignedStats* stats) {
-  FrameAlignedStats st;
+// The frames re-labelled by a breadth-first walk so that face neighbours
+// agree wherever the field allows it.
+std::vector<Frame> matched_axes(const TetMesh& mesh, const FrameField& field, const std::vector<std::array<Index, 4>>& nb,
+                                std::size_t& failures) {
   const std::size_t nt = mesh.tets.size();
-  // Matched axes per tet by a breadth-first walk over face neighbours.
-  const auto nb = tet_face_neighbors(mesh);
   std::vector<Frame> axes(nt);
   std::vector<char> seen(nt, 0);
   for (std::size_t seed = 0; seed < nt; ++seed) {
@@ -58,176 +62,292 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
           for (int k = 0; k < 3; ++k) axes[n][k] = static_cast<double>(sign[k]) * field.tet_frames[n][perm[k]];
         } else {
           axes[n] = axes[t];
-          ++st.matching_failures;
+          ++failures;
         }
         queue.push_back(n);
       }
     }
   }
-  // Corner classes: the corners of two face neighbours at their shared
-  // vertices are one unknown when their matched axes agree (identity
-  // matching); elsewhere the face is a seam: no relation, and no hex across.
-  auto corner = [](Index t, int c) { return static_cast<Index>(4 * t + c); };
-  UnionFind classes(4 * nt);
-  std::vector<std::array<unsigned char, 4>> seam(nt, {0, 0, 0, 0});
+  return axes;
+}
+
+// The gradient fit over the current relations: minimises, over every tet
+// and coordinate k, vol * |grad x_k - axis_k / h|^2, where each corner value
+// is sign * root + offset and the roots listed in `fixed` keep their value.
+// Returns the value of every scalar. Floating point (a construction): the
+// relations themselves hold exactly by the form of the result.
+class GradientFit {
+ public:
+  GradientFit(const TetMesh& mesh, const std::vector<Frame>& axes, double hex_edge) : mesh_(mesh), axes_(axes), h_(hex_edge) {
+    const std::size_t nt = mesh.tets.size();
+    grads_.resize(nt);
+    vols_.assign(nt, 0);
+    good_.assign(nt, 0);
+    for (Index t = 0; t < static_cast<Index>(nt); ++t) good_[t] = tet_gradients(mesh, t, grads_[t], vols_[t]);
+  }
+  bool good(Index t) const { return good_[t] != 0; }
+  const std::array<Vec3, 4>& gradients(Index t) const { return grads_[t]; }
+
+  std::vector<double> solve(RelationUnionFind& uf, const std::vector<double>& fixed, const std::vector<double>* warm,
+                            bool snap) const {
+    const std::size_t ns = 12 * mesh_.tets.size();
+    std::vector<RelationUnionFind::Expr> ex(ns);
+    for (std::size_t s = 0; s < ns; ++s) ex[s] = uf.find(static_cast<Index>(s));
+    auto is_fixed = [&](Index r) { return !fixed.empty() && !std::isnan(fixed[r]); };
+    std::vector<Index> var(ns, kNone);
+    Index n = 0;
+    for (std::size_t s = 0; s < ns; ++s) {
+      const Index r = ex[s].root;
+      if (var[r] == kNone && !is_fixed(r)) var[r] = n++;
+    }
+    std::vector<Eigen::Triplet<double>> trip;
+    trip.reserve(48 * mesh_.tets.size());
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+    for (Index t = 0; t < static_cast<Index>(mesh_.tets.size()); ++t) {
+      if (!good_[t]) continue;
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 g = (1 / h_) * axes_[t][k];
+        for (int i = 0; i < 4; ++i) {
+          const auto& ei = ex[scalar_id(t, i, k)];
+          const Index row = var[ei.root];
+          if (row == kNone) continue;
+          rhs[row] += ei.sign * vols_[t] * dot(grads_[t][i], g);
+          for (int j = 0; j < 4; ++j) {
+            const auto& ej = ex[scalar_id(t, j, k)];
+            const double K = vols_[t] * dot(grads_[t][i], grads_[t][j]);
+            const Index col = var[ej.root];
+            const double constant = col == kNone ? ej.sign * fixed[ej.root] + ej.offset : ej.offset;
+            if (col != kNone) trip.emplace_back(row, col, ei.sign * ej.sign * K);
+            rhs[row] -= ei.sign * K * constant;
+          }
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> A(n, n);
+    A.setFromTriplets(trip.begin(), trip.end());
+    trip.clear();
+    trip.shrink_to_fit();
+    // A tiny diagonal term fixes the translations left free (no patch fixed).
+    double mean_diag = 0;
+    for (Index r = 0; r < n; ++r) mean_diag += A.coeff(r, r);
+    mean_diag = n > 0 ? mean_diag / n : 1;
+    if (!(mean_diag > 0) || !std::isfinite(mean_diag)) mean_diag = 1;
+    for (Index r = 0; r < n; ++r) A.coeffRef(r, r) += 1e-9 * mean_diag;
+    Eigen::VectorXd y0 = Eigen::VectorXd::Zero(n);
+    if (warm)
+      for (std::size_t s = 0; s < ns; ++s) {
+        const Index v = var[ex[s].root];
+        if (v != kNone && std::isfinite((*warm)[s])) y0[v] = ex[s].sign * ((*warm)[s] - ex[s].offset);
+      }
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
+    cg.setTolerance(1e-10);
+    cg.setMaxIterations(std::max<Index>(1000, n / 10));
+    cg.compute(A);
+    Eigen::VectorXd y = y0;
+    if (cg.info() == Eigen::Success) y = cg.solveWithGuess(rhs, y0);
+    if (!y.allFinite()) y.setZero();
+    std::vector<double> out(ns);
+    for (std::size_t s = 0; s < ns; ++s) {
+      const Index r = ex[s].root;
+      double root_value = var[r] == kNone ? fixed[r] : y[var[r]];
+      if (snap && std::fabs(root_value - std::round(root_value)) <= kSnap) root_value = std::round(root_value);
+      out[s] = ex[s].sign * root_value + ex[s].offset;
+    }
+    return out;
+  }
+
+ private:
+  const TetMesh& mesh_;
+  const std::vector<Frame>& axes_;
+  double h_;
+  std::vector<std::array<Vec3, 4>> grads_;
+  std::vector<double> vols_;
+  std::vector<char> good_;
+};
+
+struct InteriorFace {
+  Index t, n;
+  int f;                      // t's local face
+  int g;                      // n's local face
+  bool matched, identity;
+  std::array<int, 3> perm, sign;  // sign[k] * axes[n][perm[k]] ~ axes[t][k]
+};
+
+}  // namespace
+
+Parameterization frame_aligned_parameterization(const TetMesh& mesh, const FrameField& field, double hex_edge,
+                                                const FrameAlignedOptions& options, FrameAlignedStats* stats) {
+  FrameAlignedStats st;
+  const std::size_t nt = mesh.tets.size();
+  const auto nb = tet_face_neighbors(mesh);
+  const std::vector<Frame> axes = matched_axes(mesh, field, nb, st.matching_failures);
+  const GradientFit fit(mesh, axes, hex_edge);
+  RelationUnionFind uf(12 * nt);
+  std::vector<std::array<unsigned char, 4>> glued(nt, {1, 1, 1, 1});  // boundary faces stay valid
+
+  // Interior faces and the matching of their two sides.
+  std::vector<InteriorFace> faces;
   for (Index t = 0; t < static_cast<Index>(nt); ++t)
     for (int f = 0; f < 4; ++f) {
       const Index n = nb[t][f];
-      if (n == kNone || n < t) continue;
-      std::array<int, 3> perm{}, sign{};
-      const bool same = match_frames(axes[t], axes[n], perm, sign) && perm == std::array<int, 3>{0, 1, 2} &&
-                        sign == std::array<int, 3>{1, 1, 1};
-      int g = 0;  // n's face towards t
-      for (; g < 4; ++g)
-        if (std::find(mesh.tets[t].begin(), mesh.tets[t].end(), mesh.tets[n][g]) == mesh.tets[t].end()) break;
-      if (!same) {
-        seam[t][f] = 1;
-        if (g < 4) seam[n][g] = 1;
-        ++st.seam_faces;
-        continue;
-      }
-      for (int a = 0; a < 4; ++a) {
-        if (a == f) continue;
-        const Index v = mesh.tets[t][a];
-        const int b = static_cast<int>(std::find(mesh.tets[n].begin(), mesh.tets[n].end(), v) - mesh.tets[n].begin());
-        classes.unite(corner(t, a), corner(n, b));
-      }
+      if (n == kNone) continue;
+      glued[t][f] = 0;
+      if (n < t) continue;
+      InteriorFace F{t, n, f, 0, false, false, {}, {}};
+      for (; F.g < 4; ++F.g)
+        if (local_index(mesh, t, mesh.tets[n][F.g]) == 4) break;
+      if (F.g == 4) continue;
+      F.matched = match_frames(axes[t], axes[n], F.perm, F.sign);
+      F.identity = F.matched && F.perm == std::array<int, 3>{0, 1, 2} && F.sign == std::array<int, 3>{1, 1, 1};
+      faces.push_back(F);
     }
-  std::vector<Index> class_of(4 * nt);
-  Index nclasses = 0;
-  {
-    std::map<Index, Index> id;
-    for (Index c = 0; c < static_cast<Index>(4 * nt); ++c) {
-      auto it = id.emplace(classes.find(c), nclasses);
-      if (it.second) ++nclasses;
-      class_of[c] = it.first->second;
+  auto shared_corners = [&](const InteriorFace& F, int m, int& a, int& b) {
+    int seen = 0;
+    for (a = 0; a < 4; ++a) {
+      if (a == F.f) continue;
+      if (seen++ == m) break;
     }
-  }
-
-  // Boundary patches per coordinate: triangles whose normal is within 30
-  // degrees of matched axis k, glued across edges.
-  const auto& topo = topology(CellType::Tet);
-  struct BTri {
-    std::array<Index, 3> v;  // corner classes
-    int axis;
+    b = local_index(mesh, F.n, mesh.tets[F.t][a]);
   };
-  std::vector<BTri> btris;
+  auto mark_glued = [&](const InteriorFace& F) {
+    glued[F.t][F.f] = 1;
+    glued[F.n][F.g] = 1;
+  };
+  // Faces whose axes agree: one value per coordinate on both sides (these
+  // relations alone never contradict each other).
+  for (const InteriorFace& F : faces) {
+    if (!F.identity) continue;
+    for (int m = 0; m < 3; ++m) {
+      int a, b;
+      shared_corners(F, m, a, b);
+      for (int k = 0; k < 3; ++k) uf.relate(scalar_id(F.t, a, k), scalar_id(F.n, b, k), 1, 0);
+    }
+    mark_glued(F);
+  }
+  // Boundary patches: a boundary triangle whose normal is within 30 degrees
+  // of matched axis k keeps one value of coordinate k.
+  const auto& topo = topology(CellType::Tet);
+  std::vector<Index> patch_scalars;
   for (Index t = 0; t < static_cast<Index>(nt); ++t)
     for (int f = 0; f < 4; ++f) {
       if (nb[t][f] != kNone) continue;
-      std::array<Index, 3> v{}, p{};
-      for (int i = 0; i < 3; ++i) {
-        p[i] = mesh.tets[t][topo.faces[f].v[i]];
-        v[i] = class_of[corner(t, topo.faces[f].v[i])];
+      const auto& fv = topo.faces[f].v;
+      const Vec3 p0 = mesh.points[mesh.tets[t][fv[0]]];
+      const Vec3 nrm = cross(mesh.points[mesh.tets[t][fv[1]]] - p0, mesh.points[mesh.tets[t][fv[2]]] - p0);
+      const double len = norm(nrm);
+      for (int k = 0; k < 3 && len > 0; ++k) {
+        if (!(std::fabs(dot(axes[t][k], nrm)) >= std::cos(M_PI / 6) * len)) continue;
+        for (int i = 0; i < 3; ++i) patch_scalars.push_back(scalar_id(t, fv[i], k));
+        if (!uf.relate(scalar_id(t, fv[0], k), scalar_id(t, fv[1], k), 1, 0)) ++st.relations_refused;
+        if (!uf.relate(scalar_id(t, fv[1], k), scalar_id(t, fv[2], k), 1, 0)) ++st.relations_refused;
       }
-      Vec3 n = cross(mesh.points[p[1]] - mesh.points[p[0]], mesh.points[p[2]] - mesh.points[p[0]]);
-      const double len = norm(n);
-      int axis = -1;
-      for (int k = 0; k < 3 && len > 0; ++k)
-        if (std::fabs(dot(axes[t][k], n)) >= std::cos(M_PI / 6) * len) axis = k;
-      btris.push_back({v, axis});
     }
-  const std::size_t nc = static_cast<std::size_t>(nclasses);
-  std::array<std::vector<Index>, 3> patch_of;  // per axis, per corner class: patch id (after union), or -1
-  std::array<Index, 3> patch_count{0, 0, 0};
+  // First fit with the seams cut: the coordinates are independent here, so
+  // each may be shifted by a constant; the shift that puts the patch values
+  // nearest to integers is applied.
+  const std::vector<double> none;
+  std::vector<double> cut = fit.solve(uf, none, nullptr, false);
   for (int k = 0; k < 3; ++k) {
-    // Union over vertices: the vertices of one patch share one value of coordinate k.
-    UnionFind uf(nc);
-    std::vector<char> in(nc, 0);
-    for (const BTri& b : btris)
-      if (b.axis == k) {
-        for (Index v : b.v) in[v] = 1;
-        uf.unite(b.v[0], b.v[1]);
-        uf.unite(b.v[1], b.v[2]);
+    double best_c = 0, best_err = HUGE_VAL;
+    for (int step = 0; step < 100; ++step) {
+      const double c = step / 100.0;
+      double err = 0;
+      for (Index s : patch_scalars)
+        if (s % 3 == k) {
+          const double y = cut[s] + c;
+          err += (y - std::round(y)) * (y - std::round(y));
+        }
+      if (err < best_err) {
+        best_err = err;
+        best_c = c;
       }
-    patch_of[k].assign(nc, -1);
-    std::map<Index, Index> id;
-    for (std::size_t v = 0; v < nc; ++v)
-      if (in[v]) {
-        auto it = id.emplace(uf.find(static_cast<Index>(v)), static_cast<Index>(id.size())).first;
-        patch_of[k][v] = it->second;
-      }
-    patch_count[k] = static_cast<Index>(id.size());
-    st.patches += id.size();
+    }
+    for (std::size_t s = k; s < cut.size(); s += 3) cut[s] += best_c;
   }
-  // Stiffness matrix (shared) and right-hand sides.
-  std::vector<std::array<Vec3, 4>> grads(nt);
-  std::vector<double> vols(nt, 0);
-  std::vector<char> good(nt, 0);
-  for (Index t = 0; t < static_cast<Index>(nt); ++t) good[t] = tet_gradients(mesh, t, grads[t], vols[t]);
+  // Every patch at the integer nearest its value in the shifted first fit,
+  // then the fit again with the seams still cut: the boundary lies on
+  // integer isovalues before any seam is glued.
+  std::vector<double> fixed(12 * nt, std::nan(""));
+  for (Index s : patch_scalars) {
+    const auto e = uf.find(s);
+    if (!std::isnan(fixed[e.root])) continue;
+    const double root_value = e.sign * (cut[s] - e.offset);
+    fixed[e.root] = std::round(root_value);
+    st.max_rounding = std::max(st.max_rounding, std::fabs(fixed[e.root] - root_value));
+    ++st.patches;
+  }
+  const std::vector<double> aligned = fit.solve(uf, fixed, &cut, false);
+  // The integer shift of each seam face from that fit.
+  struct SeamShift {
+    const InteriorFace* face;
+    std::array<double, 3> shift;
+    double residual;
+  };
+  std::vector<SeamShift> seams;
+  for (const InteriorFace& F : faces) {
+    if (F.identity || !F.matched) continue;
+    ++st.seam_faces;
+    SeamShift s{&F, {0, 0, 0}, 0};
+    bool finite = true;
+    for (int k = 0; k < 3; ++k) {
+      double sum = 0;
+      for (int m = 0; m < 3; ++m) {
+        int a, b;
+        shared_corners(F, m, a, b);
+        sum += aligned[scalar_id(F.t, a, k)] - F.sign[k] * aligned[scalar_id(F.n, b, F.perm[k])];
+      }
+      const double mean = sum / 3;
+      finite = finite && std::fabs(mean) < kMaxShift;
+      s.shift[k] = std::round(mean);
+      s.residual = std::max(s.residual, std::fabs(mean - s.shift[k]));
+    }
+    if (finite) seams.push_back(s);
+  }
+  // x_a = s * x_b + o, refused when it contradicts the relations made so far
+  // or the integers the patches were fixed at (a glued seam never moves the
+  // boundary off its isovalues). The merged set keeps its fixed value.
+  auto relate_keeping_fixed = [&](Index a, Index b, int s, double o) {
+    const auto ea = uf.find(a), eb = uf.find(b);
+    if (ea.root != eb.root && !std::isnan(fixed[ea.root]) && !std::isnan(fixed[eb.root]) &&
+        ea.sign * fixed[ea.root] + ea.offset != s * (eb.sign * fixed[eb.root] + eb.offset) + o)
+      return false;
+    const double fa = fixed[ea.root], fb = fixed[eb.root];
+    if (!uf.relate(a, b, s, o)) return false;
+    if (ea.root != eb.root && std::isnan(fb) && !std::isnan(fa)) {
+      // ra = k * rb + c (see RelationUnionFind::relate), so rb = k * (ra - c).
+      const int k = ea.sign * s * eb.sign;
+      const double c = ea.sign * (s * eb.offset + o - ea.offset);
+      fixed[eb.root] = k * (fa - c);
+    }
+    return true;
+  };
+  // Glue the seams whose shift is clearest first; a seam face contradicting
+  // the relations made so far stays cut.
+  std::sort(seams.begin(), seams.end(), [](const SeamShift& a, const SeamShift& b) { return a.residual < b.residual; });
+  for (const SeamShift& s : seams) {
+    if (!options.glue_seams) break;
+    const InteriorFace& F = *s.face;
+    bool all = true;
+    for (int m = 0; m < 3; ++m) {
+      int a, b;
+      shared_corners(F, m, a, b);
+      for (int k = 0; k < 3; ++k)
+        if (!relate_keeping_fixed(scalar_id(F.t, a, k), scalar_id(F.n, b, F.perm[k]), F.sign[k], s.shift[k])) {
+          all = false;
+          ++st.relations_refused;
+        }
+    }
+    if (all) {
+      mark_glued(F);
+      ++st.seams_glued;
+    }
+  }
+  const std::vector<double> value = fit.solve(uf, fixed, &aligned, true);
+
+  // Per tet corner values; invalid: inverted or flat in (u,v,w), or around a singular edge.
   Parameterization out;
   out.corners.assign(nt, {});
   out.facet_valid.assign(nt, {1, 1, 1, 1});
-  std::vector<std::array<double, 3>> value(nc, {0, 0, 0});
-  for (int k = 0; k < 3; ++k) {
-    // Unknowns: free vertices, then one per patch.
-    std::vector<Index> var(nc);
-    Index nfree = 0;
-    for (std::size_t v = 0; v < nc; ++v) var[v] = patch_of[k][v] >= 0 ? -1 : nfree++;
-    for (std::size_t v = 0; v < nc; ++v)
-      if (patch_of[k][v] >= 0) var[v] = nfree + patch_of[k][v];
-    const Index n = nfree + patch_count[k];
-    auto solve = [&](const std::vector<double>* fixed_patch) {
-      std::vector<Eigen::Triplet<double>> trip;
-      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
-      for (Index t = 0; t < static_cast<Index>(nt); ++t) {
-        if (!good[t]) continue;
-        const Vec3 g = (1 / hex_edge) * axes[t][k];
-        for (int i = 0; i < 4; ++i) {
-          const Index vi = var[class_of[corner(t, i)]];
-          rhs[vi] += vols[t] * dot(grads[t][i], g);
-          for (int j = 0; j < 4; ++j)
-            trip.emplace_back(vi, var[class_of[corner(t, j)]], vols[t] * dot(grads[t][i], grads[t][j]));
-        }
-      }
-      double scale = 0;
-      for (const auto& tr : trip) scale = std::max(scale, std::fabs(tr.value()));
-      for (Index r = 0; r < n; ++r) trip.emplace_back(r, r, 1e-10 * std::max(scale, 1e-300));  // fixes the translation
-      if (fixed_patch)
-        for (Index p = 0; p < patch_count[k]; ++p) trip.emplace_back(nfree + p, nfree + p, 1e8 * std::max(scale, 1e-300));
-      Eigen::SparseMatrix<double> K(n, n);
-      K.setFromTriplets(trip.begin(), trip.end());
-      if (fixed_patch)
-        for (Index p = 0; p < patch_count[k]; ++p) rhs[nfree + p] += 1e8 * std::max(scale, 1e-300) * (*fixed_patch)[p];
-      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K);
-      Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-      if (solver.info() == Eigen::Success) x = solver.solve(rhs);
-      if (!x.allFinite()) x.setZero();
-      return x;
-    };
-    Eigen::VectorXd x = solve(nullptr);
-    if (patch_count[k] > 0) {
-      // The common shift that rounds the patch values best, then rounding.
-      double best_c = 0, best_err = HUGE_VAL;
-      for (int s = 0; s < 100; ++s) {
-        const double c = s / 100.0;
-        double err = 0;
-        for (Index p = 0; p < patch_count[k]; ++p) {
-          const double y = x[nfree + p] + c;
-          err += (y - std::round(y)) * (y - std::round(y));
-        }
-        if (err < best_err) {
-          best_err = err;
-          best_c = c;
-        }
-      }
-      std::vector<double> fixed(patch_count[k]);
-      for (Index p = 0; p < patch_count[k]; ++p) {
-        fixed[p] = std::round(x[nfree + p] + best_c);
-        st.max_rounding = std::max(st.max_rounding, std::fabs(fixed[p] - x[nfree + p] - best_c));
-      }
-      x = solve(&fixed);
-      for (Index p = 0; p < patch_count[k]; ++p) x[nfree + p] = fixed[p];  // exactly the integers
-    }
-    // Values within kSnap of an integer are made that integer: the solver's
-    // residual would otherwise put isolines a rounding away from vertices
-    // (near-degenerate pieces in §3.2 and isovalue corners missed by §3.3).
-    for (std::size_t v = 0; v < nc; ++v) {
-      const double y = x[var[v]], r = std::round(y);
-      value[v][k] = std::fabs(y - r) <= kSnap ? r : y;
-    }
-  }
-  // Per tet corner values; invalid: inverted or flat in (u,v,w), or around a singular edge.
   std::set<Index> singular_vertices;
   for (const auto& e : field.singular_edges) {
     singular_vertices.insert(e[0]);
@@ -235,21 +355,18 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
   }
   std::vector<double> distortion;
   for (Index t = 0; t < static_cast<Index>(nt); ++t) {
-    const auto& T = mesh.tets[t];
-    for (int c = 0; c < 4; ++c) {
-      const auto& x = value[class_of[corner(t, c)]];
-      out.corners[t][c] = {x[0], x[1], x[2]};
-    }
+    for (int c = 0; c < 4; ++c)
+      out.corners[t][c] = {value[scalar_id(t, c, 0)], value[scalar_id(t, c, 1)], value[scalar_id(t, c, 2)]};
     auto as_vec = [&](int c) { return Vec3{out.corners[t][c][0], out.corners[t][c][1], out.corners[t][c][2]}; };
     bool bad = orient3d(as_vec(0), as_vec(1), as_vec(2), as_vec(3)) != Sign::Positive;
     int singular_corners = 0;
-    for (Index v : T) singular_corners += singular_vertices.count(v) ? 1 : 0;
+    for (Index v : mesh.tets[t]) singular_corners += singular_vertices.count(v) ? 1 : 0;
     bad = bad || singular_corners >= 2;
-    if (good[t]) {
+    if (fit.good(t)) {
       Eigen::Matrix3d J;  // d(uvw)/dx
       for (int k = 0; k < 3; ++k) {
         Vec3 g{0, 0, 0};
-        for (int i = 0; i < 4; ++i) g = g + value[class_of[corner(t, i)]][k] * grads[t][i];
+        for (int i = 0; i < 4; ++i) g = g + value[scalar_id(t, i, k)] * fit.gradients(t)[i];
         J.row(k) << g.x, g.y, g.z;
       }
       Eigen::JacobiSVD<Eigen::Matrix3d> svd(J);
@@ -261,7 +378,7 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
       ++st.invalid_tets;
     }
     for (int f = 0; f < 4; ++f)
-      if (seam[t][f]) out.facet_valid[t][f] = 0;
+      if (!glued[t][f]) out.facet_valid[t][f] = 0;
   }
   if (!distortion.empty()) {
     std::sort(distortion.begin(), distortion.end());

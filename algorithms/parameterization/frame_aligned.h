@@ -1,23 +1,32 @@
-// A global parameterization aligned with a frame field, with seams: the
-// per-tet frames are matched to their neighbours by a breadth-first walk
-// (the closest of the 24 cube rotations), then u, v, w are per-vertex P1
-// fields whose gradients fit the matched axes divided by the hex edge, in
-// the least-squares sense (three sparse Poisson problems, one Cholesky
-// factorisation each). Boundary triangles whose normal follows one matched
-// axis form patches on which that coordinate is a single unknown; the patch
-// values are then rounded to integers (after the common shift that rounds
-// them best) and the fields solved again with them fixed: boundary faces lie
-// on integer isovalues, as §3 needs (a greedy mixed-integer rounding).
+// A global parameterization aligned with a frame field: an integer-grid map
+// in the manner of CubeCover, with greedy rounding.
 //
-// Seams: a face across which the propagated axes still disagree (the walk
-// went around a singular edge) is cut: the corners on its two sides are
-// separate unknowns with no relation, and the face is flagged invalid.
+// 1. The per-tet frames are matched to their neighbours by a breadth-first
+//    walk (the closest of the 24 cube rotations): the matched axes.
+// 2. The unknowns are the (u,v,w) of every tet corner, tied by exact
+//    relations (RelationUnionFind): equal across a face whose matched axes
+//    agree; along one isovalue on a boundary triangle whose normal follows
+//    one matched axis (a boundary patch); and across a seam face (where the
+//    walk went around a singular edge and the axes differ by a rotation R) by
+//    the grid map x_t = R x_n + T with T an integer vector, rounded from a
+//    fit in which the seams are cut. A relation that contradicts the
+//    ones already made (around a singular edge, or a rounding that disagrees
+//    with a neighbour's) is refused and the face stays cut and invalid.
+// 3. Three least-squares fits of the gradients to the matched axes divided by
+//    the hex edge (one coupled sparse system, conjugate gradients with
+//    incomplete Cholesky): seams cut (then each coordinate shifted by the
+//    constant that brings the patches nearest to integers); seams cut with
+//    every patch fixed at its nearest integer (this fit gives the seam shifts);
+//    seams glued, patches fixed. A seam relation that would move a fixed
+//    patch is refused.
 //
-// What it is not: CubeCover or PGP. Seams get no transition constraint (so
-// the grid does not continue across them: no hex crosses a seam), and there
-// is no integer rounding of the seams' jumps. The tets touching a singular
-// edge, and every tet inverted or flat in (u,v,w), are flagged invalid. The
-// later stages check everything exactly: any result stays valid.
+// So hexes continue across glued seams (their transitions are grid maps, which
+// §4 recognises), and boundary faces lie on integer isovalues as §3 needs.
+// Not CubeCover in full: singular edges are not constrained onto integer grid
+// lines (the tets around them are flagged invalid), the rounding is all at
+// once rather than one patch at a time, and PGP is not implemented. Every
+// tet inverted or flat in (u,v,w) is flagged invalid; the later stages check
+// everything exactly, so any result stays valid.
 #pragma once
 #include "algorithms/frame_field/frame_field.h"
 #include "kernel/parameterization.h"
@@ -30,11 +39,21 @@ struct FrameAlignedStats {
   double max_rounding = 0;            // largest |value - integer| moved by the rounding
   std::size_t invalid_tets = 0;       // inverted, flat or singular
   std::size_t matching_failures = 0;  // neighbour frames with no clear matching
-  std::size_t seam_faces = 0;         // faces across which the matched axes disagree (cut, flagged invalid)
+  std::size_t seam_faces = 0;         // faces across which the matched axes differ by a rotation
+  std::size_t seams_glued = 0;        // of those, glued by an integer grid map
+  std::size_t relations_refused = 0;  // scalar relations contradicting earlier ones (faces left cut)
   double distortion_median = 0, distortion_max = 0;  // per tet: condition number of the map's Jacobian
 };
 
+struct FrameAlignedOptions {
+  // Glue seams by integer grid maps (step 2). Off: every seam stays cut and
+  // invalid, as the first fit left it (measured: the HexMe notch 85.0% of the
+  // volume in hexes cut, 90.3% glued; fandisk at 3% 29.0% cut, 24.4% glued,
+  // its seams' shifts being far from integers). `--seams cut|glue`.
+  bool glue_seams = true;
+};
+
 Parameterization frame_aligned_parameterization(const TetMesh& mesh, const FrameField& field, double hex_edge,
-                                                FrameAlignedStats* stats = nullptr);
+                                                const FrameAlignedOptions& options = {}, FrameAlignedStats* stats = nullptr);
 
 }  // namespace hexgap

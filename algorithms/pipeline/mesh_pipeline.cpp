@@ -148,6 +148,7 @@ QuadDominantBoundary quad_dominant_boundary(MeshRun& run, const TetMesh& tets, c
   b.quads = q.quads;
   b.demoted_quads = q.demoted_quads;
   b.removed_vertices = q.removed_vertices;
+  b.rejected_removals = q.rejected_removals;
   b.simplify_restarts = q.restarts.restarts;
   b.simplify_bound = q.restarts.bound;
   b.hausdorff = eps;
@@ -247,8 +248,10 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
   const FrameField field = compute_frame_field(tets, fo);
   clock.finish(std::string("frame field (") + (fo.nonlinear ? "non-linear" : "linear") + ")");
   FrameAlignedStats st;
-  Parameterization p = frame_aligned_parameterization(tets, field, h, &st);
-  clock.finish("parameterization (frame-aligned, no cuts)");
+  FrameAlignedOptions pa;
+  pa.glue_seams = options.glue_seams;
+  Parameterization p = frame_aligned_parameterization(tets, field, h, pa, &st);
+  clock.finish("parameterization (frame-aligned integer-grid map)");
   auto& f = run.frame_stats;
   f.used = true;
   f.relaxed_energy = field.relaxed_energy;
@@ -263,12 +266,15 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
   f.invalid_tets = st.invalid_tets;
   f.matching_failures = st.matching_failures;
   f.seam_faces = st.seam_faces;
+  f.seams_glued = st.seams_glued;
+  f.relations_refused = st.relations_refused;
   f.max_rounding = st.max_rounding;
   f.distortion_median = st.distortion_median;
   f.distortion_max = std::isfinite(st.distortion_max) ? st.distortion_max : -1;
   f.valid_tet_share = tets.tets.empty() ? 0 : 1.0 - double(st.invalid_tets) / double(tets.tets.size());
-  run.notes.push_back("parameterization: frame-field aligned without cuts (not CubeCover/PGP), hex edge " +
-                      std::to_string(h) + "; " + std::to_string(field.singular_edges.size()) +
+  run.notes.push_back("parameterization: frame-aligned integer-grid map (CubeCover-style, greedy rounding; not PGP), hex edge " +
+                      std::to_string(h) + "; " + std::to_string(st.seams_glued) + " of " + std::to_string(st.seam_faces) +
+                      " seam faces glued by integer grid maps; " + std::to_string(field.singular_edges.size()) +
                       " singular edges; tets around them and inverted ones flagged invalid (" +
                       std::to_string(st.invalid_tets) + ")");
   return p;

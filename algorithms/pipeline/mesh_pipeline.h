@@ -24,6 +24,7 @@ struct MeshOptions {
   // Where the parameterization comes from when the caller passes none.
   enum class ParamSource { None, Axis, FrameField, Auto } param_source = ParamSource::None;
   bool ff_nonlinear = false;  // FrameField: the non-linear improvement of the projected field
+  bool glue_seams = true;     // FrameAlignedOptions::glue_seams
   ContainmentLimits limits;   // for every TetGen call
 };
 
@@ -61,7 +62,7 @@ struct MeshRun {
     double relaxed_energy = 0, energy = 0;
     std::size_t boundary_vertices = 0, feature_vertices = 0, tagged_feature_vertices = 0, singular_edges = 0, nonlinear_sweeps = 0;
     double singular_length = 0;
-    std::size_t patches = 0, invalid_tets = 0, matching_failures = 0, seam_faces = 0;
+    std::size_t patches = 0, invalid_tets = 0, matching_failures = 0, seam_faces = 0, seams_glued = 0, relations_refused = 0;
     double max_rounding = 0, distortion_median = 0, distortion_max = 0;
     double valid_tet_share = 0;
   } frame_stats;
@@ -71,7 +72,7 @@ struct MeshRun {
     std::string fallback;         // why not, when not
     double hausdorff = 0;         // the certified bound
     std::size_t imprint_restarts = 0, imprint_bound = 0, flagged_invalid = 0, vertices_added = 0;
-    std::size_t quad_charts = 0, quads = 0, demoted_quads = 0, removed_vertices = 0;
+    std::size_t quad_charts = 0, quads = 0, demoted_quads = 0, removed_vertices = 0, rejected_removals = 0;
     std::size_t simplify_restarts = 0, simplify_bound = 0, anchored_points = 0;
     std::size_t triangles = 0;
     double volume = 0;            // enclosed by it (floating)

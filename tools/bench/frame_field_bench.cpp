@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   const FrameField f = compute_frame_field(m);
   auto t1 = std::chrono::steady_clock::now();
   FrameAlignedStats st;
-  const Parameterization p = frame_aligned_parameterization(m, f, 2 * fraction * box.diagonal(), &st);
+  const Parameterization p = frame_aligned_parameterization(m, f, 2 * fraction * box.diagonal(), {}, &st);
   auto t2 = std::chrono::steady_clock::now();
   struct rusage u{};
   getrusage(RUSAGE_SELF, &u);

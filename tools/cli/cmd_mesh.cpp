@@ -20,7 +20,7 @@ namespace {
 struct MeshArgs {
   std::string input;
   std::vector<std::string> outputs;
-  std::string size, tet_size, param, report, ff = "linear", save_param;
+  std::string size, tet_size, param, report, ff = "linear", seams = "glue", save_param;
   double hausdorff = -1;
   bool conforming = false;
   double tetgen_seconds = 600;
@@ -97,8 +97,9 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
 
   if (a.param == "cubecover" || a.param == "pgp" || a.param == "pgp-nocurl")
     return bad_input("--param " + a.param + ": not implemented in this version; use --param auto, ff (frame-field "
-                     "aligned, with seams), axis, none or a parameterization file");
+                     "aligned integer-grid map), axis, none or a parameterization file");
   if (a.ff != "linear" && a.ff != "nonlinear") return bad_input("--ff '" + a.ff + "': expected linear or nonlinear");
+  if (a.seams != "glue" && a.seams != "cut") return bad_input("--seams '" + a.seams + "': expected glue or cut");
   if (!a.save_param.empty()) {
     auto slash = a.save_param.find_last_of('/');
     std::string folder = slash == std::string::npos ? "." : (slash == 0 ? "/" : a.save_param.substr(0, slash));
@@ -106,6 +107,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   }
   MeshOptions opt;
   opt.ff_nonlinear = a.ff == "nonlinear";
+  opt.glue_seams = a.seams == "glue";
   opt.hausdorff = a.hausdorff;
   opt.conforming = a.conforming;
   opt.limits.seconds = a.tetgen_seconds;
@@ -203,13 +205,13 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
           {"dropped_touching_boundary", r.hex_stats.dropped_boundary}, {"dropped_conflict", r.hex_stats.dropped_conflict},
           {"kept", r.hex_stats.kept}, {"conflict_rounds", r.hex_stats.rounds}, {"conflict_round_bound", r.hex_stats.round_bound}}},
         {"frame_field",
-         {{"used", r.frame_stats.used}, {"mode", a.ff}, {"relaxed_energy", r.frame_stats.relaxed_energy},
+         {{"used", r.frame_stats.used}, {"mode", a.ff}, {"seams", a.seams}, {"relaxed_energy", r.frame_stats.relaxed_energy},
           {"energy", r.frame_stats.energy}, {"boundary_vertices", r.frame_stats.boundary_vertices},
           {"feature_vertices", r.frame_stats.feature_vertices}, {"tagged_feature_vertices", r.frame_stats.tagged_feature_vertices}, {"singular_edges", r.frame_stats.singular_edges},
           {"singular_length", r.frame_stats.singular_length}, {"nonlinear_sweeps", r.frame_stats.nonlinear_sweeps}}},
         {"parameterization",
          {{"boundary_patches", r.frame_stats.patches}, {"invalid_tets", r.frame_stats.invalid_tets},
-          {"valid_tet_share", r.frame_stats.valid_tet_share}, {"matching_failures", r.frame_stats.matching_failures}, {"seam_faces", r.frame_stats.seam_faces},
+          {"valid_tet_share", r.frame_stats.valid_tet_share}, {"matching_failures", r.frame_stats.matching_failures}, {"seam_faces", r.frame_stats.seam_faces}, {"seams_glued", r.frame_stats.seams_glued}, {"relations_refused", r.frame_stats.relations_refused},
           {"max_rounding", r.frame_stats.max_rounding}, {"distortion_median", r.frame_stats.distortion_median},
           {"distortion_max", r.frame_stats.distortion_max}}},
         {"quad_dominant_boundary",
@@ -218,7 +220,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
           {"imprint_restart_bound", r.boundary_stats.imprint_bound}, {"flagged_invalid", r.boundary_stats.flagged_invalid},
           {"vertices_added", r.boundary_stats.vertices_added}, {"quad_charts", r.boundary_stats.quad_charts},
           {"quads", r.boundary_stats.quads}, {"demoted_quads", r.boundary_stats.demoted_quads},
-          {"triangles", r.boundary_stats.triangles}, {"removed_vertices", r.boundary_stats.removed_vertices},
+          {"triangles", r.boundary_stats.triangles}, {"removed_vertices", r.boundary_stats.removed_vertices}, {"rejected_removals", r.boundary_stats.rejected_removals},
           {"simplify_restarts", r.boundary_stats.simplify_restarts}, {"simplify_restart_bound", r.boundary_stats.simplify_bound},
           {"anchored_hex_points", r.boundary_stats.anchored_points}, {"volume", r.boundary_stats.volume}}},
         {"hybrid_interfaces", r.hybrid_interfaces},
@@ -253,10 +255,12 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
                  "bounding-box diagonal; 0 keeps the input boundary wherever it would move)");
   c->add_option("--param", a->param,
                  "Parameterization: 'auto' (default: runs 'ff' and 'axis', keeps the output with more volume in hexes), "
-                 "'ff' (frame field, then a frame-aligned parameterization with seams), 'axis' (analytic, "
+                 "'ff' (frame field, then a frame-aligned integer-grid map), 'axis' (analytic, "
                  "axis-aligned; the built-in part's default), 'none' (tetrahedral baseline), or a file "
                  "(docs/formats.md, tet mesh inputs)");
   c->add_option("--ff", a->ff, "Frame field: linear (default) or nonlinear (improves the projected field)");
+  c->add_option("--seams", a->seams, "Frame-aligned map: 'glue' (default: seams glued by integer grid maps, so hexes cross "
+                                     "them) or 'cut' (seams left cut and invalid)");
   c->add_option("--save-param", a->save_param, "Write the parameterization used (docs/formats.md), to read back with --param");
   c->add_option("--report", a->report, "Write a JSON report");
   c->add_flag("--conforming", a->conforming, "Pyramids on the hex faces of the void, so that every face matches");
