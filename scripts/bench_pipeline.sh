@@ -39,5 +39,7 @@ for m in fandisk.off bunny.off rockerarm.obj fertility.off bone.obj; do
 done
 for m in fandisk.off bunny.off rockerarm.obj fertility.off bone.obj; do
   run "${m%.*}_ff" "$shared/models/$m" --param ff --size 3%
+  run "${m%.*}_ff_cut" "$shared/models/$m" --param ff --seams cut --size 3%
 done
 run hexme_s07c_notch_ff "$shared/models/hexme_s07c_notch.vtk" --param ff
+run hexme_s07c_notch_ff_cut "$shared/models/hexme_s07c_notch.vtk" --param ff --seams cut

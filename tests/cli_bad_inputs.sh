@@ -41,6 +41,8 @@ expect 2 "nan.obj:2:" -- surface-check "$dir/nan.obj"
 expect 3 "" -- surface-check "$dir/overlap.off"
 expect 2 "tet count" -- mesh "$dir/mixed.mesh" --param "$dir/tet.off" -o "$dir/out_11.mesh"
 expect 2 "needs a tet mesh" -- mesh "$dir/tet.off" --param "$dir/p.txt" -o "$dir/out_12.mesh"
+expect 2 "--seams 'both': expected glue or cut" -- mesh "$dir/tet.off" --seams both -o "$dir/out_14.mesh"
+expect 2 "--param cubecover: not implemented" -- mesh "$dir/tet.off" --param cubecover -o "$dir/out_15.mesh"
 # A writable report path that fails: no partial file.
 expect 2 "report.json: cannot write there" -- mesh "$dir/tet.off" -o "$dir/out_13.mesh" --report "$dir/nodir/report.json"
 for f in "$dir"/out_*; do

@@ -96,8 +96,10 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   }
 
   if (a.param == "cubecover" || a.param == "pgp" || a.param == "pgp-nocurl")
-    return bad_input("--param " + a.param + ": not implemented in this version; use --param auto, ff (frame-field "
-                     "aligned integer-grid map), axis, none or a parameterization file");
+    return bad_input("--param " + a.param + ": not implemented in this version (" +
+                     (a.param == "cubecover" ? std::string("--param ff is a CubeCover-style integer-grid map without the "
+                                                          "singular-edge constraints") : std::string("no PGP3D")) +
+                     "); use --param auto, ff, axis, none or a parameterization file");
   if (a.ff != "linear" && a.ff != "nonlinear") return bad_input("--ff '" + a.ff + "': expected linear or nonlinear");
   if (a.seams != "glue" && a.seams != "cut") return bad_input("--seams '" + a.seams + "': expected glue or cut");
   if (!a.save_param.empty()) {
