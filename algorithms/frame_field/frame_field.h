@@ -30,7 +30,11 @@ namespace hexgap {
 struct FrameFieldOptions {
   bool nonlinear = false;
   int nonlinear_sweeps = 10;
-  double feature_angle_degrees = 35;  // between boundary normals: above it, a sharp feature
+  // Between boundary normals: above it, a sharp feature. 60 measured better
+  // than 35 on the shared organic models, whose coarse triangles made
+  // hundreds of false features at 35 (630 of the bunny's 3,485 boundary
+  // vertices; with --ff nonlinear its share of volume in hexes 32.7% at 60).
+  double feature_angle_degrees = 60;
 };
 
 struct FrameField {

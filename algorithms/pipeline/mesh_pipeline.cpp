@@ -245,6 +245,7 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
   }
   FrameFieldOptions fo;
   fo.nonlinear = options.ff_nonlinear;
+  fo.feature_angle_degrees = options.feature_angle_degrees;
   const FrameField field = compute_frame_field(tets, fo);
   clock.finish(std::string("frame field (") + (fo.nonlinear ? "non-linear" : "linear") + ")");
   FrameAlignedStats st;

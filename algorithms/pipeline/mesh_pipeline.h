@@ -23,8 +23,9 @@ struct MeshOptions {
   bool conforming = false;    // pyramids on the void's hex faces (no hybrid interface where safe)
   // Where the parameterization comes from when the caller passes none.
   enum class ParamSource { None, Axis, FrameField, Auto } param_source = ParamSource::None;
-  bool ff_nonlinear = false;  // FrameField: the non-linear improvement of the projected field
+  bool ff_nonlinear = true;   // FrameField: the non-linear improvement of the projected field (measured: bunny 8.7% -> 27.1% at 80 degrees)
   bool glue_seams = true;     // FrameAlignedOptions::glue_seams
+  double feature_angle_degrees = 60;  // FrameFieldOptions::feature_angle_degrees
   ContainmentLimits limits;   // for every TetGen call
 };
 

@@ -20,8 +20,9 @@ namespace {
 struct MeshArgs {
   std::string input;
   std::vector<std::string> outputs;
-  std::string size, tet_size, param, report, ff = "linear", seams = "glue", save_param;
+  std::string size, tet_size, param, report, ff = "nonlinear", seams = "glue", save_param;
   double hausdorff = -1;
+  double feature_angle = 60;
   bool conforming = false;
   double tetgen_seconds = 600;
   double tetgen_memory_gib = 8;
@@ -102,6 +103,8 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
                      "); use --param auto, ff, axis, none or a parameterization file");
   if (a.ff != "linear" && a.ff != "nonlinear") return bad_input("--ff '" + a.ff + "': expected linear or nonlinear");
   if (a.seams != "glue" && a.seams != "cut") return bad_input("--seams '" + a.seams + "': expected glue or cut");
+  if (!(a.feature_angle > 0 && a.feature_angle < 180))
+    return bad_input("--feature-angle " + std::to_string(a.feature_angle) + ": expected degrees strictly between 0 and 180");
   if (!a.save_param.empty()) {
     auto slash = a.save_param.find_last_of('/');
     std::string folder = slash == std::string::npos ? "." : (slash == 0 ? "/" : a.save_param.substr(0, slash));
@@ -110,6 +113,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   MeshOptions opt;
   opt.ff_nonlinear = a.ff == "nonlinear";
   opt.glue_seams = a.seams == "glue";
+  opt.feature_angle_degrees = a.feature_angle;
   opt.hausdorff = a.hausdorff;
   opt.conforming = a.conforming;
   opt.limits.seconds = a.tetgen_seconds;
@@ -260,7 +264,10 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
                  "'ff' (frame field, then a frame-aligned integer-grid map), 'axis' (analytic, "
                  "axis-aligned; the built-in part's default), 'none' (tetrahedral baseline), or a file "
                  "(docs/formats.md, tet mesh inputs)");
-  c->add_option("--ff", a->ff, "Frame field: linear (default) or nonlinear (improves the projected field)");
+  c->add_option("--ff", a->ff, "Frame field: nonlinear (default: the projected field improved by energy-lowering sweeps) or linear");
+  c->add_option("--feature-angle", a->feature_angle,
+                "Frame field: boundary normals more than this many degrees apart at a vertex make it a sharp feature "
+                "(default 60)");
   c->add_option("--seams", a->seams, "Frame-aligned map: 'glue' (default: seams glued by integer grid maps, so hexes cross "
                                      "them) or 'cut' (seams left cut and invalid)");
   c->add_option("--save-param", a->save_param, "Write the parameterization used (docs/formats.md), to read back with --param");
