@@ -16,5 +16,6 @@ add_library(hexgap_algorithms STATIC
   fill/pyramids.cpp
   tetrahedralize/tetgen_contained.cpp
   pipeline/mesh_pipeline.cpp
+  pipeline/feature_alignment.cpp
 )
 target_link_libraries(hexgap_algorithms PUBLIC hexgap_robust hexgap_kernel PRIVATE hexgap_tetgen CGAL::CGAL Eigen3::Eigen hexgap_warnings)

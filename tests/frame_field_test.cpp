@@ -172,7 +172,23 @@ TEST(FrameAligned, BoxEndToEndIsAllHexes) {
     CellMeshValidation v = validate_cell_mesh(run.value().mesh);
     for (const auto& c : v.checks) EXPECT_TRUE(c.passed) << c.id;
     EXPECT_NEAR(v.total_volume, n * n * n, 1e-9 * n * n * n);
+    // The box's 12 edges are its feature curves (corners of degree 3), each
+    // of length n, and the hexes' edges run along all of them.
+    const FeatureAlignment& f = run.value().feature_alignment;
+    EXPECT_FALSE(f.tagged);
+    EXPECT_EQ(f.curves, 12u);
+    EXPECT_EQ(f.curves_followed, 12u);
+    EXPECT_NEAR(f.length, 12.0 * n, 1e-9);
+    EXPECT_NEAR(f.length_followed, 12.0 * n, 1e-9);
   }
+  // Without hexes nothing is followed.
+  MeshOptions none;
+  none.param_source = MeshOptions::ParamSource::None;
+  auto tets_only = mesh_tet_mesh(box_tets(3), "box", none, nullptr, nullptr);
+  ASSERT_TRUE(tets_only.ok());
+  EXPECT_EQ(tets_only.value().feature_alignment.curves, 12u);
+  EXPECT_EQ(tets_only.value().feature_alignment.curves_followed, 0u);
+  EXPECT_EQ(tets_only.value().feature_alignment.length_followed, 0.0);
 }
 
 TEST(FrameAligned, CurvedPartEndToEndIsValid) {

@@ -114,7 +114,12 @@ class Imprinter {
     const double l1 = ((q[0] - u0[0]) * (u2[1] - u0[1]) - (u2[0] - u0[0]) * (q[1] - u0[1])) / det;
     const double l2 = ((u1[0] - u0[0]) * (q[1] - u0[1]) - (q[0] - u0[0]) * (u1[1] - u0[1])) / det;
     const auto& P = s_.vertices();
-    return (1 - l1 - l2) * P[c[0]].position + l1 * P[c[1]].position + l2 * P[c[2]].position;
+    // Origin plus edge vectors: on a facet in an axis-aligned plane the edge
+    // vectors' normal coordinate is exactly 0, so the point is exactly in the
+    // plane (the barycentric sum is not; its ulp-off points made a flat face
+    // fold and TetGen fill the folds with slivers, measured on the built-in part).
+    const Vec3 o = P[c[0]].position;
+    return o + l1 * (P[c[1]].position - o) + l2 * (P[c[2]].position - o);
   }
 
   void split_edges() {

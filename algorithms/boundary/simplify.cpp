@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <set>
 
 #include "kernel/check.h"
@@ -16,7 +17,8 @@
 namespace hexgap {
 namespace {
 
-constexpr double kRoundingScale = 1e-9;  // of the diagonal: "below the imprint's rounding"
+constexpr double kRoundingScale = 1e-9;
+constexpr int kSweeps = 4;  // sweeps of one pass (the first over every vertex)  // of the diagonal: "below the imprint's rounding"
 
 bool has_edge(const MeshStore& s, VertexId a, VertexId b) {
   for (FacetId f : s.facets_around(a)) {
@@ -71,9 +73,9 @@ std::vector<std::array<VertexId, 3>> mwt(const MeshStore* s, const std::vector<V
       const Vec3 a = P[loop[i]], b = P[loop[(i + 1) % n]];
       normal = normal + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
     }
-    const double len = norm(normal);
-    if (len > 0) {
-      normal = (1 / len) * normal;
+    const double normal_length = norm(normal);
+    if (normal_length > 0) {
+      normal = (1 / normal_length) * normal;
       const Vec3 helper = std::fabs(normal.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
       const Vec3 e1 = (1 / norm(cross(normal, helper))) * cross(normal, helper), e2 = cross(normal, e1);
       std::vector<std::array<double, 2>> q(static_cast<std::size_t>(n));
@@ -168,7 +170,14 @@ std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector
     index.update(mirror, dead, {});
   }
   const VertexId nv = static_cast<VertexId>(charts.quad_corner.size());
-  for (VertexId v = 0; v < nv; ++v) {
+  // Sweeps: every vertex once, then the rejected ones again while the
+  // previous sweep removed something (their holes have changed since).
+  std::vector<VertexId> todo(static_cast<std::size_t>(nv));
+  std::iota(todo.begin(), todo.end(), VertexId{0});
+  for (int sweep = 0; sweep < kSweeps && !todo.empty(); ++sweep) {
+  std::vector<VertexId> retry;
+  const std::size_t removed_before = removed;
+  for (VertexId v : todo) {
     if (!s.vertices()[v].alive || charts.quad_corner[v] || s.is_locked(v)) continue;
     const std::vector<FacetId> star = s.facets_around(v);
     if (star.empty()) continue;
@@ -231,12 +240,16 @@ std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector
       mirror.facets.resize(before);
       s.rollback(mark);
       ++rejected;
+      retry.push_back(v);
       continue;
     }
     s.commit(mark);
     chart_of.resize(s.facets().size(), kNone);
     for (std::size_t i = 0; i < tris.size(); ++i) chart_of[before + i] = tri_chart[i];
     ++removed;
+  }
+  if (removed == removed_before) break;
+  todo = std::move(retry);
   }
   return removed;
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <set>
 #include <unordered_map>
 
@@ -213,6 +214,80 @@ PolySurface hex_union_boundary(const std::vector<Vec3>& points, const std::vecto
   return s;
 }
 
+namespace {
+// Grid points that are the same point computed twice (within a billionth
+// of the diagonal): a grid point and a boundary vertex (once by the imprint,
+// once from barycentric coordinates), or two grid points of different charts
+// (charts split by faces flagged invalid meet there). The first takes the
+// boundary vertex's id and position; the second is aliased to the first
+// point (returned: alias[i] is the point standing for i). A construction
+// choice: every check after it is exact. Without it the void between the
+// copies filled with needle tets that other programs read as duplicate
+// vertices and elements (measured: gmsh -check on the built-in part).
+std::vector<Index> merge_near_points(HexExtraction& out, const PolySurface& boundary) {
+  std::vector<Index> alias(out.points.size());
+  std::iota(alias.begin(), alias.end(), Index{0});
+  BoundingBox box;
+  for (const Vec3& p : boundary.points) box.add(p);
+  for (const Vec3& p : out.points) box.add(p);
+  const double tol = 1e-9 * box.diagonal();
+  if (!(tol > 0) || !std::isfinite(tol)) return alias;
+  const double cell = 4 * tol;
+  using Cell = std::array<long, 3>;
+  auto cell_of = [&](const Vec3& p) {
+    return Cell{static_cast<long>(std::floor(p.x / cell)), static_cast<long>(std::floor(p.y / cell)),
+                static_cast<long>(std::floor(p.z / cell))};
+  };
+  // Points near p in `grid` (ids), within tol.
+  auto near = [&](const std::map<Cell, std::vector<Index>>& grid, const std::vector<Vec3>& pts, const Vec3& p) {
+    std::vector<Index> hits;
+    const Cell c = cell_of(p);
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz) {
+          auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == grid.end()) continue;
+          for (Index v : it->second)
+            if (norm(pts[v] - p) <= tol) hits.push_back(v);
+        }
+    return hits;
+  };
+  std::map<Cell, std::vector<Index>> boundary_grid, point_grid;
+  for (Index v = 0; v < static_cast<Index>(boundary.points.size()); ++v)
+    if (is_finite(boundary.points[v])) boundary_grid[cell_of(boundary.points[v])].push_back(v);
+  std::map<Index, Index> point_at_vertex;  // boundary vertex -> grid point holding it
+  for (Index i = 0; i < static_cast<Index>(out.points.size()); ++i)
+    if (out.boundary_vertex[i] != kNone) point_at_vertex.emplace(out.boundary_vertex[i], i);
+  for (Index i = 0; i < static_cast<Index>(out.points.size()); ++i) {
+    const Vec3 p = out.points[i];
+    if (!is_finite(p)) continue;
+    if (out.boundary_vertex[i] == kNone) {
+      const std::vector<Index> vs = near(boundary_grid, boundary.points, p);
+      const std::vector<Index> ps = near(point_grid, out.points, p);
+      if (vs.size() == 1) {
+        auto it = point_at_vertex.find(vs[0]);
+        if (it == point_at_vertex.end()) {
+          out.points[i] = boundary.points[vs[0]];
+          out.boundary_vertex[i] = vs[0];
+          point_at_vertex.emplace(vs[0], i);
+          ++out.snapped_points;
+        } else {
+          alias[i] = it->second;
+          ++out.merged_points;
+          continue;
+        }
+      } else if (vs.empty() && ps.size() == 1) {
+        alias[i] = ps[0];
+        ++out.merged_points;
+        continue;
+      }
+    }
+    point_grid[cell_of(out.points[i])].push_back(i);
+  }
+  return alias;
+}
+}  // namespace
+
 HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, const Parameterization& param,
                             const HexExtractionOptions& options, const std::vector<BoundaryAnchor>& anchors) {
   HexExtraction out;
@@ -333,6 +408,7 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
       ++out.anchored_points;
     }
   }
+  const std::vector<Index> alias = merge_near_points(out, boundary);
   std::vector<Index> id_of(out.points.size());
   for (std::size_t i = 0; i < out.points.size(); ++i)
     id_of[i] = out.boundary_vertex[i] != kNone ? out.boundary_vertex[i] : static_cast<Index>(boundary.points.size() + i);
@@ -346,7 +422,7 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
     for (int c = 0; c < 8 && all; ++c) {
       auto it = point_of.find(GridKey{key.chart, key.i + d[c][0], key.j + d[c][1], key.k + d[c][2]});
       all = it != point_of.end();
-      if (all) h[c] = it->second;
+      if (all) h[c] = alias[it->second];
     }
     if (all) cand.push_back(h);
   }
@@ -391,6 +467,30 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
     for (auto [a, b] : intersecting_facet_pairs(vs.surface)) {
       problems.push_back(a);
       problems.push_back(b);
+    }
+    // A boundary triangle on three corners of a hex face that stays in the
+    // void: the two are (nearly) the same surface triangulated two ways, and
+    // the void between them has no thickness (TetGen fills it with a flat
+    // tet on the quad's four corners; measured on the built-in part once
+    // demoted quads met anchored hexes). Combinatorial; blames the hex.
+    {
+      std::unordered_map<FaceKey, Index, FaceKeyHash> hex_face_corners;
+      for (Index f = 0; f < static_cast<Index>(vs.surface.facets.size()); ++f) {
+        const Facet& F = vs.surface.facets[f];
+        if (vs.hex_owner[f] == kNone || F.size() != 4) continue;
+        for (int skip = 0; skip < 4; ++skip) {
+          std::array<Index, 3> t{};
+          for (int k = 0, m = 0; k < 4; ++k)
+            if (k != skip) t[m++] = F.v[k];
+          hex_face_corners.emplace(make_key(t), f);
+        }
+      }
+      for (Index f = 0; f < static_cast<Index>(vs.surface.facets.size()) && !hex_face_corners.empty(); ++f) {
+        const Facet& F = vs.surface.facets[f];
+        if (vs.hex_owner[f] != kNone || F.size() != 3) continue;
+        auto it = hex_face_corners.find(make_key(std::array<Index, 3>{F.v[0], F.v[1], F.v[2]}));
+        if (it != hex_face_corners.end()) problems.push_back(it->second);
+      }
     }
     if (problems.empty()) break;
     std::set<Index> blamed_hexes;

@@ -43,6 +43,8 @@ struct HexExtraction {
   std::size_t dropped_inverted = 0, dropped_shape = 0, dropped_boundary = 0, dropped_conflict = 0;
   std::size_t rounds = 0, round_bound = 0;
   std::size_t anchored_points = 0, anchors_refused = 0;
+  std::size_t snapped_points = 0;  // unanchored grid points within 1e-9 of the diagonal of a boundary vertex, given its id
+  std::size_t merged_points = 0;   // grid points within 1e-9 of the diagonal of another (other charts), aliased to it
 };
 
 // `boundary` is the surface the hexes must stay inside: the boundary of

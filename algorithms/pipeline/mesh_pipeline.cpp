@@ -82,6 +82,7 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
   run.hex_stats = {ex.usable_tets, ex.charts, ex.candidates, ex.dropped_inverted, ex.dropped_shape, ex.dropped_boundary,
                    ex.dropped_conflict, ex.hexes.size(), ex.rounds, ex.round_bound};
   run.boundary_stats.anchored_points = ex.anchored_points;
+  run.boundary_stats.snapped_points = ex.snapped_points;
   clock.finish("extract hexes (section 4)");
   if (ex.hexes.empty()) return "the parameterization yields no valid hex inside the boundary";
   VoidBoundary v = void_boundary(q, ex);
@@ -343,6 +344,25 @@ const char* kNoParameterization =
 
 }  // namespace
 
+namespace {
+// The report's feature-curve measure, within the output boundary's certified
+// bound (or a millionth of the diagonal when the boundary is the input's).
+void measure_feature_alignment(MeshRun& run, const TetMesh& tets, const MeshOptions& options) {
+  BoundingBox box;
+  for (const Vec3& p : tets.points) box.add(p);
+  const double tolerance = std::max(run.hausdorff_used, 1e-6 * box.diagonal());
+  run.feature_alignment = feature_alignment(tets, run.mesh, options.feature_angle_degrees, tolerance);
+  const FeatureAlignment& f = run.feature_alignment;
+  if (f.curves > 0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "feature curves (%s): %zu of %zu followed by hex edges, %.1f%% of their length",
+                  f.tagged ? "tagged" : "sharp edges", f.curves_followed, f.curves,
+                  f.length > 0 ? 100 * f.length_followed / f.length : 0.0);
+    run.notes.push_back(buf);
+  }
+}
+}  // namespace
+
 Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, const MeshOptions& options,
                              const ProgressFn& progress) {
   MeshRun run;
@@ -374,6 +394,7 @@ Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, con
   } else {
     run.notes.push_back(kNoParameterization);
   }
+  measure_feature_alignment(run, tets, options);
   clock.finish("assemble");
   return run;
 }
@@ -391,6 +412,7 @@ Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const Mes
   finish_baseline(run, tets);
   if (!param && options.param_source != MeshOptions::ParamSource::None) {
     computed_hex_dominant(run, tets, options, progress, clock);
+    measure_feature_alignment(run, tets, options);
     clock.finish("assemble");
     return run;
   }
@@ -416,6 +438,7 @@ Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const Mes
   } else {
     run.notes.push_back(kNoParameterization);
   }
+  measure_feature_alignment(run, tets, options);
   clock.finish("assemble");
   return run;
 }

@@ -2,6 +2,7 @@
 // baseline: the checked input tet mesh (tetrahedralized first when the input
 // is a surface). The hex stages (§3-§6) will only ever improve on it.
 #pragma once
+#include "algorithms/pipeline/feature_alignment.h"
 #include <functional>
 #include <string>
 #include <vector>
@@ -43,6 +44,7 @@ struct StageRecord {
 
 struct MeshRun {
   CellMesh mesh;
+  FeatureAlignment feature_alignment;  // of the output's hex edges along the input's feature curves
   std::vector<StageRecord> stages;
   std::vector<std::string> notes;  // warnings and decisions, one line each
   bool input_was_surface = false;
@@ -74,7 +76,7 @@ struct MeshRun {
     double hausdorff = 0;         // the certified bound
     std::size_t imprint_restarts = 0, imprint_bound = 0, flagged_invalid = 0, vertices_added = 0;
     std::size_t quad_charts = 0, quads = 0, demoted_quads = 0, removed_vertices = 0, rejected_removals = 0;
-    std::size_t simplify_restarts = 0, simplify_bound = 0, anchored_points = 0;
+    std::size_t simplify_restarts = 0, simplify_bound = 0, anchored_points = 0, snapped_points = 0;
     std::size_t triangles = 0;
     double volume = 0;            // enclosed by it (floating)
   } boundary_stats;
