@@ -198,6 +198,12 @@ TEST(SharedFrameField, TaggedHexMeNotchMeshesEndToEnd) {
   for (const auto& chk : v.checks) EXPECT_TRUE(chk.passed) << chk.id;
   EXPECT_NEAR(run.value().output_volume / run.value().boundary_volume, 1.0, 1e-9);
   EXPECT_GE(v.volume_by_type[static_cast<int>(CellType::Hex)] / v.total_volume, 0.5);
+  // Its tagged CAD curves (18) are mostly followed by hex edges (measured
+  // 10 curves, 79% of the length); the measure's own box test is exact.
+  const FeatureAlignment& f = run.value().feature_alignment;
+  EXPECT_TRUE(f.tagged);
+  EXPECT_GE(f.curves, 10u);
+  EXPECT_GE(f.length_followed, 0.5 * f.length);
 }
 
 }  // namespace
