@@ -16,7 +16,8 @@ namespace hexgap {
 namespace {
 
 constexpr double kSnap = 1e-6;        // in cells: root values this close to an integer become it
-constexpr double kMaxShift = 1e9;     // seam shifts beyond this are not glued (exactness of the offsets)
+constexpr double kMaxShift = 1e9;
+constexpr Index kMaxIterations = 2000;  // conjugate gradient iterations per fit     // seam shifts beyond this are not glued (exactness of the offsets)
 
 // The scalar unknown of coordinate k at corner c of tet t.
 Index scalar_id(Index t, int c, int k) { return static_cast<Index>((4 * t + c) * 3 + k); }
@@ -86,6 +87,8 @@ class GradientFit {
     for (Index t = 0; t < static_cast<Index>(nt); ++t) good_[t] = tet_gradients(mesh, t, grads_[t], vols_[t]);
   }
   bool good(Index t) const { return good_[t] != 0; }
+  std::size_t iterations() const { return iterations_; }
+  std::size_t unconverged() const { return unconverged_; }
   const std::array<Vec3, 4>& gradients(Index t) const { return grads_[t]; }
 
   std::vector<double> solve(RelationUnionFind& uf, const std::vector<double>& fixed, const std::vector<double>* warm,
@@ -141,10 +144,15 @@ class GradientFit {
       }
     Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
     cg.setTolerance(1e-10);
-    cg.setMaxIterations(std::max<Index>(1000, n / 10));
+    // A cap, not a promise of convergence: the fit is a construction, and a
+    // bound keeps large meshes from iterating for hours (measured: 2M tets
+    // ran over 20 minutes with n / 10 as the cap).
+    cg.setMaxIterations(kMaxIterations);
     cg.compute(A);
     Eigen::VectorXd y = y0;
     if (cg.info() == Eigen::Success) y = cg.solveWithGuess(rhs, y0);
+    iterations_ += static_cast<std::size_t>(cg.iterations());
+    if (cg.info() != Eigen::Success) ++unconverged_;
     if (!y.allFinite()) y.setZero();
     std::vector<double> out(ns);
     for (std::size_t s = 0; s < ns; ++s) {
@@ -163,6 +171,7 @@ class GradientFit {
   std::vector<std::array<Vec3, 4>> grads_;
   std::vector<double> vols_;
   std::vector<char> good_;
+  mutable std::size_t iterations_ = 0, unconverged_ = 0;
 };
 
 struct InteriorFace {
@@ -385,6 +394,8 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
     st.distortion_median = distortion[distortion.size() / 2];
     st.distortion_max = distortion.back();
   }
+  st.solver_iterations = fit.iterations();
+  st.unconverged_fits = fit.unconverged();
   if (stats) *stats = st;
   return out;
 }

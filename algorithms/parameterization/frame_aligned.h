@@ -43,6 +43,8 @@ struct FrameAlignedStats {
   std::size_t seams_glued = 0;        // of those, glued by an integer grid map
   std::size_t relations_refused = 0;  // scalar relations contradicting earlier ones (faces left cut)
   double distortion_median = 0, distortion_max = 0;  // per tet: condition number of the map's Jacobian
+  std::size_t solver_iterations = 0;  // conjugate gradient iterations, the three fits together
+  std::size_t unconverged_fits = 0;   // fits stopped by the iteration cap (the result is used as is)
 };
 
 struct FrameAlignedOptions {
