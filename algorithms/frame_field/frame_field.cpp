@@ -194,7 +194,11 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
     // Conjugate gradients with an incomplete Cholesky preconditioner: the
     // 9-coefficient blocks make a direct factorisation fill in badly (measured
     // on fandisk, 36k tets: SimplicialLDLT 18 s).
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
+    // Natural ordering: Eigen's default AMD ordering of the incomplete
+    // factor took over 9 minutes on a 2M-tet mesh (perf: minimum_degree_ordering).
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                             Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>>
+        cg;
     cg.setTolerance(1e-10);
     cg.setMaxIterations(2000);
     cg.compute(K);

@@ -142,7 +142,11 @@ class GradientFit {
         const Index v = var[ex[s].root];
         if (v != kNone && std::isfinite((*warm)[s])) y0[v] = ex[s].sign * ((*warm)[s] - ex[s].offset);
       }
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
+    // Natural ordering: Eigen's default AMD ordering of the incomplete
+    // factor took over 9 minutes on a 2M-tet mesh (perf: minimum_degree_ordering).
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                             Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>>
+        cg;
     cg.setTolerance(1e-10);
     // A cap, not a promise of convergence: the fit is a construction, and a
     // bound keeps large meshes from iterating for hours (measured: 2M tets
