@@ -22,6 +22,16 @@ namespace {
 
 using test::box_tets;
 
+// Every exact check passes (hybrid interfaces allowed) and the cells fill the
+// output boundary's volume.
+void expect_valid_with_volume_kept(const MeshRun& run) {
+  ValidationOptions vo;
+  vo.allow_hybrid = true;
+  CellMeshValidation v = validate_cell_mesh(run.mesh, vo);
+  for (const auto& c : v.checks) EXPECT_TRUE(c.passed) << c.id;
+  EXPECT_NEAR(run.output_volume, run.boundary_volume, 1e-9 * run.boundary_volume);
+}
+
 Frame rotation(double a, double b, double c) {
   // R = Rz(a) Ry(b) Rx(c): its columns are the rotated axes.
   const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c), sc = std::sin(c);
@@ -198,11 +208,7 @@ TEST(FrameAligned, CurvedPartEndToEndIsValid) {
     o.param_source = MeshOptions::ParamSource::FrameField;
     auto run = mesh_surface(make_block_with_hole(), "part", o, nullptr);
     ASSERT_TRUE(run.ok()) << run.error_message();
-    ValidationOptions vo;
-    vo.allow_hybrid = true;
-    CellMeshValidation v = validate_cell_mesh(run.value().mesh, vo);
-    for (const auto& c : v.checks) EXPECT_TRUE(c.passed) << c.id;
-    EXPECT_NEAR(run.value().output_volume, run.value().boundary_volume, 1e-9 * run.value().boundary_volume);
+    expect_valid_with_volume_kept(run.value());
     EXPECT_GT(run.value().mesh.block(CellType::Hex).size(), 0u);
     EXPECT_GT(run.value().frame_stats.valid_tet_share, 0.5);
   }
@@ -436,11 +442,7 @@ TEST(FrameAligned, GluedSeamsAreExactGridMaps) {
     e.hex_size = 0.3;
     auto run = mesh_tet_mesh(m, "sphere", e, nullptr, nullptr);
     ASSERT_TRUE(run.ok()) << run.error_message();
-    ValidationOptions vo;
-    vo.allow_hybrid = true;
-    CellMeshValidation v = validate_cell_mesh(run.value().mesh, vo);
-    for (const auto& c : v.checks) EXPECT_TRUE(c.passed) << c.id;
-    EXPECT_NEAR(run.value().output_volume, run.value().boundary_volume, 1e-9 * run.value().boundary_volume);
+    expect_valid_with_volume_kept(run.value());
   }
 }
 

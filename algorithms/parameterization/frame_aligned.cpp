@@ -327,10 +327,9 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
     const double fa = fixed[ea.root], fb = fixed[eb.root];
     if (!uf.relate(a, b, s, o)) return false;
     if (ea.root != eb.root && std::isnan(fb) && !std::isnan(fa)) {
-      // ra = k * rb + c (see RelationUnionFind::relate), so rb = k * (ra - c).
-      const int k = ea.sign * s * eb.sign;
-      const double c = ea.sign * (s * eb.offset + o - ea.offset);
-      fixed[eb.root] = k * (fa - c);
+      // The old root is now ra = k * rb + c, so rb = k * (ra - c).
+      const auto r = uf.find(ea.root);
+      fixed[r.root] = r.sign * (fa - r.offset);
     }
     return true;
   };
