@@ -5,6 +5,7 @@ add_library(hexgap_algorithms STATIC
   boundary/imprint.cpp
   boundary/paint_charts.cpp
   boundary/simplify.cpp
+  boundary/hausdorff_screen.cpp
   hexes/extract_hexes.cpp
   parameterization/axis_aligned.cpp
   solvers/conjugate_gradient.cpp

@@ -58,8 +58,33 @@ a, b = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
 assert a['cells'] == b['counts'], (a['cells'], b['counts'])
 " "$out.bin.json" "$out.json" || { echo "FAIL: binary VTK counts differ"; fail=1; }
   if command -v gmsh >/dev/null; then
-    gmsh -check "$out.msh" > "$dir/gmsh.log" 2>&1 || { echo "FAIL: gmsh cannot load $name.msh"; cat "$dir/gmsh.log"; fail=1; }
-    grep -q "Error" "$dir/gmsh.log" && { echo "FAIL: gmsh reports errors on $name.msh"; fail=1; }
+    # gmsh's coherence check calls two elements duplicates when their
+    # barycenters coincide, whatever their dimension: a boundary quad and the
+    # tet that fills the gap between its two triangulations (same four
+    # vertices) are flagged although both belong there. That one message is
+    # accepted only when a check of our own finds no two elements of the same
+    # dimension on one vertex set; any other error fails.
+    gmsh -check "$out.msh" > "$dir/gmsh.log" 2>&1 || true
+    grep -q "Done reading" "$dir/gmsh.log" || { echo "FAIL: gmsh cannot load $name.msh"; cat "$dir/gmsh.log"; fail=1; }
+    if grep "Error" "$dir/gmsh.log" | grep -qv "duplicate elements"; then
+      echo "FAIL: gmsh reports errors on $name.msh"; cat "$dir/gmsh.log"; fail=1
+    elif grep -q "duplicate elements" "$dir/gmsh.log"; then
+      "$PY" - "$out.msh" <<'PYEOF' || { echo "FAIL: duplicate elements in $name.msh"; fail=1; }
+import sys
+from collections import Counter
+import meshio
+m = meshio.read(sys.argv[1])
+dim = {"triangle": 2, "quad": 2, "tetra": 3, "pyramid": 3, "wedge": 3, "hexahedron": 3}
+seen = Counter()
+for block in m.cells:
+    for c in block.data.tolist():
+        seen[(dim[block.type], frozenset(c))] += 1
+dups = [k for k, n in seen.items() if n > 1]
+if dups:
+    print(f"{len(dups)} element vertex sets repeated within one dimension, e.g. {sorted(dups[0][1])}")
+    sys.exit(1)
+PYEOF
+    fi
   fi
 done
 if [ $fail -eq 0 ]; then echo "cli_roundtrip: 1 passed, 0 failed"; else echo "cli_roundtrip: 0 passed, 1 failed"; fi

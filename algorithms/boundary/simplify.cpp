@@ -6,8 +6,10 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 
+#include "algorithms/boundary/hausdorff_screen.h"
 #include "kernel/check.h"
 #include "kernel/contact.h"
 #include "kernel/predicates.h"
@@ -151,7 +153,8 @@ std::vector<Vec3> positions(const MeshStore& s) {
 // Hausdorff bound). Measured on fandisk with the frame field: without this,
 // locks moved the crossings around for 24 rounds until every removal was
 // undone. `rejected` counts the removals rolled back here.
-std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector<Index>& chart_of, std::size_t& rejected) {
+std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector<Index>& chart_of,
+                          const InputProximity* input_near, double eps, std::size_t& rejected, std::size_t& screened) {
 
   const std::vector<Vec3> P = positions(s);  // no vertex moves or is created here
   std::size_t removed = 0;
@@ -170,6 +173,13 @@ std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector
     index.update(mirror, dead, {});
   }
   const VertexId nv = static_cast<VertexId>(charts.quad_corner.size());
+  std::optional<RemovalScreen> screen;  // none when eps = 0
+  if (input_near) {
+    std::vector<std::vector<VertexId>> alive_facets(s.facets().size());
+    for (FacetId f = 0; f < static_cast<FacetId>(s.facets().size()); ++f)
+      if (s.facet(f).alive) alive_facets[f] = s.facet(f).corners;
+    screen.emplace(*input_near, 0.9 * eps, alive_facets, P);
+  }
   // Sweeps: every vertex once, then the rejected ones again while the
   // previous sweep removed something (their holes have changed since).
   std::vector<VertexId> todo(static_cast<std::size_t>(nv));
@@ -224,6 +234,11 @@ std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector
       continue;
     }
     if (tris.empty()) continue;
+    if (screen && !screen->accepts(v, star, tris)) {
+      ++screened;
+      retry.push_back(v);
+      continue;
+    }
     const std::size_t before = s.facets().size();
     const std::size_t mark = s.begin();
     if (s.remove_vertex(v, tris) != OpRefusal::None) continue;
@@ -246,6 +261,7 @@ std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector
     s.commit(mark);
     chart_of.resize(s.facets().size(), kNone);
     for (std::size_t i = 0; i < tris.size(); ++i) chart_of[before + i] = tri_chart[i];
+    if (screen) screen->commit(star, static_cast<FacetId>(before), tris.size());
     ++removed;
   }
   if (removed == removed_before) break;
@@ -447,6 +463,7 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
   std::vector<Index> chart_of;
   constexpr int kLocalRounds = 24;
   CachedHausdorff cached_hausdorff(input, hausdorff);
+  const InputProximity input_near(input, 0.9 * hausdorff);
   int conflict_rounds = 0;
   RestartLoop loop;
   loop.lockable_items = nv + nq;
@@ -459,7 +476,8 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
   };
   loop.step = [&](MeshStore& s) {
     chart_of = charts.chart_of;
-    out.removed_vertices = simplify_pass(s, charts, chart_of, out.rejected_removals);
+    out.removed_vertices = simplify_pass(s, charts, chart_of, hausdorff > 0 ? &input_near : nullptr, hausdorff,
+                                         out.rejected_removals, out.screened_removals);
   };
   loop.blame = [&](const MeshStore& s) {
     const Assembled a = assemble(s, charts, chart_of, demoted);

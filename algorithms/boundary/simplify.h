@@ -34,6 +34,7 @@ struct QuadDominantBoundary {
   std::vector<BoundaryAnchor> anchors;  // the quads' corners
   RestartStats restarts;
   std::size_t removed_vertices = 0, quads = 0, demoted_quads = 0;
+  std::size_t screened_removals = 0;    // removals not tried: a removed vertex would end farther than eps from the new triangles (all rounds)
   std::size_t rejected_removals = 0;    // removals rolled back at once: a new triangle crossed the surface (all rounds)
   bool unresolved = false;              // a conflict no lock could mend (see above)
   std::string unresolved_reason;

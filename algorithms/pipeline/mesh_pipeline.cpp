@@ -154,6 +154,7 @@ QuadDominantBoundary quad_dominant_boundary(MeshRun& run, const TetMesh& tets, c
   b.demoted_quads = q.demoted_quads;
   b.removed_vertices = q.removed_vertices;
   b.rejected_removals = q.rejected_removals;
+  b.screened_removals = q.screened_removals;
   b.simplify_restarts = q.restarts.restarts;
   b.simplify_bound = q.restarts.bound;
   b.hausdorff = eps;

@@ -240,7 +240,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
           {"imprint_restart_bound", r.boundary_stats.imprint_bound}, {"flagged_invalid", r.boundary_stats.flagged_invalid},
           {"vertices_added", r.boundary_stats.vertices_added}, {"quad_charts", r.boundary_stats.quad_charts},
           {"quads", r.boundary_stats.quads}, {"demoted_quads", r.boundary_stats.demoted_quads},
-          {"triangles", r.boundary_stats.triangles}, {"removed_vertices", r.boundary_stats.removed_vertices}, {"rejected_removals", r.boundary_stats.rejected_removals},
+          {"triangles", r.boundary_stats.triangles}, {"removed_vertices", r.boundary_stats.removed_vertices}, {"rejected_removals", r.boundary_stats.rejected_removals}, {"screened_removals", r.boundary_stats.screened_removals},
           {"simplify_restarts", r.boundary_stats.simplify_restarts}, {"simplify_restart_bound", r.boundary_stats.simplify_bound},
           {"anchored_hex_points", r.boundary_stats.anchored_points}, {"snapped_hex_points", r.boundary_stats.snapped_points}, {"volume", r.boundary_stats.volume}}},
         {"hybrid_interfaces", r.hybrid_interfaces},

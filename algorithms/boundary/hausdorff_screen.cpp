@@ -1,0 +1,152 @@
+#include "algorithms/boundary/hausdorff_screen.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hexgap {
+namespace {
+
+constexpr long kMaxCellsPerFacet = 512;  // larger input facets are tried for every query
+
+}  // namespace
+
+double point_triangle_distance(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
+  // Closest point by the Voronoi regions of the corners, edges and face.
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return norm(ap);
+  const Vec3 bp = p - b;
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return norm(bp);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return norm(p - (a + (d1 / (d1 - d3)) * ab));
+  const Vec3 cp = p - c;
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return norm(cp);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return norm(p - (a + (d2 / (d2 - d6)) * ac));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return norm(p - (b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b)));
+  const double denom = va + vb + vc;
+  if (!(std::fabs(denom) > 0)) return std::min({norm(ap), norm(bp), norm(cp)});
+  return norm(p - (a + (vb / denom) * ab + (vc / denom) * ac));
+}
+
+InputProximity::InputProximity(const PolySurface& input, double eps) : input_(input), eps_(eps) {
+  BoundingBox all;
+  for (const Vec3& p : input.points) all.add(p);
+  if (all.empty()) return;
+  for (int c = 0; c < 3; ++c) origin_[c] = all.min[c];
+  // Cells of about the mean edge length, never below eps: a query box
+  // (2 eps wide) meets at most 3 cells along each axis.
+  double mean = 0;
+  for (const Facet& f : input.facets) mean += norm(input.points[f.v[1]] - input.points[f.v[0]]);
+  mean = input.facets.empty() ? 1 : mean / static_cast<double>(input.facets.size());
+  cell_ = std::max(mean, eps);
+  if (!(cell_ > 0) || !std::isfinite(cell_)) cell_ = std::max(all.diagonal(), 1.0);
+  for (Index f = 0; f < static_cast<Index>(input.facets.size()); ++f) {
+    const Facet& F = input.facets[f];
+    long lo[3], hi[3], count = 1;
+    for (int c = 0; c < 3; ++c) {
+      double a = input.points[F.v[0]][c], b = a;
+      for (int k = 1; k < F.size(); ++k) {
+        a = std::min(a, input.points[F.v[k]][c]);
+        b = std::max(b, input.points[F.v[k]][c]);
+      }
+      lo[c] = coordinate(a, c);
+      hi[c] = coordinate(b, c);
+      count *= hi[c] - lo[c] + 1;
+    }
+    if (count > kMaxCellsPerFacet) {
+      oversized_.push_back(f);
+      continue;
+    }
+    for (long i = lo[0]; i <= hi[0]; ++i)
+      for (long j = lo[1]; j <= hi[1]; ++j)
+        for (long k = lo[2]; k <= hi[2]; ++k) grid_[key(i, j, k)].push_back(f);
+  }
+}
+
+long InputProximity::coordinate(double x, int axis) const {
+  const double c = std::floor((x - origin_[axis]) / cell_);
+  return static_cast<long>(std::clamp(c, -1e6, 1e6));
+}
+
+InputProximity::CellKey InputProximity::key(long i, long j, long k) const {
+  auto part = [](long x) { return static_cast<CellKey>(x + (1 << 20)) & ((CellKey{1} << 21) - 1); };
+  return part(i) | part(j) << 21 | part(k) << 42;
+}
+
+bool InputProximity::near(Vec3 p) const {
+  if (!is_finite(p)) return false;
+  auto within = [&](Index f) {
+    const Facet& F = input_.facets[f];
+    for (int k = 1; k + 1 < F.size(); ++k)
+      if (point_triangle_distance(p, input_.points[F.v[0]], input_.points[F.v[k]], input_.points[F.v[k + 1]]) <= eps_)
+        return true;
+    return false;
+  };
+  for (Index f : oversized_)
+    if (within(f)) return true;
+  long lo[3], hi[3];
+  for (int c = 0; c < 3; ++c) {
+    lo[c] = coordinate(p[c] - eps_, c);
+    hi[c] = coordinate(p[c] + eps_, c);
+  }
+  for (long i = lo[0]; i <= hi[0]; ++i)
+    for (long j = lo[1]; j <= hi[1]; ++j)
+      for (long k = lo[2]; k <= hi[2]; ++k) {
+        const auto it = grid_.find(key(i, j, k));
+        if (it == grid_.end()) continue;
+        for (Index f : it->second)
+          if (within(f)) return true;
+      }
+  return false;
+}
+
+RemovalScreen::RemovalScreen(const InputProximity& input, double eps, const std::vector<std::vector<Index>>& facets,
+                             const std::vector<Vec3>& points)
+    : input_(input), eps_(eps), P_(points), owned_by_(facets.size()) {
+  for (std::size_t f = 0; f < facets.size(); ++f) {
+    if (facets[f].empty()) continue;
+    Vec3 c{0, 0, 0};
+    for (Index v : facets[f]) c = c + P_[v];
+    owned_by_[f].push_back((1.0 / static_cast<double>(facets[f].size())) * c);
+  }
+}
+
+bool RemovalScreen::accepts(Index v, const std::vector<Index>& star, const std::vector<std::array<Index, 3>>& tris) {
+  // Output to input: samples of each new triangle.
+  for (const auto& t : tris) {
+    const Vec3 a = P_[t[0]], b = P_[t[1]], c = P_[t[2]];
+    for (const Vec3& s : {(1.0 / 3) * (a + b + c), 0.5 * (a + b), 0.5 * (b + c), 0.5 * (c + a)})
+      if (!input_.near(s)) return false;
+  }
+  // Input to output: the points the star owns, and the removed vertex.
+  owned_.assign(1, P_[v]);
+  for (Index f : star)
+    if (static_cast<std::size_t>(f) < owned_by_.size()) owned_.insert(owned_.end(), owned_by_[f].begin(), owned_by_[f].end());
+  owner_.assign(owned_.size(), -1);
+  for (std::size_t i = 0; i < owned_.size(); ++i) {
+    double best = HUGE_VAL;
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+      const double d = point_triangle_distance(owned_[i], P_[tris[t][0]], P_[tris[t][1]], P_[tris[t][2]]);
+      if (d < best) {
+        best = d;
+        owner_[i] = static_cast<int>(t);
+      }
+    }
+    if (!(best <= eps_)) return false;
+  }
+  return true;
+}
+
+void RemovalScreen::commit(const std::vector<Index>& star, Index first_new, std::size_t new_count) {
+  owned_by_.resize(std::max(owned_by_.size(), static_cast<std::size_t>(first_new) + new_count));
+  for (std::size_t i = 0; i < owned_.size(); ++i)
+    owned_by_[static_cast<std::size_t>(first_new + owner_[i])].push_back(owned_[i]);
+  for (Index f : star)
+    if (static_cast<std::size_t>(f) < owned_by_.size()) std::vector<Vec3>().swap(owned_by_[f]);
+}
+
+}  // namespace hexgap

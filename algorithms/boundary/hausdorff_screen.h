@@ -1,0 +1,68 @@
+// A cheap, floating-point screen of vertex removals against the Hausdorff
+// bound of section 3.4. It is a heuristic gate only: refusing a removal
+// never breaks the guarantee (the surface only stays nearer the input), and
+// accepting one proves nothing, since the restart loop's certified check
+// still decides. Its purpose is fewer restarts of the whole pass.
+//
+// Both directions are sampled:
+//  - input to output: sample points of the input surface (the centroids of the
+//    imprinted facets and every removed vertex) are owned by the facet nearest
+//    them; a removal must keep the points its star owns within eps of one of
+//    the new triangles, which then own them;
+//  - output to input: the centroid and edge midpoints of each new triangle
+//    must lie within eps of the input (a uniform grid over its facets).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "kernel/surface.h"
+
+namespace hexgap {
+
+// The distance from p to the closed triangle (a,b,c), in floating point
+// (a construction; a degenerate triangle gives its nearest corner or edge).
+double point_triangle_distance(Vec3 p, Vec3 a, Vec3 b, Vec3 c);
+
+// "Is p within eps of the input surface?", in floating point, over a grid of
+// the input's facets (cells of size eps or more).
+class InputProximity {
+ public:
+  InputProximity(const PolySurface& input, double eps);
+  bool near(Vec3 p) const;
+
+ private:
+  using CellKey = std::uint64_t;
+  CellKey key(long i, long j, long k) const;
+  long coordinate(double x, int axis) const;
+  const PolySurface& input_;
+  double eps_, cell_ = 1;
+  double origin_[3] = {0, 0, 0};
+  std::unordered_map<CellKey, std::vector<Index>> grid_;
+  std::vector<Index> oversized_;  // facets spanning too many cells: always tried
+};
+
+// The screen's state over one pass: the sample points each store facet owns.
+class RemovalScreen {
+ public:
+  // `facets`: the store's facets at the start of the pass (dead ones empty),
+  // each owning its centroid.
+  RemovalScreen(const InputProximity& input, double eps, const std::vector<std::vector<Index>>& facets,
+                const std::vector<Vec3>& points);
+  // True when removing vertex v, replacing facets `star` by `tris`, passes
+  // the screen; then the owners are prepared for commit().
+  bool accepts(Index v, const std::vector<Index>& star, const std::vector<std::array<Index, 3>>& tris);
+  // Records the accepted removal: the new facets are first_new, first_new+1, ...
+  void commit(const std::vector<Index>& star, Index first_new, std::size_t new_count);
+
+ private:
+  const InputProximity& input_;
+  double eps_;
+  const std::vector<Vec3>& P_;
+  std::vector<std::vector<Vec3>> owned_by_;
+  std::vector<Vec3> owned_;
+  std::vector<int> owner_;
+};
+
+}  // namespace hexgap
