@@ -141,5 +141,25 @@ TEST(HausdorffScreen, OwnedPointsFollowTheirFacetsAcrossRemovals) {
   EXPECT_TRUE(screen.accepts(4, {6, 7, 8, 9}, lifted));
 }
 
+TEST(HausdorffScreen, AQuadIsCheckedWithItsOtherDiagonal) {
+  // The input is the quad (0,0,0) (1,0,0) (1,1,h) (0,1,0) split along the
+  // diagonal through the lifted corner; the other diagonal passes h/2 below
+  // its midpoint, so a quad is within eps only when eps covers that sag.
+  const double h = 0.2;
+  PolySurface input;
+  input.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, h}, {0, 1, 0}};
+  input.facets = {Facet::triangle(0, 1, 2), Facet::triangle(0, 2, 3)};
+  const std::vector<std::vector<Index>> facets{{0, 1, 2}, {0, 2, 3}};
+  for (double eps : {0.01, 0.05, 0.3}) {
+    const InputProximity near(input, eps);
+    const RemovalScreen screen(near, eps, facets, input.points);
+    EXPECT_EQ(screen.quad_stays_near({0, 1, 2, 3}, {}, {0, 1}), eps > h / 2) << eps;
+  }
+  // A flat quad passes at any eps.
+  input.points[2].z = 0;
+  const InputProximity near(input, 1e-9);
+  EXPECT_TRUE(RemovalScreen(near, 1e-9, facets, input.points).quad_stays_near({0, 1, 2, 3}, {}, {0, 1}));
+}
+
 }  // namespace
 }  // namespace hexgap

@@ -141,6 +141,28 @@ bool RemovalScreen::accepts(Index v, const std::vector<Index>& star, const std::
   return true;
 }
 
+bool RemovalScreen::quad_stays_near(const std::array<Index, 4>& corners, const std::vector<int>& in_chart,
+                                    const std::vector<Index>& others) const {
+  std::vector<Vec3> points;
+  for (std::size_t i = 0; i < owned_.size(); ++i)
+    if (std::find(in_chart.begin(), in_chart.end(), owner_[i]) != in_chart.end()) points.push_back(owned_[i]);
+  for (Index f : others)
+    if (static_cast<std::size_t>(f) < owned_by_.size()) points.insert(points.end(), owned_by_[f].begin(), owned_by_[f].end());
+  const Vec3 c0 = P_[corners[0]], c1 = P_[corners[1]], c2 = P_[corners[2]], c3 = P_[corners[3]];
+  const std::array<std::array<Vec3, 3>, 4> tri{{{c0, c1, c2}, {c0, c2, c3}, {c1, c2, c3}, {c1, c3, c0}}};
+  for (const auto& t : tri)
+    for (const Vec3& s : {(1.0 / 3) * (t[0] + t[1] + t[2]), 0.5 * (t[0] + t[1]), 0.5 * (t[1] + t[2]), 0.5 * (t[2] + t[0])})
+      if (!input_.near(s)) return false;
+  for (int diagonal = 0; diagonal < 2; ++diagonal) {
+    const auto& a = tri[2 * diagonal];
+    const auto& b = tri[2 * diagonal + 1];
+    for (const Vec3& p : points)
+      if (!(std::min(point_triangle_distance(p, a[0], a[1], a[2]), point_triangle_distance(p, b[0], b[1], b[2])) <= eps_))
+        return false;
+  }
+  return true;
+}
+
 void RemovalScreen::commit(const std::vector<Index>& star, Index first_new, std::size_t new_count) {
   owned_by_.resize(std::max(owned_by_.size(), static_cast<std::size_t>(first_new) + new_count));
   for (std::size_t i = 0; i < owned_.size(); ++i)

@@ -53,6 +53,14 @@ class RemovalScreen {
   // True when removing vertex v, replacing facets `star` by `tris`, passes
   // the screen; then the owners are prepared for commit().
   bool accepts(Index v, const std::vector<Index>& star, const std::vector<std::array<Index, 3>>& tris);
+  // After accepts(): when the removal leaves a quad chart as two triangles on
+  // its four corners, the output holds the quad, whose other diagonal moves
+  // the surface too. True when both triangulations of `corners` keep the
+  // points the chart will own (those of the new triangles `in_chart`, indices
+  // into the accepted `tris`, and of its untouched facets `others`) within
+  // eps, and their samples lie within eps of the input.
+  bool quad_stays_near(const std::array<Index, 4>& corners, const std::vector<int>& in_chart,
+                       const std::vector<Index>& others) const;
   // Records the accepted removal: the new facets are first_new, first_new+1, ...
   void commit(const std::vector<Index>& star, Index first_new, std::size_t new_count);
 

@@ -145,6 +145,28 @@ std::vector<Vec3> positions(const MeshStore& s) {
   return P;
 }
 
+// The screen's check of the quads a removal completes (a quad chart left as
+// two triangles, necessarily on its four corners).
+bool completed_quads_stay_near(const RemovalScreen& screen, const ChartPainting& charts,
+                               const std::vector<std::vector<FacetId>>& quad_facets, const std::vector<FacetId>& star,
+                               const std::vector<std::array<VertexId, 3>>& tris, const std::vector<Index>& tri_chart) {
+  std::vector<Index> touched(tri_chart.begin(), tri_chart.end());
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  for (Index c : touched) {
+    if (c == kNone || c >= static_cast<Index>(quad_facets.size())) continue;
+    std::vector<int> in_chart;
+    for (std::size_t i = 0; i < tris.size(); ++i)
+      if (tri_chart[i] == c) in_chart.push_back(static_cast<int>(i));
+    std::vector<FacetId> others;
+    for (FacetId f : quad_facets[c])
+      if (std::find(star.begin(), star.end(), f) == star.end()) others.push_back(f);
+    if (in_chart.size() + others.size() != 2) continue;
+    if (!screen.quad_stays_near(charts.quads[c].corners, in_chart, others)) return false;
+  }
+  return true;
+}
+
 // One pass over the vertices; `chart_of` is extended with the new facets.
 // Each removal is checked at once against the facets around it (exact,
 // incremental index) and rolled back in the store when a new triangle would
@@ -174,7 +196,12 @@ std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector
   }
   const VertexId nv = static_cast<VertexId>(charts.quad_corner.size());
   std::optional<RemovalScreen> screen;  // none when eps = 0
+  std::vector<std::vector<FacetId>> quad_facets(charts.quads.size());  // alive facets of each quad chart
   if (input_near) {
+    for (FacetId f = 0; f < static_cast<FacetId>(s.facets().size()); ++f) {
+      const Index c = f < static_cast<FacetId>(chart_of.size()) ? chart_of[f] : kNone;
+      if (s.facet(f).alive && c != kNone && c < static_cast<Index>(quad_facets.size())) quad_facets[c].push_back(f);
+    }
     std::vector<std::vector<VertexId>> alive_facets(s.facets().size());
     for (FacetId f = 0; f < static_cast<FacetId>(s.facets().size()); ++f)
       if (s.facet(f).alive) alive_facets[f] = s.facet(f).corners;
@@ -234,7 +261,7 @@ std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector
       continue;
     }
     if (tris.empty()) continue;
-    if (screen && !screen->accepts(v, star, tris)) {
+    if (screen && !(screen->accepts(v, star, tris) && completed_quads_stay_near(*screen, charts, quad_facets, star, tris, tri_chart))) {
       ++screened;
       retry.push_back(v);
       continue;
@@ -261,7 +288,19 @@ std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector
     s.commit(mark);
     chart_of.resize(s.facets().size(), kNone);
     for (std::size_t i = 0; i < tris.size(); ++i) chart_of[before + i] = tri_chart[i];
-    if (screen) screen->commit(star, static_cast<FacetId>(before), tris.size());
+    if (screen) {
+      screen->commit(star, static_cast<FacetId>(before), tris.size());
+      for (FacetId f : star) {
+        const Index c = f < static_cast<FacetId>(chart_of.size()) ? chart_of[f] : kNone;
+        if (c != kNone && c < static_cast<Index>(quad_facets.size())) {
+          auto& list = quad_facets[c];
+          list.erase(std::remove(list.begin(), list.end(), f), list.end());
+        }
+      }
+      for (std::size_t i = 0; i < tris.size(); ++i)
+        if (tri_chart[i] != kNone && tri_chart[i] < static_cast<Index>(quad_facets.size()))
+          quad_facets[tri_chart[i]].push_back(static_cast<FacetId>(before + i));
+    }
     ++removed;
   }
   if (removed == removed_before) break;
