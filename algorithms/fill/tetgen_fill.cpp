@@ -8,7 +8,8 @@
 namespace hexgap {
 
 Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, const PolySurface& quad_boundary,
-                             const TetgenOptions& options, const std::vector<std::array<Index, 5>>* pyramids) {
+                             const TetgenOptions& options, const std::vector<std::array<Index, 5>>* pyramids,
+                             std::vector<Vec3>* boundary_steiner) {
   FilledMesh out;
   CellMesh& m = out.mesh;
   // Void-surface points used by its facets keep their order (a monotone
@@ -31,14 +32,14 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
     PolySurface triangles;
     triangles.points = surface.points;
     for (const auto& t : triangulate(surface)) triangles.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
-    auto tg = tetrahedralize_surface(triangles, options);
+    auto tg = tetrahedralize_surface(triangles, options, boundary_steiner);
     if (!tg) {
       // The next safer TetGen call: no quality or size refinement (-pY only),
       // which measured here survives void boundaries that crash -q.
       TetgenOptions plain = options;
       plain.radius_edge = 0;
       plain.max_edge = 0;
-      auto retry = tetrahedralize_surface(triangles, plain);
+      auto retry = tetrahedralize_surface(triangles, plain, boundary_steiner);
       if (!retry) return Error{"filling the void failed: " + tg.error().message + "; without refinement: " + retry.error().message};
       tg = std::move(retry);
       out.plain_retry = true;

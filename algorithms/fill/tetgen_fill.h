@@ -34,8 +34,11 @@ struct FilledMesh {
 // `pyramids` (optional, from add_pyramids, indices into void_surface's points)
 // become cells of the result.
 // An empty void (hexes fill the whole domain) needs no TetGen run.
+// `boundary_steiner` (optional) receives the Steiner points TetGen put on the
+// void's boundary when that is why it failed (tetgen_contained.h).
 Result<FilledMesh> fill_void(const VoidBoundary& void_surface, const HexExtraction& hexes,
                              const PolySurface& quad_boundary, const TetgenOptions& options,
-                             const std::vector<std::array<Index, 5>>* pyramids = nullptr);
+                             const std::vector<std::array<Index, 5>>* pyramids = nullptr,
+                             std::vector<Vec3>* boundary_steiner = nullptr);
 
 }  // namespace hexgap

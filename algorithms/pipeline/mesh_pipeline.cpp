@@ -77,6 +77,29 @@ PolySurface boundary_of(const TetMesh& tets) {
 // the reason (run.mesh untouched).
 double hex_volume_share(const CellMesh& m);
 
+// Drops the hexes whose bounding box, grown by its largest extent, holds one
+// of `points`; returns how many (floating point: a choice of which hexes to
+// give back to the void, never a decision of validity).
+std::size_t drop_hexes_near(HexExtraction& ex, const std::vector<Vec3>& points) {
+  std::vector<std::array<Index, 8>> kept;
+  for (const auto& h : ex.hexes) {
+    BoundingBox box;
+    for (Index v : h) box.add(ex.points[v]);
+    const Vec3 size = box.max - box.min;
+    const double grow = std::max({size.x, size.y, size.z});
+    bool near = false;
+    for (const Vec3& p : points) {
+      bool inside = true;
+      for (int c = 0; c < 3; ++c) inside = inside && p[c] >= box.min[c] - grow && p[c] <= box.max[c] + grow;
+      near = near || inside;
+    }
+    if (!near) kept.push_back(h);
+  }
+  const std::size_t dropped = ex.hexes.size() - kept.size();
+  ex.hexes = std::move(kept);
+  return dropped;
+}
+
 std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameterization& param, const PolySurface& q,
                            const std::vector<BoundaryAnchor>& anchors, const MeshOptions& options, StageClock& clock) {
   HexExtractionOptions eo;
@@ -88,17 +111,34 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
   run.boundary_stats.snapped_points = ex.snapped_points;
   clock.finish("extract hexes (section 4)");
   if (ex.hexes.empty()) return "the parameterization yields no valid hex inside the boundary";
-  VoidBoundary v = void_boundary(q, ex);
-  clock.finish("void boundary (section 5)");
   const TetgenOptions to = tetgen_options(options, q.points);
-  PyramidLayer layer;
-  if (options.conforming) {
-    layer = add_pyramids(v);
-    v = layer.void_surface;
-    clock.finish("pyramids (--conforming)");
+  // Where TetGen cannot recover the void's boundary it puts a Steiner point
+  // on it (refused: the hex faces and the boundary must stay as they are).
+  // The hexes near those points are then given back to the void and TetGen
+  // runs again, at most kSteinerRounds times; each round drops at least one
+  // hex or stops, and a subset of valid hexes stays valid.
+  constexpr int kSteinerRounds = 4;
+  Result<FilledMesh> filled = Error{"not run"};
+  for (int round = 0;; ++round) {
+    VoidBoundary v = void_boundary(q, ex);
+    clock.finish("void boundary (section 5)");
+    PyramidLayer layer;
+    if (options.conforming) {
+      layer = add_pyramids(v);
+      v = layer.void_surface;
+      clock.finish("pyramids (--conforming)");
+    }
+    std::vector<Vec3> steiner;
+    filled = fill_void(v, ex, q, to, options.conforming ? &layer.pyramids : nullptr, &steiner);
+    clock.finish("fill the void (TetGen, section 6)");
+    if (filled || steiner.empty() || round == kSteinerRounds) break;
+    const std::size_t dropped = drop_hexes_near(ex, steiner);
+    run.hex_stats.dropped_for_tetgen += dropped;
+    run.hex_stats.kept = ex.hexes.size();
+    if (dropped == 0 || ex.hexes.empty()) break;
+    run.notes.push_back("TetGen put " + std::to_string(steiner.size()) + " Steiner point(s) on the void's boundary; the " +
+                        std::to_string(dropped) + " hexes around them were given back to the void and it was filled again");
   }
-  auto filled = fill_void(v, ex, q, to, options.conforming ? &layer.pyramids : nullptr);
-  clock.finish("fill the void (TetGen, section 6)");
   if (!filled) return filled.error().message;
   ValidationOptions vo;
   vo.allow_hybrid = filled.value().hybrid_interfaces > 0;  // the documented interface, and only if present

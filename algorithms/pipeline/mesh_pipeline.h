@@ -63,7 +63,8 @@ struct MeshRun {
   bool parameterization_used = false;
   struct HexStats {
     std::size_t usable_tets = 0, charts = 0, candidates = 0, dropped_inverted = 0, dropped_shape = 0,
-                dropped_boundary = 0, dropped_conflict = 0, kept = 0, rounds = 0, round_bound = 0, dropped_dihedral = 0;
+                dropped_boundary = 0, dropped_conflict = 0, kept = 0, rounds = 0, round_bound = 0, dropped_dihedral = 0,
+                dropped_for_tetgen = 0;  // given back to the void around Steiner points TetGen put on its boundary
   } hex_stats;
   struct FrameStats {             // when the frame field made the parameterization
     bool used = false;

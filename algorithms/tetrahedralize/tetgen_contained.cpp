@@ -202,7 +202,8 @@ double normalising_scale(const PolySurface& s) {
 }
 }  // namespace
 
-Result<TetgenResult> tetrahedralize_surface(const PolySurface& input, const TetgenOptions& input_options) {
+Result<TetgenResult> tetrahedralize_surface(const PolySurface& input, const TetgenOptions& input_options,
+                                            std::vector<Vec3>* boundary_steiner) {
   const double scale = normalising_scale(input);
   PolySurface scaled = input;
   for (Vec3& p : scaled.points) p = scale * p;
@@ -240,10 +241,16 @@ Result<TetgenResult> tetrahedralize_surface(const PolySurface& input, const Tetg
     }
     auto boundary = tet_boundary_triangles(m);
     std::size_t from_quads = 0;
+    const Index n_input = static_cast<Index>(surface.points.size());
+    bool steiner = false;
+    for (const auto& t : boundary)
+      for (Index v : t)
+        if (v >= n_input) {
+          steiner = true;
+          if (boundary_steiner) boundary_steiner->push_back(m.points[v]);
+        }
+    if (steiner) return Error{"TetGen inserted a Steiner point on the boundary despite -Y"};
     for (const auto& t : boundary) {
-      if (t[0] >= static_cast<Index>(surface.points.size()) || t[1] >= static_cast<Index>(surface.points.size()) ||
-          t[2] >= static_cast<Index>(surface.points.size()))
-        return Error{"TetGen inserted a Steiner point on the boundary despite -Y"};
       if (tri_keys.count(make_key(t))) continue;
       ++from_quads;
     }

@@ -29,7 +29,11 @@ struct TetgenResult {
 // kept at its index; with preserve_boundary, the boundary of the result is the
 // input surface (each quad as two triangles on its four vertices); every tet
 // positive.
-Result<TetgenResult> tetrahedralize_surface(const PolySurface& surface, const TetgenOptions& options);
+// When the failure is a Steiner point on the boundary despite -Y, and
+// `boundary_steiner` is given, it receives those points (where TetGen could
+// not recover the surface: the caller may change the surface there).
+Result<TetgenResult> tetrahedralize_surface(const PolySurface& surface, const TetgenOptions& options,
+                                            std::vector<Vec3>* boundary_steiner = nullptr);
 
 // The raw contained call, without the postcondition checks: for tests of the
 // containment itself (inputs that make TetGen crash).
