@@ -22,4 +22,4 @@ add_library(hexgap_algorithms STATIC
   pipeline/mesh_pipeline.cpp
   pipeline/feature_alignment.cpp
 )
-target_link_libraries(hexgap_algorithms PUBLIC hexgap_robust hexgap_kernel PRIVATE hexgap_tetgen CGAL::CGAL Eigen3::Eigen hexgap_warnings)
+target_link_libraries(hexgap_algorithms PUBLIC hexgap_robust hexgap_kernel PRIVATE hexgap_tetgen CGAL::CGAL Eigen3::Eigen TBB::tbb hexgap_warnings)

@@ -71,6 +71,25 @@ TEST(FrameBasis, CubeSymmetriesHaveTheSameCoefficientsAndTheNormIsInvariant) {
   }
 }
 
+TEST(FrameBasis, AnalyticGradientMatchesCentralDifferences) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> N(0, 1);
+  for (int trial = 0; trial < 200; ++trial) {
+    SH9 f;
+    for (double& c : f) c = N(rng);
+    const Vec3 x{N(rng), N(rng), N(rng)};
+    const Vec3 g = sh_function_gradient(f, x);
+    const double h = 1e-5;
+    for (int c = 0; c < 3; ++c) {
+      Vec3 a = x, b = x;
+      a[c] += h;
+      b[c] -= h;
+      const double numeric = (evaluate_sh(f, a) - evaluate_sh(f, b)) / (2 * h);
+      EXPECT_NEAR(g[c], numeric, 1e-6 * (1 + std::fabs(numeric))) << trial << " axis " << c;
+    }
+  }
+}
+
 TEST(FrameBasis, NearestFrameRecoversRotatedFrames) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> angle(-3, 3);

@@ -21,6 +21,20 @@ std::array<double, 9> harmonic_quartics(Vec3 p) {
           x * x * x * x - 6 * x * x * y * y + y * y * y * y};
 }
 
+// Their gradients, term by term (exact derivatives of the polynomials above).
+std::array<Vec3, 9> harmonic_quartic_gradients(Vec3 p) {
+  const double x = p.x, y = p.y, z = p.z, x2 = x * x, y2 = y * y, z2 = z * z, r2 = x2 + y2 + z2;
+  return {Vec3{3 * x2 * y - y2 * y, x2 * x - 3 * x * y2, 0},
+          Vec3{6 * x * y * z, 3 * x2 * z - 3 * y2 * z, 3 * x2 * y - y2 * y},
+          Vec3{6 * y * z2 - 3 * x2 * y - y2 * y, 6 * x * z2 - x2 * x - 3 * x * y2, 12 * x * y * z},
+          Vec3{-6 * x * y * z, 4 * z2 * z - 3 * x2 * z - 9 * y2 * z, 12 * y * z2 - 3 * x2 * y - 3 * y2 * y},
+          Vec3{-60 * x * z2 + 12 * x * r2, -60 * y * z2 + 12 * y * r2, 80 * z2 * z - 48 * z * r2},
+          Vec3{4 * z2 * z - 9 * x2 * z - 3 * y2 * z, -6 * x * y * z, 12 * x * z2 - 3 * x2 * x - 3 * x * y2},
+          Vec3{12 * x * z2 - 4 * x2 * x, -12 * y * z2 + 4 * y2 * y, 12 * z * (x2 - y2)},
+          Vec3{3 * x2 * z - 3 * y2 * z, -6 * x * y * z, x2 * x - 3 * x * y2},
+          Vec3{4 * x2 * x - 12 * x * y2, -12 * x2 * y + 4 * y2 * y, 0}};
+}
+
 // A product quadrature on the sphere: Gauss-Legendre in z (10 nodes, exact to
 // degree 19) times 20 equally spaced longitudes (exact for trigonometric
 // degree < 20): exact for every product of two quartics.
@@ -89,17 +103,13 @@ Vec3 normalized(Vec3 v) {
   return n > 0 ? (1 / n) * v : Vec3{1, 0, 0};
 }
 
-// Gradient of the band-4 function (as a quartic polynomial) at x, numerically.
+// Gradient of the band-4 function (as a quartic polynomial) at x.
 Vec3 sh_gradient(const SH9& f, Vec3 x) {
-  const double h = 1e-6;
-  Vec3 g;
-  for (int c = 0; c < 3; ++c) {
-    Vec3 a = x, b = x;
-    a[c] += h;
-    b[c] -= h;
-    g[c] = (evaluate_sh(f, a) - evaluate_sh(f, b)) / (2 * h);
-  }
-  return g;
+  const auto g = harmonic_quartic_gradients(x);
+  const auto& q = quadrature();
+  Vec3 out{0, 0, 0};
+  for (int k = 0; k < 9; ++k) out = out + (f[k] * q.norm[k]) * g[k];
+  return out;
 }
 
 // Local maximum of the function on the unit sphere from `x` (projected gradient ascent).
@@ -140,6 +150,8 @@ const std::vector<Vec3>& search_directions() {
 }
 
 }  // namespace
+
+Vec3 sh_function_gradient(const SH9& f, Vec3 x) { return sh_gradient(f, x); }
 
 double evaluate_sh(const SH9& f, Vec3 x) {
   const auto b = basis(x);

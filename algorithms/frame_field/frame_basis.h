@@ -37,5 +37,7 @@ Frame nearest_frame(const SH9& f, const Frame* hint = nullptr);
 
 // The band-4 function with coefficients f at the unit vector x.
 double evaluate_sh(const SH9& f, Vec3 x);
+// The gradient in R^3 of that quartic polynomial at x (analytic).
+Vec3 sh_function_gradient(const SH9& f, Vec3 x);
 
 }  // namespace hexgap

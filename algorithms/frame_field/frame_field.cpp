@@ -1,10 +1,10 @@
 #include "algorithms/frame_field/frame_field.h"
 
 #include <Eigen/Sparse>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <set>
 
 #include "algorithms/solvers/conjugate_gradient.h"
@@ -172,8 +172,12 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
         rhs[ra] -= r;
         for (int b = 0; b < 2; ++b)
           for (int cb = 0; cb < count(ends[b]); ++cb) {
+            // B_a^T B_b; an inside vertex's columns are unit vectors.
             double v = 0;
-            for (int k = 0; k < 9; ++k) v += column(ends[a], ca, k) * column(ends[b], cb, k);
+            if (kind[ends[a]] == Inside) v = column(ends[b], cb, ca);
+            else if (kind[ends[b]] == Inside) v = column(ends[a], ca, cb);
+            else
+              for (int k = 0; k < 9; ++k) v += column(ends[a], ca, k) * column(ends[b], cb, k);
             if (v != 0) trip.emplace_back(ra, first[ends[b]] + cb, sgn[a] * sgn[b] * v);  // inside: 9 of 81
           }
       }
@@ -217,7 +221,10 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
     return sh_of_frame(nearest_frame(f));
   };
   out.vertex_sh.resize(nv);
-  for (std::size_t v = 0; v < nv; ++v) out.vertex_sh[v] = project(v, relaxed[v]);
+  // Independent per vertex (and per tet below): parallel, same result.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v) out.vertex_sh[v] = project(v, relaxed[v]);
+  });
 
   if (options.nonlinear) {
     std::vector<std::vector<Index>> nbr(nv);
@@ -244,26 +251,41 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
   }
   out.energy = frame_field_energy(mesh, out.vertex_sh);
   out.vertex_frames.resize(nv);
-  for (std::size_t v = 0; v < nv; ++v) out.vertex_frames[v] = nearest_frame(out.vertex_sh[v]);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v) out.vertex_frames[v] = nearest_frame(out.vertex_sh[v]);
+  });
   out.tet_frames.resize(mesh.tets.size());
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-    SH9 mean{};
-    for (Index v : mesh.tets[t])
-      for (int k = 0; k < 9; ++k) mean[k] += 0.25 * out.vertex_sh[v][k];
-    out.tet_frames[t] = nearest_frame(mean, &out.vertex_frames[mesh.tets[t][0]]);
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.tets.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t t = r.begin(); t != r.end(); ++t) {
+      SH9 mean{};
+      for (Index v : mesh.tets[t])
+        for (int k = 0; k < 9; ++k) mean[k] += 0.25 * out.vertex_sh[v][k];
+      out.tet_frames[t] = nearest_frame(mean, &out.vertex_frames[mesh.tets[t][0]]);
+    }
+  });
 
   // Singular edges: the matchings around an interior edge do not compose to the identity.
-  std::map<std::array<Index, 2>, std::vector<Index>> around;
+  // (edge, tet) pairs sorted by edge: each edge's tets are one run.
+  struct EdgeTet {
+    std::array<Index, 2> e;
+    Index t;
+  };
+  std::vector<EdgeTet> pairs;
+  pairs.reserve(6 * mesh.tets.size());
   for (Index t = 0; t < static_cast<Index>(mesh.tets.size()); ++t)
     for (int a = 0; a < 4; ++a)
       for (int b = a + 1; b < 4; ++b) {
         const Index p = mesh.tets[t][a], q = mesh.tets[t][b];
-        around[{std::min(p, q), std::max(p, q)}].push_back(t);
+        pairs.push_back({{std::min(p, q), std::max(p, q)}, t});
       }
+  std::sort(pairs.begin(), pairs.end(), [](const EdgeTet& l, const EdgeTet& r) { return l.e != r.e ? l.e < r.e : l.t < r.t; });
   std::vector<char> on_boundary(nv, 0);
   for (std::size_t v = 0; v < nv; ++v) on_boundary[v] = !groups[v].empty();
-  for (const auto& [e, tets] : around) {
+  std::vector<Index> tets;
+  for (std::size_t begin = 0, end = 0; begin < pairs.size(); begin = end) {
+    const std::array<Index, 2> e = pairs[begin].e;
+    tets.clear();
+    for (end = begin; end < pairs.size() && pairs[end].e == e; ++end) tets.push_back(pairs[end].t);
     if (on_boundary[e[0]] && on_boundary[e[1]]) continue;  // boundary edges (and some interior chords) skipped
     // Order the ring: consecutive tets share a face containing the edge.
     std::vector<Index> ring{tets[0]};
