@@ -122,6 +122,15 @@ double metric_condition(Vec3 a, Vec3 b, Vec3 c) {
   return lo > 0 ? hi / lo : HUGE_VAL;
 }
 
+// The point of `sheets` nearest to p (floating point: a choice of candidate,
+// never a decision of validity).
+Index nearest_sheet(const std::vector<Vec3>& pts, const std::vector<Index>& sheets, Vec3 p) {
+  Index best = sheets.front();
+  for (Index id : sheets)
+    if (norm(pts[id] - p) < norm(pts[best] - p)) best = id;
+  return best;
+}
+
 bool positive_hex(const std::vector<Vec3>& pts, const std::array<Index, 8>& h) {
   const CellTopology& topo = topology(CellType::Hex);
   for (int c = 0; c < 8; ++c) {
@@ -131,6 +140,20 @@ bool positive_hex(const std::vector<Vec3>& pts, const std::array<Index, 8>& h) {
   std::array<Vec3, 8> P;
   for (int k = 0; k < 8; ++k) P[k] = pts[h[k]];
   return hex_jacobian_verdict(P, 3) == JacobianVerdict::Positive;
+}
+
+// The largest metric condition number of a hex's corner tets (floating
+// point: ranks hexes, decides nothing about validity).
+double worst_shape(const std::vector<Vec3>& pts, const std::array<Index, 8>& h) {
+  const CellTopology& topo = topology(CellType::Hex);
+  double worst = 0;
+  for (int c = 0; c < 8; ++c) {
+    const auto& ct = topo.corner_tets[c];
+    const Vec3 o = pts[h[ct[0]]];
+    const double m = metric_condition(pts[h[ct[1]]] - o, pts[h[ct[2]]] - o, pts[h[ct[3]]] - o);
+    worst = std::isnan(m) ? HUGE_VAL : std::max(worst, m);
+  }
+  return worst;
 }
 
 bool well_shaped(const std::vector<Vec3>& pts, const std::array<Index, 8>& h, double max_condition) {
@@ -371,8 +394,20 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
     }
   }
 
-  // Integer points per chart, located exactly in (u,v,w), mapped by barycentric coordinates.
-  std::map<GridKey, Index> point_of;
+  // Integer points per chart, located exactly in (u,v,w), mapped by
+  // barycentric coordinates. A chart may cover one (u,v,w) more than once
+  // (it wraps around singular edges): each key keeps every distinct 3D
+  // point it maps to, its sheets (measured on a 201k-tet fandisk: 90% of the
+  // keys met twice had a second sheet, 0.7 to 2.4 units away). Hits closer
+  // than `same` are one point found by neighbouring tets.
+  std::map<GridKey, std::vector<Index>> point_of;
+  std::vector<char> secondary;  // per point: not the first sheet of its key
+  double same = 0;
+  {
+    BoundingBox box;
+    for (const Vec3& p : mesh.points) box.add(p);
+    same = 1e-9 * box.diagonal();
+  }
   std::set<Index> chart_ids;
   for (std::size_t t = 0; t < nt; ++t) {
     if (!ok[t]) continue;
@@ -400,12 +435,16 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
           if (!point_in_tet_closed(q, ut)) continue;
           const std::array<long, 3> g = to_chart[t].apply({i, j, k});
           GridKey key{chart, g[0], g[1], g[2]};
-          if (point_of.count(key)) continue;
           Eigen::Vector3d l = Ainv * Eigen::Vector3d(q.x - c[0][0], q.y - c[0][1], q.z - c[0][2]);
           const auto& T = mesh.tets[t];
           Vec3 x = (1 - l.sum()) * mesh.points[T[0]] + l[0] * mesh.points[T[1]] + l[1] * mesh.points[T[2]] + l[2] * mesh.points[T[3]];
           if (!is_finite(x)) continue;
-          point_of[key] = static_cast<Index>(out.points.size());
+          auto& sheets = point_of[key];
+          bool known = false;
+          for (Index id : sheets) known = known || norm(out.points[id] - x) <= same;
+          if (known) continue;
+          sheets.push_back(static_cast<Index>(out.points.size()));
+          secondary.push_back(sheets.size() > 1 ? 1 : 0);
           out.points.push_back(x);
         }
   }
@@ -435,8 +474,9 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
         ++out.anchors_refused;
         continue;
       }
-      out.points[it->second] = boundary.points[v];
-      out.boundary_vertex[it->second] = v;
+      const Index id = nearest_sheet(out.points, it->second, boundary.points[v]);  // the sheet at the anchor
+      out.points[id] = boundary.points[v];
+      out.boundary_vertex[id] = v;
       ++out.anchored_points;
     }
   }
@@ -448,16 +488,20 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
   // Candidate hexes: unit cells with all 8 corners in the same chart.
   std::vector<std::array<Index, 8>> cand;
   const long d[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-  for (const auto& [key, id] : point_of) {
-    std::array<Index, 8> h{};
-    bool all = true;
-    for (int c = 0; c < 8 && all; ++c) {
-      auto it = point_of.find(GridKey{key.chart, key.i + d[c][0], key.j + d[c][1], key.k + d[c][2]});
-      all = it != point_of.end();
-      if (all) h[c] = alias[it->second];
+  // With several sheets, each corner takes the sheet nearest corner 0's
+  // point (a wrong choice only makes a cell the filters below drop).
+  for (const auto& [key, sheets] : point_of)
+    for (Index origin : sheets) {
+      std::array<Index, 8> h{};
+      h[0] = alias[origin];
+      bool all = true;
+      for (int c = 1; c < 8 && all; ++c) {
+        auto it = point_of.find(GridKey{key.chart, key.i + d[c][0], key.j + d[c][1], key.k + d[c][2]});
+        all = it != point_of.end();
+        if (all) h[c] = alias[nearest_sheet(out.points, it->second, out.points[origin])];
+      }
+      if (all) cand.push_back(h);
     }
-    if (all) cand.push_back(h);
-  }
   out.candidates = cand.size();
 
   std::vector<std::array<Index, 8>> kept;
@@ -498,7 +542,23 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
     HEXGAP_CHECK_MSG(out.rounds <= out.round_bound, "hex conflict rounds exceeded their bound");
     const VoidSurface vs = combine_boundary_and_hexes(boundary, out.points, out.boundary_vertex, kept);
     std::vector<Index> problems = analyse_surface_topology(vs.surface, 0).problem_facets;
+    // Two crossing hex faces blame one hex (two sheets of one chart may
+    // overlap: dropping both would lose the region): the one with more
+    // corners on later sheets, then the worse-shaped. The other is checked
+    // again in the next round.
+    auto later_sheets = [&](Index h) {
+      int n = 0;
+      for (Index v : kept[h]) n += secondary[v];
+      return n;
+    };
     for (auto [a, b] : intersecting_facet_pairs(vs.surface)) {
+      const Index ha = vs.hex_owner[a], hb = vs.hex_owner[b];
+      if (ha != kNone && hb != kNone && ha != hb) {
+        const int sa = later_sheets(ha), sb = later_sheets(hb);
+        const bool blame_a = sa != sb ? sa > sb : worst_shape(out.points, kept[ha]) >= worst_shape(out.points, kept[hb]);
+        problems.push_back(blame_a ? a : b);
+        continue;
+      }
       problems.push_back(a);
       problems.push_back(b);
     }
@@ -542,6 +602,14 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
           if (vertices.count(id_of[v])) blamed_hexes.insert(h);
     }
     HEXGAP_CHECK_MSG(!blamed_hexes.empty(), "a conflict on the void boundary that no hex causes");
+    {
+      // Hexes on later sheets are blamed first: a conflict they share with
+      // first-sheet hexes drops them alone (still at least one per round).
+      std::set<Index> later;
+      for (Index h : blamed_hexes)
+        if (later_sheets(h) > 0) later.insert(h);
+      if (!later.empty()) blamed_hexes.swap(later);
+    }
     std::vector<std::array<Index, 8>> rest;
     for (Index h = 0; h < static_cast<Index>(kept.size()); ++h)
       if (!blamed_hexes.count(h)) rest.push_back(kept[h]);
