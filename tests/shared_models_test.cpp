@@ -208,3 +208,29 @@ TEST(SharedFrameField, TaggedHexMeNotchMeshesEndToEnd) {
 
 }  // namespace
 }  // namespace hexgap
+
+namespace hexgap {
+namespace {
+
+// The frame-field pipeline on fandisk with the defaults (hex edge 3% of the
+// diagonal): valid, and most of the volume in hexes. Measured 2026-12-13:
+// 67.7% (57.6% before section 4 kept every sheet of a chart, 52.2% in
+// session 4); the bound leaves room for small changes of the field.
+TEST(SharedFrameField, FandiskMeshesEndToEndWithMostVolumeInHexes) {
+  HEXGAP_SHARED_MODELS_OR_SKIP(dir);
+  auto s = io::read_surface(dir + "/fandisk.off");
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  MeshOptions o;
+  o.param_source = MeshOptions::ParamSource::FrameField;
+  auto run = mesh_surface(s.value(), "fandisk", o, nullptr);
+  ASSERT_TRUE(run.ok()) << run.error_message();
+  ValidationOptions vo;
+  vo.allow_hybrid = true;
+  CellMeshValidation v = validate_cell_mesh(run.value().mesh, vo);
+  for (const auto& chk : v.checks) EXPECT_TRUE(chk.passed) << chk.id;
+  EXPECT_NEAR(run.value().output_volume / run.value().boundary_volume, 1.0, 1e-9);
+  EXPECT_GE(v.volume_by_type[static_cast<int>(CellType::Hex)] / v.total_volume, 0.6);
+}
+
+}  // namespace
+}  // namespace hexgap
