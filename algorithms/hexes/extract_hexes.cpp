@@ -445,6 +445,7 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
           if (known) continue;
           sheets.push_back(static_cast<Index>(out.points.size()));
           secondary.push_back(sheets.size() > 1 ? 1 : 0);
+          out.later_sheet_points += sheets.size() > 1 ? 1 : 0;
           out.points.push_back(x);
         }
   }

@@ -53,6 +53,7 @@ struct HexExtraction {
   std::size_t anchored_points = 0, anchors_refused = 0;
   std::size_t snapped_points = 0;  // unanchored grid points within 1e-9 of the diagonal of a boundary vertex, given its id
   std::size_t merged_points = 0;   // grid points within 1e-9 of the diagonal of another (other charts), aliased to it
+  std::size_t later_sheet_points = 0;  // grid points of a key its chart already covers elsewhere (a later sheet)
 };
 
 // `boundary` is the surface the hexes must stay inside: the boundary of

@@ -107,6 +107,7 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
   HexExtraction ex = extract_hexes(tets, q, param, eo, anchors);
   run.hex_stats = {ex.usable_tets, ex.charts, ex.candidates, ex.dropped_inverted, ex.dropped_shape, ex.dropped_boundary,
                    ex.dropped_conflict, ex.hexes.size(), ex.rounds, ex.round_bound, ex.dropped_dihedral};
+  run.hex_stats.later_sheet_points = ex.later_sheet_points;
   run.boundary_stats.anchored_points = ex.anchored_points;
   run.boundary_stats.snapped_points = ex.snapped_points;
   clock.finish("extract hexes (section 4)");

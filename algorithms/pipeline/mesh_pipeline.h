@@ -64,7 +64,8 @@ struct MeshRun {
   struct HexStats {
     std::size_t usable_tets = 0, charts = 0, candidates = 0, dropped_inverted = 0, dropped_shape = 0,
                 dropped_boundary = 0, dropped_conflict = 0, kept = 0, rounds = 0, round_bound = 0, dropped_dihedral = 0,
-                dropped_for_tetgen = 0;  // given back to the void around Steiner points TetGen put on its boundary
+                dropped_for_tetgen = 0,  // given back to the void around Steiner points TetGen put on its boundary
+                later_sheet_points = 0;  // grid points on a later sheet of their chart (extract_hexes.h)
   } hex_stats;
   struct FrameStats {             // when the frame field made the parameterization
     bool used = false;
