@@ -37,11 +37,6 @@ bool points_within(Vec3 p, Vec3 q, double eps) {
   return dx * dx + dy * dy + dz * dz <= CGAL::Gmpq(bound);
 }
 
-namespace {
-
-// Barycentric weights (v, w) of b and c of the point of triangle (a,b,c)
-// nearest to p, in floating point (Ericson's region walk). Only a guess:
-// the caller certifies what it makes of it.
 std::array<double, 2> nearest_weights(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = dot(ab, ap), d2 = dot(ac, ap);
@@ -65,6 +60,13 @@ std::array<double, 2> nearest_weights(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
   if (!(sum != 0)) return {0, 0};
   return {vb / sum, vc / sum};
 }
+
+double point_triangle_distance(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
+  const auto [v, w] = nearest_weights(p, a, b, c);
+  return norm(p - (a + v * (b - a) + w * (c - a)));
+}
+
+namespace {
 
 // True when some point of the closed triangle is proven within sqrt(bound)
 // of p: the weights' point, a + v (b - a) + w (c - a) with v, w >= 0 and

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kernel/grid_cells.h"
+
 namespace hexgap {
 
 IndexedFacet indexed_facet(const PolySurface& s, Index f) {
@@ -82,20 +84,6 @@ std::vector<std::pair<Index, Index>> intersecting_facet_pairs_brute_force(const 
 
 namespace {
 constexpr int kMaxCellsPerFacet = 64;
-constexpr double kCellClamp = 1 << 20;  // cell coordinates live in [-2^20, 2^20]
-
-// Monotone (non-decreasing) map from a coordinate to a cell coordinate: two
-// overlapping intervals always share a cell, whatever the rounding.
-long cell_coordinate(double x, double origin, double cell) {
-  double c = std::floor((x - origin) / cell);
-  if (!(c >= -kCellClamp)) c = -kCellClamp;  // also catches NaN from inf - inf
-  if (c > kCellClamp) c = kCellClamp;
-  return static_cast<long>(c);
-}
-std::uint64_t pack(long i, long j, long k) {
-  auto u = [](long v) { return static_cast<std::uint64_t>(v + (1 << 20)) & 0x1FFFFFu; };
-  return (u(i) << 42) | (u(j) << 21) | u(k);
-}
 }  // namespace
 
 IncrementalIntersectionIndex::IncrementalIntersectionIndex(const PolySurface& s) {
@@ -135,8 +123,8 @@ void IncrementalIntersectionIndex::cells_of(const Box& b, std::vector<CellKey>& 
   long lo[3], hi[3];
   long count = 1;
   for (int c = 0; c < 3; ++c) {
-    lo[c] = cell_coordinate(b.lo[c], origin_[c], cell_);
-    hi[c] = cell_coordinate(b.hi[c], origin_[c], cell_);
+    lo[c] = grid_cell(b.lo[c], origin_[c], cell_);
+    hi[c] = grid_cell(b.hi[c], origin_[c], cell_);
     count *= hi[c] - lo[c] + 1;
     if (count > kMaxCellsPerFacet) break;
   }
@@ -144,7 +132,7 @@ void IncrementalIntersectionIndex::cells_of(const Box& b, std::vector<CellKey>& 
   if (oversized) return;
   for (long i = lo[0]; i <= hi[0]; ++i)
     for (long j = lo[1]; j <= hi[1]; ++j)
-      for (long k = lo[2]; k <= hi[2]; ++k) out.push_back(pack(i, j, k));
+      for (long k = lo[2]; k <= hi[2]; ++k) out.push_back(grid_cell_key(i, j, k));
 }
 
 void IncrementalIntersectionIndex::insert(const PolySurface& s, Index f) {

@@ -220,7 +220,7 @@ TEST(FrameAligned, CurvedPartEndToEndIsValid) {
     o.param_source = MeshOptions::ParamSource::FrameField;
     auto run = mesh_surface(make_block_with_hole(), "part", o, nullptr);
     ASSERT_TRUE(run.ok()) << run.error_message();
-    expect_valid_with_volume_kept(run.value());
+    const CellMeshValidation v = expect_valid_with_volume_kept(run.value());
     EXPECT_GT(run.value().mesh.block(CellType::Hex).size(), 0u);
     EXPECT_GT(run.value().frame_stats.valid_tet_share, 0.5);
     // Its charts wrap around the singular edges near the hole: some grid
@@ -228,10 +228,7 @@ TEST(FrameAligned, CurvedPartEndToEndIsValid) {
     // 632 such points; 54.3% of the volume in hexes, 43.4% when extraction
     // kept the first sheet only).
     EXPECT_GT(run.value().hex_stats.later_sheet_points, 0u);
-    ValidationOptions vo;
-    vo.allow_hybrid = true;
-    const CellMeshValidation v = validate_cell_mesh(run.value().mesh, vo);
-    EXPECT_GE(v.volume_by_type[static_cast<int>(CellType::Hex)] / v.total_volume, 0.45);
+    EXPECT_GE(test::hex_volume_share(v), 0.45);
   }
 }
 

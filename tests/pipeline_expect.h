@@ -8,13 +8,19 @@
 namespace hexgap::test {
 
 // Every exact check passes (hybrid interfaces allowed) and the cells fill the
-// output boundary's volume.
-inline void expect_valid_with_volume_kept(const MeshRun& run) {
+// output boundary's volume. Returns the validation, for further expectations.
+inline CellMeshValidation expect_valid_with_volume_kept(const MeshRun& run) {
   ValidationOptions vo;
   vo.allow_hybrid = true;
   CellMeshValidation v = validate_cell_mesh(run.mesh, vo);
   for (const auto& c : v.checks) EXPECT_TRUE(c.passed) << c.id << " (" << c.count << ")";
   EXPECT_NEAR(run.output_volume, run.boundary_volume, 1e-9 * run.boundary_volume);
+  return v;
+}
+
+// The share of a validated mesh's volume in hexes.
+inline double hex_volume_share(const CellMeshValidation& v) {
+  return v.volume_by_type[static_cast<int>(CellType::Hex)] / v.total_volume;
 }
 
 }  // namespace hexgap::test

@@ -21,6 +21,7 @@
 #include "robust/surface_topology.h"
 #include "robust/reference/cgal_self_intersections.h"
 #include "robust/tet_mesh_checks.h"
+#include "tests/pipeline_expect.h"
 #include "tests/test_util.h"
 #include "tools/io/mesh_io.h"
 
@@ -192,12 +193,8 @@ TEST(SharedFrameField, TaggedHexMeNotchMeshesEndToEnd) {
   auto run = mesh_tet_mesh(tets.value(), "notch", o, nullptr, nullptr);
   ASSERT_TRUE(run.ok()) << run.error_message();
   EXPECT_GT(run.value().frame_stats.tagged_feature_vertices + run.value().frame_stats.feature_vertices, 0u);
-  ValidationOptions vo;
-  vo.allow_hybrid = true;
-  CellMeshValidation v = validate_cell_mesh(run.value().mesh, vo);
-  for (const auto& chk : v.checks) EXPECT_TRUE(chk.passed) << chk.id;
-  EXPECT_NEAR(run.value().output_volume / run.value().boundary_volume, 1.0, 1e-9);
-  EXPECT_GE(v.volume_by_type[static_cast<int>(CellType::Hex)] / v.total_volume, 0.5);
+  const CellMeshValidation v = test::expect_valid_with_volume_kept(run.value());
+  EXPECT_GE(test::hex_volume_share(v), 0.5);
   // Its tagged CAD curves (18) are mostly followed by hex edges (measured
   // 10 curves, 79% of the length); the measure's own box test is exact.
   const FeatureAlignment& f = run.value().feature_alignment;
@@ -205,12 +202,6 @@ TEST(SharedFrameField, TaggedHexMeNotchMeshesEndToEnd) {
   EXPECT_GE(f.curves, 10u);
   EXPECT_GE(f.length_followed, 0.5 * f.length);
 }
-
-}  // namespace
-}  // namespace hexgap
-
-namespace hexgap {
-namespace {
 
 // The frame-field pipeline on fandisk with the defaults (hex edge 3% of the
 // diagonal): valid, and most of the volume in hexes. Measured 2026-12-13:
@@ -224,12 +215,8 @@ TEST(SharedFrameField, FandiskMeshesEndToEndWithMostVolumeInHexes) {
   o.param_source = MeshOptions::ParamSource::FrameField;
   auto run = mesh_surface(s.value(), "fandisk", o, nullptr);
   ASSERT_TRUE(run.ok()) << run.error_message();
-  ValidationOptions vo;
-  vo.allow_hybrid = true;
-  CellMeshValidation v = validate_cell_mesh(run.value().mesh, vo);
-  for (const auto& chk : v.checks) EXPECT_TRUE(chk.passed) << chk.id;
-  EXPECT_NEAR(run.value().output_volume / run.value().boundary_volume, 1.0, 1e-9);
-  EXPECT_GE(v.volume_by_type[static_cast<int>(CellType::Hex)] / v.total_volume, 0.6);
+  const CellMeshValidation v = test::expect_valid_with_volume_kept(run.value());
+  EXPECT_GE(test::hex_volume_share(v), 0.6);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kernel/grid_cells.h"
+
 namespace hexgap {
 namespace {
 
@@ -10,26 +12,10 @@ constexpr long kMaxCellsPerFacet = 512;  // larger input facets are tried for ev
 
 }  // namespace
 
-double point_triangle_distance(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
-  // Closest point by the Voronoi regions of the corners, edges and face.
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  if (d1 <= 0 && d2 <= 0) return norm(ap);
-  const Vec3 bp = p - b;
-  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return norm(bp);
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return norm(p - (a + (d1 / (d1 - d3)) * ab));
-  const Vec3 cp = p - c;
-  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return norm(cp);
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return norm(p - (a + (d2 / (d2 - d6)) * ac));
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return norm(p - (b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b)));
-  const double denom = va + vb + vc;
-  if (!(std::fabs(denom) > 0)) return std::min({norm(ap), norm(bp), norm(cp)});
-  return norm(p - (a + (vb / denom) * ab + (vc / denom) * ac));
+bool InputProximity::triangle_near(Vec3 a, Vec3 b, Vec3 c) const {
+  for (const Vec3& s : {(1.0 / 3) * (a + b + c), 0.5 * (a + b), 0.5 * (b + c), 0.5 * (c + a)})
+    if (!near(s)) return false;
+  return true;
 }
 
 InputProximity::InputProximity(const PolySurface& input, double eps) : input_(input), eps_(eps) {
@@ -53,8 +39,8 @@ InputProximity::InputProximity(const PolySurface& input, double eps) : input_(in
         a = std::min(a, input.points[F.v[k]][c]);
         b = std::max(b, input.points[F.v[k]][c]);
       }
-      lo[c] = coordinate(a, c);
-      hi[c] = coordinate(b, c);
+      lo[c] = grid_cell(a, origin_[c], cell_);
+      hi[c] = grid_cell(b, origin_[c], cell_);
       count *= hi[c] - lo[c] + 1;
     }
     if (count > kMaxCellsPerFacet) {
@@ -63,18 +49,8 @@ InputProximity::InputProximity(const PolySurface& input, double eps) : input_(in
     }
     for (long i = lo[0]; i <= hi[0]; ++i)
       for (long j = lo[1]; j <= hi[1]; ++j)
-        for (long k = lo[2]; k <= hi[2]; ++k) grid_[key(i, j, k)].push_back(f);
+        for (long k = lo[2]; k <= hi[2]; ++k) grid_[grid_cell_key(i, j, k)].push_back(f);
   }
-}
-
-long InputProximity::coordinate(double x, int axis) const {
-  const double c = std::floor((x - origin_[axis]) / cell_);
-  return static_cast<long>(std::clamp(c, -1e6, 1e6));
-}
-
-InputProximity::CellKey InputProximity::key(long i, long j, long k) const {
-  auto part = [](long x) { return static_cast<CellKey>(x + (1 << 20)) & ((CellKey{1} << 21) - 1); };
-  return part(i) | part(j) << 21 | part(k) << 42;
 }
 
 bool InputProximity::near(Vec3 p) const {
@@ -90,13 +66,13 @@ bool InputProximity::near(Vec3 p) const {
     if (within(f)) return true;
   long lo[3], hi[3];
   for (int c = 0; c < 3; ++c) {
-    lo[c] = coordinate(p[c] - eps_, c);
-    hi[c] = coordinate(p[c] + eps_, c);
+    lo[c] = grid_cell(p[c] - eps_, origin_[c], cell_);
+    hi[c] = grid_cell(p[c] + eps_, origin_[c], cell_);
   }
   for (long i = lo[0]; i <= hi[0]; ++i)
     for (long j = lo[1]; j <= hi[1]; ++j)
       for (long k = lo[2]; k <= hi[2]; ++k) {
-        const auto it = grid_.find(key(i, j, k));
+        const auto it = grid_.find(grid_cell_key(i, j, k));
         if (it == grid_.end()) continue;
         for (Index f : it->second)
           if (within(f)) return true;
@@ -117,11 +93,8 @@ RemovalScreen::RemovalScreen(const InputProximity& input, double eps, const std:
 
 bool RemovalScreen::accepts(Index v, const std::vector<Index>& star, const std::vector<std::array<Index, 3>>& tris) {
   // Output to input: samples of each new triangle.
-  for (const auto& t : tris) {
-    const Vec3 a = P_[t[0]], b = P_[t[1]], c = P_[t[2]];
-    for (const Vec3& s : {(1.0 / 3) * (a + b + c), 0.5 * (a + b), 0.5 * (b + c), 0.5 * (c + a)})
-      if (!input_.near(s)) return false;
-  }
+  for (const auto& t : tris)
+    if (!input_.triangle_near(P_[t[0]], P_[t[1]], P_[t[2]])) return false;
   // Input to output: the points the star owns, and the removed vertex.
   owned_.assign(1, P_[v]);
   for (Index f : star)
@@ -151,8 +124,7 @@ bool RemovalScreen::quad_stays_near(const std::array<Index, 4>& corners, const s
   const Vec3 c0 = P_[corners[0]], c1 = P_[corners[1]], c2 = P_[corners[2]], c3 = P_[corners[3]];
   const std::array<std::array<Vec3, 3>, 4> tri{{{c0, c1, c2}, {c0, c2, c3}, {c1, c2, c3}, {c1, c3, c0}}};
   for (const auto& t : tri)
-    for (const Vec3& s : {(1.0 / 3) * (t[0] + t[1] + t[2]), 0.5 * (t[0] + t[1]), 0.5 * (t[1] + t[2]), 0.5 * (t[2] + t[0])})
-      if (!input_.near(s)) return false;
+    if (!input_.triangle_near(t[0], t[1], t[2])) return false;
   for (int diagonal = 0; diagonal < 2; ++diagonal) {
     const auto& a = tri[2 * diagonal];
     const auto& b = tri[2 * diagonal + 1];

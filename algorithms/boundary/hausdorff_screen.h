@@ -17,13 +17,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include "kernel/distance.h"  // point_triangle_distance
 #include "kernel/surface.h"
 
 namespace hexgap {
-
-// The distance from p to the closed triangle (a,b,c), in floating point
-// (a construction; a degenerate triangle gives its nearest corner or edge).
-double point_triangle_distance(Vec3 p, Vec3 a, Vec3 b, Vec3 c);
 
 // "Is p within eps of the input surface?", in floating point, over a grid of
 // the input's facets (cells of size eps or more).
@@ -31,11 +28,11 @@ class InputProximity {
  public:
   InputProximity(const PolySurface& input, double eps);
   bool near(Vec3 p) const;
+  // The samples of a triangle the screen tries: its centroid and edge midpoints all near.
+  bool triangle_near(Vec3 a, Vec3 b, Vec3 c) const;
 
  private:
-  using CellKey = std::uint64_t;
-  CellKey key(long i, long j, long k) const;
-  long coordinate(double x, int axis) const;
+  using CellKey = std::uint64_t;  // grid_cell_key (kernel/grid_cells.h)
   const PolySurface& input_;
   double eps_, cell_ = 1;
   double origin_[3] = {0, 0, 0};

@@ -142,8 +142,9 @@ bool positive_hex(const std::vector<Vec3>& pts, const std::array<Index, 8>& h) {
   return hex_jacobian_verdict(P, 3) == JacobianVerdict::Positive;
 }
 
-// The largest metric condition number of a hex's corner tets (floating
-// point: ranks hexes, decides nothing about validity).
+// The largest metric condition number of a hex's corner tets, NaN when one
+// is NaN (floating point: a shape measure; the filter and the ranking of
+// conflicting hexes read it).
 double worst_shape(const std::vector<Vec3>& pts, const std::array<Index, 8>& h) {
   const CellTopology& topo = topology(CellType::Hex);
   double worst = 0;
@@ -151,19 +152,14 @@ double worst_shape(const std::vector<Vec3>& pts, const std::array<Index, 8>& h) 
     const auto& ct = topo.corner_tets[c];
     const Vec3 o = pts[h[ct[0]]];
     const double m = metric_condition(pts[h[ct[1]]] - o, pts[h[ct[2]]] - o, pts[h[ct[3]]] - o);
-    worst = std::isnan(m) ? HUGE_VAL : std::max(worst, m);
+    if (std::isnan(m)) return m;
+    worst = std::max(worst, m);
   }
   return worst;
 }
 
 bool well_shaped(const std::vector<Vec3>& pts, const std::array<Index, 8>& h, double max_condition) {
-  const CellTopology& topo = topology(CellType::Hex);
-  for (int c = 0; c < 8; ++c) {
-    const auto& ct = topo.corner_tets[c];
-    const Vec3 o = pts[h[ct[0]]];
-    if (!(metric_condition(pts[h[ct[1]]] - o, pts[h[ct[2]]] - o, pts[h[ct[3]]] - o) <= max_condition)) return false;
-  }
-  return true;
+  return worst_shape(pts, h) <= max_condition;  // false for NaN
 }
 
 bool within_dihedral(const std::vector<Vec3>& pts, const std::array<Index, 8>& h, double min_degrees) {
