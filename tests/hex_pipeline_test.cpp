@@ -177,7 +177,7 @@ TEST(HexPipeline, PerturbedParameterizationsAlwaysGiveValidMeshes) {
   for (int trial = 0; trial < 12; ++trial) {
     SCOPED_TRACE(trial);
     Parameterization p = identity(m);
-    std::normal_distribution<double> noise(0.0, 0.05 * trial);
+    std::normal_distribution<double> noise(0.0, trial / 11.0);  // 0 to 1 cell, as issue 4 asks
     std::uniform_int_distribution<std::size_t> pick(0, p.size() - 1);
     for (auto& c : p.corners)
       for (auto& q : c)
@@ -188,7 +188,7 @@ TEST(HexPipeline, PerturbedParameterizationsAlwaysGiveValidMeshes) {
         case 0: c[0][0] = std::nan(""); break;
         case 1: std::swap(c[0], c[1]); break;                  // inverted tet
         case 2: for (auto& q : c) for (double& x : q) x = std::round(x); break;  // snapped exactly
-        case 3: c[2][1] = 1e300; break;
+        case 3: c[2][1] = k < 5 ? 1e300 : HUGE_VAL; break;  // huge, then infinite
         default: p.facet_valid[pick(rng)][k % 4] = 0;
       }
     }
