@@ -7,6 +7,7 @@ add_library(hexgap_algorithms STATIC
   boundary/simplify.cpp
   boundary/hausdorff_screen.cpp
   hexes/extract_hexes.cpp
+  hexes/hex_shape.cpp
   parameterization/axis_aligned.cpp
   solvers/conjugate_gradient.cpp
   frame_field/frame_basis.cpp
@@ -18,6 +19,8 @@ add_library(hexgap_algorithms STATIC
   void/void_surface.cpp
   fill/tetgen_fill.cpp
   fill/pyramids.cpp
+  fill/lattice_points.cpp
+  fill/recombine.cpp
   tetrahedralize/tetgen_contained.cpp
   pipeline/mesh_pipeline.cpp
   pipeline/feature_alignment.cpp

@@ -37,6 +37,7 @@ hexgap_test(hausdorff_screen_test basic hausdorff_screen_test.cpp)
 hexgap_test(frame_field_test basic frame_field_test.cpp)
 hexgap_test(pgp_test basic pgp_test.cpp)
 hexgap_test(tetgen_test basic tetgen_test.cpp)
+hexgap_test(recombine_test basic recombine_test.cpp)
 hexgap_test(shared_models_test shared shared_models_test.cpp)
 
 add_test(NAME cli_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_inputs.sh $<TARGET_FILE:hexgap>)

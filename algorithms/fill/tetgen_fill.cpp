@@ -2,19 +2,78 @@
 
 #include <cmath>
 
+#include <map>
+#include <set>
+#include <unordered_map>
+
+#include "algorithms/fill/recombine.h"
+#include "kernel/cells.h"
 #include "kernel/exact_volume.h"
+#include "kernel/face_key.h"
 #include "robust/surface_checks.h"
 
 namespace hexgap {
 
+namespace {
+
+// Seeds of the lattice: for each hex face of the void, each of its corners
+// continued one hex edge beyond it (the next layer of the hex's grid).
+std::vector<std::array<Vec3, 2>> lattice_seeds(const VoidBoundary& v, const HexExtraction& hexes) {
+  std::vector<std::array<Vec3, 2>> seeds;
+  const CellTopology& ht = topology(CellType::Hex);
+  for (std::size_t f = 0; f < v.surface.facets.size(); ++f) {
+    const Facet& F = v.surface.facets[f];
+    if (F.size() != 4) continue;
+    Vec3 centre{0, 0, 0};
+    for (int c = 0; c < 4; ++c) centre = centre + 0.25 * v.surface.points[F.v[c]];
+    if (f >= v.hex_owner.size() || v.hex_owner[f] == kNone) {
+      // A quad of the quad-dominant boundary: the layer below it, one mean
+      // edge deep along its inward normal.
+      const Vec3 a = v.surface.points[F.v[0]], b = v.surface.points[F.v[1]], c = v.surface.points[F.v[2]],
+                 d = v.surface.points[F.v[3]];
+      const Vec3 n = cross(c - a, d - b);
+      const double len = norm(n);
+      if (!(len > 0)) continue;
+      const double edge = 0.25 * (norm(b - a) + norm(c - b) + norm(d - c) + norm(a - d));
+      const Vec3 step = (-edge / len) * n;
+      for (int k = 0; k < 4; ++k) seeds.push_back({centre + 0.05 * step, v.surface.points[F.v[k]] + step});
+      continue;
+    }
+    const auto& h = hexes.hexes[v.hex_owner[f]];
+    std::array<Index, 8> ids{};
+    for (int k = 0; k < 8; ++k) ids[k] = v.hex_point_id[h[k]];
+    // The front starts from the quad's centre, a little into the void: a
+    // corner may sit on the domain's boundary, where the way out is close.
+    for (int c = 0; c < 4; ++c) {
+      int corner = -1;
+      for (int k = 0; k < 8; ++k)
+        if (ids[k] == F.v[c]) corner = k;
+      if (corner < 0) continue;
+      // The hex edge at this corner that leaves the face (a corner tet's
+      // other three vertices are the corner's neighbours along the edges).
+      for (int e = 1; e < 4; ++e) {
+        const Index b = ids[ht.corner_tets[corner][e]];
+        if (std::find(F.v.begin(), F.v.end(), b) != F.v.end()) continue;
+        const Vec3 p = v.surface.points[F.v[c]], step = p - v.surface.points[b];
+        seeds.push_back({centre + 0.05 * step, p + step});
+      }
+    }
+  }
+  return seeds;
+}
+
+}  // namespace
+
 Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, const PolySurface& quad_boundary,
                              const TetgenOptions& options, const std::vector<std::array<Index, 5>>* pyramids,
-                             std::vector<Vec3>* boundary_steiner) {
+                             std::vector<Vec3>* boundary_steiner, const RecombineRequest* recombine) {
   FilledMesh out;
   CellMesh& m = out.mesh;
   // Void-surface points used by its facets keep their order (a monotone
   // renumbering, so split_quad picks the same diagonal before and after).
   std::vector<Index> renumber(v.surface.points.size(), kNone);
+  Recombination rec;
+  std::set<FaceKey> recombined_quads;  // void-surface quads (v.surface ids) that are recombined hex faces
   if (!v.surface.facets.empty()) {
     PolySurface surface = v.surface;
     auto check = check_and_normalise_surface(surface, "void boundary");
@@ -31,8 +90,36 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
     // confuses TetGen's facet recovery, measured).
     PolySurface triangles;
     triangles.points = surface.points;
-    for (const auto& t : triangulate(surface)) triangles.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
-    auto tg = tetrahedralize_surface(triangles, options, boundary_steiner);
+    std::vector<Index> facet_of;
+    for (const auto& t : triangulate(surface, &facet_of)) triangles.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
+    std::vector<Vec3> lattice;
+    TetgenOptions first = options;
+    if (recombine) {
+      const double h = recombine->hex_edge;
+      const double volume = enclosed_volume(surface.points, triangulate(surface));
+      // At most four points per hex-edge cube of the void (and a floor for
+      // tiny voids): a checked bound on the front, whatever the frames do.
+      const double cubes = h > 0 ? std::fabs(volume) / (h * h * h) : 0;
+      const std::size_t budget = std::isfinite(cubes) && cubes < 1e8 ? static_cast<std::size_t>(4 * cubes) + 1000 : 0;
+      LatticePoints lp = frontal_lattice_points(surface, lattice_seeds(v, hexes), recombine->frames, h, budget);
+      lattice = std::move(lp.points);
+      out.recombination.lattice_points = lattice.size();
+      out.recombination.seeds = lp.seeds;
+      out.recombination.capped = lp.capped;
+      out.recombination.points_near_surface = lp.refused_near_surface;
+      out.recombination.points_near_point = lp.refused_near_point;
+      out.recombination.points_crossing = lp.refused_crossing;
+      // The lattice's cubes must not be split for size: tets of the 5-tet
+      // cube split reach h^3/3, the bound's volume (1.5 h)^3/(6 sqrt 2) ~ 0.4 h^3.
+      first.max_edge = std::max(first.max_edge, 1.5 * h);
+    }
+    auto tg = tetrahedralize_surface(triangles, first, boundary_steiner, lattice.empty() ? nullptr : &lattice);
+    if (!tg && !lattice.empty()) {
+      out.recombination.fallback = "TetGen failed with the lattice points (" + tg.error().message + "): filled without them";
+      lattice.clear();
+      if (boundary_steiner) boundary_steiner->clear();
+      tg = tetrahedralize_surface(triangles, options, boundary_steiner);
+    }
     if (!tg) {
       // The next safer TetGen call: no quality or size refinement (-pY only),
       // which measured here survives void boundaries that crash -q.
@@ -45,10 +132,66 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
       out.plain_retry = true;
     }
     const TetMesh& tets = tg.value().mesh;
-    m.points = tets.points;  // void surface points first (renumbered), then TetGen's Steiner points
-    for (const auto& t : tets.tets) m.add_cell(CellType::Tet, t.data(), 0);
-    out.void_tets = tets.tets.size();
-    out.void_volume = tet_mesh_volume(tets);
+    m.points = tets.points;  // void surface points first (renumbered), then the lattice's, then TetGen's Steiner points
+    if (recombine && !lattice.empty()) {
+      std::unordered_map<FaceKey, Index, FaceKeyHash> boundary_facet_of;
+      const auto split = triangulate(surface);
+      for (std::size_t t = 0; t < split.size(); ++t) boundary_facet_of[make_key(split[t])] = facet_of[t];
+      std::vector<char> is_quad(surface.facets.size());
+      for (std::size_t f = 0; f < surface.facets.size(); ++f) is_quad[f] = surface.facets[f].size() == 4;
+      RecombineOptions ro;
+      ro.hex_edge = recombine->hex_edge;
+      ro.max_condition = recombine->max_condition;
+      rec = recombine_hexes(tets, boundary_facet_of, is_quad, recombine->frames, ro);
+      auto& rs = out.recombination;
+      rs.candidates = rec.candidates;
+      rs.hexes = rec.hexes.size();
+      rs.refused_tiling = rec.refused_tiling;
+      rs.refused_shape = rec.refused_shape;
+      rs.refused_boundary = rec.refused_boundary;
+      rs.refused_conflict = rec.refused_conflict;
+      for (Index f : rec.covered_facets) recombined_quads.insert(make_key(v.surface.facets[f].v, 4));
+    }
+    for (std::size_t t = 0; t < tets.tets.size(); ++t) {
+      const auto& q = tets.tets[t];
+      const double vol = tet_volume(tets.points[q[0]], tets.points[q[1]], tets.points[q[2]], tets.points[q[3]]);
+      if (!rec.hex_of_tet.empty() && rec.hex_of_tet[t] != kNone) {
+        out.hex_volume += vol;  // the recombined hex, as the tets that tile it
+        continue;
+      }
+      m.add_cell(CellType::Tet, q.data(), 0);
+      out.void_volume += vol;
+      ++out.void_tets;
+    }
+    // Recombined hexes, and their faces against the tets that stay (hybrid).
+    std::set<FaceKey> hex_faces;
+    std::map<FaceKey, int> face_uses;
+    const CellTopology& ht = topology(CellType::Hex);
+    for (const auto& h : rec.hexes) {
+      m.add_cell(CellType::Hex, h.data(), kRecombinedHexRef);
+      for (int f = 0; f < 6; ++f) {
+        std::array<Index, 4> q{};
+        for (int k = 0; k < 4; ++k) q[k] = h[ht.faces[f].v[k]];
+        ++face_uses[make_key(q)];
+      }
+    }
+    std::set<FaceKey> on_boundary;
+    for (const auto& t : triangulate(surface)) on_boundary.insert(make_key(t));
+    for (const auto& h : rec.hexes)
+      for (int f = 0; f < 6; ++f) {
+        std::array<Index, 4> q{};
+        for (int k = 0; k < 4; ++k) q[k] = h[ht.faces[f].v[k]];
+        const FaceKey key = make_key(q);
+        if (face_uses[key] > 1 || on_boundary.count(make_key(std::array<Index, 3>{q[0], q[1], q[2]})) ||
+            on_boundary.count(make_key(std::array<Index, 3>{q[0], q[1], q[3]})) ||
+            on_boundary.count(make_key(std::array<Index, 3>{q[0], q[2], q[3]})) ||
+            on_boundary.count(make_key(std::array<Index, 3>{q[1], q[2], q[3]})))
+          continue;
+        m.quads.push_back(q);  // outward from the hex
+        m.quad_refs.push_back(kHybridInterfaceRef);
+        ++out.hybrid_interfaces;
+        out.interface_warp_volume += std::fabs(tet_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]));
+      }
   }
   // Points that are not on the void's boundary (inside hexes, or boundary
   // vertices covered by hex quads only) are appended when first used.
@@ -97,7 +240,7 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
     if (F.size() == 3) {
       m.triangles.push_back({g.v[0], g.v[1], g.v[2]});
       m.triangle_refs.push_back(0);
-    } else if (v.covered_quad[f]) {
+    } else if (v.covered_quad[f] || recombined_quads.count(make_key(F.v, 4))) {
       m.quads.push_back({g.v[0], g.v[1], g.v[2], g.v[3]});
       m.quad_refs.push_back(0);
     } else {
@@ -114,7 +257,7 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
   // (oriented out of the hexes), so a solver or a later pass can find it.
   for (std::size_t f = 0; f < v.surface.facets.size(); ++f) {
     const Facet& F = v.surface.facets[f];
-    if (F.size() != 4 || v.hex_owner[f] == kNone) continue;
+    if (F.size() != 4 || v.hex_owner[f] == kNone || recombined_quads.count(make_key(F.v, 4))) continue;
     m.quads.push_back({renumber[F.v[3]], renumber[F.v[2]], renumber[F.v[1]], renumber[F.v[0]]});
     m.quad_refs.push_back(kHybridInterfaceRef);
     ++out.hybrid_interfaces;

@@ -3,6 +3,7 @@
 // assemble hexes and void tets into one mesh. The interface quads against two
 // triangles are hexgap's documented hybrid interface (DESIGN.md guarantee 2).
 #pragma once
+#include "algorithms/fill/lattice_points.h"
 #include "algorithms/hexes/extract_hexes.h"
 #include "algorithms/tetrahedralize/tetgen_contained.h"
 #include "algorithms/void/void_boundary.h"
@@ -13,6 +14,24 @@ namespace hexgap {
 
 // Reference of the quads that record the hybrid interface in output files.
 constexpr int kHybridInterfaceRef = 2;
+// Reference of the hexes recombined from void tets (§6.1); extracted hexes have 1.
+constexpr int kRecombinedHexRef = 3;
+
+// §6.1 (--fill recombine): points on the local hex grid inside the void
+// (lattice_points.h), then hexes recombined from its tets (recombine.h).
+struct RecombineRequest {
+  FrameSampler frames;
+  double hex_edge = 0;
+  double max_condition = 10;  // as the extracted hexes'
+};
+
+struct RecombineStats {
+  std::size_t lattice_points = 0, seeds = 0, candidates = 0, hexes = 0;
+  std::size_t points_near_surface = 0, points_near_point = 0, points_crossing = 0;  // front steps refused
+  std::size_t refused_tiling = 0, refused_shape = 0, refused_boundary = 0, refused_conflict = 0;
+  bool capped = false;
+  std::string fallback;  // why the void was filled without the lattice points, when it was
+};
 
 struct FilledMesh {
   CellMesh mesh;                 // tets of the void + hexes; boundary facets of the quad-dominant boundary
@@ -27,6 +46,7 @@ struct FilledMesh {
   // surfaces (two diagonal splits, the hex's bilinear face), so the cells'
   // volumes add up to the input volume within it.
   double interface_warp_volume = 0;
+  RecombineStats recombination;
 };
 
 // Errors (an invalid void surface, a TetGen failure) are returned, never
@@ -36,9 +56,11 @@ struct FilledMesh {
 // An empty void (hexes fill the whole domain) needs no TetGen run.
 // `boundary_steiner` (optional) receives the Steiner points TetGen put on the
 // void's boundary when that is why it failed (tetgen_contained.h).
+// `recombine` (optional): §6.1; when TetGen fails with the lattice points,
+// the void is filled without them (the reason in recombination.fallback).
 Result<FilledMesh> fill_void(const VoidBoundary& void_surface, const HexExtraction& hexes,
                              const PolySurface& quad_boundary, const TetgenOptions& options,
                              const std::vector<std::array<Index, 5>>* pyramids = nullptr,
-                             std::vector<Vec3>* boundary_steiner = nullptr);
+                             std::vector<Vec3>* boundary_steiner = nullptr, const RecombineRequest* recombine = nullptr);
 
 }  // namespace hexgap

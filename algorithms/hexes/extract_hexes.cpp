@@ -20,6 +20,7 @@
 #include "robust/self_intersection.h"
 #include "robust/surface_topology.h"
 #include "algorithms/void/void_surface.h"
+#include "algorithms/hexes/hex_shape.h"
 
 namespace hexgap {
 namespace {
@@ -113,14 +114,6 @@ struct GridKey {
   bool operator<(const GridKey& o) const { return std::tie(chart, i, j, k) < std::tie(o.chart, o.i, o.j, o.k); }
 };
 
-// Metric tensor condition number at one corner (J = three edge vectors).
-double metric_condition(Vec3 a, Vec3 b, Vec3 c) {
-  Eigen::Matrix3d J;
-  J << a.x, b.x, c.x, a.y, b.y, c.y, a.z, b.z, c.z;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(J.transpose() * J, Eigen::EigenvaluesOnly);
-  double lo = es.eigenvalues().minCoeff(), hi = es.eigenvalues().maxCoeff();
-  return lo > 0 ? hi / lo : HUGE_VAL;
-}
 
 // The point of `sheets` nearest to p (floating point: a choice of candidate,
 // never a decision of validity).
@@ -129,37 +122,6 @@ Index nearest_sheet(const std::vector<Vec3>& pts, const std::vector<Index>& shee
   for (Index id : sheets)
     if (norm(pts[id] - p) < norm(pts[best] - p)) best = id;
   return best;
-}
-
-bool positive_hex(const std::vector<Vec3>& pts, const std::array<Index, 8>& h) {
-  const CellTopology& topo = topology(CellType::Hex);
-  for (int c = 0; c < 8; ++c) {
-    const auto& ct = topo.corner_tets[c];
-    if (orient3d(pts[h[ct[0]]], pts[h[ct[1]]], pts[h[ct[2]]], pts[h[ct[3]]]) != Sign::Positive) return false;
-  }
-  std::array<Vec3, 8> P;
-  for (int k = 0; k < 8; ++k) P[k] = pts[h[k]];
-  return hex_jacobian_verdict(P, 3) == JacobianVerdict::Positive;
-}
-
-// The largest metric condition number of a hex's corner tets, NaN when one
-// is NaN (floating point: a shape measure; the filter and the ranking of
-// conflicting hexes read it).
-double worst_shape(const std::vector<Vec3>& pts, const std::array<Index, 8>& h) {
-  const CellTopology& topo = topology(CellType::Hex);
-  double worst = 0;
-  for (int c = 0; c < 8; ++c) {
-    const auto& ct = topo.corner_tets[c];
-    const Vec3 o = pts[h[ct[0]]];
-    const double m = metric_condition(pts[h[ct[1]]] - o, pts[h[ct[2]]] - o, pts[h[ct[3]]] - o);
-    if (std::isnan(m)) return m;
-    worst = std::max(worst, m);
-  }
-  return worst;
-}
-
-bool well_shaped(const std::vector<Vec3>& pts, const std::array<Index, 8>& h, double max_condition) {
-  return worst_shape(pts, h) <= max_condition;  // false for NaN
 }
 
 bool within_dihedral(const std::vector<Vec3>& pts, const std::array<Index, 8>& h, double min_degrees) {

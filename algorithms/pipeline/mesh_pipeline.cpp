@@ -1,5 +1,9 @@
 #include "algorithms/pipeline/mesh_pipeline.h"
 
+#include <memory>
+
+#include <Eigen/Dense>
+
 #include <sys/resource.h>
 
 #include <chrono>
@@ -100,6 +104,51 @@ std::size_t drop_hexes_near(HexExtraction& ex, const std::vector<Vec3>& points) 
   return dropped;
 }
 
+// Per tet, the frame of the parameterization's grid (its three axes in
+// space, orthonormalised); a zero frame where the map is not usable there.
+// Floating point: it only steers where §6.1 puts points.
+std::vector<LatticeFrame> frames_of_parameterization(const TetMesh& tets, const Parameterization& param) {
+  std::vector<LatticeFrame> out(tets.tets.size(), LatticeFrame{Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{0, 0, 0}});
+  for (std::size_t t = 0; t < tets.tets.size() && t < param.size(); ++t) {
+    const auto& v = tets.tets[t];
+    Eigen::Matrix3d E, U;
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) {
+        E(c, k) = tets.points[v[k + 1]][c] - tets.points[v[0]][c];
+        U(c, k) = param.corners[t][k + 1][c] - param.corners[t][0][c];
+      }
+    if (!U.allFinite() || !(std::fabs(U.determinant()) > 1e-12 * std::pow(U.norm(), 3))) continue;
+    const Eigen::Matrix3d A = E * U.inverse();  // column k: one unit of coordinate k, in space
+    Vec3 a[3];
+    for (int k = 0; k < 3; ++k) a[k] = {A(0, k), A(1, k), A(2, k)};
+    // Gram-Schmidt
+    const double n0 = norm(a[0]);
+    if (!(n0 > 0)) continue;
+    a[0] = (1 / n0) * a[0];
+    a[1] = a[1] - dot(a[1], a[0]) * a[0];
+    const double n1 = norm(a[1]);
+    if (!(n1 > 0)) continue;
+    a[1] = (1 / n1) * a[1];
+    a[2] = cross(a[0], a[1]);
+    if (!is_finite(a[0]) || !is_finite(a[1]) || !is_finite(a[2])) continue;
+    out[t] = {a[0], a[1], a[2]};
+  }
+  return out;
+}
+
+// The mean edge of the extracted hexes (the lattice's step), 0 without hexes.
+double mean_hex_edge(const HexExtraction& ex) {
+  static const int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  double sum = 0;
+  std::size_t n = 0;
+  for (const auto& h : ex.hexes)
+    for (const auto& e : kEdges) {
+      sum += norm(ex.points[h[e[0]]] - ex.points[h[e[1]]]);
+      ++n;
+    }
+  return n ? sum / static_cast<double>(n) : 0;
+}
+
 std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameterization& param, const PolySurface& q,
                            const std::vector<BoundaryAnchor>& anchors, const MeshOptions& options, StageClock& clock) {
   HexExtractionOptions eo;
@@ -119,48 +168,89 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
   // runs again, at most kSteinerRounds times; each round drops at least one
   // hex or stops, and a subset of valid hexes stays valid.
   constexpr int kSteinerRounds = 4;
-  Result<FilledMesh> filled = Error{"not run"};
-  for (int round = 0;; ++round) {
-    VoidBoundary v = void_boundary(q, ex);
-    clock.finish("void boundary (section 5)");
-    PyramidLayer layer;
-    if (options.conforming) {
-      layer = add_pyramids(v);
-      v = layer.void_surface;
-      clock.finish("pyramids (--conforming)");
-    }
-    std::vector<Vec3> steiner;
-    filled = fill_void(v, ex, q, to, options.conforming ? &layer.pyramids : nullptr, &steiner);
-    clock.finish("fill the void (TetGen, section 6)");
-    if (filled || steiner.empty() || round == kSteinerRounds) break;
-    const std::size_t dropped = drop_hexes_near(ex, steiner);
-    run.hex_stats.dropped_for_tetgen += dropped;
-    run.hex_stats.kept = ex.hexes.size();
-    if (dropped == 0 || ex.hexes.empty()) break;
-    run.notes.push_back("TetGen put " + std::to_string(steiner.size()) + " Steiner point(s) on the void's boundary; the " +
-                        std::to_string(dropped) + " hexes around them were given back to the void and it was filled again");
+  std::unique_ptr<RecombineRequest> recombine;
+  if (options.fill == MeshOptions::Fill::Recombine) {
+    recombine = std::make_unique<RecombineRequest>();
+    recombine->hex_edge = mean_hex_edge(ex);
+    // The parameterization's own frames, so that a saved parameterization
+    // read back with --param gives the same mesh. (The frame field's frames
+    // gave 0.2-2.6 points more volume in hexes on the shared models, but a
+    // parameterization file does not carry them.)
+    const std::vector<LatticeFrame> frames = frames_of_parameterization(tets, param);
+    recombine->frames = FrameSampler(tets, frames, recombine->hex_edge);
+    recombine->max_condition = eo.max_condition;
+    clock.finish("frames for the void's lattice (section 6.1)");
   }
-  if (!filled) return filled.error().message;
-  ValidationOptions vo;
-  vo.allow_hybrid = filled.value().hybrid_interfaces > 0;  // the documented interface, and only if present
-  CellMeshValidation check = validate_cell_mesh(filled.value().mesh, vo);
-  // Volume invariant: void tets + hexes (+ pyramids), their shared quads split
-  // the same way, = the volume inside the output's boundary.
+  // The void filled (Steiner rounds included), then validated with the
+  // volume invariant: void tets + hexes (+ pyramids), their shared quads
+  // split the same way, = the volume inside the output's boundary. "" when
+  // valid, else the reason.
+  Result<FilledMesh> filled = Error{"not run"};
+  auto fill_and_validate = [&](const RecombineRequest* rec) -> std::string {
+    filled = Error{"not run"};
+    for (int round = 0;; ++round) {
+      VoidBoundary v = void_boundary(q, ex);
+      clock.finish("void boundary (section 5)");
+      PyramidLayer layer;
+      if (options.conforming) {
+        layer = add_pyramids(v);
+        v = layer.void_surface;
+        clock.finish("pyramids (--conforming)");
+      }
+      std::vector<Vec3> steiner;
+      filled = fill_void(v, ex, q, to, options.conforming ? &layer.pyramids : nullptr, &steiner, rec);
+      clock.finish(rec ? "fill the void (lattice, TetGen, recombination: section 6.1)" : "fill the void (TetGen, section 6)");
+      if (filled || steiner.empty() || round == kSteinerRounds) break;
+      const std::size_t dropped = drop_hexes_near(ex, steiner);
+      run.hex_stats.dropped_for_tetgen += dropped;
+      run.hex_stats.kept = ex.hexes.size();
+      if (dropped == 0 || ex.hexes.empty()) break;
+      run.notes.push_back("TetGen put " + std::to_string(steiner.size()) + " Steiner point(s) on the void's boundary; the " +
+                          std::to_string(dropped) + " hexes around them were given back to the void and it was filled again");
+    }
+    if (!filled) return filled.error().message;
+    ValidationOptions vo;
+    vo.allow_hybrid = filled.value().hybrid_interfaces > 0;  // the documented interface, and only if present
+    CellMeshValidation check = validate_cell_mesh(filled.value().mesh, vo);
+    const FilledMesh& f = filled.value();
+    const double total = f.void_volume + f.hex_volume;
+    const double rel = std::fabs(total - f.boundary_volume) / std::max(std::fabs(f.boundary_volume), 1e-300);
+    if (!check.valid() || !(rel <= 1e-9)) {
+      std::string failed;
+      for (const auto& c : check.checks)
+        if (!c.passed) failed += " " + c.id;
+      return "internal: the hex-dominant mesh failed its own validation (" + (failed.empty() ? " volume" : failed) + ")";
+    }
+    return "";
+  };
+  std::string why = fill_and_validate(recombine.get());
+  if (!why.empty() && recombine) {
+    // Recombination is an improvement only: without it, the §6 fill.
+    run.notes.push_back("--fill recombine: " + why + "; the void was filled by TetGen alone");
+    recombine.reset();
+    why = fill_and_validate(nullptr);
+  }
+  if (!why.empty()) return why;
   const FilledMesh& f = filled.value();
   const double total = f.void_volume + f.hex_volume;
-  const double rel = std::fabs(total - f.boundary_volume) / std::max(std::fabs(f.boundary_volume), 1e-300);
-  if (!check.valid() || !(rel <= 1e-9)) {
-    std::string failed;
-    for (const auto& c : check.checks)
-      if (!c.passed) failed += " " + c.id;
-    return "internal: the hex-dominant mesh failed its own validation (" + (failed.empty() ? " volume" : failed) + ")";
-  }
   run.output_volume = total;
   run.boundary_volume = f.boundary_volume;
   if (f.plain_retry)
     run.notes.push_back("TetGen with quality refinement failed on the void; it was filled without refinement (-pY)");
   run.hybrid_interfaces = f.hybrid_interfaces;
   run.interface_warp_volume = f.interface_warp_volume;
+  run.recombination = f.recombination;
+  if (recombine) {
+    const RecombineStats& r = f.recombination;
+    if (!r.fallback.empty()) run.notes.push_back("--fill recombine: " + r.fallback);
+    char line[300];
+    std::snprintf(line, sizeof line,
+                  "--fill recombine: %zu lattice points in the void (%zu seeds%s), %zu hex candidates, %zu hexes recombined "
+                  "from void tets (refused: %zu not tiled by their tets, %zu shape, %zu boundary, %zu conflicts)",
+                  r.lattice_points, r.seeds, r.capped ? ", budget reached" : "", r.candidates, r.hexes, r.refused_tiling,
+                  r.refused_shape, r.refused_boundary, r.refused_conflict);
+    run.notes.push_back(line);
+  }
   if (options.conforming)
     run.notes.push_back("--conforming: " + std::to_string(f.pyramids) + " pyramids on the hex faces of the void; " +
                         std::to_string(f.hybrid_interfaces) + " quads left hybrid (no safe pyramid)");

@@ -2,6 +2,7 @@
 // baseline: the checked input tet mesh (tetrahedralized first when the input
 // is a surface). The hex stages (§3-§6) will only ever improve on it.
 #pragma once
+#include "algorithms/fill/tetgen_fill.h"
 #include "algorithms/pipeline/feature_alignment.h"
 #include <functional>
 #include <string>
@@ -23,6 +24,9 @@ struct MeshOptions {
   double hausdorff = -1;      // certified bound on the boundary's Hausdorff distance; < 0: kDefaultHausdorff of the diagonal
   double radius_edge = 1.5;   // TetGen quality bound
   bool conforming = false;    // pyramids on the void's hex faces (no hybrid interface where safe)
+  // How the void is filled (§6): TetGen's tets, or (§6.1) frame-aligned
+  // points in the void, TetGen, and hexes recombined from its tets.
+  enum class Fill { Tetgen, Recombine } fill = Fill::Tetgen;
   // Where the parameterization comes from when the caller passes none.
   // FrameField: the CubeCover-style integer-grid map (frame_aligned.h);
   // Pgp / PgpNoCurl: PGP3D with and without curl correction (pgp.h).
@@ -93,6 +97,7 @@ struct MeshRun {
   } boundary_stats;
   std::size_t hybrid_interfaces = 0;
   double interface_warp_volume = 0;  // see FilledMesh::interface_warp_volume
+  RecombineStats recombination;      // --fill recombine
 };
 
 using ProgressFn = std::function<void(const StageRecord&)>;

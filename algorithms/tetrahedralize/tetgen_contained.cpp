@@ -202,8 +202,17 @@ double normalising_scale(const PolySurface& s) {
 }
 }  // namespace
 
-Result<TetgenResult> tetrahedralize_surface(const PolySurface& input, const TetgenOptions& input_options,
-                                            std::vector<Vec3>* boundary_steiner) {
+Result<TetgenResult> tetrahedralize_surface(const PolySurface& surface_only, const TetgenOptions& input_options,
+                                            std::vector<Vec3>* boundary_steiner, const std::vector<Vec3>* interior) {
+  // Interior points are isolated points of TetGen's input (vertices of the
+  // result where they lie inside, carved away with the outside otherwise).
+  PolySurface with_interior;
+  const bool has_interior = interior && !interior->empty();
+  if (has_interior) {
+    with_interior = surface_only;
+    with_interior.points.insert(with_interior.points.end(), interior->begin(), interior->end());
+  }
+  const PolySurface& input = has_interior ? with_interior : surface_only;
   const double scale = normalising_scale(input);
   PolySurface scaled = input;
   for (Vec3& p : scaled.points) p = scale * p;
@@ -220,9 +229,11 @@ Result<TetgenResult> tetrahedralize_surface(const PolySurface& input, const Tetg
   if (!kept) return kept.error();
   r.mesh = std::move(kept).value();
   TetMesh& m = r.mesh;
-  if (m.points.size() < surface.points.size()) return Error{"TetGen lost input points"};
-  for (std::size_t i = 0; i < surface.points.size(); ++i)
-    if (!same_coordinates(m.points[i], surface.points[i]))
+  // The surface's points must keep their indices; interior points may be
+  // dropped by TetGen where they fall outside (they are not checked).
+  if (m.points.size() < surface_only.points.size()) return Error{"TetGen lost input points"};
+  for (std::size_t i = 0; i < surface_only.points.size(); ++i)
+    if (!same_coordinates(m.points[i], surface_only.points[i]))
       return Error{"TetGen moved input point " + std::to_string(i)};
   // TetGen's tets follow hexgap's convention (det(b-a,c-a,d-a) > 0): require
   // every one to be strictly positive, exactly.
@@ -241,7 +252,9 @@ Result<TetgenResult> tetrahedralize_surface(const PolySurface& input, const Tetg
     }
     auto boundary = tet_boundary_triangles(m);
     std::size_t from_quads = 0;
-    const Index n_input = static_cast<Index>(surface.points.size());
+    // Any other point on the boundary (a Steiner point, or an interior point
+    // TetGen put there) breaks the preserved boundary.
+    const Index n_input = static_cast<Index>(surface_only.points.size());
     bool steiner = false;
     for (const auto& t : boundary)
       for (Index v : t)

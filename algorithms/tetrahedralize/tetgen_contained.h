@@ -32,8 +32,12 @@ struct TetgenResult {
 // When the failure is a Steiner point on the boundary despite -Y, and
 // `boundary_steiner` is given, it receives those points (where TetGen could
 // not recover the surface: the caller may change the surface there).
+// `interior` (optional): points TetGen must make vertices where they lie
+// strictly inside (they follow the surface's points in the result, at their
+// indices, whether used or not; one on the boundary is an error).
 Result<TetgenResult> tetrahedralize_surface(const PolySurface& surface, const TetgenOptions& options,
-                                            std::vector<Vec3>* boundary_steiner = nullptr);
+                                            std::vector<Vec3>* boundary_steiner = nullptr,
+                                            const std::vector<Vec3>* interior = nullptr);
 
 // The raw contained call, without the postcondition checks: for tests of the
 // containment itself (inputs that make TetGen crash).

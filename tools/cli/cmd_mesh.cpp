@@ -20,7 +20,7 @@ namespace {
 struct MeshArgs {
   std::string input;
   std::vector<std::string> outputs;
-  std::string size, tet_size, param, report, ff = "nonlinear", seams = "glue", save_param;
+  std::string size, tet_size, param, report, ff = "nonlinear", seams = "glue", save_param, fill;
   double hausdorff = -1;
   double feature_angle = 60;
   double quad_max_fold = 180, quad_min_angle = 0, hex_min_dihedral = 0;
@@ -101,6 +101,12 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
 
   if (a.ff != "linear" && a.ff != "nonlinear") return bad_input("--ff '" + a.ff + "': expected linear or nonlinear");
   if (a.seams != "glue" && a.seams != "cut") return bad_input("--seams '" + a.seams + "': expected glue or cut");
+  if (!a.fill.empty() && a.fill != "tetgen" && a.fill != "recombine")
+    return bad_input("--fill '" + a.fill + "': expected tetgen or recombine");
+  if (a.fill == "recombine" && a.conforming)
+    return bad_input("--fill recombine with --conforming: recombined hexes meet the void's tets with quads against "
+                     "triangles, which --conforming promises to avoid; choose one");
+  const std::string fill = !a.fill.empty() ? a.fill : a.conforming ? "tetgen" : "recombine";
   if (!(a.feature_angle > 0 && a.feature_angle < 180))
     return bad_input("--feature-angle " + std::to_string(a.feature_angle) + ": expected degrees strictly between 0 and 180");
   if (!(a.quad_max_fold > 0 && a.quad_max_fold <= 180))
@@ -123,6 +129,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   opt.hex_min_dihedral = a.hex_min_dihedral;
   opt.hausdorff = a.hausdorff;
   opt.conforming = a.conforming;
+  opt.fill = fill == "recombine" ? MeshOptions::Fill::Recombine : MeshOptions::Fill::Tetgen;
   opt.limits.seconds = a.tetgen_seconds;
   opt.limits.memory_bytes = static_cast<std::size_t>(a.tetgen_memory_gib * double(1ull << 30));
   Result<MeshRun> run = Error{""};
@@ -200,7 +207,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
         {"input_info", input_info},
         {"options",
          {{"size", a.size}, {"tet_size", a.tet_size}, {"tet_size_used", r.tet_size_used}, {"hausdorff", a.hausdorff},
-          {"param", a.param}, {"conforming", a.conforming}, {"hex_size_used", r.hex_size_used}, {"tetgen_switches", r.tetgen_switches}, {"tetgen_seconds", a.tetgen_seconds},
+          {"param", a.param}, {"conforming", a.conforming}, {"fill", fill}, {"hex_size_used", r.hex_size_used}, {"tetgen_switches", r.tetgen_switches}, {"tetgen_seconds", a.tetgen_seconds},
           {"tetgen_memory_gib", a.tetgen_memory_gib}}},
         {"outputs", outputs},
         {"stages", stages},
@@ -243,6 +250,13 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
           {"triangles", r.boundary_stats.triangles}, {"removed_vertices", r.boundary_stats.removed_vertices}, {"rejected_removals", r.boundary_stats.rejected_removals}, {"screened_removals", r.boundary_stats.screened_removals},
           {"simplify_restarts", r.boundary_stats.simplify_restarts}, {"simplify_restart_bound", r.boundary_stats.simplify_bound},
           {"anchored_hex_points", r.boundary_stats.anchored_points}, {"snapped_hex_points", r.boundary_stats.snapped_points}, {"volume", r.boundary_stats.volume}}},
+        {"recombination",
+         {{"lattice_points", r.recombination.lattice_points}, {"seeds", r.recombination.seeds},
+          {"budget_reached", r.recombination.capped}, {"steps_near_surface", r.recombination.points_near_surface},
+          {"steps_near_point", r.recombination.points_near_point}, {"steps_crossing", r.recombination.points_crossing}, {"candidates", r.recombination.candidates},
+          {"hexes", r.recombination.hexes}, {"refused_tiling", r.recombination.refused_tiling},
+          {"refused_shape", r.recombination.refused_shape}, {"refused_boundary", r.recombination.refused_boundary},
+          {"refused_conflict", r.recombination.refused_conflict}, {"fallback", r.recombination.fallback}}},
         {"hybrid_interfaces", r.hybrid_interfaces},
         {"interface_warp_volume", r.interface_warp_volume},
         {"notes", r.notes}};
@@ -296,6 +310,10 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
                                      "them) or 'cut' (seams left cut and invalid)");
   c->add_option("--save-param", a->save_param, "Write the parameterization used (docs/formats.md), to read back with --param");
   c->add_option("--report", a->report, "Write a JSON report");
+  c->add_option("--fill", a->fill,
+                 "How the void is filled: 'recombine' (default; section 6.1: points on the local hex grid inside the "
+                 "void, TetGen, then hexes recombined from its tets) or 'tetgen' (TetGen's tets only; the default with "
+                 "--conforming)");
   c->add_flag("--conforming", a->conforming, "Pyramids on the hex faces of the void, so that every face matches");
   c->add_option("--tetgen-timeout", a->tetgen_seconds, "Wall-clock limit of each TetGen call, seconds")->check(CLI::PositiveNumber);
   c->add_option("--tetgen-memory", a->tetgen_memory_gib, "Memory limit of each TetGen call, GiB")->check(CLI::PositiveNumber);
