@@ -2,7 +2,8 @@
 // cube split into 384 tets: the identity parameterization gives 8 interior hexes). Structured mutations of an exact grid
 // parameterization: Gaussian-like noise, snapping exactly onto integers,
 // inverted blocks, axes swapped between neighbouring tets, NaN / infinities,
-// huge values, random validity flags. The output must pass the validator and
+// huge values, random validity flags; the void filled with or without §6.1's
+// recombination. The output must pass the validator and
 // keep the input volume; the hex conflict loop must stay within its bound.
 #include <cmath>
 #include <limits>
@@ -57,7 +58,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       default: p.facet_valid[t][corner] = static_cast<unsigned char>(next() % 2); break;
     }
   }
-  auto run = mesh_tet_mesh(mesh, "fuzz", MeshOptions{}, &p, nullptr);
+  // The last byte's low bit: the void filled by TetGen alone, or with §6.1's
+  // lattice points and recombined hexes.
+  MeshOptions options;
+  if (size > 0 && (data[size - 1] & 1)) options.fill = MeshOptions::Fill::Recombine;
+  auto run = mesh_tet_mesh(mesh, "fuzz", options, &p, nullptr);
   FUZZ_REQUIRE(run.ok());
   ValidationOptions vo;
   vo.allow_hybrid = true;  // hex quads against two void triangles are the documented interface

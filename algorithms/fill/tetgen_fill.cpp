@@ -133,7 +133,7 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
     }
     const TetMesh& tets = tg.value().mesh;
     m.points = tets.points;  // void surface points first (renumbered), then the lattice's, then TetGen's Steiner points
-    if (recombine && !lattice.empty()) {
+    if (recombine) {
       std::unordered_map<FaceKey, Index, FaceKeyHash> boundary_facet_of;
       const auto split = triangulate(surface);
       for (std::size_t t = 0; t < split.size(); ++t) boundary_facet_of[make_key(split[t])] = facet_of[t];

@@ -117,7 +117,12 @@ std::vector<LatticeFrame> frames_of_parameterization(const TetMesh& tets, const 
         E(c, k) = tets.points[v[k + 1]][c] - tets.points[v[0]][c];
         U(c, k) = param.corners[t][k + 1][c] - param.corners[t][0][c];
       }
-    if (!U.allFinite() || !(std::fabs(U.determinant()) > 1e-12 * std::pow(U.norm(), 3))) continue;
+    // Only where the map is valid: positive and flagged valid on every facet.
+    const auto& fv = param.facet_valid[t];
+    if (!(fv[0] && fv[1] && fv[2] && fv[3])) continue;
+    if (!U.allFinite() || !(U.determinant() * E.determinant() > 0) ||
+        !(std::fabs(U.determinant()) > 1e-12 * std::pow(U.norm(), 3)))
+      continue;
     const Eigen::Matrix3d A = E * U.inverse();  // column k: one unit of coordinate k, in space
     Vec3 a[3];
     for (int k = 0; k < 3; ++k) a[k] = {A(0, k), A(1, k), A(2, k)};
@@ -149,6 +154,18 @@ double mean_hex_edge(const HexExtraction& ex) {
   return n ? sum / static_cast<double>(n) : 0;
 }
 
+// --fill recombine with a parameterization read from a file: the frame
+// field (the run's options), whose frames steer the void's lattice as when
+// the map is computed here, so a saved map read back gives the same mesh.
+void frame_field_for_lattice(MeshRun& run, const TetMesh& tets, const MeshOptions& options, StageClock& clock) {
+  FrameFieldOptions fo;
+  fo.nonlinear = options.ff_nonlinear;
+  fo.feature_angle_degrees = options.feature_angle_degrees;
+  const FrameField field = compute_frame_field(tets, fo);
+  run.field_tet_frames.assign(field.tet_frames.begin(), field.tet_frames.end());
+  clock.finish("frame field for the void's lattice (section 6.1)");
+}
+
 std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameterization& param, const PolySurface& q,
                            const std::vector<BoundaryAnchor>& anchors, const MeshOptions& options, StageClock& clock) {
   HexExtractionOptions eo;
@@ -172,11 +189,12 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
   if (options.fill == MeshOptions::Fill::Recombine) {
     recombine = std::make_unique<RecombineRequest>();
     recombine->hex_edge = mean_hex_edge(ex);
-    // The parameterization's own frames, so that a saved parameterization
-    // read back with --param gives the same mesh. (The frame field's frames
-    // gave 0.2-2.6 points more volume in hexes on the shared models, but a
-    // parameterization file does not carry them.)
-    const std::vector<LatticeFrame> frames = frames_of_parameterization(tets, param);
+    // The lattice follows the frame field where the run has one (measured
+    // better than the map's own frames: built-in part 73.1% against 65.5%,
+    // shared models 0.2-2.6 points); the axis-aligned map's frames are the axes.
+    const std::vector<LatticeFrame> frames = run.field_tet_frames.size() == tets.tets.size()
+                                                 ? run.field_tet_frames
+                                                 : frames_of_parameterization(tets, param);
     recombine->frames = FrameSampler(tets, frames, recombine->hex_edge);
     recombine->max_condition = eo.max_condition;
     clock.finish("frames for the void's lattice (section 6.1)");
@@ -395,6 +413,7 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
   fo.feature_angle_degrees = options.feature_angle_degrees;
   const FrameField field = compute_frame_field(tets, fo);
   clock.finish(std::string("frame field (") + (fo.nonlinear ? "non-linear" : "linear") + ")");
+  if (options.fill == MeshOptions::Fill::Recombine) run.field_tet_frames.assign(field.tet_frames.begin(), field.tet_frames.end());
   auto& f = run.frame_stats;
   f.used = true;
   f.relaxed_energy = field.relaxed_energy;
@@ -603,6 +622,7 @@ Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const Mes
     } else {
       run.parameterization = *param;
     }
+    if (options.fill == MeshOptions::Fill::Recombine) frame_field_for_lattice(run, tets, options, clock);
     hex_dominant(run, tets, run.parameterization, options, clock);
   } else {
     run.notes.push_back(kNoParameterization);
