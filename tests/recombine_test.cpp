@@ -193,14 +193,25 @@ TEST(Recombine, AJitteredLatticeStillGivesValidHexesOnly) {
 }
 
 TEST(LatticePoints, FillTheGridInsideAndKeepTheirDistances) {
-  // One seed one cell inside the box's bottom face: the front reaches every
+  // One seed one cell above the box's bottom face: the front reaches every
   // interior grid point and nothing else (the boundary's points are within
   // the spacing, the boundary itself within the margin).
   const int n = 4;
   const double h = 1.0 / n;
   const GridBox box = grid_box(n, kIdentity);
   const FrameSampler frames;  // empty: the identity everywhere
-  const std::vector<std::array<Vec3, 2>> seeds = {{Vec3{1.5 * h, 1.5 * h, 0.05 * h}, Vec3{h, h, h}}};
+  // From the centre of a bottom quad (facet 0 is one of them: z = 0).
+  Index bottom = kNone;
+  for (Index f = 0; f < static_cast<Index>(box.quads.facets.size()) && bottom == kNone; ++f) {
+    bool flat = true;
+    for (int k = 0; k < 4; ++k) flat = flat && box.quads.points[box.quads.facets[f].v[k]].z == 0;
+    if (flat) bottom = f;
+  }
+  ASSERT_NE(bottom, kNone);
+  Vec3 centre{0, 0, 0};
+  for (int k = 0; k < 4; ++k) centre = centre + 0.25 * box.quads.points[box.quads.facets[bottom].v[k]];
+  const Vec3 target = centre + Vec3{0, 0, h};
+  const std::vector<LatticeSeed> seeds = {{centre, Vec3{std::floor(target.x / h + 0.5) * h, std::floor(target.y / h + 0.5) * h, h}, bottom}};
   const LatticePoints lp = frontal_lattice_points(box.quads, seeds, frames, h, 1000);
   EXPECT_EQ(lp.points.size(), box.interior.size());
   EXPECT_FALSE(lp.capped);

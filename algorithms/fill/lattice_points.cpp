@@ -35,7 +35,7 @@ class UniformGrid {
 class TriangleIndex {
  public:
   TriangleIndex(const PolySurface& s, double cell, Vec3 origin) : grid_(origin, cell) {
-    for (const auto& t : triangulate(s)) tris_.push_back({s.points[t[0]], s.points[t[1]], s.points[t[2]]});
+    for (const auto& t : triangulate(s, &facet_of_)) tris_.push_back({s.points[t[0]], s.points[t[1]], s.points[t[2]]});
     for (Index f = 0; f < static_cast<Index>(tris_.size()); ++f) {
       BoundingBox b;
       for (const Vec3& p : tris_[f]) b.add(p);
@@ -60,10 +60,11 @@ class TriangleIndex {
     return hit;
   }
 
-  // Segment pq meets some triangle (slightly grown: a near miss counts).
-  bool crossed(Vec3 p, Vec3 q) const {
+  // Segment pq meets some triangle (slightly grown: a near miss counts),
+  // those of facet `except` aside.
+  bool crossed(Vec3 p, Vec3 q, Index except = kNone) const {
     bool hit = false;
-    visit(p, q, [&](Index f) { hit = hit || segment_meets(p, q, tris_[f]); });
+    visit(p, q, [&](Index f) { hit = hit || (facet_of_[f] != except && segment_meets(p, q, tris_[f])); });
     return hit;
   }
 
@@ -104,6 +105,7 @@ class TriangleIndex {
 
   UniformGrid grid_;
   std::vector<std::array<Vec3, 3>> tris_;
+  std::vector<Index> facet_of_;
   std::unordered_map<std::uint64_t, std::vector<Index>> cells_;
   std::vector<Index> oversized_;
 };
@@ -175,7 +177,7 @@ LatticeFrame FrameSampler::at(Vec3 p) const {
   return frames_[best];
 }
 
-LatticePoints frontal_lattice_points(const PolySurface& void_surface, const std::vector<std::array<Vec3, 2>>& seeds,
+LatticePoints frontal_lattice_points(const PolySurface& void_surface, const std::vector<LatticeSeed>& seeds,
                                      const FrameSampler& frames, double h, std::size_t budget) {
   LatticePoints out;
   if (!(h > 0) || !std::isfinite(h) || void_surface.points.empty()) return out;
@@ -192,9 +194,9 @@ LatticePoints frontal_lattice_points(const PolySurface& void_surface, const std:
       if (!(p[c] > box.min[c] && p[c] < box.max[c])) return false;
     return true;
   };
-  // Accepts q reached from p (p on the boundary for a seed: the crossing test
-  // then starts a little off it).
-  auto accept = [&](Vec3 p, Vec3 q) {
+  // Accepts q reached from p (for a seed, p on facet `from`, which the
+  // crossing test then ignores).
+  auto accept = [&](Vec3 p, Vec3 q, Index from) {
     if (!inside_box(q)) return false;
     if (surface.within(q, kSurfaceMargin * h)) {
       ++out.refused_near_surface;
@@ -204,7 +206,7 @@ LatticePoints frontal_lattice_points(const PolySurface& void_surface, const std:
       ++out.refused_near_point;
       return false;
     }
-    if (surface.crossed(p, q)) {
+    if (surface.crossed(p, q, from)) {
       ++out.refused_crossing;
       return false;
     }
@@ -213,10 +215,10 @@ LatticePoints frontal_lattice_points(const PolySurface& void_surface, const std:
   std::deque<Vec3> front;
   for (const auto& s : seeds) {
     if (out.points.size() >= budget) break;
-    if (!is_finite(s[0]) || !is_finite(s[1]) || !accept(s[0], s[1])) continue;
-    out.points.push_back(s[1]);
-    placed.add(s[1]);
-    front.push_back(s[1]);
+    if (!is_finite(s.from) || !is_finite(s.to) || !accept(s.from, s.to, s.facet)) continue;
+    out.points.push_back(s.to);
+    placed.add(s.to);
+    front.push_back(s.to);
     ++out.seeds;
   }
   while (!front.empty()) {
@@ -230,7 +232,7 @@ LatticePoints frontal_lattice_points(const PolySurface& void_surface, const std:
           return out;
         }
         const Vec3 q = p + (sign * h) * f[axis];
-        if (!is_finite(q) || !accept(p, q)) continue;
+        if (!is_finite(q) || !accept(p, q, kNone)) continue;
         out.points.push_back(q);
         placed.add(q);
         front.push_back(q);

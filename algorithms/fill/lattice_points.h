@@ -55,10 +55,16 @@ struct LatticePoints {
   bool capped = false;  // the point budget ran out (the front stopped there)
 };
 
-// `seeds`: pairs (a, s): s a point one hex edge beyond a hex face of the
-// void, a a point just inside the void there (the step a -> s must not cross
-// the boundary). `hex_edge`: the step. At most `budget` points.
-LatticePoints frontal_lattice_points(const PolySurface& void_surface, const std::vector<std::array<Vec3, 2>>& seeds,
+// Where the front starts: `to`, reached from `from`, a point of facet
+// `facet` of the void's boundary (its centre), the step leaving that facet
+// into the void; the step must not cross any other facet.
+struct LatticeSeed {
+  Vec3 from, to;
+  Index facet = kNone;
+};
+
+// `hex_edge`: the step. At most `budget` points.
+LatticePoints frontal_lattice_points(const PolySurface& void_surface, const std::vector<LatticeSeed>& seeds,
                                      const FrameSampler& frames, double hex_edge, std::size_t budget);
 
 }  // namespace hexgap

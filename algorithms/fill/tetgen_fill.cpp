@@ -18,8 +18,8 @@ namespace {
 
 // Seeds of the lattice: for each hex face of the void, each of its corners
 // continued one hex edge beyond it (the next layer of the hex's grid).
-std::vector<std::array<Vec3, 2>> lattice_seeds(const VoidBoundary& v, const HexExtraction& hexes) {
-  std::vector<std::array<Vec3, 2>> seeds;
+std::vector<LatticeSeed> lattice_seeds(const VoidBoundary& v, const HexExtraction& hexes) {
+  std::vector<LatticeSeed> seeds;
   const CellTopology& ht = topology(CellType::Hex);
   for (std::size_t f = 0; f < v.surface.facets.size(); ++f) {
     const Facet& F = v.surface.facets[f];
@@ -36,14 +36,14 @@ std::vector<std::array<Vec3, 2>> lattice_seeds(const VoidBoundary& v, const HexE
       if (!(len > 0)) continue;
       const double edge = 0.25 * (norm(b - a) + norm(c - b) + norm(d - c) + norm(a - d));
       const Vec3 step = (-edge / len) * n;
-      for (int k = 0; k < 4; ++k) seeds.push_back({centre + 0.05 * step, v.surface.points[F.v[k]] + step});
+      for (int k = 0; k < 4; ++k) seeds.push_back({centre, v.surface.points[F.v[k]] + step, static_cast<Index>(f)});
       continue;
     }
     const auto& h = hexes.hexes[v.hex_owner[f]];
     std::array<Index, 8> ids{};
     for (int k = 0; k < 8; ++k) ids[k] = v.hex_point_id[h[k]];
-    // The front starts from the quad's centre, a little into the void: a
-    // corner may sit on the domain's boundary, where the way out is close.
+    // The front starts from the quad's centre (a corner may sit on the
+    // domain's boundary, where a step from it could leave the domain).
     for (int c = 0; c < 4; ++c) {
       int corner = -1;
       for (int k = 0; k < 8; ++k)
@@ -55,7 +55,7 @@ std::vector<std::array<Vec3, 2>> lattice_seeds(const VoidBoundary& v, const HexE
         const Index b = ids[ht.corner_tets[corner][e]];
         if (std::find(F.v.begin(), F.v.end(), b) != F.v.end()) continue;
         const Vec3 p = v.surface.points[F.v[c]], step = p - v.surface.points[b];
-        seeds.push_back({centre + 0.05 * step, p + step});
+        seeds.push_back({centre, p + step, static_cast<Index>(f)});
       }
     }
   }
@@ -132,6 +132,18 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
       out.plain_retry = true;
     }
     const TetMesh& tets = tg.value().mesh;
+    if (!lattice.empty()) {
+      // How many lattice points became vertices of the void's tets (TetGen
+      // drops those that fell outside it).
+      std::set<std::array<double, 3>> wanted;
+      for (const Vec3& p : lattice) wanted.insert({p.x, p.y, p.z});
+      std::vector<char> used_point(tets.points.size(), 0);
+      for (const auto& t : tets.tets)
+        for (Index v : t) used_point[v] = 1;
+      for (std::size_t i = surface.points.size(); i < tets.points.size(); ++i)
+        if (used_point[i] && wanted.count({tets.points[i].x, tets.points[i].y, tets.points[i].z}))
+          ++out.recombination.lattice_points_used;
+    }
     m.points = tets.points;  // void surface points first (renumbered), then the lattice's, then TetGen's Steiner points
     if (recombine) {
       std::unordered_map<FaceKey, Index, FaceKeyHash> boundary_facet_of;

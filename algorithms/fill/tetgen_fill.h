@@ -27,6 +27,7 @@ struct RecombineRequest {
 
 struct RecombineStats {
   std::size_t lattice_points = 0, seeds = 0, candidates = 0, hexes = 0;
+  std::size_t lattice_points_used = 0;  // vertices of the void's tets (the others fell outside it)
   std::size_t points_near_surface = 0, points_near_point = 0, points_crossing = 0;  // front steps refused
   std::size_t refused_tiling = 0, refused_shape = 0, refused_boundary = 0, refused_conflict = 0;
   bool capped = false;

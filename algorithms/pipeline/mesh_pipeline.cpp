@@ -263,9 +263,10 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
     if (!r.fallback.empty()) run.notes.push_back("--fill recombine: " + r.fallback);
     char line[300];
     std::snprintf(line, sizeof line,
-                  "--fill recombine: %zu lattice points in the void (%zu seeds%s), %zu hex candidates, %zu hexes recombined "
-                  "from void tets (refused: %zu not tiled by their tets, %zu shape, %zu boundary, %zu conflicts)",
-                  r.lattice_points, r.seeds, r.capped ? ", budget reached" : "", r.candidates, r.hexes, r.refused_tiling,
+                  "--fill recombine: %zu lattice points (%zu of them inside the void; %zu seeds%s), %zu hex candidates, %zu "
+                  "hexes recombined from void tets (refused: %zu not tiled by their tets, %zu shape, %zu boundary, %zu "
+                  "conflicts)",
+                  r.lattice_points, r.lattice_points_used, r.seeds, r.capped ? ", budget reached" : "", r.candidates, r.hexes, r.refused_tiling,
                   r.refused_shape, r.refused_boundary, r.refused_conflict);
     run.notes.push_back(line);
   }

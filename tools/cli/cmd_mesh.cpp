@@ -251,7 +251,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
           {"simplify_restarts", r.boundary_stats.simplify_restarts}, {"simplify_restart_bound", r.boundary_stats.simplify_bound},
           {"anchored_hex_points", r.boundary_stats.anchored_points}, {"snapped_hex_points", r.boundary_stats.snapped_points}, {"volume", r.boundary_stats.volume}}},
         {"recombination",
-         {{"lattice_points", r.recombination.lattice_points}, {"seeds", r.recombination.seeds},
+         {{"lattice_points", r.recombination.lattice_points}, {"lattice_points_used", r.recombination.lattice_points_used}, {"seeds", r.recombination.seeds},
           {"budget_reached", r.recombination.capped}, {"steps_near_surface", r.recombination.points_near_surface},
           {"steps_near_point", r.recombination.points_near_point}, {"steps_crossing", r.recombination.points_crossing}, {"candidates", r.recombination.candidates},
           {"hexes", r.recombination.hexes}, {"refused_tiling", r.recombination.refused_tiling},
