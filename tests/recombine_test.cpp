@@ -233,7 +233,7 @@ TEST(LatticePoints, FillTheGridInsideAndKeepTheirDistances) {
 TEST(Recombine, CurvedPartWithTheFrameFieldGainsHexesAndStaysValid) {
   // End to end on the built-in part with the frame field: recombination
   // keeps the mesh valid and the volume, and puts more of it in hexes
-  // (measured 54.3% -> 73.1%).
+  // (measured 54.3% -> 72.7%).
   MeshOptions o;
   o.param_source = MeshOptions::ParamSource::FrameField;
   auto plain = mesh_surface(make_block_with_hole(), "part", o, nullptr);

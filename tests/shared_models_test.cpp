@@ -219,5 +219,33 @@ TEST(SharedFrameField, FandiskMeshesEndToEndWithMostVolumeInHexes) {
   EXPECT_GE(test::hex_volume_share(v), 0.6);
 }
 
+// §6.1 on the CAD-like shared models: the void recombined, the output
+// valid with its volume, more of it in hexes than the TetGen fill gives
+// (measured 2026-12-13: fandisk 67.8% -> 73.6%, the notch 88.3% -> 93.1%),
+// and the recombined hexes are those with ref 3.
+TEST(SharedRecombine, FandiskAndTheNotchGainHexesAndStayValid) {
+  HEXGAP_SHARED_MODELS_OR_SKIP(dir);
+  MeshOptions o;
+  o.param_source = MeshOptions::ParamSource::FrameField;
+  o.fill = MeshOptions::Fill::Recombine;
+  auto check = [&](const Result<MeshRun>& run, double at_least) {
+    ASSERT_TRUE(run.ok()) << run.error_message();
+    const MeshRun& r = run.value();
+    const CellMeshValidation v = test::expect_valid_with_volume_kept(r);
+    EXPECT_GE(test::hex_volume_share(v), at_least);
+    EXPECT_GT(r.recombination.hexes, 0u);
+    EXPECT_EQ(r.recombination.lattice_points_used, r.recombination.lattice_points);  // none leaked out of the void
+    std::size_t ref3 = 0;
+    for (int ref : r.mesh.block(CellType::Hex).refs) ref3 += ref == 3;
+    EXPECT_EQ(ref3, r.recombination.hexes);
+  };
+  auto s = io::read_surface(dir + "/fandisk.off");
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  check(mesh_surface(s.value(), "fandisk", o, nullptr), 0.70);
+  auto tets = io::read_tet_mesh(dir + "/hexme_s07c_notch.vtk");
+  ASSERT_TRUE(tets.ok()) << tets.error_message();
+  check(mesh_tet_mesh(tets.value(), "notch", o, nullptr, nullptr), 0.90);
+}
+
 }  // namespace
 }  // namespace hexgap
