@@ -105,7 +105,9 @@ Filled fill_and_recombine(const GridBox& box, bool boundary_as_quads, int n) {
 // Every recombined hex is a whole grid cell: its tets' volumes add up to the
 // cell's (1/n^3). With `all`, every cell is one and they use all tets.
 void expect_cells_recombined(const Filled& f, int n, bool all) {
-  if (all) ASSERT_EQ(f.rec.hexes.size(), static_cast<std::size_t>(n * n * n));
+  if (all) {
+    ASSERT_EQ(f.rec.hexes.size(), static_cast<std::size_t>(n * n * n));
+  }
   std::vector<double> volume(f.rec.hexes.size(), 0.0);
   for (std::size_t t = 0; t < f.tets.tets.size(); ++t) {
     if (!all && f.rec.hex_of_tet[t] == kNone) continue;

@@ -62,6 +62,98 @@ std::vector<LatticeSeed> lattice_seeds(const VoidBoundary& v, const HexExtractio
   return seeds;
 }
 
+// §6.1's points for the void (lattice_points.h), with the front's budget:
+// at most four points per hex-edge cube of the void, plus a floor for tiny
+// voids (a checked bound whatever the frames do).
+std::vector<Vec3> void_lattice(const PolySurface& surface, const VoidBoundary& v, const HexExtraction& hexes,
+                               const RecombineRequest& request, RecombineStats& stats) {
+  const double h = request.hex_edge;
+  const double volume = enclosed_volume(surface.points, triangulate(surface));
+  const double cubes = h > 0 ? std::fabs(volume) / (h * h * h) : 0;
+  const std::size_t budget = std::isfinite(cubes) && cubes < 1e8 ? static_cast<std::size_t>(4 * cubes) + 1000 : 0;
+  LatticePoints lp = frontal_lattice_points(surface, lattice_seeds(v, hexes), request.frames, h, budget);
+  stats.lattice_points = lp.points.size();
+  stats.seeds = lp.seeds;
+  stats.capped = lp.capped;
+  stats.points_near_surface = lp.refused_near_surface;
+  stats.points_near_point = lp.refused_near_point;
+  stats.points_crossing = lp.refused_crossing;
+  return std::move(lp.points);
+}
+
+// How many lattice points became vertices of the void's tets (TetGen drops
+// those that fell outside it; its other points follow the surface's).
+std::size_t lattice_points_used(const TetMesh& tets, std::size_t surface_points, const std::vector<Vec3>& lattice) {
+  std::set<std::array<double, 3>> wanted;
+  for (const Vec3& p : lattice) wanted.insert({p.x, p.y, p.z});
+  std::vector<char> used(tets.points.size(), 0);
+  for (const auto& t : tets.tets)
+    for (Index v : t) used[v] = 1;
+  std::size_t count = 0;
+  for (std::size_t i = surface_points; i < tets.points.size(); ++i)
+    count += used[i] && wanted.count({tets.points[i].x, tets.points[i].y, tets.points[i].z});
+  return count;
+}
+
+// recombine_hexes on the void's tets, whose boundary is `surface` (quads
+// split by split_quad, as TetGen received them).
+Recombination recombine_void(const TetMesh& tets, const PolySurface& surface, const RecombineRequest& request,
+                             RecombineStats& stats) {
+  std::vector<Index> facet_of;
+  const auto split = triangulate(surface, &facet_of);
+  std::unordered_map<FaceKey, Index, FaceKeyHash> boundary_facet_of;
+  for (std::size_t t = 0; t < split.size(); ++t) boundary_facet_of[make_key(split[t])] = facet_of[t];
+  std::vector<char> is_quad(surface.facets.size());
+  for (std::size_t f = 0; f < surface.facets.size(); ++f) is_quad[f] = surface.facets[f].size() == 4;
+  RecombineOptions ro;
+  ro.hex_edge = request.hex_edge;
+  ro.max_condition = request.max_condition;
+  Recombination rec = recombine_hexes(tets, boundary_facet_of, is_quad, request.frames, ro);
+  stats.candidates = rec.candidates;
+  stats.hexes = rec.hexes.size();
+  stats.refused_tiling = rec.refused_tiling;
+  stats.refused_shape = rec.refused_shape;
+  stats.refused_boundary = rec.refused_boundary;
+  stats.refused_conflict = rec.refused_conflict;
+  return rec;
+}
+
+// The recombined hexes as cells, and their faces against tets that stay as
+// hybrid interface quads (outward from the hex; faces shared by two of them
+// or on the void's boundary are not).
+void add_recombined_hexes(const std::vector<std::array<Index, 8>>& hexes, const PolySurface& surface, FilledMesh& out) {
+  CellMesh& m = out.mesh;
+  const CellTopology& ht = topology(CellType::Hex);
+  auto face = [&](const std::array<Index, 8>& h, int f) {
+    std::array<Index, 4> q{};
+    for (int k = 0; k < 4; ++k) q[k] = h[ht.faces[f].v[k]];
+    return q;
+  };
+  std::map<FaceKey, int> face_uses;
+  for (const auto& h : hexes) {
+    m.add_cell(CellType::Hex, h.data(), kRecombinedHexRef);
+    for (int f = 0; f < 6; ++f) ++face_uses[make_key(face(h, f))];
+  }
+  std::set<FaceKey> on_boundary;
+  for (const auto& t : triangulate(surface)) on_boundary.insert(make_key(t));
+  // A face on the boundary has both its triangles there (recombine.h): one
+  // of the two that hold corner 0 is.
+  auto touches_boundary = [&](const std::array<Index, 4>& q) {
+    return on_boundary.count(make_key(std::array<Index, 3>{q[0], q[1], q[2]})) ||
+           on_boundary.count(make_key(std::array<Index, 3>{q[0], q[2], q[3]})) ||
+           on_boundary.count(make_key(std::array<Index, 3>{q[0], q[1], q[3]}));
+  };
+  for (const auto& h : hexes)
+    for (int f = 0; f < 6; ++f) {
+      const std::array<Index, 4> q = face(h, f);
+      if (face_uses[make_key(q)] > 1 || touches_boundary(q)) continue;
+      m.quads.push_back(q);
+      m.quad_refs.push_back(kHybridInterfaceRef);
+      ++out.hybrid_interfaces;
+      out.interface_warp_volume += std::fabs(tet_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]));
+    }
+}
+
 }  // namespace
 
 Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, const PolySurface& quad_boundary,
@@ -90,28 +182,14 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
     // confuses TetGen's facet recovery, measured).
     PolySurface triangles;
     triangles.points = surface.points;
-    std::vector<Index> facet_of;
-    for (const auto& t : triangulate(surface, &facet_of)) triangles.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
+    for (const auto& t : triangulate(surface)) triangles.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
     std::vector<Vec3> lattice;
     TetgenOptions first = options;
     if (recombine) {
-      const double h = recombine->hex_edge;
-      const double volume = enclosed_volume(surface.points, triangulate(surface));
-      // At most four points per hex-edge cube of the void (and a floor for
-      // tiny voids): a checked bound on the front, whatever the frames do.
-      const double cubes = h > 0 ? std::fabs(volume) / (h * h * h) : 0;
-      const std::size_t budget = std::isfinite(cubes) && cubes < 1e8 ? static_cast<std::size_t>(4 * cubes) + 1000 : 0;
-      LatticePoints lp = frontal_lattice_points(surface, lattice_seeds(v, hexes), recombine->frames, h, budget);
-      lattice = std::move(lp.points);
-      out.recombination.lattice_points = lattice.size();
-      out.recombination.seeds = lp.seeds;
-      out.recombination.capped = lp.capped;
-      out.recombination.points_near_surface = lp.refused_near_surface;
-      out.recombination.points_near_point = lp.refused_near_point;
-      out.recombination.points_crossing = lp.refused_crossing;
+      lattice = void_lattice(surface, v, hexes, *recombine, out.recombination);
       // The lattice's cubes must not be split for size: tets of the 5-tet
       // cube split reach h^3/3, the bound's volume (1.5 h)^3/(6 sqrt 2) ~ 0.4 h^3.
-      first.max_edge = std::max(first.max_edge, 1.5 * h);
+      first.max_edge = std::max(first.max_edge, 1.5 * recombine->hex_edge);
     }
     auto tg = tetrahedralize_surface(triangles, first, boundary_steiner, lattice.empty() ? nullptr : &lattice);
     if (!tg && !lattice.empty()) {
@@ -132,36 +210,10 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
       out.plain_retry = true;
     }
     const TetMesh& tets = tg.value().mesh;
-    if (!lattice.empty()) {
-      // How many lattice points became vertices of the void's tets (TetGen
-      // drops those that fell outside it).
-      std::set<std::array<double, 3>> wanted;
-      for (const Vec3& p : lattice) wanted.insert({p.x, p.y, p.z});
-      std::vector<char> used_point(tets.points.size(), 0);
-      for (const auto& t : tets.tets)
-        for (Index v : t) used_point[v] = 1;
-      for (std::size_t i = surface.points.size(); i < tets.points.size(); ++i)
-        if (used_point[i] && wanted.count({tets.points[i].x, tets.points[i].y, tets.points[i].z}))
-          ++out.recombination.lattice_points_used;
-    }
+    if (!lattice.empty()) out.recombination.lattice_points_used = lattice_points_used(tets, surface.points.size(), lattice);
     m.points = tets.points;  // void surface points first (renumbered), then the lattice's, then TetGen's Steiner points
     if (recombine) {
-      std::unordered_map<FaceKey, Index, FaceKeyHash> boundary_facet_of;
-      const auto split = triangulate(surface);
-      for (std::size_t t = 0; t < split.size(); ++t) boundary_facet_of[make_key(split[t])] = facet_of[t];
-      std::vector<char> is_quad(surface.facets.size());
-      for (std::size_t f = 0; f < surface.facets.size(); ++f) is_quad[f] = surface.facets[f].size() == 4;
-      RecombineOptions ro;
-      ro.hex_edge = recombine->hex_edge;
-      ro.max_condition = recombine->max_condition;
-      rec = recombine_hexes(tets, boundary_facet_of, is_quad, recombine->frames, ro);
-      auto& rs = out.recombination;
-      rs.candidates = rec.candidates;
-      rs.hexes = rec.hexes.size();
-      rs.refused_tiling = rec.refused_tiling;
-      rs.refused_shape = rec.refused_shape;
-      rs.refused_boundary = rec.refused_boundary;
-      rs.refused_conflict = rec.refused_conflict;
+      rec = recombine_void(tets, surface, *recombine, out.recombination);
       for (Index f : rec.covered_facets) recombined_quads.insert(make_key(v.surface.facets[f].v, 4));
     }
     for (std::size_t t = 0; t < tets.tets.size(); ++t) {
@@ -175,35 +227,7 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
       out.void_volume += vol;
       ++out.void_tets;
     }
-    // Recombined hexes, and their faces against the tets that stay (hybrid).
-    std::set<FaceKey> hex_faces;
-    std::map<FaceKey, int> face_uses;
-    const CellTopology& ht = topology(CellType::Hex);
-    for (const auto& h : rec.hexes) {
-      m.add_cell(CellType::Hex, h.data(), kRecombinedHexRef);
-      for (int f = 0; f < 6; ++f) {
-        std::array<Index, 4> q{};
-        for (int k = 0; k < 4; ++k) q[k] = h[ht.faces[f].v[k]];
-        ++face_uses[make_key(q)];
-      }
-    }
-    std::set<FaceKey> on_boundary;
-    for (const auto& t : triangulate(surface)) on_boundary.insert(make_key(t));
-    for (const auto& h : rec.hexes)
-      for (int f = 0; f < 6; ++f) {
-        std::array<Index, 4> q{};
-        for (int k = 0; k < 4; ++k) q[k] = h[ht.faces[f].v[k]];
-        const FaceKey key = make_key(q);
-        if (face_uses[key] > 1 || on_boundary.count(make_key(std::array<Index, 3>{q[0], q[1], q[2]})) ||
-            on_boundary.count(make_key(std::array<Index, 3>{q[0], q[1], q[3]})) ||
-            on_boundary.count(make_key(std::array<Index, 3>{q[0], q[2], q[3]})) ||
-            on_boundary.count(make_key(std::array<Index, 3>{q[1], q[2], q[3]})))
-          continue;
-        m.quads.push_back(q);  // outward from the hex
-        m.quad_refs.push_back(kHybridInterfaceRef);
-        ++out.hybrid_interfaces;
-        out.interface_warp_volume += std::fabs(tet_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]));
-      }
+    add_recombined_hexes(rec.hexes, surface, out);
   }
   // Points that are not on the void's boundary (inside hexes, or boundary
   // vertices covered by hex quads only) are appended when first used.
