@@ -4,11 +4,10 @@
 
 namespace hexgap {
 
-ConjugateGradientResult solve_conjugate_gradient(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
-                                                 const Eigen::VectorXd& guess, double tolerance, long max_iterations) {
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
-                           Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>>
-      cg;
+namespace {
+template <class Solver>
+ConjugateGradientResult run(Solver& cg, const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
+                            const Eigen::VectorXd& guess, double tolerance, long max_iterations) {
   cg.setTolerance(tolerance);
   cg.setMaxIterations(static_cast<Eigen::Index>(max_iterations));
   cg.compute(A);
@@ -18,6 +17,20 @@ ConjugateGradientResult solve_conjugate_gradient(const Eigen::SparseMatrix<doubl
   out.iterations = static_cast<std::size_t>(cg.iterations());
   out.converged = cg.info() == Eigen::Success;
   return out;
+}
+}  // namespace
+
+ConjugateGradientResult solve_conjugate_gradient(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
+                                                 const Eigen::VectorXd& guess, double tolerance, long max_iterations,
+                                                 Preconditioner preconditioner) {
+  if (preconditioner == Preconditioner::Diagonal) {
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cg;
+    return run(cg, A, b, guess, tolerance, max_iterations);
+  }
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                           Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>>
+      cg;
+  return run(cg, A, b, guess, tolerance, max_iterations);
 }
 
 }  // namespace hexgap
