@@ -4,6 +4,8 @@
 // to end: boxes give 100% hexes, a curved part stays valid.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -13,6 +15,7 @@
 #include "algorithms/models/builtin_part.h"
 #include "algorithms/parameterization/frame_aligned.h"
 #include "algorithms/parameterization/relation_union_find.h"
+#include "algorithms/solvers/conjugate_gradient.h"
 #include "algorithms/pipeline/mesh_pipeline.h"
 #include "robust/cell_mesh_checks.h"
 #include "tests/pipeline_expect.h"
@@ -444,6 +447,49 @@ TEST(FrameAligned, GluedSeamsAreExactGridMaps) {
     ASSERT_TRUE(run.ok()) << run.error_message();
     expect_valid_with_volume_kept(run.value());
   }
+}
+
+}  // namespace
+}  // namespace hexgap
+
+namespace hexgap {
+namespace {
+
+// Both preconditioners solve a random sparse SPD system (a grid Laplacian
+// plus a random positive diagonal) to the dense solution.
+TEST(ConjugateGradient, BothPreconditionersMatchADenseSolve) {
+  const int n = 12, N = n * n;
+  std::vector<Eigen::Triplet<double>> trip;
+  unsigned state = 7;
+  auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state >> 8) / double(1u << 24);
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int r = i * n + j;
+      trip.emplace_back(r, r, 4.0 + next());
+      if (i + 1 < n) {
+        trip.emplace_back(r, r + n, -1.0);
+        trip.emplace_back(r + n, r, -1.0);
+      }
+      if (j + 1 < n) {
+        trip.emplace_back(r, r + 1, -1.0);
+        trip.emplace_back(r + 1, r, -1.0);
+      }
+    }
+  Eigen::SparseMatrix<double> A(N, N);
+  A.setFromTriplets(trip.begin(), trip.end());
+  Eigen::VectorXd b(N);
+  for (int r = 0; r < N; ++r) b[r] = next() - 0.5;
+  const Eigen::VectorXd dense = Eigen::MatrixXd(A).ldlt().solve(b);
+  for (Preconditioner p : {Preconditioner::IncompleteCholesky, Preconditioner::Diagonal}) {
+    const ConjugateGradientResult cg = solve_conjugate_gradient(A, b, Eigen::VectorXd::Zero(N), 1e-12, 1000, p);
+    EXPECT_TRUE(cg.converged);
+    EXPECT_LT((cg.x - dense).norm(), 1e-9 * dense.norm());
+  }
+  // A cap of one iteration is reported as not converged.
+  EXPECT_FALSE(solve_conjugate_gradient(A, b, Eigen::VectorXd::Zero(N), 1e-12, 1, Preconditioner::Diagonal).converged);
 }
 
 }  // namespace
