@@ -2,8 +2,6 @@
 
 #include <memory>
 
-#include <Eigen/Dense>
-
 #include <sys/resource.h>
 
 #include <chrono>
@@ -104,43 +102,6 @@ std::size_t drop_hexes_near(HexExtraction& ex, const std::vector<Vec3>& points) 
   return dropped;
 }
 
-// Per tet, the frame of the parameterization's grid (its three axes in
-// space, orthonormalised); a zero frame where the map is not usable there.
-// Floating point: it only steers where §6.1 puts points.
-std::vector<LatticeFrame> frames_of_parameterization(const TetMesh& tets, const Parameterization& param) {
-  std::vector<LatticeFrame> out(tets.tets.size(), LatticeFrame{Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{0, 0, 0}});
-  for (std::size_t t = 0; t < tets.tets.size() && t < param.size(); ++t) {
-    const auto& v = tets.tets[t];
-    Eigen::Matrix3d E, U;
-    for (int k = 0; k < 3; ++k)
-      for (int c = 0; c < 3; ++c) {
-        E(c, k) = tets.points[v[k + 1]][c] - tets.points[v[0]][c];
-        U(c, k) = param.corners[t][k + 1][c] - param.corners[t][0][c];
-      }
-    // Only where the map is valid: positive and flagged valid on every facet.
-    const auto& fv = param.facet_valid[t];
-    if (!(fv[0] && fv[1] && fv[2] && fv[3])) continue;
-    if (!U.allFinite() || !(U.determinant() * E.determinant() > 0) ||
-        !(std::fabs(U.determinant()) > 1e-12 * std::pow(U.norm(), 3)))
-      continue;
-    const Eigen::Matrix3d A = E * U.inverse();  // column k: one unit of coordinate k, in space
-    Vec3 a[3];
-    for (int k = 0; k < 3; ++k) a[k] = {A(0, k), A(1, k), A(2, k)};
-    // Gram-Schmidt
-    const double n0 = norm(a[0]);
-    if (!(n0 > 0)) continue;
-    a[0] = (1 / n0) * a[0];
-    a[1] = a[1] - dot(a[1], a[0]) * a[0];
-    const double n1 = norm(a[1]);
-    if (!(n1 > 0)) continue;
-    a[1] = (1 / n1) * a[1];
-    a[2] = cross(a[0], a[1]);
-    if (!is_finite(a[0]) || !is_finite(a[1]) || !is_finite(a[2])) continue;
-    out[t] = {a[0], a[1], a[2]};
-  }
-  return out;
-}
-
 // The mean edge of the extracted hexes (the lattice's step), 0 without hexes.
 double mean_hex_edge(const HexExtraction& ex) {
   static const int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
@@ -154,14 +115,18 @@ double mean_hex_edge(const HexExtraction& ex) {
   return n ? sum / static_cast<double>(n) : 0;
 }
 
+FrameFieldOptions frame_field_options(const MeshOptions& options) {
+  FrameFieldOptions fo;
+  fo.nonlinear = options.ff_nonlinear;
+  fo.feature_angle_degrees = options.feature_angle_degrees;
+  return fo;
+}
+
 // --fill recombine with a parameterization read from a file: the frame
 // field (the run's options), whose frames steer the void's lattice as when
 // the map is computed here, so a saved map read back gives the same mesh.
 void frame_field_for_lattice(MeshRun& run, const TetMesh& tets, const MeshOptions& options, StageClock& clock) {
-  FrameFieldOptions fo;
-  fo.nonlinear = options.ff_nonlinear;
-  fo.feature_angle_degrees = options.feature_angle_degrees;
-  const FrameField field = compute_frame_field(tets, fo);
+  const FrameField field = compute_frame_field(tets, frame_field_options(options));
   run.field_tet_frames.assign(field.tet_frames.begin(), field.tet_frames.end());
   clock.finish("frame field for the void's lattice (section 6.1)");
 }
@@ -189,13 +154,12 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
   if (options.fill == MeshOptions::Fill::Recombine) {
     recombine = std::make_unique<RecombineRequest>();
     recombine->hex_edge = mean_hex_edge(ex);
-    // The lattice follows the frame field where the run has one (measured
-    // better than the map's own frames: built-in part 73.1% against 65.5%,
-    // shared models 0.2-2.6 points); the axis-aligned map's frames are the axes.
-    const std::vector<LatticeFrame> frames = run.field_tet_frames.size() == tets.tets.size()
-                                                 ? run.field_tet_frames
-                                                 : frames_of_parameterization(tets, param);
-    recombine->frames = FrameSampler(tets, frames, recombine->hex_edge);
+    // The lattice follows the frame field (measured better than the map's
+    // own frames: built-in part 73.1% against 65.5%, shared models 0.2-2.6
+    // points). Every run but the axis-aligned one has it; an empty sampler
+    // answers the axes, the axis-aligned map's frames.
+    if (run.field_tet_frames.size() == tets.tets.size())
+      recombine->frames = FrameSampler(tets, run.field_tet_frames, recombine->hex_edge);
     recombine->max_condition = eo.max_condition;
     clock.finish("frames for the void's lattice (section 6.1)");
   }
@@ -409,9 +373,7 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
     clock.finish("parameterization (axis-aligned)");
     return p;
   }
-  FrameFieldOptions fo;
-  fo.nonlinear = options.ff_nonlinear;
-  fo.feature_angle_degrees = options.feature_angle_degrees;
+  const FrameFieldOptions fo = frame_field_options(options);
   const FrameField field = compute_frame_field(tets, fo);
   clock.finish(std::string("frame field (") + (fo.nonlinear ? "non-linear" : "linear") + ")");
   if (options.fill == MeshOptions::Fill::Recombine) run.field_tet_frames.assign(field.tet_frames.begin(), field.tet_frames.end());

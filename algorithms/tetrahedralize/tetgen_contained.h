@@ -32,9 +32,11 @@ struct TetgenResult {
 // When the failure is a Steiner point on the boundary despite -Y, and
 // `boundary_steiner` is given, it receives those points (where TetGen could
 // not recover the surface: the caller may change the surface there).
-// `interior` (optional): points TetGen must make vertices where they lie
-// strictly inside (they follow the surface's points in the result, at their
-// indices, whether used or not; one on the boundary is an error).
+// `interior` (optional): isolated points for TetGen, vertices of the result
+// where they lie strictly inside. Only the surface's points keep their
+// indices: TetGen drops interior points that fall outside, and the others
+// follow the surface's points in no promised order. One on the boundary is
+// an error.
 Result<TetgenResult> tetrahedralize_surface(const PolySurface& surface, const TetgenOptions& options,
                                             std::vector<Vec3>* boundary_steiner = nullptr,
                                             const std::vector<Vec3>* interior = nullptr);
