@@ -65,10 +65,12 @@ std::vector<LatticeSeed> lattice_seeds(const VoidBoundary& v, const HexExtractio
 // §6.1's points for the void (lattice_points.h), with the front's budget:
 // at most four points per hex-edge cube of the void, plus a floor for tiny
 // voids (a checked bound whatever the frames do).
-std::vector<Vec3> void_lattice(const PolySurface& surface, const VoidBoundary& v, const HexExtraction& hexes,
-                               const RecombineRequest& request, RecombineStats& stats) {
+// `split`: the surface's triangles (triangulate).
+std::vector<Vec3> void_lattice(const PolySurface& surface, const std::vector<std::array<Index, 3>>& split,
+                               const VoidBoundary& v, const HexExtraction& hexes, const RecombineRequest& request,
+                               RecombineStats& stats) {
   const double h = request.hex_edge;
-  const double volume = enclosed_volume(surface.points, triangulate(surface));
+  const double volume = enclosed_volume(surface.points, split);
   const double cubes = h > 0 ? std::fabs(volume) / (h * h * h) : 0;
   const std::size_t budget = std::isfinite(cubes) && cubes < 1e8 ? static_cast<std::size_t>(4 * cubes) + 1000 : 0;
   LatticePoints lp = frontal_lattice_points(surface, lattice_seeds(v, hexes), request.frames, h, budget);
@@ -95,12 +97,10 @@ std::size_t lattice_points_used(const TetMesh& tets, std::size_t surface_points,
   return count;
 }
 
-// recombine_hexes on the void's tets, whose boundary is `surface` (quads
-// split by split_quad, as TetGen received them).
-Recombination recombine_void(const TetMesh& tets, const PolySurface& surface, const RecombineRequest& request,
-                             RecombineStats& stats) {
-  std::vector<Index> facet_of;
-  const auto split = triangulate(surface, &facet_of);
+// recombine_hexes on the void's tets, whose boundary is `surface`, given to
+// TetGen as `split` (triangulate; facet_of: each triangle's facet).
+Recombination recombine_void(const TetMesh& tets, const PolySurface& surface, const std::vector<std::array<Index, 3>>& split,
+                             const std::vector<Index>& facet_of, const RecombineRequest& request, RecombineStats& stats) {
   std::unordered_map<FaceKey, Index, FaceKeyHash> boundary_facet_of;
   for (std::size_t t = 0; t < split.size(); ++t) boundary_facet_of[make_key(split[t])] = facet_of[t];
   std::vector<char> is_quad(surface.facets.size());
@@ -120,9 +120,10 @@ Recombination recombine_void(const TetMesh& tets, const PolySurface& surface, co
 
 // The recombined hexes as cells, and their faces against tets that stay as
 // hybrid interface quads (outward from the hex; faces shared by two of them
-// or on the void's boundary are not).
-void add_recombined_hexes(const std::vector<std::array<Index, 8>>& hexes, const PolySurface& surface, FilledMesh& out) {
+// or on the void's boundary, its facets rec.covered_facets, are not).
+void add_recombined_hexes(const Recombination& rec, const PolySurface& surface, FilledMesh& out) {
   CellMesh& m = out.mesh;
+  const auto& hexes = rec.hexes;
   const CellTopology& ht = topology(CellType::Hex);
   auto face = [&](const std::array<Index, 8>& h, int f) {
     std::array<Index, 4> q{};
@@ -135,18 +136,12 @@ void add_recombined_hexes(const std::vector<std::array<Index, 8>>& hexes, const 
     for (int f = 0; f < 6; ++f) ++face_uses[make_key(face(h, f))];
   }
   std::set<FaceKey> on_boundary;
-  for (const auto& t : triangulate(surface)) on_boundary.insert(make_key(t));
-  // A face on the boundary has both its triangles there (recombine.h): one
-  // of the two that hold corner 0 is.
-  auto touches_boundary = [&](const std::array<Index, 4>& q) {
-    return on_boundary.count(make_key(std::array<Index, 3>{q[0], q[1], q[2]})) ||
-           on_boundary.count(make_key(std::array<Index, 3>{q[0], q[2], q[3]})) ||
-           on_boundary.count(make_key(std::array<Index, 3>{q[0], q[1], q[3]}));
-  };
+  for (Index f : rec.covered_facets) on_boundary.insert(make_key(surface.facets[f].v, 4));
   for (const auto& h : hexes)
     for (int f = 0; f < 6; ++f) {
       const std::array<Index, 4> q = face(h, f);
-      if (face_uses[make_key(q)] > 1 || touches_boundary(q)) continue;
+      const FaceKey key = make_key(q);
+      if (face_uses[key] > 1 || on_boundary.count(key)) continue;
       m.quads.push_back(q);
       m.quad_refs.push_back(kHybridInterfaceRef);
       ++out.hybrid_interfaces;
@@ -180,13 +175,15 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
     // TetGen gets triangles, quads split by split_quad (both diagonals were
     // proven intersection-free; a non-planar quad handed over as one polygon
     // confuses TetGen's facet recovery, measured).
+    std::vector<Index> facet_of;
+    const auto split = triangulate(surface, &facet_of);
     PolySurface triangles;
     triangles.points = surface.points;
-    for (const auto& t : triangulate(surface)) triangles.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
+    for (const auto& t : split) triangles.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
     std::vector<Vec3> lattice;
     TetgenOptions first = options;
     if (recombine) {
-      lattice = void_lattice(surface, v, hexes, *recombine, out.recombination);
+      lattice = void_lattice(surface, split, v, hexes, *recombine, out.recombination);
       // The lattice's cubes must not be split for size: tets of the 5-tet
       // cube split reach h^3/3, the bound's volume (1.5 h)^3/(6 sqrt 2) ~ 0.4 h^3.
       first.max_edge = std::max(first.max_edge, 1.5 * recombine->hex_edge);
@@ -213,7 +210,7 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
     if (!lattice.empty()) out.recombination.lattice_points_used = lattice_points_used(tets, surface.points.size(), lattice);
     m.points = tets.points;  // void surface points first (renumbered), then the lattice's, then TetGen's Steiner points
     if (recombine) {
-      rec = recombine_void(tets, surface, *recombine, out.recombination);
+      rec = recombine_void(tets, surface, split, facet_of, *recombine, out.recombination);
       for (Index f : rec.covered_facets) recombined_quads.insert(make_key(v.surface.facets[f].v, 4));
     }
     for (std::size_t t = 0; t < tets.tets.size(); ++t) {
@@ -227,7 +224,7 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
       out.void_volume += vol;
       ++out.void_tets;
     }
-    add_recombined_hexes(rec.hexes, surface, out);
+    add_recombined_hexes(rec, surface, out);
   }
   // Points that are not on the void's boundary (inside hexes, or boundary
   // vertices covered by hex quads only) are appended when first used.
