@@ -23,4 +23,26 @@ inline std::uint64_t grid_cell_key(long i, long j, long k) {
   return (u(i) << 42) | (u(j) << 21) | u(k);
 }
 
+// A uniform grid: an origin, a cell size, each point's cell.
+struct GridCell {
+  long i, j, k;
+  std::uint64_t key() const { return grid_cell_key(i, j, k); }
+};
+
+class UniformGrid {
+ public:
+  UniformGrid() = default;
+  UniformGrid(const double origin[3], double cell) : cell_(cell) {
+    for (int c = 0; c < 3; ++c) origin_[c] = origin[c];
+  }
+  template <class P>  // any point with operator[] for its 3 coordinates
+  GridCell cell_of(const P& p) const {
+    return {grid_cell(p[0], origin_[0], cell_), grid_cell(p[1], origin_[1], cell_), grid_cell(p[2], origin_[2], cell_)};
+  }
+  double cell() const { return cell_; }
+
+ private:
+  double cell_ = 1, origin_[3] = {0, 0, 0};
+};
+
 }  // namespace hexgap

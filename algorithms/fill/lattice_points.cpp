@@ -13,33 +13,15 @@ namespace {
 
 constexpr long kMaxCellsPerTriangle = 512;  // larger triangles are tried for every query
 
-struct Cell {
-  long i, j, k;
-};
-
-class UniformGrid {
- public:
-  UniformGrid(Vec3 origin, double cell) : cell_(cell) {
-    for (int c = 0; c < 3; ++c) origin_[c] = origin[c];
-  }
-  Cell cell_of(Vec3 p) const {
-    return {grid_cell(p.x, origin_[0], cell_), grid_cell(p.y, origin_[1], cell_), grid_cell(p.z, origin_[2], cell_)};
-  }
-  double cell() const { return cell_; }
-
- private:
-  double cell_, origin_[3];
-};
-
 // The void's triangles in a grid of hex-edge cells: distance and crossing queries.
 class TriangleIndex {
  public:
-  TriangleIndex(const PolySurface& s, double cell, Vec3 origin) : grid_(origin, cell) {
+  TriangleIndex(const PolySurface& s, double cell, const double origin[3]) : grid_(origin, cell) {
     for (const auto& t : triangulate(s, &facet_of_)) tris_.push_back({s.points[t[0]], s.points[t[1]], s.points[t[2]]});
     for (Index f = 0; f < static_cast<Index>(tris_.size()); ++f) {
       BoundingBox b;
       for (const Vec3& p : tris_[f]) b.add(p);
-      const Cell lo = grid_.cell_of(b.min), hi = grid_.cell_of(b.max);
+      const GridCell lo = grid_.cell_of(b.min), hi = grid_.cell_of(b.max);
       const long count = (hi.i - lo.i + 1) * (hi.j - lo.j + 1) * (hi.k - lo.k + 1);
       if (count > kMaxCellsPerTriangle) {
         oversized_.push_back(f);
@@ -75,7 +57,7 @@ class TriangleIndex {
     box.add(a);
     box.add(b);
     const double g = grid_.cell();
-    const Cell lo = grid_.cell_of(box.min - Vec3{g, g, g}), hi = grid_.cell_of(box.max + Vec3{g, g, g});
+    const GridCell lo = grid_.cell_of(box.min - Vec3{g, g, g}), hi = grid_.cell_of(box.max + Vec3{g, g, g});
     for (long i = lo.i; i <= hi.i; ++i)
       for (long j = lo.j; j <= hi.j; ++j)
         for (long k = lo.k; k <= hi.k; ++k) {
@@ -113,13 +95,13 @@ class TriangleIndex {
 // Points placed so far, for the spacing test.
 class PointIndex {
  public:
-  PointIndex(double cell, Vec3 origin) : grid_(origin, cell) {}
+  PointIndex(double cell, const double origin[3]) : grid_(origin, cell) {}
   void add(Vec3 p) {
-    const Cell c = grid_.cell_of(p);
-    cells_[grid_cell_key(c.i, c.j, c.k)].push_back(p);
+    const GridCell c = grid_.cell_of(p);
+    cells_[c.key()].push_back(p);
   }
   bool any_within(Vec3 p, double r) const {
-    const Cell c = grid_.cell_of(p);
+    const GridCell c = grid_.cell_of(p);
     for (long i = c.i - 1; i <= c.i + 1; ++i)
       for (long j = c.j - 1; j <= c.j + 1; ++j)
         for (long k = c.k - 1; k <= c.k + 1; ++k) {
@@ -139,35 +121,33 @@ class PointIndex {
 }  // namespace
 
 FrameSampler::FrameSampler(const TetMesh& mesh, const std::vector<LatticeFrame>& tet_frames, double cell)
-    : cell_(cell > 0 && std::isfinite(cell) ? cell : 1.0), frames_(tet_frames) {
+    : frames_(tet_frames) {
   BoundingBox box;
   for (const Vec3& p : mesh.points) box.add(p);
   if (box.empty()) return;
-  for (int c = 0; c < 3; ++c) origin_[c] = box.min[c];
+  const double origin[3] = {box.min.x, box.min.y, box.min.z};
+  grid_ = UniformGrid(origin, cell > 0 && std::isfinite(cell) ? cell : 1.0);
   centroids_.resize(mesh.tets.size());
   for (Index t = 0; t < static_cast<Index>(mesh.tets.size()) && t < static_cast<Index>(frames_.size()); ++t) {
     if (!(norm(frames_[t][0]) > 0)) continue;  // no frame there
     const auto& v = mesh.tets[t];
     centroids_[t] = 0.25 * (mesh.points[v[0]] + mesh.points[v[1]] + mesh.points[v[2]] + mesh.points[v[3]]);
-    grid_[grid_cell_key(grid_cell(centroids_[t].x, origin_[0], cell_), grid_cell(centroids_[t].y, origin_[1], cell_),
-                        grid_cell(centroids_[t].z, origin_[2], cell_))]
-        .push_back(t);
+    cells_[grid_.cell_of(centroids_[t]).key()].push_back(t);
   }
 }
 
 LatticeFrame FrameSampler::at(Vec3 p) const {
-  const long ci = grid_cell(p.x, origin_[0], cell_), cj = grid_cell(p.y, origin_[1], cell_),
-             ck = grid_cell(p.z, origin_[2], cell_);
+  const GridCell c = grid_.cell_of(p);
   Index best = kNone;
   double best_d = std::numeric_limits<double>::infinity();
-  for (long i = ci - 1; i <= ci + 1; ++i)
-    for (long j = cj - 1; j <= cj + 1; ++j)
-      for (long k = ck - 1; k <= ck + 1; ++k) {
-        auto it = grid_.find(grid_cell_key(i, j, k));
-        if (it == grid_.end()) continue;
+  for (long i = c.i - 1; i <= c.i + 1; ++i)
+    for (long j = c.j - 1; j <= c.j + 1; ++j)
+      for (long k = c.k - 1; k <= c.k + 1; ++k) {
+        auto it = cells_.find(grid_cell_key(i, j, k));
+        if (it == cells_.end()) continue;
         for (Index t : it->second) {
           const double d = norm(centroids_[t] - p);
-          if (d < best_d && t < static_cast<Index>(frames_.size())) {
+          if (d < best_d) {
             best_d = d;
             best = t;
           }
@@ -185,8 +165,9 @@ LatticePoints frontal_lattice_points(const PolySurface& void_surface, const std:
   for (const Facet& f : void_surface.facets)
     for (int k = 0; k < f.size(); ++k) box.add(void_surface.points[f.v[k]]);
   if (box.empty()) return out;
-  const TriangleIndex surface(void_surface, h, box.min);
-  PointIndex placed(h, box.min);
+  const double origin[3] = {box.min.x, box.min.y, box.min.z};
+  const TriangleIndex surface(void_surface, h, origin);
+  PointIndex placed(h, origin);
   for (const Facet& f : void_surface.facets)
     for (int k = 0; k < f.size(); ++k) placed.add(void_surface.points[f.v[k]]);
   auto inside_box = [&](Vec3 p) {

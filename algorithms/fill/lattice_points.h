@@ -20,6 +20,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "kernel/grid_cells.h"
 #include "kernel/surface.h"
 #include "kernel/tet_mesh.h"
 
@@ -40,10 +41,10 @@ class FrameSampler {
   bool empty() const { return frames_.empty(); }
 
  private:
-  double cell_ = 1, origin_[3] = {0, 0, 0};
+  UniformGrid grid_;
   std::vector<Vec3> centroids_;
   std::vector<LatticeFrame> frames_;
-  std::unordered_map<std::uint64_t, std::vector<Index>> grid_;
+  std::unordered_map<std::uint64_t, std::vector<Index>> cells_;
 };
 
 constexpr double kSurfaceMargin = 0.45;  // hex edges between a lattice point and the void's boundary
