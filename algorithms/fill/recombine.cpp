@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <set>
 
 #include "algorithms/hexes/hex_shape.h"
@@ -92,7 +91,8 @@ class Recombiner {
           ++out.refused_tiling;
           continue;
         }
-        if (!positive_hex(m_.points, c) || !well_shaped(m_.points, c, o_.max_condition)) {
+        cand.shape = worst_shape(m_.points, c);
+        if (!positive_hex(m_.points, c) || !(cand.shape <= o_.max_condition)) {  // well_shaped, NaN refused
           ++out.refused_shape;
           continue;
         }
@@ -100,16 +100,12 @@ class Recombiner {
           ++out.refused_boundary;
           continue;
         }
-        cand.shape = worst_shape(m_.points, c);
         good.push_back(std::move(cand));
       }
     }
-    std::vector<std::size_t> order(good.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return good[x].shape < good[y].shape; });
+    std::stable_sort(good.begin(), good.end(), [](const Candidate& x, const Candidate& y) { return x.shape < y.shape; });
     std::vector<std::array<FaceKey, 6>> hex_faces;
-    for (std::size_t i : order) {
-      const Candidate& c = good[i];
+    for (const Candidate& c : good) {
       if (!compatible(c, out, hex_faces)) {
         ++out.refused_conflict;
         continue;
