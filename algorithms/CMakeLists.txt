@@ -21,8 +21,18 @@ add_library(hexgap_algorithms STATIC
   fill/pyramids.cpp
   fill/lattice_points.cpp
   fill/recombine.cpp
+  fill/absorb_recombined.cpp
   tetrahedralize/tetgen_contained.cpp
   pipeline/mesh_pipeline.cpp
   pipeline/feature_alignment.cpp
 )
 target_link_libraries(hexgap_algorithms PUBLIC hexgap_robust hexgap_kernel PRIVATE hexgap_tetgen CGAL::CGAL Eigen3::Eigen TBB::tbb hexgap_warnings)
+# Eigen's conjugate gradients multiply by the matrix on every core when
+# OpenMP is on (only this file uses it; the rest of the library uses TBB).
+# Optional: g++ has it (libgomp); Debian's clang, used by the fuzz builds,
+# needs libomp-dev, without which the solves are serial and give the same result.
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  set_source_files_properties(solvers/conjugate_gradient.cpp PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
+  target_link_libraries(hexgap_algorithms PRIVATE OpenMP::OpenMP_CXX)
+endif()

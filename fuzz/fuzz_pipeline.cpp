@@ -3,7 +3,7 @@
 // parameterization: Gaussian-like noise, snapping exactly onto integers,
 // inverted blocks, axes swapped between neighbouring tets, NaN / infinities,
 // huge values, random validity flags; the void filled with or without §6.1's
-// recombination. The output must pass the validator and
+// recombination, with or without pyramids (--conforming). The output must pass the validator and
 // keep the input volume; the hex conflict loop must stay within its bound.
 #include <cmath>
 #include <limits>
@@ -59,9 +59,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   // The last byte's low bit: the void filled by TetGen alone, or with §6.1's
-  // lattice points and recombined hexes.
+  // lattice points and recombined hexes; its next bit: --conforming (pyramids
+  // on the hex faces of the void, recombined hexes' included).
   MeshOptions options;
   if (size > 0 && (data[size - 1] & 1)) options.fill = MeshOptions::Fill::Recombine;
+  if (size > 0 && (data[size - 1] & 2)) options.conforming = true;
   auto run = mesh_tet_mesh(mesh, "fuzz", options, &p, nullptr);
   FUZZ_REQUIRE(run.ok());
   ValidationOptions vo;

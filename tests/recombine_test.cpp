@@ -3,17 +3,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 
+#include "algorithms/fill/absorb_recombined.h"
 #include "algorithms/fill/lattice_points.h"
 #include "algorithms/fill/recombine.h"
 #include "algorithms/hexes/extract_hexes.h"
 #include "algorithms/models/builtin_part.h"
 #include "algorithms/tetrahedralize/tetgen_contained.h"
+#include "algorithms/void/void_boundary.h"
 #include "kernel/distance.h"
 #include "kernel/exact_volume.h"
 #include "pipeline_expect.h"
 #include "robust/cell_mesh_checks.h"
+#include "robust/surface_topology.h"
 #include "test_util.h"
 
 namespace hexgap {
@@ -252,6 +256,108 @@ TEST(Recombine, CurvedPartWithTheFrameFieldGainsHexesAndStaysValid) {
   const CellMesh& m = rec.value().mesh;
   for (std::size_t c = 0; c < m.block(CellType::Hex).size(); ++c) recombined += m.block(CellType::Hex).refs[c] == 3;
   EXPECT_EQ(recombined, rec.value().recombination.hexes);
+}
+
+
+TEST(AbsorbRecombined, AWholeGridOfRecombinedHexesIsKept) {
+  // Every cell recombined: the void left is empty, nothing is given back.
+  const int n = 3;
+  const GridBox box = grid_box(n, kIdentity);
+  const HexExtraction none;
+  const VoidBoundary v = void_boundary(box.quads, none);
+  const Filled f = fill_and_recombine(box, true, n);
+  ASSERT_EQ(f.rec.hexes.size(), 27u);
+  // The recombined hexes in v's ids: the tet mesh's first points are v's.
+  FilledMesh filled;
+  const Index np = static_cast<Index>(v.surface.points.size());
+  std::map<Index, Index> interior;
+  for (const auto& h : f.rec.hexes) {
+    std::array<Index, 8> w{};
+    for (int k = 0; k < 8; ++k) {
+      if (h[k] < np) {
+        w[k] = h[k];
+        continue;
+      }
+      auto it = interior.emplace(h[k], static_cast<Index>(filled.recombined_points.size())).first;
+      if (it->second == static_cast<Index>(filled.recombined_points.size())) filled.recombined_points.push_back(f.tets.points[h[k]]);
+      w[k] = np + it->second;
+    }
+    filled.recombined.push_back(w);
+  }
+  const AbsorbedHexes a = absorb_recombined(box.quads, none, v, filled);
+  EXPECT_EQ(a.offered, 27u);
+  EXPECT_EQ(a.kept, 27u);
+  EXPECT_EQ(a.rounds, 1u);
+  ASSERT_EQ(a.hexes.hex_ref.size(), 27u);
+  for (int r : a.hexes.hex_ref) EXPECT_EQ(r, kRecombinedHexRef);
+  const VoidBoundary left = void_boundary(box.quads, a.hexes);
+  EXPECT_TRUE(left.surface.facets.empty());  // the hexes cover the box
+}
+
+TEST(AbsorbRecombined, TwoHexesOnOneEdgeOnlyLoseOne) {
+  // Cells (0,0,k) and (1,1,k) of a 2x2x1 block share only an edge: the void
+  // left (the two other cells) is pinched along it, so one is given back.
+  HexExtraction none;
+  PolySurface q;
+  // The 2x2x1 block [0,2]x[0,2]x[0,1]: its grid points and boundary quads.
+  const CellMesh g = test::hex_grid(2);
+  std::vector<std::array<Index, 8>> cells;
+  for (std::size_t c = 0; c < g.block(CellType::Hex).size(); ++c) {
+    const Index* w = g.cell(CellType::Hex, c);
+    std::array<Index, 8> h{w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]};
+    Vec3 centre{0, 0, 0};
+    for (Index p : h) centre = centre + 0.125 * g.points[p];
+    if (centre.z < 0.5) cells.push_back(h);  // the bottom layer: 4 cells
+  }
+  ASSERT_EQ(cells.size(), 4u);
+  q = hex_union_boundary(g.points, cells);
+  const VoidBoundary v = void_boundary(q, none);
+  FilledMesh filled;
+  for (const auto& h : cells) {
+    Vec3 centre{0, 0, 0};
+    for (Index p : h) centre = centre + 0.125 * g.points[p];
+    if ((centre.x < 0.5) == (centre.y < 0.5)) filled.recombined.push_back(h);  // the two diagonal cells
+  }
+  ASSERT_EQ(filled.recombined.size(), 2u);
+  const AbsorbedHexes a = absorb_recombined(q, none, v, filled);
+  EXPECT_EQ(a.offered, 2u);
+  EXPECT_EQ(a.kept, 1u);
+  EXPECT_EQ(a.rounds, 2u);
+  const VoidBoundary left = void_boundary(q, a.hexes);
+  EXPECT_TRUE(analyse_surface_topology(left.surface).is_solid_boundary());
+}
+
+TEST(Recombine, ConformingRunKeepsRecombinedHexesAndMatchesEveryFace) {
+  // --fill recombine --conforming on the built-in part with the frame field:
+  // the recombined hexes get pyramids like the extracted ones; the result
+  // is valid with no hybrid face left but those without a safe pyramid,
+  // keeps the volume, and has more in hexes than the conforming TetGen fill.
+  MeshOptions o;
+  o.param_source = MeshOptions::ParamSource::FrameField;
+  o.conforming = true;
+  auto plain = mesh_surface(make_block_with_hole(), "part", o, nullptr);
+  ASSERT_TRUE(plain.ok()) << plain.error_message();
+  o.fill = MeshOptions::Fill::Recombine;
+  auto rec = mesh_surface(make_block_with_hole(), "part", o, nullptr);
+  ASSERT_TRUE(rec.ok()) << rec.error_message();
+  const double before = test::hex_volume_share(test::expect_valid_with_volume_kept(plain.value()));
+  const double after = test::hex_volume_share(test::expect_valid_with_volume_kept(rec.value()));
+  const MeshRun& r = rec.value();
+  EXPECT_TRUE(r.recombination.fallback.empty()) << r.recombination.fallback;
+  EXPECT_GT(r.recombination.hexes, 0u);
+  EXPECT_GE(after, before + 0.05);
+  std::size_t recombined = 0;
+  for (std::size_t c = 0; c < r.mesh.block(CellType::Hex).size(); ++c) recombined += r.mesh.block(CellType::Hex).refs[c] == 3;
+  EXPECT_EQ(recombined, r.recombination.hexes);
+  EXPECT_GT(r.mesh.block(CellType::Pyramid).size(), plain.value().mesh.block(CellType::Pyramid).size());
+  // Only the quads without a safe pyramid stay hybrid; with none, the strict check passes.
+  std::size_t hybrid_quads = 0;
+  for (int ref : r.mesh.quad_refs) hybrid_quads += ref == 2;
+  EXPECT_EQ(hybrid_quads, r.hybrid_interfaces);
+  if (r.hybrid_interfaces == 0) {
+    const CellMeshValidation strict = validate_cell_mesh(r.mesh);
+    for (const auto& c : strict.checks) EXPECT_TRUE(c.passed) << c.id;
+  }
 }
 
 }  // namespace

@@ -225,6 +225,27 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
       ++out.void_tets;
     }
     add_recombined_hexes(rec, surface, out);
+    // The same hexes in v's ids: the first points are v's used ones, in order.
+    std::vector<Index> surface_id(tets.points.size(), kNone);
+    for (std::size_t s = 0; s < renumber.size(); ++s)
+      if (renumber[s] != kNone) surface_id[renumber[s]] = static_cast<Index>(s);
+    std::unordered_map<Index, Index> interior_id;
+    for (const auto& h : rec.hexes) {
+      std::array<Index, 8> w{};
+      for (int k = 0; k < 8; ++k) {
+        if (surface_id[h[k]] != kNone) {
+          w[k] = surface_id[h[k]];
+          continue;
+        }
+        auto it = interior_id.find(h[k]);
+        if (it == interior_id.end()) {
+          it = interior_id.emplace(h[k], static_cast<Index>(out.recombined_points.size())).first;
+          out.recombined_points.push_back(tets.points[h[k]]);
+        }
+        w[k] = static_cast<Index>(v.surface.points.size()) + it->second;
+      }
+      out.recombined.push_back(w);
+    }
   }
   // Points that are not on the void's boundary (inside hexes, or boundary
   // vertices covered by hex quads only) are appended when first used.
@@ -254,10 +275,11 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
     out.pyramids = pyramids->size();
   }
   std::vector<std::array<Index, 8>> cells;
-  for (const auto& h : hexes.hexes) {
+  for (std::size_t i = 0; i < hexes.hexes.size(); ++i) {
+    const auto& h = hexes.hexes[i];
     std::array<Index, 8> w{};
     for (int k = 0; k < 8; ++k) w[k] = id_of(v.hex_point_id[h[k]]);
-    m.add_cell(CellType::Hex, w.data(), 1);
+    m.add_cell(CellType::Hex, w.data(), i < hexes.hex_ref.size() ? hexes.hex_ref[i] : 1);
     cells.push_back(w);
   }
   // The hexes as polyhedra bounded by their union's faces, split like the void's.

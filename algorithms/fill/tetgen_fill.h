@@ -30,6 +30,7 @@ struct RecombineStats {
   std::size_t lattice_points_used = 0;  // vertices of the void's tets (the others fell outside it)
   std::size_t points_near_surface = 0, points_near_point = 0, points_crossing = 0;  // front steps refused
   std::size_t refused_tiling = 0, refused_shape = 0, refused_boundary = 0, refused_conflict = 0;
+  std::size_t given_back = 0;  // --conforming: returned to the void so that it stays a valid boundary (absorb_recombined.h)
   bool capped = false;
   std::string fallback;  // why the void was filled without the lattice points, when it was
 };
@@ -48,6 +49,11 @@ struct FilledMesh {
   // volumes add up to the input volume within it.
   double interface_warp_volume = 0;
   RecombineStats recombination;
+  // The recombined hexes in the void boundary's ids (for --conforming's
+  // second fill, absorb_recombined.h): a corner c >= the void boundary's
+  // point count n is the interior point recombined_points[c - n].
+  std::vector<std::array<Index, 8>> recombined;
+  std::vector<Vec3> recombined_points;
 };
 
 // Errors (an invalid void surface, a TetGen failure) are returned, never

@@ -116,10 +116,15 @@ Vec3 sh_gradient(const SH9& f, Vec3 x) {
 Vec3 ascend(const SH9& f, Vec3 x, Vec3 keep_orthogonal_to = {0, 0, 0}) {
   double step = 0.2;
   double value = evaluate_sh(f, x);
+  // The tangent gradient is recomputed only when x moved (a refused step
+  // leaves it as it was).
+  auto tangent_gradient = [&](Vec3 at) {
+    Vec3 g = sh_gradient(f, at);
+    g = g - dot(g, at) * at;
+    return g - dot(g, keep_orthogonal_to) * keep_orthogonal_to;
+  };
+  Vec3 g = tangent_gradient(x);
   for (int it = 0; it < 60 && step > 1e-9; ++it) {
-    Vec3 g = sh_gradient(f, x);
-    g = g - dot(g, x) * x;
-    g = g - dot(g, keep_orthogonal_to) * keep_orthogonal_to;
     const double gn = norm(g);
     if (!(gn > 1e-14)) break;
     Vec3 y = x + (step / gn) * g;
@@ -129,6 +134,7 @@ Vec3 ascend(const SH9& f, Vec3 x, Vec3 keep_orthogonal_to = {0, 0, 0}) {
       x = y;
       value = vy;
       step *= 1.2;
+      g = tangent_gradient(x);
     } else {
       step *= 0.5;
     }

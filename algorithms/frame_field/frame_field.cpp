@@ -2,6 +2,7 @@
 
 #include <Eigen/Sparse>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <cmath>
@@ -205,7 +206,10 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
   out.relaxed_energy = frame_field_energy(mesh, relaxed);
 
   // Projection onto frames (smooth boundary vertices: onto their family).
-  auto project = [&](std::size_t v, const SH9& f) -> SH9 {
+  // An inside vertex's frame is kept beside its coefficients: the sweeps
+  // start each search from it (nearest_frame's hint).
+  std::vector<Frame> inside_frame(nv);
+  auto project = [&](std::size_t v, const SH9& f, Frame* frame = nullptr) -> SH9 {
     if (kind[v] == Fixed) return base[v];
     if (kind[v] == Smooth) {
       double a = 0, b = 0;
@@ -218,12 +222,21 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
       for (int k = 0; k < 9; ++k) g[k] = family[v].s0[k] + std::cos(t) * family[v].s1[k] + std::sin(t) * family[v].s2[k];
       return g;
     }
-    return sh_of_frame(nearest_frame(f));
+    const Frame fr = nearest_frame(f, frame);
+    if (frame) *frame = fr;
+    return sh_of_frame(fr);
   };
   out.vertex_sh.resize(nv);
   // Independent per vertex (and per tet below): parallel, same result.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 256), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t v = r.begin(); v != r.end(); ++v) out.vertex_sh[v] = project(v, relaxed[v]);
+    for (std::size_t v = r.begin(); v != r.end(); ++v) {
+      if (kind[v] == Inside) {
+        inside_frame[v] = nearest_frame(relaxed[v]);
+        out.vertex_sh[v] = sh_of_frame(inside_frame[v]);
+      } else {
+        out.vertex_sh[v] = project(v, relaxed[v]);
+      }
+    }
   });
 
   if (options.nonlinear) {
@@ -232,27 +245,66 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
       nbr[e[0]].push_back(e[1]);
       nbr[e[1]].push_back(e[0]);
     }
+    // Gauss-Seidel by colours: vertices of one colour share no edge, so
+    // each colour's steps are independent and run in parallel with the same
+    // result on any number of threads (a greedy colouring in vertex order).
+    std::vector<int> colour(nv, -1);
+    int colours = 0;
+    std::vector<char> taken;
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (kind[v] == Fixed || nbr[v].empty()) continue;
+      taken.assign(colours + 1, 0);
+      for (Index u : nbr[v])
+        if (colour[u] >= 0) taken[colour[u]] = 1;
+      int c = 0;
+      while (taken[c]) ++c;
+      colour[v] = c;
+      colours = std::max(colours, c + 1);
+    }
+    std::vector<std::vector<Index>> by_colour(colours);
+    for (std::size_t v = 0; v < nv; ++v)
+      if (colour[v] >= 0) by_colour[colour[v]].push_back(static_cast<Index>(v));
+    // A vertex is looked at again only when a neighbour changed since its
+    // last look (phases count the colour steps; no neighbour changes in the
+    // vertex's own phase): otherwise its candidate would be the same and
+    // again refused or equal to its frame.
+    std::vector<std::size_t> changed_at(nv, 0), looked_at(nv, 0);
+    std::size_t phase = 0;
     for (int sweep = 0; sweep < options.nonlinear_sweeps; ++sweep) {
       ++out.nonlinear_sweeps_done;
-      for (std::size_t v = 0; v < nv; ++v) {
-        if (kind[v] == Fixed || nbr[v].empty()) continue;
-        SH9 mean{};
-        for (Index u : nbr[v])
-          for (int k = 0; k < 9; ++k) mean[k] += out.vertex_sh[u][k] / static_cast<double>(nbr[v].size());
-        const SH9 candidate = project(v, mean);
-        double before = 0, after = 0;
-        for (Index u : nbr[v]) {
-          before += sq_dist(out.vertex_sh[v], out.vertex_sh[u]);
-          after += sq_dist(candidate, out.vertex_sh[u]);
-        }
-        if (after < before) out.vertex_sh[v] = candidate;  // every accepted step lowers the energy
+      for (const std::vector<Index>& group : by_colour) {
+        ++phase;
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, group.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            const Index v = group[i];
+            std::size_t latest = 0;
+            for (Index u : nbr[v]) latest = std::max(latest, changed_at[u]);
+            if (looked_at[v] != 0 && latest <= looked_at[v]) continue;
+            looked_at[v] = phase;
+            SH9 mean{};
+            for (Index u : nbr[v])
+              for (int k = 0; k < 9; ++k) mean[k] += out.vertex_sh[u][k] / static_cast<double>(nbr[v].size());
+            Frame frame = inside_frame[v];
+            const SH9 candidate = project(v, mean, kind[v] == Inside ? &frame : nullptr);
+            double before = 0, after = 0;
+            for (Index u : nbr[v]) {
+              before += sq_dist(out.vertex_sh[v], out.vertex_sh[u]);
+              after += sq_dist(candidate, out.vertex_sh[u]);
+            }
+            if (after < before) {  // every accepted step lowers the energy
+              out.vertex_sh[v] = candidate;
+              inside_frame[v] = frame;
+              changed_at[v] = phase;
+            }
+          }
+        });
       }
     }
   }
   out.energy = frame_field_energy(mesh, out.vertex_sh);
   out.vertex_frames.resize(nv);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 256), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t v = r.begin(); v != r.end(); ++v) out.vertex_frames[v] = nearest_frame(out.vertex_sh[v]);
+    for (std::size_t v = r.begin(); v != r.end(); ++v) out.vertex_frames[v] = kind[v] == Inside ? inside_frame[v] : nearest_frame(out.vertex_sh[v]);
   });
   out.tet_frames.resize(mesh.tets.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.tets.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -278,7 +330,8 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
         const Index p = mesh.tets[t][a], q = mesh.tets[t][b];
         pairs.push_back({{std::min(p, q), std::max(p, q)}, t});
       }
-  std::sort(pairs.begin(), pairs.end(), [](const EdgeTet& l, const EdgeTet& r) { return l.e != r.e ? l.e < r.e : l.t < r.t; });
+  // A total order (no two pairs are equal): the parallel sort gives the one result.
+  tbb::parallel_sort(pairs.begin(), pairs.end(), [](const EdgeTet& l, const EdgeTet& r) { return l.e != r.e ? l.e < r.e : l.t < r.t; });
   std::vector<char> on_boundary(nv, 0);
   for (std::size_t v = 0; v < nv; ++v) on_boundary[v] = !groups[v].empty();
   std::vector<Index> tets;

@@ -46,6 +46,7 @@ struct HexExtraction {
   std::vector<Vec3> points;                 // hex vertices (new points)
   std::vector<std::array<Index, 8>> hexes;  // cells.h order, all positive
   std::vector<Index> boundary_vertex;       // per point: the boundary vertex it is anchored on, or kNone
+  std::vector<int> hex_ref;                 // per hex: its cell reference in the output; empty: all 1 (extracted)
   std::size_t candidates = 0, charts = 0, usable_tets = 0;
   std::size_t dropped_inverted = 0, dropped_shape = 0, dropped_boundary = 0, dropped_conflict = 0;
   std::size_t dropped_dihedral = 0;  // by min_dihedral_degrees

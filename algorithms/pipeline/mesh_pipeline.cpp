@@ -12,6 +12,7 @@
 #include "algorithms/boundary/paint_charts.h"
 #include "algorithms/boundary/restrict.h"
 #include "algorithms/boundary/simplify.h"
+#include "algorithms/fill/absorb_recombined.h"
 #include "algorithms/fill/pyramids.h"
 #include "algorithms/fill/tetgen_fill.h"
 #include "algorithms/hexes/extract_hexes.h"
@@ -84,7 +85,9 @@ double hex_volume_share(const CellMesh& m);
 // give back to the void, never a decision of validity).
 std::size_t drop_hexes_near(HexExtraction& ex, const std::vector<Vec3>& points) {
   std::vector<std::array<Index, 8>> kept;
-  for (const auto& h : ex.hexes) {
+  std::vector<int> kept_refs;
+  for (std::size_t i = 0; i < ex.hexes.size(); ++i) {
+    const auto& h = ex.hexes[i];
     BoundingBox box;
     for (Index v : h) box.add(ex.points[v]);
     const Vec3 size = box.max - box.min;
@@ -95,10 +98,13 @@ std::size_t drop_hexes_near(HexExtraction& ex, const std::vector<Vec3>& points) 
       for (int c = 0; c < 3; ++c) inside = inside && p[c] >= box.min[c] - grow && p[c] <= box.max[c] + grow;
       near = near || inside;
     }
-    if (!near) kept.push_back(h);
+    if (near) continue;
+    kept.push_back(h);
+    if (i < ex.hex_ref.size()) kept_refs.push_back(ex.hex_ref[i]);
   }
   const std::size_t dropped = ex.hexes.size() - kept.size();
   ex.hexes = std::move(kept);
+  ex.hex_ref = std::move(kept_refs);
   return dropped;
 }
 
@@ -168,29 +174,30 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
   // split the same way, = the volume inside the output's boundary. "" when
   // valid, else the reason.
   Result<FilledMesh> filled = Error{"not run"};
-  auto fill_and_validate = [&](const RecombineRequest* rec) -> std::string {
+  // `validate` false: the fill only (a first pass whose result is not output).
+  auto fill_and_validate = [&](HexExtraction& hexes, const RecombineRequest* rec, bool conforming, bool validate) -> std::string {
     filled = Error{"not run"};
     for (int round = 0;; ++round) {
-      VoidBoundary v = void_boundary(q, ex);
+      VoidBoundary v = void_boundary(q, hexes);
       clock.finish("void boundary (section 5)");
       PyramidLayer layer;
-      if (options.conforming) {
+      if (conforming) {
         layer = add_pyramids(v);
         v = layer.void_surface;
         clock.finish("pyramids (--conforming)");
       }
       std::vector<Vec3> steiner;
-      filled = fill_void(v, ex, q, to, options.conforming ? &layer.pyramids : nullptr, &steiner, rec);
+      filled = fill_void(v, hexes, q, to, conforming ? &layer.pyramids : nullptr, &steiner, rec);
       clock.finish(rec ? "fill the void (lattice, TetGen, recombination: section 6.1)" : "fill the void (TetGen, section 6)");
       if (filled || steiner.empty() || round == kSteinerRounds) break;
-      const std::size_t dropped = drop_hexes_near(ex, steiner);
+      const std::size_t dropped = drop_hexes_near(hexes, steiner);
       run.hex_stats.dropped_for_tetgen += dropped;
-      run.hex_stats.kept = ex.hexes.size();
-      if (dropped == 0 || ex.hexes.empty()) break;
+      if (dropped == 0 || hexes.hexes.empty()) break;
       run.notes.push_back("TetGen put " + std::to_string(steiner.size()) + " Steiner point(s) on the void's boundary; the " +
                           std::to_string(dropped) + " hexes around them were given back to the void and it was filled again");
     }
     if (!filled) return filled.error().message;
+    if (!validate) return "";
     ValidationOptions vo;
     vo.allow_hybrid = filled.value().hybrid_interfaces > 0;  // the documented interface, and only if present
     CellMeshValidation check = validate_cell_mesh(filled.value().mesh, vo);
@@ -205,13 +212,38 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
     }
     return "";
   };
-  std::string why = fill_and_validate(recombine.get());
+  // --conforming with §6.1: the recombination runs on the first void without
+  // pyramids; its hexes then join the extracted ones (absorb_recombined.h)
+  // and the void left is filled again, with pyramids on every hex face.
+  std::size_t extracted_kept = 0;  // the --conforming recombination's extracted hexes, when it is the result
+  bool absorbed = false;
+  auto conforming_recombination = [&]() -> std::string {
+    HexExtraction first = ex;
+    std::string failed = fill_and_validate(first, recombine.get(), false, false);
+    if (!failed.empty()) return failed;
+    RecombineStats stats = filled.value().recombination;
+    AbsorbedHexes joined = absorb_recombined(q, first, void_boundary(q, first), filled.value());
+    clock.finish("recombined hexes joined to the extracted ones (--conforming)");
+    HexExtraction second = std::move(joined.hexes);
+    failed = fill_and_validate(second, nullptr, true, true);
+    if (!failed.empty()) return failed;
+    const std::size_t kept = static_cast<std::size_t>(std::count(second.hex_ref.begin(), second.hex_ref.end(), kRecombinedHexRef));
+    stats.given_back = stats.hexes - kept;
+    stats.hexes = kept;
+    filled.value().recombination = stats;
+    extracted_kept = second.hexes.size() - kept;
+    absorbed = true;
+    return "";
+  };
+  std::string why = recombine && options.conforming ? conforming_recombination()
+                                                    : fill_and_validate(ex, recombine.get(), options.conforming, true);
   if (!why.empty() && recombine) {
     // Recombination is an improvement only: without it, the §6 fill.
     run.notes.push_back("--fill recombine: " + why + "; the void was filled by TetGen alone");
     recombine.reset();
-    why = fill_and_validate(nullptr);
+    why = fill_and_validate(ex, nullptr, options.conforming, true);
   }
+  run.hex_stats.kept = absorbed && recombine ? extracted_kept : ex.hexes.size();
   if (!why.empty()) return why;
   const FilledMesh& f = filled.value();
   const double total = f.void_volume + f.hex_volume;
@@ -233,6 +265,9 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
                   r.lattice_points, r.lattice_points_used, r.seeds, r.capped ? ", budget reached" : "", r.candidates, r.hexes, r.refused_tiling,
                   r.refused_shape, r.refused_boundary, r.refused_conflict);
     run.notes.push_back(line);
+    if (options.conforming)
+      run.notes.push_back("--fill recombine --conforming: " + std::to_string(r.hexes) + " recombined hexes kept, " +
+                          std::to_string(r.given_back) + " given back to the void so that it stays a valid boundary");
   }
   if (options.conforming)
     run.notes.push_back("--conforming: " + std::to_string(f.pyramids) + " pyramids on the hex faces of the void; " +

@@ -103,10 +103,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   if (a.seams != "glue" && a.seams != "cut") return bad_input("--seams '" + a.seams + "': expected glue or cut");
   if (!a.fill.empty() && a.fill != "tetgen" && a.fill != "recombine")
     return bad_input("--fill '" + a.fill + "': expected tetgen or recombine");
-  if (a.fill == "recombine" && a.conforming)
-    return bad_input("--fill recombine with --conforming: recombined hexes meet the void's tets with quads against "
-                     "triangles, which --conforming promises to avoid; choose one");
-  const std::string fill = !a.fill.empty() ? a.fill : a.conforming ? "tetgen" : "recombine";
+  const std::string fill = !a.fill.empty() ? a.fill : "recombine";
   if (!(a.feature_angle > 0 && a.feature_angle < 180))
     return bad_input("--feature-angle " + std::to_string(a.feature_angle) + ": expected degrees strictly between 0 and 180");
   if (!(a.quad_max_fold > 0 && a.quad_max_fold <= 180))
@@ -254,7 +251,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
          {{"lattice_points", r.recombination.lattice_points}, {"lattice_points_used", r.recombination.lattice_points_used}, {"seeds", r.recombination.seeds},
           {"budget_reached", r.recombination.capped}, {"steps_near_surface", r.recombination.points_near_surface},
           {"steps_near_point", r.recombination.points_near_point}, {"steps_crossing", r.recombination.points_crossing}, {"candidates", r.recombination.candidates},
-          {"hexes", r.recombination.hexes}, {"refused_tiling", r.recombination.refused_tiling},
+          {"hexes", r.recombination.hexes}, {"given_back", r.recombination.given_back}, {"refused_tiling", r.recombination.refused_tiling},
           {"refused_shape", r.recombination.refused_shape}, {"refused_boundary", r.recombination.refused_boundary},
           {"refused_conflict", r.recombination.refused_conflict}, {"fallback", r.recombination.fallback}}},
         {"hybrid_interfaces", r.hybrid_interfaces},
@@ -312,8 +309,8 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
   c->add_option("--report", a->report, "Write a JSON report");
   c->add_option("--fill", a->fill,
                  "How the void is filled: 'recombine' (default; section 6.1: points on the local hex grid inside the "
-                 "void, TetGen, then hexes recombined from its tets) or 'tetgen' (TetGen's tets only; the default with "
-                 "--conforming)");
+                 "void, TetGen, then hexes recombined from its tets; with --conforming they get pyramids like the "
+                 "extracted hexes) or 'tetgen' (TetGen's tets only)");
   c->add_flag("--conforming", a->conforming, "Pyramids on the hex faces of the void, so that every face matches");
   c->add_option("--tetgen-timeout", a->tetgen_seconds, "Wall-clock limit of each TetGen call, seconds")->check(CLI::PositiveNumber);
   c->add_option("--tetgen-memory", a->tetgen_memory_gib, "Memory limit of each TetGen call, GiB")->check(CLI::PositiveNumber);
