@@ -2,14 +2,16 @@
 
 #include <algorithm>
 #include <set>
+#include <unordered_map>
 
 #include "kernel/cells.h"
 #include "kernel/check.h"
+#include "kernel/exact_volume.h"
+#include "kernel/face_key.h"
 #include "kernel/predicates.h"
 #include "robust/self_intersection.h"
 
 namespace hexgap {
-namespace {
 
 bool positive_pyramid(const std::vector<Vec3>& p, const std::array<Index, 5>& y) {
   const CellTopology& topo = topology(CellType::Pyramid);
@@ -20,7 +22,76 @@ bool positive_pyramid(const std::vector<Vec3>& p, const std::array<Index, 5>& y)
   return true;
 }
 
-}  // namespace
+TetPairPyramids pyramids_from_tet_pairs(CellMesh& m, int hybrid_ref) {
+  TetPairPyramids out;
+  CellBlock& tets = m.block(CellType::Tet);
+  const std::size_t nt = tets.size();
+  // Each triangle face of a tet: the tet and its opposite vertex.
+  std::unordered_map<FaceKey, std::vector<std::pair<Index, Index>>, FaceKeyHash> tets_on;
+  const CellTopology& tt = topology(CellType::Tet);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const Index* v = m.cell(CellType::Tet, t);
+    for (int f = 0; f < 4; ++f) {
+      std::array<Index, 3> tri{};
+      for (int k = 0; k < 3; ++k) tri[k] = v[tt.faces[f].v[k]];
+      Index opposite = kNone;
+      for (int k = 0; k < 4; ++k)
+        if (std::find(tri.begin(), tri.end(), v[k]) == tri.end()) opposite = v[k];
+      tets_on[make_key(tri)].push_back({static_cast<Index>(t), opposite});
+    }
+  }
+  auto only_tet = [&](const std::array<Index, 3>& tri, std::pair<Index, Index>& found) {
+    auto it = tets_on.find(make_key(tri));
+    if (it == tets_on.end() || it->second.size() != 1) return false;
+    found = it->second[0];
+    return true;
+  };
+  std::vector<char> gone(nt, 0), quad_gone(m.quads.size(), 0);
+  std::vector<std::array<Index, 5>> made;
+  for (std::size_t q = 0; q < m.quads.size(); ++q) {
+    if (m.quad_refs[q] != hybrid_ref) continue;
+    const auto& b = m.quads[q];
+    // Either diagonal: the void's tets use one of them.
+    for (int d = 0; d < 2; ++d) {
+      const std::array<Index, 3> t1 = d == 0 ? std::array<Index, 3>{b[0], b[1], b[2]} : std::array<Index, 3>{b[0], b[1], b[3]};
+      const std::array<Index, 3> t2 = d == 0 ? std::array<Index, 3>{b[0], b[2], b[3]} : std::array<Index, 3>{b[1], b[2], b[3]};
+      std::pair<Index, Index> a, c;
+      if (!only_tet(t1, a) || !only_tet(t2, c)) continue;
+      if (a.first == c.first || a.second != c.second || gone[a.first] || gone[c.first]) continue;
+      const std::array<Index, 5> y{b[0], b[1], b[2], b[3], a.second};
+      if (!positive_pyramid(m.points, y)) continue;
+      gone[a.first] = gone[c.first] = 1;
+      quad_gone[q] = 1;
+      made.push_back(y);
+      for (Index t : {a.first, c.first}) {
+        const Index* v = m.cell(CellType::Tet, t);
+        out.volume += tet_volume(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]);
+      }
+      break;
+    }
+  }
+  if (made.empty()) return out;
+  CellBlock kept;
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (gone[t]) continue;
+    const Index* v = m.cell(CellType::Tet, t);
+    kept.vertices.insert(kept.vertices.end(), v, v + 4);
+    kept.refs.push_back(tets.refs[t]);
+  }
+  tets = std::move(kept);
+  for (const auto& y : made) m.add_cell(CellType::Pyramid, y.data(), 1);
+  std::vector<std::array<Index, 4>> quads;
+  std::vector<int> refs;
+  for (std::size_t q = 0; q < m.quads.size(); ++q)
+    if (!quad_gone[q]) {
+      quads.push_back(m.quads[q]);
+      refs.push_back(m.quad_refs[q]);
+    }
+  m.quads = std::move(quads);
+  m.quad_refs = std::move(refs);
+  out.pyramids = made.size();
+  return out;
+}
 
 PyramidLayer add_pyramids(const VoidBoundary& v) {
   PyramidLayer out;

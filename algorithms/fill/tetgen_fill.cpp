@@ -6,6 +6,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "algorithms/fill/pyramids.h"
 #include "algorithms/fill/recombine.h"
 #include "kernel/cells.h"
 #include "kernel/exact_volume.h"
@@ -320,6 +321,14 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
         std::fabs(tet_volume(m.points[renumber[F.v[0]]], m.points[renumber[F.v[1]]], m.points[renumber[F.v[2]]],
                              m.points[renumber[F.v[3]]]));
   }
+  // Hybrid quads whose two void tets close a pyramid on them become matching faces.
+  const TetPairPyramids paired = pyramids_from_tet_pairs(m, kHybridInterfaceRef);
+  out.paired_pyramids = paired.pyramids;
+  out.pyramids += paired.pyramids;
+  out.void_tets -= 2 * paired.pyramids;
+  out.hybrid_interfaces -= paired.pyramids;
+  out.void_volume -= paired.volume;
+  out.hex_volume += paired.volume;
   remove_unused_points(m);
   return out;
 }

@@ -270,8 +270,13 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
                           std::to_string(r.given_back) + " given back to the void so that it stays a valid boundary");
   }
   if (options.conforming)
-    run.notes.push_back("--conforming: " + std::to_string(f.pyramids) + " pyramids on the hex faces of the void; " +
-                        std::to_string(f.hybrid_interfaces) + " quads left hybrid (no safe pyramid)");
+    run.notes.push_back("--conforming: " + std::to_string(f.pyramids - f.paired_pyramids) +
+                        " pyramids on the hex faces of the void; " + std::to_string(f.hybrid_interfaces) +
+                        " quads left hybrid (no safe pyramid)");
+  if (f.paired_pyramids > 0)
+    run.notes.push_back(std::to_string(f.paired_pyramids) +
+                        " pairs of void tets on a hybrid quad closed a pyramid on it and became one (its face now matches)");
+  run.paired_pyramids = f.paired_pyramids;
   run.notes.push_back(std::to_string(f.hybrid_interfaces) + " hex quads face two void triangles (hybrid interface; "
                       "volume between their two triangulations " + std::to_string(run.interface_warp_volume) + ")");
   run.mesh = std::move(filled.value().mesh);

@@ -98,6 +98,7 @@ struct MeshRun {
   std::size_t hybrid_interfaces = 0;
   double interface_warp_volume = 0;  // see FilledMesh::interface_warp_volume
   RecombineStats recombination;      // --fill recombine
+  std::size_t paired_pyramids = 0;   // void tet pairs merged into pyramids on hybrid quads (pyramids.h)
   std::vector<LatticeFrame> field_tet_frames;  // --fill recombine: the frame field's, per input tet
 };
 

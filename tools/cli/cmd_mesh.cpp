@@ -255,6 +255,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
           {"refused_shape", r.recombination.refused_shape}, {"refused_boundary", r.recombination.refused_boundary},
           {"refused_conflict", r.recombination.refused_conflict}, {"fallback", r.recombination.fallback}}},
         {"hybrid_interfaces", r.hybrid_interfaces},
+        {"paired_pyramids", r.paired_pyramids},
         {"interface_warp_volume", r.interface_warp_volume},
         {"notes", r.notes}};
     Status st = write_json(j, a.report);
