@@ -23,6 +23,10 @@ struct RecombineRequest {
   FrameSampler frames;
   double hex_edge = 0;
   double max_condition = 10;  // as the extracted hexes'
+  // Wall-clock limit of the TetGen call with the lattice points (0: the
+  // void's); past it the void is filled without them. An improvement gets a
+  // smaller budget: TetGen's refinement measured looping on one such call.
+  double tetgen_seconds = 0;
 };
 
 struct RecombineStats {

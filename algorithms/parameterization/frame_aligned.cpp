@@ -341,24 +341,21 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
   }
   const std::vector<double> value = fit.solve(uf, fixed, &aligned, true);
 
-  // Per tet corner values; invalid: inverted or flat in (u,v,w), or around a singular edge.
+  // Per tet corner values; invalid: a tet inverted or flat in (u,v,w), a
+  // facet left cut, or a facet on a singular edge (the tet's other facets
+  // stay valid: measured better than flagging every tet with two singular
+  // corners, docs/architecture.md "Session 7").
   Parameterization out;
   out.corners.assign(nt, {});
   out.facet_valid.assign(nt, {1, 1, 1, 1});
-  std::set<Index> singular_vertices;
-  for (const auto& e : field.singular_edges) {
-    singular_vertices.insert(e[0]);
-    singular_vertices.insert(e[1]);
-  }
+  std::set<std::array<Index, 2>> singular_edge_set;
+  for (const auto& e : field.singular_edges) singular_edge_set.insert({std::min(e[0], e[1]), std::max(e[0], e[1])});
   std::vector<double> distortion;
   for (Index t = 0; t < static_cast<Index>(nt); ++t) {
     for (int c = 0; c < 4; ++c)
       out.corners[t][c] = {value[scalar_id(t, c, 0)], value[scalar_id(t, c, 1)], value[scalar_id(t, c, 2)]};
     auto as_vec = [&](int c) { return Vec3{out.corners[t][c][0], out.corners[t][c][1], out.corners[t][c][2]}; };
-    bool bad = orient3d(as_vec(0), as_vec(1), as_vec(2), as_vec(3)) != Sign::Positive;
-    int singular_corners = 0;
-    for (Index v : mesh.tets[t]) singular_corners += singular_vertices.count(v) ? 1 : 0;
-    bad = bad || singular_corners >= 2;
+    const bool bad = orient3d(as_vec(0), as_vec(1), as_vec(2), as_vec(3)) != Sign::Positive;
     if (fit.good(t)) distortion.push_back(map_condition_number(fit.gradients(t), out.corners[t]));
     if (bad) {
       out.facet_valid[t] = {0, 0, 0, 0};
@@ -366,6 +363,13 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
     }
     for (int f = 0; f < 4; ++f)
       if (!glued[t][f]) out.facet_valid[t][f] = 0;
+    for (int f = 0; f < 4; ++f)
+        for (int a = 0; a < 4; ++a)
+          for (int b = a + 1; b < 4; ++b) {
+            if (a == f || b == f) continue;
+            const Index p = mesh.tets[t][a], q = mesh.tets[t][b];
+            if (singular_edge_set.count({std::min(p, q), std::max(p, q)})) out.facet_valid[t][f] = 0;
+          }
   }
   if (!distortion.empty()) {
     std::sort(distortion.begin(), distortion.end());

@@ -23,7 +23,7 @@
 // So hexes continue across glued seams (their transitions are grid maps, which
 // §4 recognises), and boundary faces lie on integer isovalues as §3 needs.
 // Not CubeCover in full: singular edges are not constrained onto integer grid
-// lines (the tets around them are flagged invalid), the rounding is all at
+// lines (the facets on them are flagged invalid), the rounding is all at
 // once rather than one patch at a time (PGP3D is pgp.h). Every
 // tet inverted or flat in (u,v,w) is flagged invalid; the later stages check
 // everything exactly, so any result stays valid.
@@ -37,7 +37,7 @@ namespace hexgap {
 struct FrameAlignedStats {
   std::size_t patches = 0;            // boundary patches snapped to integers
   double max_rounding = 0;            // largest |value - integer| moved by the rounding
-  std::size_t invalid_tets = 0;       // inverted, flat or singular
+  std::size_t invalid_tets = 0;       // inverted or flat (facets on singular edges are flagged, not counted here)
   std::size_t matching_failures = 0;  // neighbour frames with no clear matching
   std::size_t seam_faces = 0;         // faces across which the matched axes differ by a rotation
   std::size_t seams_glued = 0;        // of those, glued by an integer grid map

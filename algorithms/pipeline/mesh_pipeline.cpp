@@ -149,7 +149,10 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
   run.boundary_stats.snapped_points = ex.snapped_points;
   clock.finish("extract hexes (section 4)");
   if (ex.hexes.empty()) return "the parameterization yields no valid hex inside the boundary";
-  const TetgenOptions to = tetgen_options(options, q.points);
+  TetgenOptions to = tetgen_options(options, q.points);
+  to.limits.seconds = options.void_fill_seconds > 0
+                          ? options.void_fill_seconds
+                          : std::min(options.limits.seconds, 30.0 + 1e-4 * static_cast<double>(tets.tets.size()));
   // Where TetGen cannot recover the void's boundary it puts a Steiner point
   // on it (refused: the hex faces and the boundary must stay as they are).
   // The hexes near those points are then given back to the void and TetGen
@@ -167,6 +170,7 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
     if (run.field_tet_frames.size() == tets.tets.size())
       recombine->frames = FrameSampler(tets, run.field_tet_frames, recombine->hex_edge);
     recombine->max_condition = eo.max_condition;
+    recombine->tetgen_seconds = std::min(to.limits.seconds, 10.0 + 2e-5 * static_cast<double>(tets.tets.size()));
     clock.finish("frames for the void's lattice (section 6.1)");
   }
   // The void filled (Steiner rounds included), then validated with the
@@ -468,7 +472,7 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
   run.notes.push_back("parameterization: frame-aligned integer-grid map (CubeCover-style, greedy rounding), hex edge " +
                       std::to_string(h) + "; " + std::to_string(st.seams_glued) + " of " + std::to_string(st.seam_faces) +
                       " seam faces glued by integer grid maps; " + std::to_string(field.singular_edges.size()) +
-                      " singular edges; tets around them and inverted ones flagged invalid (" +
+                      " singular edges; facets on them flagged invalid, and inverted tets (" +
                       std::to_string(st.invalid_tets) + ")");
   return p;
 }

@@ -37,6 +37,12 @@ struct MeshOptions {
   QuadFilter quad_filter;             // §3.3's optional filter of non-flat or distorted quads (off)
   double hex_min_dihedral = 0;        // §4's optional dihedral-angle filter, degrees (0: off)
   ContainmentLimits limits;   // for every TetGen call
+  // Wall-clock limit of each TetGen call on the void (§6, §6.1); 0: derived,
+  // 30 s + 0.1 ms per tet of the mesh, at most limits.seconds. A void is
+  // smaller than the domain, and TetGen's refinement can loop on some voids
+  // (measured: a call on the built-in part's 3,000-tet void still running
+  // after 10 minutes), so waiting the whole limit there is a hang, not work.
+  double void_fill_seconds = 0;
 };
 
 // The default hex edge, as a fraction of the bounding-box diagonal.

@@ -26,6 +26,7 @@ struct MeshArgs {
   double quad_max_fold = 180, quad_min_angle = 0, hex_min_dihedral = 0;
   bool conforming = false;
   double tetgen_seconds = 600;
+  bool tetgen_seconds_given = false;
   double tetgen_memory_gib = 8;
 };
 
@@ -128,6 +129,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   opt.conforming = a.conforming;
   opt.fill = fill == "recombine" ? MeshOptions::Fill::Recombine : MeshOptions::Fill::Tetgen;
   opt.limits.seconds = a.tetgen_seconds;
+  if (a.tetgen_seconds_given) opt.void_fill_seconds = a.tetgen_seconds;  // the user's limit for every call
   opt.limits.memory_bytes = static_cast<std::size_t>(a.tetgen_memory_gib * double(1ull << 30));
   Result<MeshRun> run = Error{""};
   nlohmann::json input_info;
@@ -313,7 +315,11 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
                  "void, TetGen, then hexes recombined from its tets; with --conforming they get pyramids like the "
                  "extracted hexes) or 'tetgen' (TetGen's tets only)");
   c->add_flag("--conforming", a->conforming, "Pyramids on the hex faces of the void, so that every face matches");
-  c->add_option("--tetgen-timeout", a->tetgen_seconds, "Wall-clock limit of each TetGen call, seconds")->check(CLI::PositiveNumber);
+  c->add_option("--tetgen-timeout", a->tetgen_seconds,
+                "Wall-clock limit of each TetGen call, seconds (default 600; the void's fills: 30 s + 0.1 ms per tet, "
+                "at most 600)")
+      ->check(CLI::PositiveNumber)
+      ->each([a](const std::string&) { a->tetgen_seconds_given = true; });
   c->add_option("--tetgen-memory", a->tetgen_memory_gib, "Memory limit of each TetGen call, GiB")->check(CLI::PositiveNumber);
   c->add_flag("-q,--quiet", g.quiet, "No progress on stderr");
   c->callback([a, &g, &run] { run = [a, &g] { return run_mesh(*a, g); }; });
