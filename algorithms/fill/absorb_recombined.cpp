@@ -22,25 +22,9 @@ std::vector<Index> problem_facets(const VoidSurface& vs) {
     problems.push_back(a);
     problems.push_back(b);
   }
-  std::unordered_map<FaceKey, Index, FaceKeyHash> hex_face_corners;
-  for (Index f = 0; f < static_cast<Index>(vs.surface.facets.size()); ++f) {
-    const Facet& F = vs.surface.facets[f];
-    if (vs.hex_owner[f] == kNone || F.size() != 4) continue;
-    for (int skip = 0; skip < 4; ++skip) {
-      std::array<Index, 3> t{};
-      for (int k = 0, m = 0; k < 4; ++k)
-        if (k != skip) t[m++] = F.v[k];
-      hex_face_corners.emplace(make_key(t), f);
-    }
-  }
-  for (Index f = 0; f < static_cast<Index>(vs.surface.facets.size()); ++f) {
-    const Facet& F = vs.surface.facets[f];
-    if (F.size() != 3) continue;
-    auto it = hex_face_corners.find(make_key(std::array<Index, 3>{F.v[0], F.v[1], F.v[2]}));
-    if (it != hex_face_corners.end()) {
-      problems.push_back(it->second);
-      problems.push_back(f);
-    }
+  for (auto [quad, triangle] : flat_hex_quad_triangles(vs)) {
+    problems.push_back(quad);
+    problems.push_back(triangle);
   }
   return problems;
 }

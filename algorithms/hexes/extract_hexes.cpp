@@ -526,25 +526,7 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
     // the void between them has no thickness (TetGen fills it with a flat
     // tet on the quad's four corners; measured on the built-in part once
     // demoted quads met anchored hexes). Combinatorial; blames the hex.
-    {
-      std::unordered_map<FaceKey, Index, FaceKeyHash> hex_face_corners;
-      for (Index f = 0; f < static_cast<Index>(vs.surface.facets.size()); ++f) {
-        const Facet& F = vs.surface.facets[f];
-        if (vs.hex_owner[f] == kNone || F.size() != 4) continue;
-        for (int skip = 0; skip < 4; ++skip) {
-          std::array<Index, 3> t{};
-          for (int k = 0, m = 0; k < 4; ++k)
-            if (k != skip) t[m++] = F.v[k];
-          hex_face_corners.emplace(make_key(t), f);
-        }
-      }
-      for (Index f = 0; f < static_cast<Index>(vs.surface.facets.size()) && !hex_face_corners.empty(); ++f) {
-        const Facet& F = vs.surface.facets[f];
-        if (vs.hex_owner[f] != kNone || F.size() != 3) continue;
-        auto it = hex_face_corners.find(make_key(std::array<Index, 3>{F.v[0], F.v[1], F.v[2]}));
-        if (it != hex_face_corners.end()) problems.push_back(it->second);
-      }
-    }
+    for (auto [quad, triangle] : flat_hex_quad_triangles(vs)) problems.push_back(quad);
     if (problems.empty()) break;
     std::set<Index> blamed_hexes;
     for (Index f : problems)

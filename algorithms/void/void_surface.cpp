@@ -1,11 +1,35 @@
 #include "algorithms/void/void_surface.h"
 
 #include <map>
+#include <unordered_map>
 
 #include "kernel/cells.h"
 #include "kernel/face_key.h"
 
 namespace hexgap {
+
+std::vector<std::pair<Index, Index>> flat_hex_quad_triangles(const VoidSurface& vs) {
+  std::vector<std::pair<Index, Index>> out;
+  std::unordered_map<FaceKey, Index, FaceKeyHash> hex_face_corners;
+  for (Index f = 0; f < static_cast<Index>(vs.surface.facets.size()); ++f) {
+    const Facet& F = vs.surface.facets[f];
+    if (vs.hex_owner[f] == kNone || F.size() != 4) continue;
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<Index, 3> t{};
+      for (int k = 0, m = 0; k < 4; ++k)
+        if (k != skip) t[m++] = F.v[k];
+      hex_face_corners.emplace(make_key(t), f);
+    }
+  }
+  if (hex_face_corners.empty()) return out;
+  for (Index f = 0; f < static_cast<Index>(vs.surface.facets.size()); ++f) {
+    const Facet& F = vs.surface.facets[f];
+    if (F.size() != 3) continue;
+    auto it = hex_face_corners.find(make_key(std::array<Index, 3>{F.v[0], F.v[1], F.v[2]}));
+    if (it != hex_face_corners.end()) out.push_back({it->second, f});
+  }
+  return out;
+}
 
 VoidSurface combine_boundary_and_hexes(const PolySurface& q, const std::vector<Vec3>& hex_points,
                                        const std::vector<Index>& boundary_vertex,

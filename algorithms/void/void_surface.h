@@ -4,6 +4,7 @@
 // cancels with it. Hex points anchored on Q vertices use Q's ids, the others
 // follow Q's points. No geometry: the callers check the result exactly.
 #pragma once
+#include <utility>
 #include <vector>
 
 #include "kernel/surface.h"
@@ -20,6 +21,12 @@ struct VoidSurface {
 };
 
 // `boundary_vertex[i]`: the Q vertex hex point i is anchored on, or kNone.
+// Where the void has no thickness: a triangle of the surface on three corners
+// of a hex quad of it (the two are nearly one surface triangulated two ways;
+// TetGen would fill the gap with a flat tet). Each as (quad facet, triangle
+// facet). Combinatorial.
+std::vector<std::pair<Index, Index>> flat_hex_quad_triangles(const VoidSurface& vs);
+
 VoidSurface combine_boundary_and_hexes(const PolySurface& q, const std::vector<Vec3>& hex_points,
                                        const std::vector<Index>& boundary_vertex,
                                        const std::vector<std::array<Index, 8>>& hexes);
