@@ -170,7 +170,9 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
     if (run.field_tet_frames.size() == tets.tets.size())
       recombine->frames = FrameSampler(tets, run.field_tet_frames, recombine->hex_edge);
     recombine->max_condition = eo.max_condition;
-    recombine->tetgen_seconds = std::min(to.limits.seconds, 10.0 + 2e-5 * static_cast<double>(tets.tets.size()));
+    // An explicit limit (void_fill_seconds) holds for the lattice call too.
+    if (options.void_fill_seconds <= 0)
+      recombine->tetgen_seconds = std::min(to.limits.seconds, 10.0 + 2e-5 * static_cast<double>(tets.tets.size()));
     clock.finish("frames for the void's lattice (section 6.1)");
   }
   // The void filled (Steiner rounds included), then validated with the

@@ -42,7 +42,7 @@ struct MeshOptions {
   // smaller than the domain, and TetGen's refinement can loop on some voids
   // (measured: a call on the built-in part's 3,000-tet void still running
   // after 10 minutes), so waiting the whole limit there is a hang, not work.
-  double void_fill_seconds = 0;
+  double void_fill_seconds = 0;  // when set, also the §6.1 lattice call's (otherwise 10 s + 0.02 ms per tet)
 };
 
 // The default hex edge, as a fraction of the bounding-box diagonal.
