@@ -241,10 +241,18 @@ TEST(SharedRecombine, FandiskAndTheNotchGainHexesAndStayValid) {
   };
   auto s = io::read_surface(dir + "/fandisk.off");
   ASSERT_TRUE(s.ok()) << s.error_message();
-  check(mesh_surface(s.value(), "fandisk", o, nullptr), 0.70);
+  // The paper's 75.5% for fandisk (CubeCover, TetGen fill); measured 76.4%.
+  check(mesh_surface(s.value(), "fandisk", o, nullptr), 0.75);
   auto tets = io::read_tet_mesh(dir + "/hexme_s07c_notch.vtk");
   ASSERT_TRUE(tets.ok()) << tets.error_message();
   check(mesh_tet_mesh(tets.value(), "notch", o, nullptr, nullptr), 0.90);
+  // With --conforming the recombined hexes get pyramids too (measured 75.9%,
+  // 63 recombined hexes kept); a hybrid quad is left only without a safe pyramid.
+  o.conforming = true;
+  auto conforming = mesh_surface(s.value(), "fandisk", o, nullptr);
+  check(conforming, 0.74);
+  ASSERT_TRUE(conforming.ok());
+  EXPECT_LE(conforming.value().hybrid_interfaces, 10u);
 }
 
 }  // namespace
