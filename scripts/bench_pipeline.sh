@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sections 4-6 on the shared tet models with their PGP parameterizations
 # (shared/data/params) and on the shared surfaces with --param axis, ff, pgp and pgp-nocurl, the void
-# filled by TetGen (with --conforming pyramids) or, for ff, recombined (--fill recombine): share of
+# filled by TetGen (--conforming --fill tetgen: pyramids, no recombination) or, for ff, recombined (--fill recombine): share of
 # volume in hexes, hex quality and time per stage, as a table (Release build).
 #   scripts/bench_pipeline.sh [SHARED_DIR]
 set -euo pipefail
@@ -34,24 +34,24 @@ PY
 for m in octopus_low_tet hand_tet hexme_s07u_notch; do
   xz -dc "$shared/params/${m}_pgp.mesh.xz" > "$tmp/$m.mesh"
   xz -dc "$shared/params/${m}_pgp.uvw.txt.xz" > "$tmp/$m.uvw.txt"
-  run "${m}_pgp" "$tmp/$m.mesh" --param "$tmp/$m.uvw.txt" --conforming
+  run "${m}_pgp" "$tmp/$m.mesh" --param "$tmp/$m.uvw.txt" --conforming --fill tetgen
 done
 for m in fandisk.off bunny.off rockerarm.obj fertility.off bone.obj; do
-  run "${m%.*}_axis" "$shared/models/$m" --param axis --size 3% --conforming
+  run "${m%.*}_axis" "$shared/models/$m" --param axis --size 3% --conforming --fill tetgen
 done
 for m in fandisk.off bunny.off rockerarm.obj fertility.off bone.obj; do
-  run "${m%.*}_ff" "$shared/models/$m" --param ff --size 3% --conforming
-  run "${m%.*}_ff_cut" "$shared/models/$m" --param ff --seams cut --size 3% --conforming
+  run "${m%.*}_ff" "$shared/models/$m" --param ff --size 3% --conforming --fill tetgen
+  run "${m%.*}_ff_cut" "$shared/models/$m" --param ff --seams cut --size 3% --conforming --fill tetgen
   run "${m%.*}_ff_recombine" "$shared/models/$m" --param ff --size 3% --fill recombine
 done
 # PGP3D with and without curl correction; the tets as small as the hexes
 # (PGP's phases need edges no longer than about a cell).
 for m in fandisk.off bunny.off rockerarm.obj fertility.off bone.obj; do
-  run "${m%.*}_pgp" "$shared/models/$m" --param pgp --size 3% --tet-size 3% --conforming
-  run "${m%.*}_pgp_nocurl" "$shared/models/$m" --param pgp-nocurl --size 3% --tet-size 3% --conforming
+  run "${m%.*}_pgp" "$shared/models/$m" --param pgp --size 3% --tet-size 3% --conforming --fill tetgen
+  run "${m%.*}_pgp_nocurl" "$shared/models/$m" --param pgp-nocurl --size 3% --tet-size 3% --conforming --fill tetgen
 done
-run hexme_s07c_notch_pgp "$shared/models/hexme_s07c_notch.vtk" --param pgp --size 3% --conforming
-run hexme_s07c_notch_pgp_nocurl "$shared/models/hexme_s07c_notch.vtk" --param pgp-nocurl --size 3% --conforming
-run hexme_s07c_notch_ff "$shared/models/hexme_s07c_notch.vtk" --param ff --conforming
+run hexme_s07c_notch_pgp "$shared/models/hexme_s07c_notch.vtk" --param pgp --size 3% --conforming --fill tetgen
+run hexme_s07c_notch_pgp_nocurl "$shared/models/hexme_s07c_notch.vtk" --param pgp-nocurl --size 3% --conforming --fill tetgen
+run hexme_s07c_notch_ff "$shared/models/hexme_s07c_notch.vtk" --param ff --conforming --fill tetgen
 run hexme_s07c_notch_ff_recombine "$shared/models/hexme_s07c_notch.vtk" --param ff --fill recombine
-run hexme_s07c_notch_ff_cut "$shared/models/hexme_s07c_notch.vtk" --param ff --seams cut --conforming
+run hexme_s07c_notch_ff_cut "$shared/models/hexme_s07c_notch.vtk" --param ff --seams cut --conforming --fill tetgen
