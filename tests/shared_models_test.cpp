@@ -241,13 +241,13 @@ TEST(SharedRecombine, FandiskAndTheNotchGainHexesAndStayValid) {
   };
   auto s = io::read_surface(dir + "/fandisk.off");
   ASSERT_TRUE(s.ok()) << s.error_message();
-  // The paper's 75.5% for fandisk (CubeCover, TetGen fill); measured 76.4%.
+  // The paper's 75.5% for fandisk (CubeCover, TetGen fill); measured 76.7%.
   check(mesh_surface(s.value(), "fandisk", o, nullptr), 0.75);
   auto tets = io::read_tet_mesh(dir + "/hexme_s07c_notch.vtk");
   ASSERT_TRUE(tets.ok()) << tets.error_message();
   check(mesh_tet_mesh(tets.value(), "notch", o, nullptr, nullptr), 0.90);
-  // With --conforming the recombined hexes get pyramids too (measured 75.9%,
-  // 63 recombined hexes kept); a hybrid quad is left only without a safe pyramid.
+  // With --conforming the recombined hexes get pyramids too (measured 76.3%,
+  // 68 recombined hexes kept); a hybrid quad is left only without a safe pyramid.
   o.conforming = true;
   auto conforming = mesh_surface(s.value(), "fandisk", o, nullptr);
   check(conforming, 0.74);

@@ -189,6 +189,7 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
       // cube split reach h^3/3, the bound's volume (1.5 h)^3/(6 sqrt 2) ~ 0.4 h^3.
       first.max_edge = std::max(first.max_edge, 1.5 * recombine->hex_edge);
       if (recombine->tetgen_seconds > 0) first.limits.seconds = std::min(first.limits.seconds, recombine->tetgen_seconds);
+      if (first.radius_edge > 0) first.radius_edge = std::max(first.radius_edge, recombine->radius_edge);
     }
     auto tg = tetrahedralize_surface(triangles, first, boundary_steiner, lattice.empty() ? nullptr : &lattice);
     if (!tg && !lattice.empty()) {

@@ -27,6 +27,11 @@ struct RecombineRequest {
   // void's); past it the void is filled without them. An improvement gets a
   // smaller budget: TetGen's refinement measured looping on one such call.
   double tetgen_seconds = 0;
+  // TetGen's quality bound in that call (at least this radius-edge ratio,
+  // TetGen's own default): with the void's 1.5 the refinement looped on the
+  // built-in part's void (stopped after 10 s), with 2.0 that run took 3.6 s; the
+  // shared models' shares moved by -0.2 to +1.3 points (docs/architecture.md).
+  double radius_edge = 2.0;
 };
 
 struct RecombineStats {
