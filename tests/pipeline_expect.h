@@ -2,6 +2,7 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include "algorithms/fill/tetgen_fill.h"
 #include "algorithms/pipeline/mesh_pipeline.h"
 #include "robust/cell_mesh_checks.h"
 
@@ -21,6 +22,13 @@ inline CellMeshValidation expect_valid_with_volume_kept(const MeshRun& run) {
 // The share of a validated mesh's volume in hexes.
 inline double hex_volume_share(const CellMeshValidation& v) {
   return v.volume_by_type[static_cast<int>(CellType::Hex)] / v.total_volume;
+}
+
+// The hexes recombined from void tets in a mesh (ref 3, tetgen_fill.h).
+inline std::size_t recombined_hex_count(const CellMesh& m) {
+  std::size_t n = 0;
+  for (int ref : m.block(CellType::Hex).refs) n += ref == kRecombinedHexRef;
+  return n;
 }
 
 }  // namespace hexgap::test

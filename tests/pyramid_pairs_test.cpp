@@ -2,6 +2,8 @@
 // pyramid they form (pyramids.h): the face then matches, the volume stays.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "algorithms/fill/pyramids.h"
 #include "algorithms/fill/tetgen_fill.h"
 #include "kernel/exact_volume.h"
@@ -39,6 +41,24 @@ void add_positive_tet(CellMesh& m, Index a, Index b, Index c, Index d) {
   m.add_cell(CellType::Tet, v, 0);
 }
 
+// The unit hex with two void tets on its top face, on the diagonal q0-q2:
+// (q0, q1, q2, apex) and (q0, q2, q3, other_apex, or apex without it). The
+// top face is listed as a quad with `quad_ref`.
+HexWithTop hex_with_two_tets_on_top(Vec3 apex, int quad_ref, std::optional<Vec3> other_apex = std::nullopt) {
+  HexWithTop h = hex_with_top();
+  CellMesh& m = h.mesh;
+  const auto& q = h.top;
+  const Index a = static_cast<Index>(m.points.size());
+  m.points.push_back(apex);
+  const Index b = other_apex ? a + 1 : a;
+  if (other_apex) m.points.push_back(*other_apex);
+  add_positive_tet(m, q[0], q[1], q[2], a);
+  add_positive_tet(m, q[0], q[2], q[3], b);
+  m.quads.push_back(q);
+  m.quad_refs.push_back(quad_ref);
+  return h;
+}
+
 double total_volume(const CellMesh& m) {
   double v = 0;
   for (int t = 0; t < kCellTypeCount; ++t)
@@ -47,15 +67,8 @@ double total_volume(const CellMesh& m) {
 }
 
 TEST(TetPairPyramids, TwoTetsOnAHybridQuadWithOneApexBecomeItsPyramid) {
-  HexWithTop h = hex_with_top();
+  HexWithTop h = hex_with_two_tets_on_top({0.5, 0.5, 1.5}, kHybridInterfaceRef);
   CellMesh& m = h.mesh;
-  const auto& q = h.top;
-  const Index apex = static_cast<Index>(m.points.size());
-  m.points.push_back({0.5, 0.5, 1.5});
-  add_positive_tet(m, q[0], q[1], q[2], apex);
-  add_positive_tet(m, q[0], q[2], q[3], apex);
-  m.quads.push_back(q);
-  m.quad_refs.push_back(kHybridInterfaceRef);
   ValidationOptions allow;
   allow.allow_hybrid = true;
   ASSERT_TRUE(validate_cell_mesh(m, allow).valid());
@@ -72,43 +85,20 @@ TEST(TetPairPyramids, TwoTetsOnAHybridQuadWithOneApexBecomeItsPyramid) {
 }
 
 TEST(TetPairPyramids, TetsWithTwoApexesOrNoHybridQuadStayTets) {
-  HexWithTop h = hex_with_top();
-  CellMesh& m = h.mesh;
-  const auto& q = h.top;
-  const Index a = static_cast<Index>(m.points.size());
-  m.points.push_back({0.4, 0.5, 1.5});
-  m.points.push_back({0.6, 0.5, 1.5});
-  add_positive_tet(m, q[0], q[1], q[2], a);
-  add_positive_tet(m, q[0], q[2], q[3], a + 1);
-  m.quads.push_back(q);
-  m.quad_refs.push_back(kHybridInterfaceRef);
-  EXPECT_EQ(pyramids_from_tet_pairs(m, kHybridInterfaceRef).pyramids, 0u);
-  EXPECT_EQ(m.block(CellType::Tet).size(), 2u);
+  HexWithTop h = hex_with_two_tets_on_top({0.4, 0.5, 1.5}, kHybridInterfaceRef, Vec3{0.6, 0.5, 1.5});
+  EXPECT_EQ(pyramids_from_tet_pairs(h.mesh, kHybridInterfaceRef).pyramids, 0u);
+  EXPECT_EQ(h.mesh.block(CellType::Tet).size(), 2u);
   // The same apex but the quad not recorded as hybrid (ref 0): nothing to do.
-  HexWithTop g = hex_with_top();
-  const Index apex = static_cast<Index>(g.mesh.points.size());
-  g.mesh.points.push_back({0.5, 0.5, 1.5});
-  add_positive_tet(g.mesh, g.top[0], g.top[1], g.top[2], apex);
-  add_positive_tet(g.mesh, g.top[0], g.top[2], g.top[3], apex);
-  g.mesh.quads.push_back(g.top);
-  g.mesh.quad_refs.push_back(0);
+  HexWithTop g = hex_with_two_tets_on_top({0.5, 0.5, 1.5}, 0);
   EXPECT_EQ(pyramids_from_tet_pairs(g.mesh, kHybridInterfaceRef).pyramids, 0u);
 }
 
 TEST(TetPairPyramids, AnInvertedPyramidIsRefused) {
   // The apex below the quad (inside the hex's side): the tets exist but the
   // pyramid on the hex's outward face would be inverted, so nothing changes.
-  HexWithTop h = hex_with_top();
-  CellMesh& m = h.mesh;
-  const auto& q = h.top;
-  const Index apex = static_cast<Index>(m.points.size());
-  m.points.push_back({0.5, 0.5, 0.5});
-  add_positive_tet(m, q[0], q[1], q[2], apex);
-  add_positive_tet(m, q[0], q[2], q[3], apex);
-  m.quads.push_back(q);
-  m.quad_refs.push_back(kHybridInterfaceRef);
-  EXPECT_EQ(pyramids_from_tet_pairs(m, kHybridInterfaceRef).pyramids, 0u);
-  EXPECT_EQ(m.block(CellType::Tet).size(), 2u);
+  HexWithTop h = hex_with_two_tets_on_top({0.5, 0.5, 0.5}, kHybridInterfaceRef);
+  EXPECT_EQ(pyramids_from_tet_pairs(h.mesh, kHybridInterfaceRef).pyramids, 0u);
+  EXPECT_EQ(h.mesh.block(CellType::Tet).size(), 2u);
 }
 
 }  // namespace

@@ -236,26 +236,41 @@ TEST(LatticePoints, FillTheGridInsideAndKeepTheirDistances) {
   EXPECT_TRUE(few.capped);
 }
 
+// The built-in part with the frame field, its void filled by TetGen alone
+// and recombined (each run valid with its volume kept), and their shares.
+struct PlainAndRecombined {
+  Result<MeshRun> plain = Error{"not run"}, recombined = Error{"not run"};
+  double plain_share = 0, recombined_share = 0;
+};
+
+PlainAndRecombined plain_and_recombined(bool conforming) {
+  PlainAndRecombined out;
+  MeshOptions o;
+  o.param_source = MeshOptions::ParamSource::FrameField;
+  o.conforming = conforming;
+  out.plain = mesh_surface(make_block_with_hole(), "part", o, nullptr);
+  EXPECT_TRUE(out.plain.ok()) << out.plain.error_message();
+  o.fill = MeshOptions::Fill::Recombine;
+  out.recombined = mesh_surface(make_block_with_hole(), "part", o, nullptr);
+  EXPECT_TRUE(out.recombined.ok()) << out.recombined.error_message();
+  if (!out.plain.ok() || !out.recombined.ok()) return out;
+  out.plain_share = test::hex_volume_share(test::expect_valid_with_volume_kept(out.plain.value()));
+  out.recombined_share = test::hex_volume_share(test::expect_valid_with_volume_kept(out.recombined.value()));
+  return out;
+}
+
 TEST(Recombine, CurvedPartWithTheFrameFieldGainsHexesAndStaysValid) {
   // End to end on the built-in part with the frame field: recombination
   // keeps the mesh valid and the volume, and puts more of it in hexes
   // (measured 54.3% -> 72.7%).
-  MeshOptions o;
-  o.param_source = MeshOptions::ParamSource::FrameField;
-  auto plain = mesh_surface(make_block_with_hole(), "part", o, nullptr);
-  ASSERT_TRUE(plain.ok()) << plain.error_message();
-  o.fill = MeshOptions::Fill::Recombine;
-  auto rec = mesh_surface(make_block_with_hole(), "part", o, nullptr);
-  ASSERT_TRUE(rec.ok()) << rec.error_message();
-  const double before = test::hex_volume_share(test::expect_valid_with_volume_kept(plain.value()));
-  const double after = test::hex_volume_share(test::expect_valid_with_volume_kept(rec.value()));
+  const PlainAndRecombined runs = plain_and_recombined(false);
+  ASSERT_TRUE(runs.plain.ok() && runs.recombined.ok());
+  const auto& rec = runs.recombined;
+  const double before = runs.plain_share, after = runs.recombined_share;
   EXPECT_GT(rec.value().recombination.hexes, 0u);
   EXPECT_TRUE(rec.value().recombination.fallback.empty()) << rec.value().recombination.fallback;
   EXPECT_GE(after, before + 0.10);
-  std::size_t recombined = 0;
-  const CellMesh& m = rec.value().mesh;
-  for (std::size_t c = 0; c < m.block(CellType::Hex).size(); ++c) recombined += m.block(CellType::Hex).refs[c] == 3;
-  EXPECT_EQ(recombined, rec.value().recombination.hexes);
+  EXPECT_EQ(test::recombined_hex_count(rec.value().mesh), rec.value().recombination.hexes);
 }
 
 
@@ -332,23 +347,15 @@ TEST(Recombine, ConformingRunKeepsRecombinedHexesAndMatchesEveryFace) {
   // the recombined hexes get pyramids like the extracted ones; the result
   // is valid with no hybrid face left but those without a safe pyramid,
   // keeps the volume, and has more in hexes than the conforming TetGen fill.
-  MeshOptions o;
-  o.param_source = MeshOptions::ParamSource::FrameField;
-  o.conforming = true;
-  auto plain = mesh_surface(make_block_with_hole(), "part", o, nullptr);
-  ASSERT_TRUE(plain.ok()) << plain.error_message();
-  o.fill = MeshOptions::Fill::Recombine;
-  auto rec = mesh_surface(make_block_with_hole(), "part", o, nullptr);
-  ASSERT_TRUE(rec.ok()) << rec.error_message();
-  const double before = test::hex_volume_share(test::expect_valid_with_volume_kept(plain.value()));
-  const double after = test::hex_volume_share(test::expect_valid_with_volume_kept(rec.value()));
-  const MeshRun& r = rec.value();
+  const PlainAndRecombined runs = plain_and_recombined(true);
+  ASSERT_TRUE(runs.plain.ok() && runs.recombined.ok());
+  const auto& plain = runs.plain;
+  const double before = runs.plain_share, after = runs.recombined_share;
+  const MeshRun& r = runs.recombined.value();
   EXPECT_TRUE(r.recombination.fallback.empty()) << r.recombination.fallback;
   EXPECT_GT(r.recombination.hexes, 0u);
   EXPECT_GE(after, before + 0.05);
-  std::size_t recombined = 0;
-  for (std::size_t c = 0; c < r.mesh.block(CellType::Hex).size(); ++c) recombined += r.mesh.block(CellType::Hex).refs[c] == 3;
-  EXPECT_EQ(recombined, r.recombination.hexes);
+  EXPECT_EQ(test::recombined_hex_count(r.mesh), r.recombination.hexes);
   EXPECT_GT(r.mesh.block(CellType::Pyramid).size(), plain.value().mesh.block(CellType::Pyramid).size());
   // Only the quads without a safe pyramid stay hybrid; with none, the strict check passes.
   std::size_t hybrid_quads = 0;

@@ -235,9 +235,7 @@ TEST(SharedRecombine, FandiskAndTheNotchGainHexesAndStayValid) {
     EXPECT_GE(test::hex_volume_share(v), at_least);
     EXPECT_GT(r.recombination.hexes, 0u);
     EXPECT_EQ(r.recombination.lattice_points_used, r.recombination.lattice_points);  // none leaked out of the void
-    std::size_t ref3 = 0;
-    for (int ref : r.mesh.block(CellType::Hex).refs) ref3 += ref == 3;
-    EXPECT_EQ(ref3, r.recombination.hexes);
+    EXPECT_EQ(test::recombined_hex_count(r.mesh), r.recombination.hexes);
   };
   auto s = io::read_surface(dir + "/fandisk.off");
   ASSERT_TRUE(s.ok()) << s.error_message();

@@ -249,7 +249,7 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
     recombine.reset();
     why = fill_and_validate(ex, nullptr, options.conforming, true);
   }
-  run.hex_stats.kept = absorbed && recombine ? extracted_kept : ex.hexes.size();
+  run.hex_stats.kept = absorbed ? extracted_kept : ex.hexes.size();
   if (!why.empty()) return why;
   const FilledMesh& f = filled.value();
   const double total = f.void_volume + f.hex_volume;
