@@ -88,9 +88,8 @@ AbsorbedHexes absorb_recombined(const PolySurface& quad_boundary, const HexExtra
     }
     for (const auto& [edge, facets] : facets_of_edge) {
       if (facets.size() <= 2) continue;
-      Index worst = kNone;  // the last recombined, so the worst-shaped (recombine.h: best first)
-      for (Index f : facets)
-        if (recombined_owner(f) != kNone) worst = std::max(worst == kNone ? 0 : worst, recombined_owner(f));
+      Index worst = kNone;  // the last recombined, so the worst-shaped (recombine.h: best first); kNone < any index
+      for (Index f : facets) worst = std::max(worst, recombined_owner(f));
       if (worst != kNone) blamed.insert(worst);
     }
     if (blamed.empty()) {
