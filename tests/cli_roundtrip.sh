@@ -23,7 +23,9 @@ fail=0
 for in in "${inputs[@]}"; do
   name=$(basename "${in:-builtin}")
   out="$dir/$name"
-  args=(mesh -q); [ -n "$in" ] && args+=("$in")
+  # The shared models at 3% of the diagonal (the former default): this test
+  # is about the formats, and default_figures.sh runs the default size.
+  args=(mesh -q); [ -n "$in" ] && args+=("$in" --size 3%)
   "$HEXGAP" "${args[@]}" -o "$out.mesh" -o "$out.msh" -o "$out.vtu" -o "$out.vtk" --report "$out.json" || { echo "FAIL: mesh $name"; fail=1; continue; }
   for ext in mesh msh vtu vtk; do
     "$HEXGAP" validate -q --allow-hybrid "$out.$ext" || { echo "FAIL: $name.$ext is not valid"; fail=1; }

@@ -334,6 +334,7 @@ TEST(FrameAligned, CurvedPartEndToEndIsValid) {
   {
     MeshOptions o;
     o.param_source = MeshOptions::ParamSource::FrameField;
+    o.hex_size = test::coarse_hex_size(make_block_with_hole().points);
     auto run = mesh_surface(make_block_with_hole(), "part", o, nullptr);
     ASSERT_TRUE(run.ok()) << run.error_message();
     const CellMeshValidation v = expect_valid_with_volume_kept(run.value());

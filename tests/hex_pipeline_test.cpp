@@ -300,6 +300,34 @@ TetMesh tetrahedralized(const PolySurface& s, double tet_size) {
   return run.ok() ? tet_mesh_from_cells(run.value().mesh) : TetMesh{};
 }
 
+// The default hex edge: the edge of 12,000 cubes holding the volume, at
+// least 0.5% of the diagonal. Oracle: closed forms on a cube (12,000 cubes of
+// side s / 12000^(1/3)) and on a plate too thin for that, and the run's
+// recorded edge on a surface and on a tet mesh.
+TEST(HexPipeline, DefaultHexEdgeHoldsTwelveThousandCubes) {
+  const double side = 3;
+  EXPECT_NEAR(default_hex_size(27, side * std::sqrt(3.0)), side / std::cbrt(12000.0), 1e-12);
+  EXPECT_NEAR(default_hex_size(-27, side * std::sqrt(3.0)), side / std::cbrt(12000.0), 1e-12);  // orientation-free
+  // A 10 x 10 x 0.001 plate: cbrt(0.1 / 12000) = 0.0203 < 0.5% of 14.14.
+  const double plate_diag = std::sqrt(200 + 1e-6);
+  EXPECT_DOUBLE_EQ(default_hex_size(0.1, plate_diag), 0.005 * plate_diag);
+  EXPECT_DOUBLE_EQ(default_hex_size(0, plate_diag), 0.005 * plate_diag);
+  PolySurface box = test::unit_cube_quads();
+  for (Vec3& p : box.points) p = side * p;
+  MeshOptions o;
+  o.param_source = MeshOptions::ParamSource::None;  // the edge is chosen before any stage uses it
+  auto s = mesh_surface(box, "box", o, nullptr);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  EXPECT_NEAR(s.value().hex_size_used, side / std::cbrt(12000.0), 1e-12);
+  TetMesh m = box_tets(3);  // the cube [0, 3]^3
+  auto t = mesh_tet_mesh(m, "box", o, nullptr, nullptr);
+  ASSERT_TRUE(t.ok()) << t.error_message();
+  EXPECT_NEAR(t.value().hex_size_used, 3 / std::cbrt(12000.0), 1e-12);
+  bool said = false;
+  for (const auto& n : t.value().notes) said = said || n.find("the edge of 12000 cubes holding the volume") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
 // The default tet edge: 4% of the diagonal, or 4/3 of a finer hex edge
 // (exactly 4% near it); an explicit --tet-size wins. Oracle: the rule's
 // arithmetic on a box of diagonal 10.
@@ -315,11 +343,12 @@ TEST(HexPipeline, DefaultTetEdgeFollowsAFinerHexEdge) {
     EXPECT_TRUE(run.ok()) << run.error_message();
     return run.ok() ? run.value().tet_size_used : -1.0;
   };
-  EXPECT_DOUBLE_EQ(used(0, 0), diag / 25);
-  EXPECT_EQ(used(0.03 * diag, 0), used(0, 0));  // the same TetGen call as the default
+  EXPECT_DOUBLE_EQ(used(0.03 * diag, 0), diag / 25);  // kept exactly at 4% near it
   EXPECT_DOUBLE_EQ(used(0.015 * diag, 0), 0.02 * diag);
   EXPECT_EQ(used(0.015 * diag, 0.5), 0.5);
-  EXPECT_EQ(used(0.1 * diag, 0), used(0, 0));  // coarser hexes: 4% still
+  EXPECT_EQ(used(0.1 * diag, 0), diag / 25);  // coarser hexes: 4% still
+  // The default hex edge (a box: 2.52% of the diagonal) is followed.
+  EXPECT_DOUBLE_EQ(used(0, 0), 4.0 / 3.0 * default_hex_size(side * side * side, diag));
 }
 
 // A parameterization in cylindrical coordinates around the z axis: for each

@@ -130,6 +130,7 @@ TEST(Pgp, CurvedPartEndToEndIsValid) {
   for (auto source : {MeshOptions::ParamSource::Pgp, MeshOptions::ParamSource::PgpNoCurl}) {
     MeshOptions o;
     o.param_source = source;
+    o.hex_size = test::coarse_hex_size(make_block_with_hole().points);
     auto run = mesh_surface(make_block_with_hole(), "part", o, nullptr);
     ASSERT_TRUE(run.ok()) << run.error_message();
     expect_valid_with_volume_kept(run.value());

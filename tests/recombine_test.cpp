@@ -248,6 +248,7 @@ PlainAndRecombined plain_and_recombined(bool conforming) {
   MeshOptions o;
   o.param_source = MeshOptions::ParamSource::FrameField;
   o.conforming = conforming;
+  o.hex_size = test::coarse_hex_size(make_block_with_hole().points);
   out.plain = mesh_surface(make_block_with_hole(), "part", o, nullptr);
   EXPECT_TRUE(out.plain.ok()) << out.plain.error_message();
   o.fill = MeshOptions::Fill::Recombine;

@@ -194,6 +194,7 @@ TEST(SharedFrameField, TaggedHexMeNotchMeshesEndToEnd) {
   ASSERT_FALSE(tets.value().tags.edges.empty());
   MeshOptions o;
   o.param_source = MeshOptions::ParamSource::FrameField;
+  o.hex_size = test::coarse_hex_size(tets.value().points);
   auto run = mesh_tet_mesh(tets.value(), "notch", o, nullptr, nullptr);
   ASSERT_TRUE(run.ok()) << run.error_message();
   EXPECT_GT(run.value().frame_stats.tagged_feature_vertices + run.value().frame_stats.feature_vertices, 0u);
@@ -207,8 +208,8 @@ TEST(SharedFrameField, TaggedHexMeNotchMeshesEndToEnd) {
   EXPECT_GE(f.length_followed, 0.5 * f.length);
 }
 
-// The frame-field pipeline on fandisk with the defaults (hex edge 3% of the
-// diagonal): valid, and most of the volume in hexes. Measured 2026-12-13:
+// The frame-field pipeline on fandisk with a hex edge of 3% of the diagonal
+// (the former default): valid, and most of the volume in hexes. Measured 2026-12-13:
 // 67.7% (57.6% before section 4 kept every sheet of a chart, 52.2% in
 // session 4); the bound leaves room for small changes of the field.
 TEST(SharedFrameField, FandiskMeshesEndToEndWithMostVolumeInHexes) {
@@ -217,6 +218,7 @@ TEST(SharedFrameField, FandiskMeshesEndToEndWithMostVolumeInHexes) {
   ASSERT_TRUE(s.ok()) << s.error_message();
   MeshOptions o;
   o.param_source = MeshOptions::ParamSource::FrameField;
+  o.hex_size = test::coarse_hex_size(s.value().points);
   auto run = mesh_surface(s.value(), "fandisk", o, nullptr);
   ASSERT_TRUE(run.ok()) << run.error_message();
   const CellMeshValidation v = test::expect_valid_with_volume_kept(run.value());
@@ -243,11 +245,16 @@ TEST(SharedRecombine, FandiskAndTheNotchGainHexesAndStayValid) {
   };
   auto s = io::read_surface(dir + "/fandisk.off");
   ASSERT_TRUE(s.ok()) << s.error_message();
-  // The paper's 75.5% for fandisk (CubeCover, TetGen fill); measured 76.7%.
+  // The paper's 75.5% for fandisk (CubeCover, TetGen fill); measured 76.7%
+  // at 3% of the diagonal.
+  o.hex_size = test::coarse_hex_size(s.value().points);
   check(mesh_surface(s.value(), "fandisk", o, nullptr), 0.75);
   auto tets = io::read_tet_mesh(dir + "/hexme_s07c_notch.vtk");
   ASSERT_TRUE(tets.ok()) << tets.error_message();
+  const double fandisk_size = o.hex_size;
+  o.hex_size = test::coarse_hex_size(tets.value().points);
   check(mesh_tet_mesh(tets.value(), "notch", o, nullptr, nullptr), 0.90);
+  o.hex_size = fandisk_size;
   // With --conforming the recombined hexes get pyramids too (measured 76.3%,
   // 68 recombined hexes kept); a hybrid quad is left only without a safe pyramid.
   o.conforming = true;
@@ -278,6 +285,7 @@ TEST(SharedGlobalFrame, FandiskFertilityAndBoneBeatTheFrameField) {
     ASSERT_TRUE(s.ok()) << s.error_message();
     o.patch_angle_degrees = angle;
     o.patch_inset = inset;
+    o.hex_size = test::coarse_hex_size(s.value().points);
     auto run = mesh_surface(s.value(), name, o, nullptr);
     ASSERT_TRUE(run.ok()) << run.error_message();
     EXPECT_EQ(run.value().frame_stats.singular_edges, 0u);
@@ -314,6 +322,7 @@ TEST(SharedGlobalFrame, ThePushFillsPartOfTheLayerTheInsetLeaves) {
   auto s = io::read_surface(dir + "/bone.obj");
   ASSERT_TRUE(s.ok()) << s.error_message();
   MeshOptions o = global_frame_options(40, 0.25);
+  o.hex_size = test::coarse_hex_size(s.value().points);
   o.push_min_scaled_jacobian = std::nan("");
   auto plain = mesh_surface(s.value(), "bone", o, nullptr);
   o.push_min_scaled_jacobian = 0.95;
@@ -337,6 +346,7 @@ TEST(SharedGlobalFrame, HexMeI14cFillsAfterThePush) {
   auto tets = io::read_tet_mesh(dir + "/hexme_i14c_s7.vtk");
   ASSERT_TRUE(tets.ok()) << tets.error_message();
   MeshOptions o = global_frame_options(35, 0.25);
+  o.hex_size = test::coarse_hex_size(tets.value().points);
   o.fill = MeshOptions::Fill::Recombine;
   auto run = mesh_tet_mesh(tets.value(), "i14c", o, nullptr, nullptr);
   ASSERT_TRUE(run.ok()) << run.error_message();

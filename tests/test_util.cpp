@@ -201,4 +201,10 @@ PolySurface icosphere(int levels) {
   return s;
 }
 
+double coarse_hex_size(const std::vector<Vec3>& points) {
+  BoundingBox box;
+  for (const Vec3& p : points) box.add(p);
+  return 0.03 * box.diagonal();
+}
+
 }  // namespace hexgap::test

@@ -485,11 +485,11 @@ Parameterization global_parameterization(MeshRun& run, const TetMesh& tets, cons
 }
 
 // The parameterization named by options.param_source (hex edge: hex_size,
-// default kDefaultHexSize of the bounding-box diagonal).
+// which the callers have set).
 Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, const MeshOptions& options, StageClock& clock) {
   BoundingBox box;
   for (const Vec3& p : tets.points) box.add(p);
-  const double h = options.hex_size > 0 ? options.hex_size : kDefaultHexSize * box.diagonal();
+  const double h = options.hex_size > 0 ? options.hex_size : default_hex_size(tet_mesh_volume(tets), box.diagonal());
   run.hex_size_used = h;
   run.parameterization_used = true;
   if (options.param_source == MeshOptions::ParamSource::Axis) {
@@ -670,7 +670,32 @@ void measure_feature_alignment(MeshRun& run, const TetMesh& tets, const MeshOpti
 }
 }  // namespace
 
-Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, const MeshOptions& options,
+double default_hex_size(double volume, double diagonal) {
+  const double h = std::cbrt(std::fabs(volume) / kDefaultCells);
+  return std::isfinite(h) ? std::max(h, kMinDefaultHexSize * diagonal) : kMinDefaultHexSize * diagonal;
+}
+
+namespace {
+// `options` with the default hex edge filled in (and said in the notes) when
+// none was given.
+MeshOptions with_hex_size(const MeshOptions& options, double volume, double diagonal, MeshRun& run) {
+  MeshOptions o = options;
+  if (o.hex_size > 0) return o;
+  o.hex_size = default_hex_size(volume, diagonal);
+  run.hex_size_used = o.hex_size;
+  char buf[200];
+  if (o.hex_size > kMinDefaultHexSize * diagonal)
+    std::snprintf(buf, sizeof buf, "hex edge %.6g, the default: the edge of %.0f cubes holding the volume (%.3g%% of "
+                  "the bounding-box diagonal)", o.hex_size, kDefaultCells, 100 * o.hex_size / diagonal);
+  else
+    std::snprintf(buf, sizeof buf, "hex edge %.6g, the default's floor: %.3g%% of the bounding-box diagonal (%.0f cubes "
+                  "of that edge would hold more than the volume)", o.hex_size, 100 * kMinDefaultHexSize, kDefaultCells);
+  run.notes.push_back(buf);
+  return o;
+}
+}  // namespace
+
+Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, const MeshOptions& given,
                              const ProgressFn& progress) {
   MeshRun run;
   run.input_was_surface = true;
@@ -684,6 +709,7 @@ Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, con
 
   BoundingBox box;
   for (const Vec3& p : surface.points) box.add(p);
+  const MeshOptions options = with_hex_size(given, run.input_volume, box.diagonal(), run);
   const TetgenOptions to = tetgen_options(options, surface.points);
   run.tet_size_used = to.max_edge;
   auto tg = tetrahedralize_surface(surface, to);
@@ -706,7 +732,7 @@ Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, con
   return run;
 }
 
-Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const MeshOptions& options,
+Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const MeshOptions& given,
                               const Parameterization* param, const ProgressFn& progress) {
   MeshRun run;
   StageClock clock(run, progress);
@@ -715,6 +741,9 @@ Result<MeshRun> mesh_tet_mesh(TetMesh tets, const std::string& source, const Mes
   if (!check) return check.error();
   for (const auto& w : check.value().warnings) run.notes.push_back(source + ": " + w);
   run.input_volume = tet_mesh_volume(tets);
+  BoundingBox box;
+  for (const Vec3& p : tets.points) box.add(p);
+  const MeshOptions options = param ? given : with_hex_size(given, run.input_volume, box.diagonal(), run);
   clock.finish("check input tet mesh");
   finish_baseline(run, tets);
   if (!param && options.param_source != MeshOptions::ParamSource::None) {

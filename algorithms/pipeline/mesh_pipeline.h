@@ -21,7 +21,7 @@ namespace hexgap {
 
 struct MeshOptions {
   double tet_size = 0;        // TetGen target edge; 0 = default (diagonal / 25, or 4/3 of hex_size when smaller)
-  double hex_size = 0;        // target hex edge (used by the hex stages; recorded)
+  double hex_size = 0;        // target hex edge (used by the hex stages; recorded); 0 = default_hex_size
   double hausdorff = -1;      // certified bound on the boundary's Hausdorff distance; < 0: kDefaultHausdorff of the diagonal
   double radius_edge = 1.5;   // TetGen quality bound
   bool conforming = false;    // pyramids on the void's hex faces (no hybrid interface where safe)
@@ -68,8 +68,17 @@ struct MeshOptions {
 // one (a quarter cell: the inset patches' own layer).
 constexpr double kRetryPushMargin = 0.25;
 
-// The default hex edge, as a fraction of the bounding-box diagonal.
-constexpr double kDefaultHexSize = 0.03;
+// The default hex edge is the edge of kDefaultCells cubes holding the
+// model's volume: the paper's setting (its bunny, 161k tets with the hex edge
+// equal to their mean edge, holds 11,800 such cubes), and the same work for
+// every shape, where a fraction of the diagonal gave the shared models from
+// 138 to 6,893 cells. Never below kMinDefaultHexSize of the bounding-box
+// diagonal (a thin sheet would ask for millions of tets); never above 2.53%
+// of it (a box filling its bounding box).
+constexpr double kDefaultCells = 12000;
+constexpr double kMinDefaultHexSize = 0.005;
+// Floating point: a size, not a decision. `volume` may be signed.
+double default_hex_size(double volume, double diagonal);
 // The default Hausdorff bound, as a fraction of the bounding-box diagonal.
 constexpr double kDefaultHausdorff = 1e-3;
 

@@ -326,8 +326,9 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
   CLI::App* c = app.add_subcommand("mesh", "Mesh a closed surface or a tet mesh (default input: the built-in part)");
   c->add_option("input", a->input, "Surface (.obj .off .stl .ply) or tet mesh (.mesh .msh .vtk .vtu .node/.ele); omit for the built-in part");
   c->add_option("-o,--output", a->outputs, "Output file(s); format from the extension: .mesh .msh .vtu .vtk (repeatable)");
-  c->add_option("--size", a->size, "Target hex edge length, in model units or as a percentage of the bounding-box diagonal (e.g. 2%; default 3%)");
-  c->add_option("--tet-size", a->tet_size, "Target tet edge length for surface inputs (default: 4% of the bounding-box diagonal, or 4/3 of the hex edge when that is smaller)");
+  c->add_option("--size", a->size, "Target hex edge length, in model units or as a percentage of the bounding-box diagonal (e.g. 2%; default: the "
+                "edge of 12,000 cubes holding the model's volume, at least 0.5% of the diagonal)");
+  c->add_option("--tet-size", a->tet_size, "Target tet edge length for surface inputs (default: 4/3 of the hex edge, at most 4% of the bounding-box diagonal)");
   c->add_option("--hausdorff", a->hausdorff,
                  "Certified bound on the distance between the output's boundary and the input's (default 0.1% of the "
                  "bounding-box diagonal; 0 keeps the input boundary wherever it would move)");
