@@ -9,6 +9,7 @@ add_library(hexgap_algorithms STATIC
   hexes/extract_hexes.cpp
   hexes/boundary_contact.cpp
   hexes/push_to_boundary.cpp
+  hexes/void_conflicts.cpp
   hexes/hex_shape.cpp
   parameterization/axis_aligned.cpp
   solvers/conjugate_gradient.cpp

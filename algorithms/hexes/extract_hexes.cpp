@@ -23,6 +23,7 @@
 #include "algorithms/hexes/boundary_contact.h"
 #include "algorithms/hexes/hex_shape.h"
 #include "algorithms/hexes/push_to_boundary.h"
+#include "algorithms/hexes/void_conflicts.h"
 
 namespace hexgap {
 namespace {
@@ -461,72 +462,11 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
     out.push_volume = ps.volume_gained;
   }
 
-  // Conflicts on the void's boundary (the boundary minus the hexes, as
-  // void_surface.h builds it): facets crossing each other and non-manifold
-  // edges or vertices blame the hexes owning the faces involved, removed
-  // until none: each round drops at least one hex, so rounds <= candidates.
-  out.round_bound = kept.size() + 1;
-  for (;;) {
-    ++out.rounds;
-    HEXGAP_CHECK_MSG(out.rounds <= out.round_bound, "hex conflict rounds exceeded their bound");
-    const VoidSurface vs = combine_boundary_and_hexes(boundary, out.points, out.boundary_vertex, kept);
-    std::vector<Index> problems = analyse_surface_topology(vs.surface, 0).problem_facets;
-    // Two crossing hex faces blame one hex (two sheets of one chart may
-    // overlap: dropping both would lose the region): the one with more
-    // corners on later sheets, then the worse-shaped. The other is checked
-    // again in the next round.
-    auto later_sheets = [&](Index h) {
-      int n = 0;
-      for (Index v : kept[h]) n += secondary[v];
-      return n;
-    };
-    for (auto [a, b] : intersecting_facet_pairs(vs.surface)) {
-      const Index ha = vs.hex_owner[a], hb = vs.hex_owner[b];
-      if (ha != kNone && hb != kNone && ha != hb) {
-        const int sa = later_sheets(ha), sb = later_sheets(hb);
-        const bool blame_a = sa != sb ? sa > sb : worst_shape(out.points, kept[ha]) >= worst_shape(out.points, kept[hb]);
-        problems.push_back(blame_a ? a : b);
-        continue;
-      }
-      problems.push_back(a);
-      problems.push_back(b);
-    }
-    // A boundary triangle on three corners of a hex face that stays in the
-    // void: the two are (nearly) the same surface triangulated two ways, and
-    // the void between them has no thickness (TetGen fills it with a flat
-    // tet on the quad's four corners; measured on the built-in part once
-    // demoted quads met anchored hexes). Combinatorial; blames the hex.
-    for (auto [quad, triangle] : flat_hex_quad_triangles(vs)) problems.push_back(quad);
-    if (problems.empty()) break;
-    std::set<Index> blamed_hexes;
-    for (Index f : problems)
-      if (vs.hex_owner[f] != kNone) blamed_hexes.insert(vs.hex_owner[f]);
-    if (blamed_hexes.empty()) {
-      // Only boundary facets are involved (e.g. a boundary vertex in the
-      // middle of a fully covered region pinched by hexes): drop the hexes
-      // that use anchored vertices of those facets.
-      std::set<Index> vertices;
-      for (Index f : problems)
-        for (int k = 0; k < vs.surface.facets[f].size(); ++k) vertices.insert(vs.surface.facets[f].v[k]);
-      for (Index h = 0; h < static_cast<Index>(kept.size()); ++h)
-        for (Index v : kept[h])
-          if (vertices.count(id_of[v])) blamed_hexes.insert(h);
-    }
-    HEXGAP_CHECK_MSG(!blamed_hexes.empty(), "a conflict on the void boundary that no hex causes");
-    {
-      // Hexes on later sheets are blamed first: a conflict they share with
-      // first-sheet hexes drops them alone (still at least one per round).
-      std::set<Index> later;
-      for (Index h : blamed_hexes)
-        if (later_sheets(h) > 0) later.insert(h);
-      if (!later.empty()) blamed_hexes.swap(later);
-    }
-    std::vector<std::array<Index, 8>> rest;
-    for (Index h = 0; h < static_cast<Index>(kept.size()); ++h)
-      if (!blamed_hexes.count(h)) rest.push_back(kept[h]);
-    out.dropped_conflict += kept.size() - rest.size();
-    kept.swap(rest);
-  }
+  // Conflicts on the void's boundary (void_conflicts.h).
+  const ConflictStats cs = drop_conflicting_hexes(boundary, out.points, out.boundary_vertex, secondary, kept);
+  out.dropped_conflict = cs.dropped;
+  out.rounds = cs.rounds;
+  out.round_bound = cs.round_bound;
 
   // Compact the points to those used.
   std::vector<Index> remap(out.points.size(), kNone);
