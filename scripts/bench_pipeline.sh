@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sections 4-6 on the shared tet models with their PGP parameterizations
-# (shared/data/params) and on the shared surfaces with --param axis, ff, global, pgp and pgp-nocurl, the void
+# (shared/data/params) and on the shared surfaces with every default and with --param axis, ff, global, pgp and pgp-nocurl, the void
 # filled by TetGen (--conforming --fill tetgen: pyramids, no recombination) or, for ff, recombined (--fill recombine): share of
 # volume in hexes, hex quality and time per stage, as a table (Release build).
 #   scripts/bench_pipeline.sh [SHARED_DIR]
@@ -37,6 +37,7 @@ for m in octopus_low_tet hand_tet hexme_s07u_notch; do
   run "${m}_pgp" "$tmp/$m.mesh" --param "$tmp/$m.uvw.txt" --conforming --fill tetgen
 done
 for m in fandisk.off bunny.off rockerarm.obj fertility.off bone.obj; do
+  run "${m%.*}_default" "$shared/models/$m"   # every default: the hex edge of 12,000 cubes of the volume, --param auto
   run "${m%.*}_axis" "$shared/models/$m" --param axis --size 3% --conforming --fill tetgen
 done
 for m in fandisk.off bunny.off rockerarm.obj fertility.off bone.obj; do
