@@ -4,9 +4,11 @@
 
 #include <sys/resource.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "algorithms/boundary/imprint.h"
 #include "algorithms/boundary/paint_charts.h"
@@ -25,6 +27,7 @@
 #include "kernel/check.h"
 #include "robust/cell_mesh_checks.h"
 #include "kernel/exact_volume.h"
+#include "kernel/quality.h"
 #include "robust/surface_checks.h"
 #include "robust/tet_mesh_checks.h"
 
@@ -115,6 +118,47 @@ std::size_t drop_hexes_near(HexExtraction& ex, const std::vector<Vec3>& points) 
   return dropped;
 }
 
+// The fill's tets flatter than kFlatTetScaledJacobian: their corners that
+// are corners of `ex`'s hexes (same coordinates: the fill copies them).
+// Floating point: it only picks hexes to give back, never decides validity.
+constexpr double kFlatTetScaledJacobian = 1e-6;
+std::vector<Vec3> flat_tet_hex_corners(const CellMesh& filled, const HexExtraction& ex) {
+  std::set<std::array<double, 3>> corners;
+  for (const auto& h : ex.hexes)
+    for (Index v : h) corners.insert({ex.points[v].x, ex.points[v].y, ex.points[v].z});
+  std::set<std::array<double, 3>> found;
+  for (std::size_t t = 0; t < filled.block(CellType::Tet).size(); ++t) {
+    if (!(scaled_jacobian(filled, CellType::Tet, t) < kFlatTetScaledJacobian)) continue;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3& p = filled.points[filled.cell(CellType::Tet, t)[k]];
+      if (corners.count({p.x, p.y, p.z})) found.insert({p.x, p.y, p.z});
+    }
+  }
+  std::vector<Vec3> out;
+  for (const auto& c : found) out.push_back({c[0], c[1], c[2]});
+  return out;
+}
+
+// Drops the hexes with a corner at one of `points` (exact coordinates);
+// returns how many.
+std::size_t drop_hexes_at(HexExtraction& ex, const std::vector<Vec3>& points) {
+  std::set<std::array<double, 3>> at;
+  for (const Vec3& p : points) at.insert({p.x, p.y, p.z});
+  std::vector<std::array<Index, 8>> kept;
+  std::vector<int> kept_refs;
+  for (std::size_t i = 0; i < ex.hexes.size(); ++i) {
+    bool touches = false;
+    for (Index v : ex.hexes[i]) touches = touches || at.count({ex.points[v].x, ex.points[v].y, ex.points[v].z}) > 0;
+    if (touches) continue;
+    kept.push_back(ex.hexes[i]);
+    if (i < ex.hex_ref.size()) kept_refs.push_back(ex.hex_ref[i]);
+  }
+  const std::size_t dropped = ex.hexes.size() - kept.size();
+  ex.hexes = std::move(kept);
+  ex.hex_ref = std::move(kept_refs);
+  return dropped;
+}
+
 // The mean edge of the extracted hexes (the lattice's step), 0 without hexes.
 double mean_hex_edge(const HexExtraction& ex) {
   static const int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
@@ -196,20 +240,25 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
   // valid, else the reason.
   Result<FilledMesh> filled = Error{"not run"};
   // `validate` false: the fill only (a first pass whose result is not output).
+  auto fill_once = [&](const HexExtraction& hexes, const RecombineRequest* rec, bool conforming,
+                       std::vector<Vec3>* steiner) -> Result<FilledMesh> {
+    VoidBoundary v = void_boundary(q, hexes);
+    clock.finish("void boundary (section 5)");
+    PyramidLayer layer;
+    if (conforming) {
+      layer = add_pyramids(v);
+      v = layer.void_surface;
+      clock.finish("pyramids (--conforming)");
+    }
+    auto r = fill_void(v, hexes, q, to, conforming ? &layer.pyramids : nullptr, steiner, rec);
+    clock.finish(rec ? "fill the void (lattice, TetGen, recombination: section 6.1)" : "fill the void (TetGen, section 6)");
+    return r;
+  };
   auto fill_and_validate = [&](HexExtraction& hexes, const RecombineRequest* rec, bool conforming, bool validate) -> std::string {
     filled = Error{"not run"};
     for (int round = 0;; ++round) {
-      VoidBoundary v = void_boundary(q, hexes);
-      clock.finish("void boundary (section 5)");
-      PyramidLayer layer;
-      if (conforming) {
-        layer = add_pyramids(v);
-        v = layer.void_surface;
-        clock.finish("pyramids (--conforming)");
-      }
       std::vector<Vec3> steiner;
-      filled = fill_void(v, hexes, q, to, conforming ? &layer.pyramids : nullptr, &steiner, rec);
-      clock.finish(rec ? "fill the void (lattice, TetGen, recombination: section 6.1)" : "fill the void (TetGen, section 6)");
+      filled = fill_once(hexes, rec, conforming, &steiner);
       if (filled || steiner.empty() || round == kSteinerRounds) break;
       const std::size_t dropped = drop_hexes_near(hexes, steiner);
       run.hex_stats.dropped_for_tetgen += dropped;
@@ -218,6 +267,30 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
                           std::to_string(dropped) + " hexes around them were given back to the void and it was filled again");
     }
     if (!filled) return filled.error().message;
+    // A tet of the fill flat to rounding against an extracted hex (a hex
+    // corner on the plane of a boundary triangle next to it, or four
+    // corners of the void's surface nearly coplanar): the hexes at its
+    // corners are given back to the void and it is filled again, at most
+    // kSteinerRounds times, each round keeping its result only when it
+    // succeeds with fewer such tets (measured at the session-11 default:
+    // tets with scaled Jacobians of 1e-15 to -1e-17 in floating point on 8
+    // of the 25 shared models).
+    for (int round = 0; round < kSteinerRounds; ++round) {
+      const std::vector<Vec3> corners = flat_tet_hex_corners(filled.value().mesh, hexes);
+      if (corners.empty()) break;
+      HexExtraction fewer = hexes;
+      const std::size_t dropped = drop_hexes_at(fewer, corners);
+      if (dropped == 0 || fewer.hexes.empty()) break;
+      std::vector<Vec3> steiner;
+      Result<FilledMesh> again = fill_once(fewer, rec, conforming, &steiner);
+      if (!again || flat_tet_hex_corners(again.value().mesh, fewer).size() >= corners.size()) break;
+      run.hex_stats.dropped_for_flat_tets += dropped;
+      run.notes.push_back("the fill had tets flat to rounding at " + std::to_string(corners.size()) +
+                          " hex corner(s); the " + std::to_string(dropped) +
+                          " hexes there were given back to the void and it was filled again");
+      hexes = std::move(fewer);
+      filled = std::move(again);
+    }
     if (!validate) return "";
     ValidationOptions vo;
     vo.allow_hybrid = filled.value().hybrid_interfaces > 0;  // the documented interface, and only if present

@@ -111,6 +111,7 @@ struct MeshRun {
     std::size_t usable_tets = 0, charts = 0, candidates = 0, dropped_inverted = 0, dropped_shape = 0,
                 dropped_boundary = 0, dropped_conflict = 0, kept = 0, rounds = 0, round_bound = 0, dropped_dihedral = 0,
                 dropped_for_tetgen = 0,  // given back to the void around Steiner points TetGen put on its boundary
+                dropped_for_flat_tets = 0,  // given back to the void at the corners of fill tets flat to rounding
                 later_sheet_points = 0,  // grid points on a later sheet of their chart (extract_hexes.h)
                 pushed_points = 0, push_undone = 0;  // push_to_boundary: vertices moved, moves undone
     double push_volume = 0;      // the hexes' volume the push added

@@ -252,7 +252,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
          {{"usable_tets", r.hex_stats.usable_tets}, {"charts", r.hex_stats.charts}, {"candidates", r.hex_stats.candidates},
           {"dropped_inverted", r.hex_stats.dropped_inverted}, {"dropped_shape", r.hex_stats.dropped_shape},
           {"dropped_touching_boundary", r.hex_stats.dropped_boundary}, {"dropped_conflict", r.hex_stats.dropped_conflict},
-          {"dropped_dihedral", r.hex_stats.dropped_dihedral}, {"dropped_for_tetgen", r.hex_stats.dropped_for_tetgen}, {"later_sheet_points", r.hex_stats.later_sheet_points}, {"pushed_points", r.hex_stats.pushed_points}, {"push_undone", r.hex_stats.push_undone}, {"push_volume", r.hex_stats.push_volume}, {"push_retracted", r.hex_stats.push_retracted}, {"kept", r.hex_stats.kept}, {"conflict_rounds", r.hex_stats.rounds}, {"conflict_round_bound", r.hex_stats.round_bound}}},
+          {"dropped_dihedral", r.hex_stats.dropped_dihedral}, {"dropped_for_tetgen", r.hex_stats.dropped_for_tetgen}, {"dropped_for_flat_tets", r.hex_stats.dropped_for_flat_tets}, {"later_sheet_points", r.hex_stats.later_sheet_points}, {"pushed_points", r.hex_stats.pushed_points}, {"push_undone", r.hex_stats.push_undone}, {"push_volume", r.hex_stats.push_volume}, {"push_retracted", r.hex_stats.push_retracted}, {"kept", r.hex_stats.kept}, {"conflict_rounds", r.hex_stats.rounds}, {"conflict_round_bound", r.hex_stats.round_bound}}},
         {"frame_field",
          {{"used", r.frame_stats.used}, {"mode", a.ff}, {"seams", a.seams}, {"relaxed_energy", r.frame_stats.relaxed_energy},
           {"energy", r.frame_stats.energy}, {"boundary_vertices", r.frame_stats.boundary_vertices},
