@@ -272,9 +272,9 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
     // corners of the void's surface nearly coplanar): the hexes at its
     // corners are given back to the void and it is filled again, at most
     // kSteinerRounds times, each round keeping its result only when it
-    // succeeds with fewer such tets (measured at the session-11 default:
-    // tets with scaled Jacobians of 1e-15 to -1e-17 in floating point on 8
-    // of the 25 shared models).
+    // succeeds with fewer such corners (measured at the session-11 default:
+    // tets with scaled Jacobians of 2.6e-15 to -6e-18 in floating point on 6
+    // of the 25 shared models; HexMe s11c 16 -> 4 tets below 1e-6).
     for (int round = 0; round < kSteinerRounds; ++round) {
       const std::vector<Vec3> corners = flat_tet_hex_corners(filled.value().mesh, hexes);
       if (corners.empty()) break;
