@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 
 #include "algorithms/boundary/imprint.h"
@@ -18,6 +19,7 @@
 #include "algorithms/fill/pyramids.h"
 #include "algorithms/fill/tetgen_fill.h"
 #include "algorithms/hexes/extract_hexes.h"
+#include "algorithms/hexes/void_conflicts.h"
 #include "algorithms/frame_field/frame_field.h"
 #include "algorithms/parameterization/axis_aligned.h"
 #include "algorithms/parameterization/frame_aligned.h"
@@ -159,6 +161,21 @@ std::size_t drop_hexes_at(HexExtraction& ex, const std::vector<Vec3>& points) {
   return dropped;
 }
 
+// §4's conflict rounds again on a subset of the hexes (dropping some can
+// pinch the void: two of the rest meeting along an edge only); returns how
+// many went. The hexes' refs follow them.
+std::size_t drop_pinching_hexes(HexExtraction& ex, const PolySurface& boundary) {
+  std::map<std::array<Index, 8>, int> ref;
+  for (std::size_t i = 0; i < ex.hex_ref.size() && i < ex.hexes.size(); ++i) ref[ex.hexes[i]] = ex.hex_ref[i];
+  const ConflictStats st = drop_conflicting_hexes(boundary, ex.points, ex.boundary_vertex,
+                                                  std::vector<char>(ex.points.size(), 0), ex.hexes);
+  if (!ex.hex_ref.empty()) {
+    ex.hex_ref.clear();
+    for (const auto& h : ex.hexes) ex.hex_ref.push_back(ref[h]);
+  }
+  return st.dropped;
+}
+
 // The mean edge of the extracted hexes (the lattice's step), 0 without hexes.
 double mean_hex_edge(const HexExtraction& ex) {
   static const int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
@@ -279,8 +296,10 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
       const std::vector<Vec3> corners = flat_tet_hex_corners(filled.value().mesh, hexes);
       if (corners.empty()) break;
       HexExtraction fewer = hexes;
-      const std::size_t dropped = drop_hexes_at(fewer, corners);
-      if (dropped == 0 || fewer.hexes.empty()) break;
+      std::size_t dropped = drop_hexes_at(fewer, corners);
+      if (dropped == 0) break;
+      dropped += drop_pinching_hexes(fewer, q);
+      if (fewer.hexes.empty()) break;
       std::vector<Vec3> steiner;
       Result<FilledMesh> again = fill_once(fewer, rec, conforming, &steiner);
       if (!again || flat_tet_hex_corners(again.value().mesh, fewer).size() >= corners.size()) break;
