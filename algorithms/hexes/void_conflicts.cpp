@@ -112,7 +112,7 @@ ConflictStats drop_conflicting_hexes(const PolySurface& boundary, const std::vec
     // non-manifold edges and 20 vertices). Per cluster of problem facets
     // sharing vertices, the hex with the most corners on later sheets, then
     // the fewest faces against other hexes, then the worse-shaped.
-    const std::vector<int> hex_neighbours = face_neighbour_counts(kept);
+    const std::vector<int> hex_neighbours = pinched.empty() ? std::vector<int>{} : face_neighbour_counts(kept);
     for (const std::vector<Index>& cluster : vertex_connected_clusters(vs.surface, pinched)) {
       Index pick = kNone;
       auto worse = [&](Index a, Index b) {  // a is a better culprit than b

@@ -92,32 +92,39 @@ PolySurface boundary_of(const TetMesh& tets) {
 // the reason (run.mesh untouched).
 double hex_volume_share(const CellMesh& m);
 
-// Drops the hexes whose bounding box, grown by its largest extent, holds one
-// of `points`; returns how many (floating point: a choice of which hexes to
-// give back to the void, never a decision of validity).
-std::size_t drop_hexes_near(HexExtraction& ex, const std::vector<Vec3>& points) {
+// Drops the hexes of `ex` for which `drop(hex)` holds, their refs with
+// them; returns how many.
+template <class Predicate>
+std::size_t drop_hexes_if(HexExtraction& ex, Predicate drop) {
   std::vector<std::array<Index, 8>> kept;
   std::vector<int> kept_refs;
   for (std::size_t i = 0; i < ex.hexes.size(); ++i) {
-    const auto& h = ex.hexes[i];
-    BoundingBox box;
-    for (Index v : h) box.add(ex.points[v]);
-    const Vec3 size = box.max - box.min;
-    const double grow = std::max({size.x, size.y, size.z});
-    bool near = false;
-    for (const Vec3& p : points) {
-      bool inside = true;
-      for (int c = 0; c < 3; ++c) inside = inside && p[c] >= box.min[c] - grow && p[c] <= box.max[c] + grow;
-      near = near || inside;
-    }
-    if (near) continue;
-    kept.push_back(h);
+    if (drop(ex.hexes[i])) continue;
+    kept.push_back(ex.hexes[i]);
     if (i < ex.hex_ref.size()) kept_refs.push_back(ex.hex_ref[i]);
   }
   const std::size_t dropped = ex.hexes.size() - kept.size();
   ex.hexes = std::move(kept);
   ex.hex_ref = std::move(kept_refs);
   return dropped;
+}
+
+// Drops the hexes whose bounding box, grown by its largest extent, holds one
+// of `points`; returns how many (floating point: a choice of which hexes to
+// give back to the void, never a decision of validity).
+std::size_t drop_hexes_near(HexExtraction& ex, const std::vector<Vec3>& points) {
+  return drop_hexes_if(ex, [&](const std::array<Index, 8>& h) {
+    BoundingBox box;
+    for (Index v : h) box.add(ex.points[v]);
+    const Vec3 size = box.max - box.min;
+    const double grow = std::max({size.x, size.y, size.z});
+    for (const Vec3& p : points) {
+      bool inside = true;
+      for (int c = 0; c < 3; ++c) inside = inside && p[c] >= box.min[c] - grow && p[c] <= box.max[c] + grow;
+      if (inside) return true;
+    }
+    return false;
+  });
 }
 
 // The fill's tets flatter than kFlatTetScaledJacobian: their corners that
@@ -146,19 +153,11 @@ std::vector<Vec3> flat_tet_hex_corners(const CellMesh& filled, const HexExtracti
 std::size_t drop_hexes_at(HexExtraction& ex, const std::vector<Vec3>& points) {
   std::set<std::array<double, 3>> at;
   for (const Vec3& p : points) at.insert({p.x, p.y, p.z});
-  std::vector<std::array<Index, 8>> kept;
-  std::vector<int> kept_refs;
-  for (std::size_t i = 0; i < ex.hexes.size(); ++i) {
-    bool touches = false;
-    for (Index v : ex.hexes[i]) touches = touches || at.count({ex.points[v].x, ex.points[v].y, ex.points[v].z}) > 0;
-    if (touches) continue;
-    kept.push_back(ex.hexes[i]);
-    if (i < ex.hex_ref.size()) kept_refs.push_back(ex.hex_ref[i]);
-  }
-  const std::size_t dropped = ex.hexes.size() - kept.size();
-  ex.hexes = std::move(kept);
-  ex.hex_ref = std::move(kept_refs);
-  return dropped;
+  return drop_hexes_if(ex, [&](const std::array<Index, 8>& h) {
+    for (Index v : h)
+      if (at.count({ex.points[v].x, ex.points[v].y, ex.points[v].z})) return true;
+    return false;
+  });
 }
 
 // §4's conflict rounds again on a subset of the hexes (dropping some can
@@ -292,9 +291,8 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
     // succeeds with fewer such corners (measured at the session-11 default:
     // tets with scaled Jacobians of 2.6e-15 to -6e-18 in floating point on 6
     // of the 25 shared models; HexMe s11c 16 -> 4 tets below 1e-6).
-    for (int round = 0; round < kSteinerRounds; ++round) {
-      const std::vector<Vec3> corners = flat_tet_hex_corners(filled.value().mesh, hexes);
-      if (corners.empty()) break;
+    std::vector<Vec3> corners = flat_tet_hex_corners(filled.value().mesh, hexes);
+    for (int round = 0; round < kSteinerRounds && !corners.empty(); ++round) {
       HexExtraction fewer = hexes;
       std::size_t dropped = drop_hexes_at(fewer, corners);
       if (dropped == 0) break;
@@ -302,13 +300,16 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
       if (fewer.hexes.empty()) break;
       std::vector<Vec3> steiner;
       Result<FilledMesh> again = fill_once(fewer, rec, conforming, &steiner);
-      if (!again || flat_tet_hex_corners(again.value().mesh, fewer).size() >= corners.size()) break;
+      if (!again) break;
+      std::vector<Vec3> left = flat_tet_hex_corners(again.value().mesh, fewer);
+      if (left.size() >= corners.size()) break;
       run.hex_stats.dropped_for_flat_tets += dropped;
       run.notes.push_back("the fill had tets flat to rounding at " + std::to_string(corners.size()) +
                           " hex corner(s); the " + std::to_string(dropped) +
                           " hexes there were given back to the void and it was filled again");
       hexes = std::move(fewer);
       filled = std::move(again);
+      corners = std::move(left);
     }
     if (!validate) return "";
     ValidationOptions vo;
@@ -577,11 +578,10 @@ Parameterization global_parameterization(MeshRun& run, const TetMesh& tets, cons
 }
 
 // The parameterization named by options.param_source (hex edge: hex_size,
-// which the callers have set).
+// which mesh_surface and mesh_tet_mesh have set: with_hex_size).
 Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, const MeshOptions& options, StageClock& clock) {
-  BoundingBox box;
-  for (const Vec3& p : tets.points) box.add(p);
-  const double h = options.hex_size > 0 ? options.hex_size : default_hex_size(tet_mesh_volume(tets), box.diagonal());
+  HEXGAP_CHECK_MSG(options.hex_size > 0, "the hex edge is set before any parameterization");
+  const double h = options.hex_size;
   run.hex_size_used = h;
   run.parameterization_used = true;
   if (options.param_source == MeshOptions::ParamSource::Axis) {
