@@ -57,9 +57,9 @@ add_test(NAME shared_gmsh_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gmsh_
 set_tests_properties(shared_gmsh_outputs PROPERTIES LABELS shared SKIP_RETURN_CODE 77)
 # The issue's models with every default (the hex edge too): at least the
 # paper's share of the volume in hexes (fandisk 75.5%, bone 70.0%,
-# fertility 79.9%). The bunny's 89.8% is not reached (measured 88.3%): its
-# bound is that measure's floor, a regression check.
-foreach(case "fandisk.off 0.755" "bone.obj 0.70" "fertility.off 0.799" "bunny.off 0.87")
+# fertility 79.9%, bunny 89.8%; measured in session 12: 97.0, 90.6, 87.9,
+# 90.0%).
+foreach(case "fandisk.off 0.755" "bone.obj 0.70" "fertility.off 0.799" "bunny.off 0.898")
   separate_arguments(case)
   list(GET case 0 model)
   list(GET case 1 share)

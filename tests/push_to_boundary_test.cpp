@@ -5,6 +5,7 @@
 // shape bounds and the scaled-Jacobian floors), on a block inside a sphere.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "algorithms/hexes/boundary_contact.h"
@@ -101,11 +102,12 @@ TEST(PushToBoundary, AnchoredVerticesStayAndOffTheMarginNothingMoves) {
   for (std::size_t v = 0; v < tight.points.size(); ++v) EXPECT_EQ(norm(tight.points[v] - tight_before[v]), 0.0) << v;
 }
 
-TEST(PushToBoundary, OnASphereEveryHexKeepsItsPromisesAndItsFloor) {
-  const double r = 3.0;
-  const PolySurface ball = scaled(test::icosphere(3), r);  // 1,280 triangles, inscribed
-  // The cubes of edge 0.5 in [-3, 3]^3 whose corners are all within 2.4 of
-  // the centre: a staircase with gaps from 0.6 to over a cell.
+constexpr double kBallRadius = 3.0;
+
+// The cubes of edge 0.5 in [-3, 3]^3 whose corners are all within 2.4 of the
+// centre of a sphere of radius 3: a staircase with gaps from 0.6 to over a
+// cell under a curved boundary.
+Hexes staircase_in_ball() {
   Hexes grid = block(12, 0.5, {-3, -3, -3});
   Hexes b;
   std::vector<Index> remap(grid.points.size(), kNone);
@@ -123,27 +125,70 @@ TEST(PushToBoundary, OnASphereEveryHexKeepsItsPromisesAndItsFloor) {
     }
     b.hexes.push_back(k);
   }
-  ASSERT_GT(b.hexes.size(), 20u);
+  return b;
+}
+
+// Pushes the staircase with `o` and checks every promise of the header on
+// the result, recomputed here: no contact, exact positivity, the shape
+// bound, each hex's floor, and the band's budget (the hexes that left the
+// 0.95 band at most the band's size less keep_high_share of all, each at
+// least min_scaled_jacobian). Returns the stats.
+PushStats push_and_check(const PushOptions& o, Hexes& b) {
+  const PolySurface ball = scaled(test::icosphere(3), kBallRadius);  // 1,280 triangles, inscribed
   const std::vector<Index> id = ids_past(ball, b.points.size());
   const std::vector<Vec3> before = b.points;
-  PushOptions o;
   const PushStats st = push_hexes_to_boundary(b.points, b.hexes, std::vector<char>(b.points.size(), 0), ball, id, o);
-  EXPECT_GT(st.moved, 0u);
-  EXPECT_GT(st.volume_gained, 0);
   const std::vector<char> touch = touching_boundary(b.points, b.hexes, ball, id);
+  const double high = std::max(o.high_scaled_jacobian, o.min_scaled_jacobian);
+  std::size_t band = 0, left = 0;
   for (std::size_t i = 0; i < b.hexes.size(); ++i) {
     const auto& h = b.hexes[i];
     EXPECT_FALSE(touch[i]) << i;
     EXPECT_TRUE(positive_hex(b.points, h)) << i;
     EXPECT_TRUE(well_shaped(b.points, h, o.max_condition)) << i;
-    const double own = min_corner_scaled_jacobian(before, h);
-    const double floor = own >= o.min_scaled_jacobian ? o.min_scaled_jacobian
-                                                      : std::max(kMinHexScaledJacobian, own - o.below_floor_slack);
-    EXPECT_GE(min_corner_scaled_jacobian(b.points, h), floor) << i;
+    const double own = min_corner_scaled_jacobian(before, h), now = min_corner_scaled_jacobian(b.points, h);
+    if (own >= high) {
+      ++band;
+      EXPECT_GE(now, o.min_scaled_jacobian) << i;
+      if (now < high) ++left;
+    } else {
+      EXPECT_GE(now, std::max(kMinHexScaledJacobian, own - o.below_floor_slack)) << i;
+    }
   }
+  const double keep = std::ceil(o.keep_high_share * static_cast<double>(b.hexes.size()));
+  EXPECT_GE(static_cast<double>(band - left), std::min(keep, static_cast<double>(band)));
+  EXPECT_EQ(st.left_band, left);
   // Every point stays inside the inscribed sphere's polyhedron, whose faces
   // are at least r cos(the largest triangle's angular radius) from the centre.
-  for (const Vec3& p : b.points) EXPECT_LT(norm(p), r);
+  for (const Vec3& p : b.points) EXPECT_LT(norm(p), kBallRadius);
+  return st;
+}
+
+TEST(PushToBoundary, OnASphereEveryHexKeepsItsPromisesAndItsFloor) {
+  Hexes b = staircase_in_ball();
+  ASSERT_GT(b.hexes.size(), 20u);
+  const PushStats st = push_and_check(PushOptions{}, b);
+  EXPECT_GT(st.moved, 0u);
+  EXPECT_GT(st.volume_gained, 0);
+}
+
+// The band's budget: with keep_high_share 1 (or a floor at the band) no hex
+// leaves it; with the default share some do (the staircase's corners lean
+// onto the sphere), and the push gains more volume for them.
+TEST(PushToBoundary, TheBudgetKeepsTheShareOfHexesInTheBand) {
+  PushOptions strict;
+  strict.keep_high_share = 1;
+  Hexes a = staircase_in_ball();
+  const PushStats kept_all = push_and_check(strict, a);
+  EXPECT_EQ(kept_all.left_band, 0u);
+  PushOptions old_floor;  // the floor at the band: the rule before the budget
+  old_floor.min_scaled_jacobian = old_floor.high_scaled_jacobian;
+  Hexes c = staircase_in_ball();
+  EXPECT_EQ(push_and_check(old_floor, c).left_band, 0u);
+  Hexes b = staircase_in_ball();
+  const PushStats spent = push_and_check(PushOptions{}, b);
+  EXPECT_GT(spent.left_band, 0u);
+  EXPECT_GT(spent.volume_gained, kept_all.volume_gained);
 }
 
 }  // namespace

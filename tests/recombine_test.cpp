@@ -263,14 +263,15 @@ PlainAndRecombined plain_and_recombined(bool conforming) {
 TEST(Recombine, CurvedPartWithTheFrameFieldGainsHexesAndStaysValid) {
   // End to end on the built-in part with the frame field: recombination
   // keeps the mesh valid and the volume, and puts more of it in hexes
-  // (measured 54.3% -> 72.7%).
+  // (measured 54.3% -> 72.7% in session 6; 78.6% -> 82.3% in session 12,
+  // since the push fills most of the layer the recombination used to).
   const PlainAndRecombined runs = plain_and_recombined(false);
   ASSERT_TRUE(runs.plain.ok() && runs.recombined.ok());
   const auto& rec = runs.recombined;
   const double before = runs.plain_share, after = runs.recombined_share;
   EXPECT_GT(rec.value().recombination.hexes, 0u);
   EXPECT_TRUE(rec.value().recombination.fallback.empty()) << rec.value().recombination.fallback;
-  EXPECT_GE(after, before + 0.10);
+  EXPECT_GE(after, before + 0.02);
   EXPECT_EQ(test::recombined_hex_count(rec.value().mesh), rec.value().recombination.hexes);
 }
 
@@ -347,7 +348,8 @@ TEST(Recombine, ConformingRunKeepsRecombinedHexesAndMatchesEveryFace) {
   // --fill recombine --conforming on the built-in part with the frame field:
   // the recombined hexes get pyramids like the extracted ones; the result
   // is valid with no hybrid face left but those without a safe pyramid,
-  // keeps the volume, and has more in hexes than the conforming TetGen fill.
+  // keeps the volume, and has more in hexes than the conforming TetGen fill
+  // (measured in session 12: 72.3% -> 76.2%).
   const PlainAndRecombined runs = plain_and_recombined(true);
   ASSERT_TRUE(runs.plain.ok() && runs.recombined.ok());
   const auto& plain = runs.plain;
@@ -355,7 +357,7 @@ TEST(Recombine, ConformingRunKeepsRecombinedHexesAndMatchesEveryFace) {
   const MeshRun& r = runs.recombined.value();
   EXPECT_TRUE(r.recombination.fallback.empty()) << r.recombination.fallback;
   EXPECT_GT(r.recombination.hexes, 0u);
-  EXPECT_GE(after, before + 0.05);
+  EXPECT_GE(after, before + 0.02);
   EXPECT_EQ(test::recombined_hex_count(r.mesh), r.recombination.hexes);
   EXPECT_GT(r.mesh.block(CellType::Pyramid).size(), plain.value().mesh.block(CellType::Pyramid).size());
   // Only the quads without a safe pyramid stay hybrid; with none, the strict check passes.

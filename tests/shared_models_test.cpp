@@ -293,7 +293,7 @@ TEST(SharedGlobalFrame, FandiskFertilityAndBoneBeatTheFrameField) {
     const CellMeshValidation v = test::expect_valid_with_volume_kept(run.value());
     EXPECT_GE(test::hex_volume_share(v), at_least);
     // The hex quality: every kept hex at least 0.5, the median at
-    // least 0.95 (the push's floor keeps the hexes at 0.95 or more there).
+    // least 0.95 (the push's budget keeps 60% of the hexes at 0.95 or more).
     const CellMesh& m = run.value().mesh;
     std::vector<double> sj;
     for (std::size_t i = 0; i < m.block(CellType::Hex).size(); ++i) sj.push_back(scaled_jacobian(m, CellType::Hex, i));

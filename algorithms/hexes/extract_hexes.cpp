@@ -459,6 +459,7 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
     const PushStats ps = push_hexes_to_boundary(out.points, kept, anchored, boundary, id_of, po);
     out.pushed_points = ps.moved;
     out.push_undone = ps.undone;
+    out.push_left_band = ps.left_band;
     out.push_volume = ps.volume_gained;
   }
 

@@ -61,6 +61,7 @@ struct HexExtraction {
   std::size_t merged_points = 0;   // grid points within 1e-9 of the diagonal of another (other charts), aliased to it
   std::size_t later_sheet_points = 0;  // grid points of a key its chart already covers elsewhere (a later sheet)
   std::size_t pushed_points = 0, push_undone = 0;  // push_to_boundary: vertices moved, moves undone
+  std::size_t push_left_band = 0;                   // push_to_boundary: hexes that left the 0.95 band
   double push_volume = 0;                          // the hexes' volume it added (floating point)
 };
 

@@ -129,16 +129,37 @@ PushStats push_hexes_to_boundary(std::vector<Vec3>& points, const std::vector<st
   std::vector<std::vector<Index>> hexes_at(np);
   for (Index h = 0; h < static_cast<Index>(hexes.size()); ++h)
     for (Index v : hexes[h]) hexes_at[v].push_back(h);
-  // Each hex's floor: min_scaled_jacobian, or for a hex already below it its
-  // own value less below_floor_slack (never below kMinHexScaledJacobian).
+  // Each hex's floor (the header's two cases): `in_band` hexes may leave the
+  // band, down to min_scaled_jacobian, while `budget` lasts; `left` marks
+  // those below it in the current positions. A floor above the band makes
+  // the band start there (no hex may leave it: the rule before the budget).
+  const double high = std::max(options.high_scaled_jacobian, options.min_scaled_jacobian);
   std::vector<double> floor_sj(hexes.size());
+  std::vector<char> in_band(hexes.size(), 0);
   double before = 0;
+  std::size_t band = 0;
   for (std::size_t h = 0; h < hexes.size(); ++h) {
     const double own = min_corner_scaled_jacobian(points, hexes[h]);
-    floor_sj[h] = own >= options.min_scaled_jacobian ? options.min_scaled_jacobian
-                                                      : std::max(kMinHexScaledJacobian, own - options.below_floor_slack);
+    in_band[h] = own >= high;
+    band += in_band[h];
+    floor_sj[h] = std::max(kMinHexScaledJacobian, in_band[h] ? options.min_scaled_jacobian : own - options.below_floor_slack);
     before += hex_volume(points, hexes[h]);
   }
+  const double keep = std::ceil(options.keep_high_share * static_cast<double>(hexes.size()));
+  const std::size_t budget = static_cast<double>(band) > keep ? band - static_cast<std::size_t>(keep) : 0;
+  std::vector<char> left(hexes.size(), 0);
+  std::size_t spent = 0;
+  // Whether hex h, now at scaled Jacobian sj, may stay so; updates the budget.
+  auto within_floor = [&](Index h, double sj) {
+    if (!(sj >= floor_sj[h])) return false;
+    if (!in_band[h]) return true;
+    const bool below = sj < high;
+    if (below == static_cast<bool>(left[h])) return true;
+    if (below && spent >= budget) return false;
+    left[h] = below;
+    below ? ++spent : --spent;
+    return true;
+  };
   std::vector<char> ever_moved(np, 0);
   // Active: may still move. A vertex at the margin or whose whole move was
   // undone leaves the set (its neighbours' later moves could make room
@@ -159,6 +180,8 @@ PushStats push_hexes_to_boundary(std::vector<Vec3>& points, const std::vector<st
       }
     if (movers.empty()) break;
     const std::vector<Vec3> origin = points;
+    const std::vector<char> left_at_origin = left;
+    const std::size_t spent_at_origin = spent;
     std::vector<int> level(np, 0);  // 0: the full move, 1-3: halved that often, 4: undone
     auto scale = [](int l) { return l >= 4 ? 0.0 : std::ldexp(1.0, -l); };
     std::vector<Index> pending(affected.begin(), affected.end());
@@ -178,7 +201,7 @@ PushStats push_hexes_to_boundary(std::vector<Vec3>& points, const std::vector<st
       for (std::size_t i = 0; i < pending.size(); ++i) {
         const auto& h = hexes[pending[i]];
         const bool ok = !touch[i] && positive_hex(points, h) && well_shaped(points, h, options.max_condition) &&
-                        min_corner_scaled_jacobian(points, h) >= floor_sj[pending[i]];
+                        within_floor(pending[i], min_corner_scaled_jacobian(points, h));
         if (ok) continue;
         failed = true;
         for (Index v : h)
@@ -196,6 +219,8 @@ PushStats push_hexes_to_boundary(std::vector<Vec3>& points, const std::vector<st
           points[v] = origin[v];
           level[v] = 4;
         }
+        left = left_at_origin;
+        spent = spent_at_origin;
         break;
       }
       pending.assign(next.begin(), next.end());
@@ -209,6 +234,7 @@ PushStats push_hexes_to_boundary(std::vector<Vec3>& points, const std::vector<st
       }
     }
   }
+  st.left_band = spent;
   st.moved = static_cast<std::size_t>(std::count(ever_moved.begin(), ever_moved.end(), 1));
   double after = 0;
   for (const auto& h : hexes) after += hex_volume(points, h);

@@ -222,6 +222,7 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
   clock.finish("extract hexes (section 4)");
   run.hex_stats.pushed_points = ex.pushed_points;
   run.hex_stats.push_undone = ex.push_undone;
+  run.hex_stats.push_left_band = ex.push_left_band;
   run.hex_stats.push_volume = ex.push_volume;
   if (ex.hexes.empty()) return "the parameterization yields no valid hex inside the boundary";
   TetgenOptions to = tetgen_options(options, q.points);
@@ -231,8 +232,9 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
   // Where TetGen cannot recover the void's boundary it puts a Steiner point
   // on it (refused: the hex faces and the boundary must stay as they are).
   // The hexes near those points are then given back to the void and TetGen
-  // runs again, at most kSteinerRounds times; each round drops at least one
-  // hex or stops, and a subset of valid hexes stays valid.
+  // runs again, at most kSteinerRounds times (after §4's conflict rounds on
+  // the hexes left); each round drops at least one hex or stops, and a
+  // subset of valid hexes stays valid once the conflict rounds pass.
   constexpr int kSteinerRounds = 4;
   std::unique_ptr<RecombineRequest> recombine;
   if (options.fill == MeshOptions::Fill::Recombine) {
@@ -276,9 +278,15 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
       std::vector<Vec3> steiner;
       filled = fill_once(hexes, rec, conforming, &steiner);
       if (filled || steiner.empty() || round == kSteinerRounds) break;
-      const std::size_t dropped = drop_hexes_near(hexes, steiner);
+      std::size_t dropped = drop_hexes_near(hexes, steiner);
+      if (dropped == 0) break;
+      // The hexes left may meet along an edge or at a corner only where
+      // those went (measured: the octopus with the push reaching 3 cells,
+      // "edge shared by 4 facets" on the next fill): the conflict rounds
+      // again, as after the flat-tet drops below.
+      dropped += drop_pinching_hexes(hexes, q);
       run.hex_stats.dropped_for_tetgen += dropped;
-      if (dropped == 0 || hexes.hexes.empty()) break;
+      if (hexes.hexes.empty()) break;
       run.notes.push_back("TetGen put " + std::to_string(steiner.size()) + " Steiner point(s) on the void's boundary; the " +
                           std::to_string(dropped) + " hexes around them were given back to the void and it was filled again");
     }

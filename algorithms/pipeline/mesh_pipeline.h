@@ -48,12 +48,12 @@ struct MeshOptions {
   QuadFilter quad_filter;             // §3.3's optional filter of non-flat or distorted quads (off)
   double hex_min_dihedral = 0;        // §4's optional dihedral-angle filter, degrees (0: off)
   // §4's extracted hexes stretched towards the boundary (push_to_boundary.h),
-  // each keeping its corners' scaled Jacobians at least this (a hex already
-  // below it: PushOptions::below_floor_slack lower at most); NaN: off. When
+  // with this as PushOptions::min_scaled_jacobian (the floor of the hexes
+  // that may leave the 0.95 band, within its budget); NaN: off. When
   // the void cannot be filled after the push, hexes are extracted and the
   // void filled again with the push stopping kRetryPushMargin from the
   // boundary, then without it.
-  double push_min_scaled_jacobian = 0.95;
+  double push_min_scaled_jacobian = 0.7;
   double push_margin = 0;  // cells left to the boundary; 0: PushOptions' default (0.1)
   ContainmentLimits limits;   // for every TetGen call
   // Wall-clock limit of each TetGen call on the void (§6, §6.1); 0: derived,
@@ -113,7 +113,8 @@ struct MeshRun {
                 dropped_for_tetgen = 0,  // given back to the void around Steiner points TetGen put on its boundary
                 dropped_for_flat_tets = 0,  // given back to the void at the corners of fill tets flat to rounding
                 later_sheet_points = 0,  // grid points on a later sheet of their chart (extract_hexes.h)
-                pushed_points = 0, push_undone = 0;  // push_to_boundary: vertices moved, moves undone
+                pushed_points = 0, push_undone = 0,  // push_to_boundary: vertices moved, moves undone
+                push_left_band = 0;  // push_to_boundary: hexes that left the 0.95 band (PushStats::left_band)
     double push_volume = 0;      // the hexes' volume the push added
     bool push_retracted = false;  // the void was filled again without the push
   } hex_stats;

@@ -36,7 +36,7 @@ struct MeshArgs {
   double patch_angle = 0;   // 0: the maps' default (30)
   double patch_inset = -1;  // < 0: the maps' default (0); auto also runs 'global' inset by 0.25 at 35 and 40 degrees
   double quad_max_fold = 180, quad_min_angle = 0, hex_min_dihedral = 0;
-  std::string push = "0.95";  // the outer hexes' scaled-Jacobian floor, or "off"
+  std::string push = "0.7";  // the outer hexes' scaled-Jacobian floor, or "off"
   bool conforming = false;
   double tetgen_seconds = 600;
   bool tetgen_seconds_given = false;
@@ -252,7 +252,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
          {{"usable_tets", r.hex_stats.usable_tets}, {"charts", r.hex_stats.charts}, {"candidates", r.hex_stats.candidates},
           {"dropped_inverted", r.hex_stats.dropped_inverted}, {"dropped_shape", r.hex_stats.dropped_shape},
           {"dropped_touching_boundary", r.hex_stats.dropped_boundary}, {"dropped_conflict", r.hex_stats.dropped_conflict},
-          {"dropped_dihedral", r.hex_stats.dropped_dihedral}, {"dropped_for_tetgen", r.hex_stats.dropped_for_tetgen}, {"dropped_for_flat_tets", r.hex_stats.dropped_for_flat_tets}, {"later_sheet_points", r.hex_stats.later_sheet_points}, {"pushed_points", r.hex_stats.pushed_points}, {"push_undone", r.hex_stats.push_undone}, {"push_volume", r.hex_stats.push_volume}, {"push_retracted", r.hex_stats.push_retracted}, {"kept", r.hex_stats.kept}, {"conflict_rounds", r.hex_stats.rounds}, {"conflict_round_bound", r.hex_stats.round_bound}}},
+          {"dropped_dihedral", r.hex_stats.dropped_dihedral}, {"dropped_for_tetgen", r.hex_stats.dropped_for_tetgen}, {"dropped_for_flat_tets", r.hex_stats.dropped_for_flat_tets}, {"later_sheet_points", r.hex_stats.later_sheet_points}, {"pushed_points", r.hex_stats.pushed_points}, {"push_undone", r.hex_stats.push_undone}, {"push_left_band", r.hex_stats.push_left_band}, {"push_volume", r.hex_stats.push_volume}, {"push_retracted", r.hex_stats.push_retracted}, {"kept", r.hex_stats.kept}, {"conflict_rounds", r.hex_stats.rounds}, {"conflict_round_bound", r.hex_stats.round_bound}}},
         {"frame_field",
          {{"used", r.frame_stats.used}, {"mode", a.ff}, {"seams", a.seams}, {"relaxed_energy", r.frame_stats.relaxed_energy},
           {"energy", r.frame_stats.energy}, {"boundary_vertices", r.frame_stats.boundary_vertices},
@@ -351,8 +351,9 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
                  "Section 4 filter: hexes with a dihedral angle outside [DEG, 180-DEG] are dropped (default 0: off)");
   c->add_option("--push", a->push,
                 "Section 4: the outer hexes stretched towards the boundary in small steps (the void between them and "
-                "the boundary thinner, more of the volume in hexes), each keeping its corners' scaled Jacobians at least "
-                "FLOOR (or its own value when lower; default 0.95), or 'off'");
+                "the boundary thinner, more of the volume in hexes), or 'off'. A hex at scaled Jacobian 0.95 or more stays "
+                "there, except that some may fall to FLOOR (default 0.7) as long as 60% of all the hexes stay at 0.95 or "
+                "more; a hex below 0.95 loses at most 0.15, and none falls below 0.5");
   c->add_option("--feature-angle", a->feature_angle,
                 "Frame field: boundary normals more than this many degrees apart at a vertex make it a sharp feature "
                 "(default 60)");
