@@ -55,6 +55,16 @@ add_test(NAME validate_broken_corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/va
 set_tests_properties(validate_broken_corpus PROPERTIES LABELS basic)
 add_test(NAME shared_gmsh_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gmsh_outputs.sh $<TARGET_FILE:hexgap> ${HEXGAP_SHARED_MODELS})
 set_tests_properties(shared_gmsh_outputs PROPERTIES LABELS shared SKIP_RETURN_CODE 77)
+# Every shared model end to end (tests/every_model.sh: coarse, one
+# parameterization, validated; the defect model refused with its message).
+foreach(model bone.obj bunny.off cube_twist.obj decimated_knight.off defect_hexme_s11c_cube_cyl_gmsh484hxt.vtk
+        double_torus.obj ellipsoid.obj fandisk.off fertility.off hand_tet.mesh hexme_i01c_m1.vtk hexme_i10c_simp.vtk
+        hexme_i10u_simp.vtk hexme_i14c_s7.vtk hexme_n10c_qtorus_cyl.vtk hexme_s01c_cube.vtk hexme_s07c_notch.vtk
+        hexme_s07u_notch.mesh hexme_s09c_bridge.vtk hexme_s11c_cube_cyl.vtk hexme_s12c_cube_rounded_1.vtk
+        hexme_s15c_cylinder.vtk hexme_s16c_torus.vtk joint.obj octopus_low_tet.mesh rockerarm.obj rod.obj screwdriver.off)
+  add_test(NAME shared_end_to_end_${model} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/every_model.sh $<TARGET_FILE:hexgap> ${HEXGAP_SHARED_MODELS} ${model})
+  set_tests_properties(shared_end_to_end_${model} PROPERTIES LABELS shared SKIP_RETURN_CODE 77)
+endforeach()
 # The issue's models with every default (the hex edge too): at least the
 # paper's share of the volume in hexes (fandisk 75.5%, bone 70.0%,
 # fertility 79.9%, bunny 89.8%; measured in session 12: 97.0, 90.6, 87.9,
