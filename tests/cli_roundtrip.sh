@@ -11,10 +11,8 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 inputs=()
 if [ "$mode" = shared ]; then
-  if [ ! -f "$models/README.md" ]; then
-    if [ "${HEXGAP_REQUIRE_SHARED:-0}" = 1 ]; then echo "FAIL: $models missing"; exit 1; fi
-    echo "skipped: $models not found"; exit 77
-  fi
+  source "$(dirname "${BASH_SOURCE[0]}")/shared_models_or_skip.sh"
+  shared_models_or_skip "$models"
   inputs=("$models/fandisk.off" "$models/hexme_s07c_notch.vtk" "$models/octopus_low_tet.mesh" "$models/rockerarm.obj")
 else
   inputs=("")

@@ -6,10 +6,8 @@
 #   default_figures.sh HEXGAP MODELS_DIR MODEL MIN_SHARE   (exit 77 = skipped when absent)
 set -u
 HEXGAP="$1"; models="$2"; model="$3"; min_share="$4"
-if [ ! -f "$models/README.md" ]; then
-  if [ "${HEXGAP_REQUIRE_SHARED:-0}" = 1 ]; then echo "FAIL: $models missing"; exit 1; fi
-  echo "skipped: $models not found"; exit 77
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/shared_models_or_skip.sh"
+shared_models_or_skip "$models"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 "$HEXGAP" mesh -q "$models/$model" -o "$dir/out.vtk" --report "$dir/r.json" || { echo "FAIL: mesh $model"; exit 1; }

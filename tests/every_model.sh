@@ -10,10 +10,8 @@
 #   every_model.sh HEXGAP MODELS_DIR MODEL   (exit 77 = skipped when absent)
 set -u
 HEXGAP="$1"; models="$2"; model="$3"
-if [ ! -f "$models/README.md" ]; then
-  if [ "${HEXGAP_REQUIRE_SHARED:-0}" = 1 ]; then echo "FAIL: $models missing"; exit 1; fi
-  echo "skipped: $models not found"; exit 77
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/shared_models_or_skip.sh"
+shared_models_or_skip "$models"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 args=(mesh -q "$models/$model" --size 4% --param global --patch-angle 35 --patch-inset 0.25 -o "$dir/out.vtk" --report "$dir/r.json")

@@ -5,10 +5,8 @@
 # (2) a tet mesh with pyramids on a quad-meshed box -> valid.
 set -u
 HEXGAP="$1"; MODELS="$2"
-if [ ! -f "$MODELS/README.md" ]; then
-  if [ "${HEXGAP_REQUIRE_SHARED:-0}" = 1 ]; then echo "FAIL: $MODELS missing"; exit 1; fi
-  echo "skipped: $MODELS not found"; exit 77
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/shared_models_or_skip.sh"
+shared_models_or_skip "$MODELS"
 command -v gmsh >/dev/null || { echo "FAIL: gmsh is not installed (scripts/install-deps.sh installs it)"; exit 1; }
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
 cd "$dir"

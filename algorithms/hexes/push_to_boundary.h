@@ -19,6 +19,8 @@
 //    hexes never falls below min(its own value, keep_high_share);
 //  - a hex below high_scaled_jacobian may lose at most below_floor_slack
 //    (never falling below 0.5).
+// A min_scaled_jacobian above high_scaled_jacobian raises the band to it, so
+// no hex may leave it (`--push 0.95` and above: the rule before the budget).
 // The moves of a failing hex's corners are halved, at most three times,
 // then undone, until every hex passes (each round lowers some move, so a
 // step ends within 4 rounds per moved vertex plus one: a checked bound).

@@ -306,8 +306,7 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
       if (dropped == 0) break;
       dropped += drop_pinching_hexes(fewer, q);
       if (fewer.hexes.empty()) break;
-      std::vector<Vec3> steiner;
-      Result<FilledMesh> again = fill_once(fewer, rec, conforming, &steiner);
+      Result<FilledMesh> again = fill_once(fewer, rec, conforming, nullptr);
       if (!again) break;
       std::vector<Vec3> left = flat_tet_hex_corners(again.value().mesh, fewer);
       if (left.size() >= corners.size()) break;
