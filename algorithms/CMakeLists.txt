@@ -18,6 +18,7 @@ add_library(hexgap_algorithms STATIC
   parameterization/frame_aligned.cpp
   parameterization/param_measures.cpp
   parameterization/pgp.cpp
+  parameterization/transitions.cpp
   void/void_boundary.cpp
   void/void_surface.cpp
   fill/tetgen_fill.cpp

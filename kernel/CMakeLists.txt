@@ -5,6 +5,7 @@ add_library(hexgap_kernel STATIC
   contact.cpp
   distance.cpp
   param_predicates.cpp
+  grid_map.cpp
   hex_jacobian.cpp
   exact_point.cpp
   exact_volume.cpp

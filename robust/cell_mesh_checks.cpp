@@ -1,6 +1,7 @@
 #include "robust/cell_mesh_checks.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -185,11 +186,23 @@ CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOpti
 
   PolySurface surf;
   surf.points = mesh.points;
+  std::set<std::size_t> hexes_on_boundary;
   for (std::size_t f : boundary) {
     if (absorbed[f]) continue;
     const auto& v = faces[f].v;
     surf.facets.push_back(faces[f].size == 3 ? Facet::triangle(v[0], v[1], v[2]) : Facet::quad(v[0], v[1], v[2], v[3]));
+    const bool in_range = std::all_of(v.begin(), v.begin() + faces[f].size, [&](Index i) { return i >= 0 && i < np; });
+    if (!in_range) continue;
+    // Area of the face (a quad as its two triangles from corner 0; floating, a measure).
+    double area = 0;
+    for (int k = 1; k + 1 < faces[f].size; ++k)
+      area += 0.5 * norm(cross(mesh.points[v[k]] - mesh.points[v[0]], mesh.points[v[k + 1]] - mesh.points[v[0]]));
+    if (!std::isfinite(area)) continue;
+    out.boundary_area += area;
+    if (faces[f].size == 4) out.boundary_quad_area += area;
+    if (faces[f].type == CellType::Hex) hexes_on_boundary.insert(faces[f].cell);
   }
+  out.hexes_on_boundary = hexes_on_boundary.size();
   out.boundary_triangles = surf.triangle_count();
   out.boundary_quads = surf.quad_count();
   CheckResult manifold("boundary.manifold", "the boundary is a closed, oriented 2-manifold");

@@ -24,6 +24,11 @@ struct CellMeshValidation {
   double volume_by_type[kCellTypeCount] = {0, 0, 0, 0};
   double total_volume = 0;
   std::size_t boundary_triangles = 0, boundary_quads = 0;
+  // The boundary's area and the part of it in quads; the hexes with a face on
+  // it (floating-point measures, reported: DESIGN.md's second quality bar).
+  double boundary_area = 0, boundary_quad_area = 0;
+  std::size_t hexes_on_boundary = 0;
+  double boundary_quad_area_share() const { return boundary_area > 0 ? boundary_quad_area / boundary_area : 0.0; }
   std::size_t hybrid_interfaces = 0;   // quad faces matched by two triangles
   std::size_t components = 0;
   long boundary_euler_characteristic = 0;

@@ -6,6 +6,8 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 type="${1:-RelWithDebInfo}"
 dir="${2:-$root/build/$(echo "$type" | tr '[:upper:]' '[:lower:]')}"
 "$root/scripts/install-deps.sh"
+# Object files cached by path relative to the checkout, so that a fresh clone reuses them.
+export CCACHE_BASEDIR="$root"
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
 if [ ! -f "$dir/CMakeCache.txt" ]; then

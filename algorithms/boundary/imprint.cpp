@@ -39,14 +39,16 @@ struct Origin {
   enum Kind { Corner, OnEdge, Inside } kind = Corner;
   Index a = kNone, b = kNone;
   double t = 0;
+  Index owner = kNone;  // OnEdge: the input facet whose frame chose t
   Index facet = kNone;
   UV uv{};
 };
 
 class Imprinter {
  public:
-  Imprinter(MeshStore& store, const std::vector<BoundaryParam>& param, const std::vector<char>& flagged)
-      : s_(store), p_(param), flagged_(flagged) {
+  Imprinter(MeshStore& store, const std::vector<BoundaryParam>& param, const std::vector<char>& flagged,
+            const BoundarySeams* seams)
+      : s_(store), p_(param), flagged_(flagged), seams_(seams) {
     for (std::size_t f = 0; f < p_.size(); ++f) corners_.push_back(s_.facet(static_cast<Index>(f)).corners);
   }
 
@@ -100,6 +102,23 @@ class Imprinter {
       HEXGAP_CHECK(o.facet == f);
       return o.uv;
     }
+    GridMap m;
+    if (seams_ && o.owner != f && usable(f) && usable(o.owner) && seams_->map(o.owner, f, m)) {
+      // Across a seam: the owner's point mapped into f's frame, so that both
+      // sides put the isoline crossings at the same values.
+      const UVW x = m.apply(lift(p_[o.owner], on_edge(o.owner, o)));
+      UV r{};
+      for (int a = 0, k = 0; a < 3; ++a)
+        if (a != p_[f].axis) r[k++] = snap(x[a]);
+      return r;
+    }
+    UV r = on_edge(f, o);
+    if (usable(f)) r = {snap(r[0]), snap(r[1])};
+    return r;
+  }
+
+  // The (u,v) in f's frame of the point at o.t on the input edge (o.a, o.b) of f.
+  UV on_edge(Index f, const Origin& o) const {
     const UV a = corner_frame(f, corner_index(f, o.a)), b = corner_frame(f, corner_index(f, o.b));
     UV r{a[0] + o.t * (b[0] - a[0]), a[1] + o.t * (b[1] - a[1])};
     if (usable(f)) r = {snap(r[0]), snap(r[1])};
@@ -152,6 +171,7 @@ class Imprinter {
           o.a = a;
           o.b = b;
           o.t = t;
+          o.owner = f;
           origin_[v] = o;
           ++added_;
           cur = v;
@@ -306,6 +326,7 @@ class Imprinter {
   MeshStore& s_;
   const std::vector<BoundaryParam>& p_;
   const std::vector<char>& flagged_;
+  const BoundarySeams* seams_;
   std::vector<std::vector<VertexId>> corners_;
   std::map<VertexId, Origin> origin_;
   std::map<std::pair<Index, Index>, Index> edge_owner_;
@@ -314,7 +335,7 @@ class Imprinter {
 
 }  // namespace
 
-ImprintResult imprint_isolines(MeshStore& store, const std::vector<BoundaryParam>& param) {
+ImprintResult imprint_isolines(MeshStore& store, const std::vector<BoundaryParam>& param, const BoundarySeams* seams) {
   ImprintResult result;
   HEXGAP_CHECK(store.facets().size() >= param.size());
   std::vector<char> flagged(param.size(), 0);
@@ -324,7 +345,7 @@ ImprintResult imprint_isolines(MeshStore& store, const std::vector<BoundaryParam
   loop.is_locked = [&](Index f) { return flagged[f] != 0; };
   loop.lock = [&](Index f) { flagged[f] = 1; };
   loop.step = [&](MeshStore& s) {
-    Imprinter imp(s, param, flagged);
+    Imprinter imp(s, param, flagged, seams);
     imp.run();
     owners = imp.edge_owner();
     result.vertices_added = imp.added();

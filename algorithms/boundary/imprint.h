@@ -1,6 +1,8 @@
 // §3.2: imprint the integer isolines of the boundary's 2D parameterization.
 // Edges are split where a neighbouring valid facet's (u,v) crosses an integer
-// (sorted along the edge); each valid facet's polygon is then cut along
+// (sorted along the edge; with `seams`, the facet across the edge takes the
+// split points' values from that facet's, mapped through the seam, so both
+// sides see the same isoline crossings); each valid facet's polygon is then cut along
 // isolines between two vertices sharing an integer coordinate, with the
 // paper's termination conditions (no cut between consecutive corners; every
 // other corner strictly on either side of the cut, in (u,v)), inserting the
@@ -34,6 +36,7 @@ struct ImprintResult {
 // `store` holds the boundary surface (one facet per entry of `param`, same
 // order, as built from tet_boundary_triangles). On return the store's alive
 // facets are triangles.
-ImprintResult imprint_isolines(MeshStore& store, const std::vector<BoundaryParam>& param);
+ImprintResult imprint_isolines(MeshStore& store, const std::vector<BoundaryParam>& param,
+                               const BoundarySeams* seams = nullptr);
 
 }  // namespace hexgap

@@ -24,8 +24,8 @@ struct HalfEdge {
 class Painter {
  public:
   Painter(const MeshStore& s, const std::vector<BoundaryParam>& p, const std::vector<std::vector<UV>>& uv,
-          const QuadFilter& filter)
-      : s_(s), p_(p), uv_(uv), filter_(filter) {
+          const QuadFilter& filter, const BoundarySeams* seams)
+      : s_(s), p_(p), uv_(uv), filter_(filter), seams_(seams) {
     for (FacetId g : s_.alive_facets()) {
       alive_.push_back(g);
       const auto& c = s_.facet(g).corners;
@@ -118,16 +118,81 @@ class Painter {
   // Edge k of g is an isovalue edge of g's (u,v).
   bool separated(FacetId g, int k) const { return has_uv(g) && isovalue_edge(uv_at(g, k), uv_at(g, k + 1)); }
 
-  // The two sides of an edge share one 2D chart of the parameterization.
+  Index input_of(FacetId g) const { return s_.facet(g).provenance.input_facet; }
+
+  // The grid map from h's frame (its input facet's tet) to g's; without
+  // seams every frame is taken to be one (a seamless map).
+  bool frame_map(FacetId h, FacetId g, GridMap& m) const {
+    if (!seams_) {
+      m = GridMap{};
+      return true;
+    }
+    return seams_->map(input_of(h), input_of(g), m);
+  }
+
+  // The (u,v,w) of corner k of g in its own frame.
+  UVW lifted(FacetId g, int k) const { return lift(param_of(g), uv_at(g, k)); }
+
+  static bool close(const UVW& x, const UVW& y) {
+    for (int a = 0; a < 3; ++a)
+      if (!(std::fabs(x[a] - y[a]) <= kChartGlue)) return false;
+    return true;
+  }
+
+  // The two sides of an edge share one 2D chart of the parameterization:
+  // h's values, mapped into g's frame, lie on g's plane and meet g's at the
+  // edge's ends.
   bool glued(FacetId g, int k, FacetId h, int kh) const {
     if (!has_uv(g) || !has_uv(h)) return false;
-    const BoundaryParam &pg = param_of(g), &ph = param_of(h);
-    if (pg.axis != ph.axis || pg.level != ph.level) return false;
-    auto close = [](const UV& x, const UV& y) {
-      return std::fabs(x[0] - y[0]) <= kChartGlue && std::fabs(x[1] - y[1]) <= kChartGlue;
-    };
+    GridMap m;
+    if (!frame_map(h, g, m)) return false;
+    if (m.image_of_axis(param_of(h).axis) != param_of(g).axis) return false;
     // g: a = k, b = k+1; h: b = kh, a = kh+1.
-    return close(uv_at(g, k), uv_at(h, kh + 1)) && close(uv_at(g, k + 1), uv_at(h, kh));
+    return close(lifted(g, k), m.apply(lifted(h, kh + 1))) && close(lifted(g, k + 1), m.apply(lifted(h, kh)));
+  }
+
+  // Each facet's corners in the frame of the group's first facet, by a walk
+  // across glued edges; false when two paths disagree (a cone point of the
+  // parameterization inside the group) or a facet lies off the root's plane.
+  bool chart_frame(const std::vector<FacetId>& facets, UnionFind& groups, Index root,
+                   std::unordered_map<FacetId, std::vector<UV>>& out) const {
+    const FacetId first = facets.front();
+    const int axis = param_of(first).axis;
+    std::unordered_map<FacetId, GridMap> to_root{{first, GridMap{}}};
+    std::vector<FacetId> queue{first};
+    for (std::size_t i = 0; i < queue.size(); ++i) {
+      const FacetId g = queue[i];
+      for_each_edge(g, [&](VertexId, VertexId, int k, FacetId h, int kh) {
+        if (to_root.count(h) || groups.find(h) != root || !glued(g, k, h, kh)) return;
+        GridMap m;
+        frame_map(h, g, m);
+        to_root[h] = compose(to_root[g], m);
+        queue.push_back(h);
+      });
+    }
+    if (queue.size() != facets.size()) return false;
+    std::unordered_map<FacetId, std::vector<UVW>> xyz;
+    for (FacetId g : facets) {
+      const GridMap& m = to_root[g];
+      if (m.image_of_axis(param_of(g).axis) != axis) return false;
+      auto& pts = xyz[g];
+      auto& uv = out[g];
+      for (int k = 0; k < static_cast<int>(s_.facet(g).corners.size()); ++k) {
+        pts.push_back(m.apply(lifted(g, k)));
+        const UVW& x = pts.back();
+        uv.push_back(axis == 0 ? UV{x[1], x[2]} : (axis == 1 ? UV{x[0], x[2]} : UV{x[0], x[1]}));
+      }
+    }
+    for (FacetId g : facets) {
+      bool agree = true;
+      for_each_edge(g, [&](VertexId, VertexId, int k, FacetId h, int kh) {
+        if (groups.find(h) != root) return;
+        const int n = static_cast<int>(xyz[g].size()), nh = static_cast<int>(xyz[h].size());
+        agree = agree && close(xyz[g][k], xyz[h][(kh + 1) % nh]) && close(xyz[g][(k + 1) % n], xyz[h][kh]);
+      });
+      if (!agree) return false;
+    }
+    return true;
   }
 
   bool as_quad(const std::vector<FacetId>& facets, UnionFind& groups, Index root, QuadChart& q) {
@@ -136,6 +201,12 @@ class Painter {
       FacetId g;
       int k, axis;
     };
+    std::unordered_map<FacetId, std::vector<UV>> root_uv;  // corners in the chart's frame
+    if (!chart_frame(facets, groups, root, root_uv)) {
+      ++inconsistent_charts_;
+      return false;
+    }
+    auto ruv = [&](FacetId g, int k) { return root_uv[g][static_cast<std::size_t>(k) % root_uv[g].size()]; };
     std::map<VertexId, BoundaryEdge> from;
     std::set<VertexId> verts;
     std::set<std::pair<VertexId, VertexId>> edges;
@@ -150,7 +221,7 @@ class Painter {
         auto it = half_.find(key(b, a));
         if (it != half_.end() && groups.find(it->second.facet) == root) continue;
         int axis = -1;
-        if (!isovalue_edge(uv_at(g, k), uv_at(g, k + 1), &axis)) return false;
+        if (!isovalue_edge(ruv(g, k), ruv(g, k + 1), &axis)) return false;
         if (!from.emplace(a, BoundaryEdge{a, b, g, k, axis}).second) return false;  // boundary not one simple loop
         ++boundary_edges;
       }
@@ -168,33 +239,35 @@ class Painter {
     }
     if (loop.size() != boundary_edges) return false;
     int found = 0;
-    const BoundaryParam& p0 = param_of(facets.front());
+    std::array<UV, 4> square{};  // the corners in the chart's frame
     for (std::size_t i = 0; i < loop.size(); ++i) {
       const BoundaryEdge& in = loop[(i + loop.size() - 1) % loop.size()];
       const BoundaryEdge& out = loop[i];
       if (in.axis == out.axis) continue;
       if (found == 4) return false;
-      const UV c = uv_at(out.g, out.k);
-      if (!is_integer(c[0]) || !is_integer(c[1])) return false;
+      const UV c = uv_at(out.g, out.k), r = ruv(out.g, out.k);
+      if (!is_integer(c[0]) || !is_integer(c[1]) || !is_integer(r[0]) || !is_integer(r[1])) return false;
+      if (seams_ && out.a < static_cast<VertexId>(seams_->singular_vertex.size()) && seams_->singular_vertex[out.a]) {
+        ++singular_corner_charts_;
+        return false;
+      }
       q.corners[found] = out.a;
       const BoundaryParam& p = param_of(out.g);
-      if (p.axis != p0.axis) return false;
       std::array<long, 3> g{};
       int m = 0;
       for (int a = 0; a < 3; ++a) g[a] = a == p.axis ? static_cast<long>(p.level) : static_cast<long>(c[m++]);
-      q.grid[found] = g;
+      q.grid[found] = g;  // in the frame of the corner's own tet (the anchor's)
       q.corner_tet[found] = p.tet;
+      square[found] = r;
       ++found;
     }
     if (found != 4) return false;
     // The four corners are those of one unit square, in loop order.
-    const int a0 = p0.axis == 0 ? 1 : 0, a1 = p0.axis == 2 ? 1 : 2;
     for (int k = 0; k < 4; ++k) {
-      const auto &x = q.grid[k], &y = q.grid[(k + 1) % 4];
-      const long du = std::labs(x[a0] - y[a0]), dv = std::labs(x[a1] - y[a1]);
-      if (du + dv != 1) return false;
+      const UV &x = square[k], &y = square[(k + 1) % 4];
+      if (std::fabs(x[0] - y[0]) + std::fabs(x[1] - y[1]) != 1) return false;
     }
-    if (q.grid[0] == q.grid[2]) return false;
+    if (square[0] == square[2]) return false;
     q.facets = facets;
     return true;
   }
@@ -214,6 +287,12 @@ class Painter {
   std::vector<FacetId> alive_;
   std::unordered_map<std::uint64_t, HalfEdge> half_;
   QuadFilter filter_;
+  const BoundarySeams* seams_;
+  std::size_t inconsistent_charts_ = 0, singular_corner_charts_ = 0;
+
+ public:
+  std::size_t inconsistent_charts() const { return inconsistent_charts_; }
+  std::size_t singular_corner_charts() const { return singular_corner_charts_; }
 };
 
 // The angle between a and b; `degenerate` set when either is zero.
@@ -251,8 +330,13 @@ QuadShape quad_shape(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
 }
 
 ChartPainting paint_charts(const MeshStore& store, const std::vector<BoundaryParam>& param,
-                           const std::vector<std::vector<std::array<double, 2>>>& facet_uv, const QuadFilter& filter) {
-  return Painter(store, param, facet_uv, filter).run();
+                           const std::vector<std::vector<std::array<double, 2>>>& facet_uv, const QuadFilter& filter,
+                           const BoundarySeams* seams) {
+  Painter painter(store, param, facet_uv, filter, seams);
+  ChartPainting out = painter.run();
+  out.inconsistent_charts = painter.inconsistent_charts();
+  out.singular_corner_charts = painter.singular_corner_charts();
+  return out;
 }
 
 }  // namespace hexgap

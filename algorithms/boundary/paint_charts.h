@@ -1,11 +1,15 @@
 // §3.3: "paint" the quad-dominant surface to be. After the imprint, every
 // alive facet of the store belongs to one chart:
 //  - quad charts: facets with a usable parameterization glued across edges
-//    that are not isovalue edges (same constant axis and level on both sides,
-//    the same (u,v) at the edge's ends within kChartGlue: a gluing decision
-//    only, later checks are exact); such a group is a quad when it is a disk
-//    whose boundary is one loop of isovalue edges with exactly four corners,
-//    the corners of one unit square of the integer grid;
+//    that are not isovalue edges: the neighbour's (u,v,w), mapped through
+//    the seam's grid map into this facet's frame (restrict.h, BoundarySeams),
+//    has the same constant axis and level and the same values at the edge's
+//    ends within kChartGlue (a gluing decision only, later checks are
+//    exact). A group is a quad when every facet's corners agree in the frame
+//    of its first facet (no cone point inside), it is a disk whose boundary
+//    is one loop of isovalue edges with exactly four corners, the corners of
+//    one unit square of the integer grid, and no corner is on a singular
+//    edge. Without seams all frames are taken as one (a seamless map);
 //  - triangle charts: every other facet, grouped by the input triangle it
 //    descends from, then merged across edges that are not isovalue edges and
 //    have an end on a quad chart's boundary (the paper's relaxation, which
@@ -57,12 +61,15 @@ struct ChartPainting {
   std::vector<char> quad_corner;    // per store vertex: a corner of some quad chart
   std::size_t valid_groups = 0;     // groups of valid facets examined (quads + rejected)
   std::size_t filtered_quads = 0;   // quad charts the QuadFilter painted as triangles
+  std::size_t inconsistent_charts = 0;     // groups whose frames disagree around a point inside
+  std::size_t singular_corner_charts = 0;  // groups refused: a corner on a singular edge
 };
 
 // `facet_uv` as returned by imprint_isolines; `param` the §3.1 restriction
 // (one entry per input facet).
 ChartPainting paint_charts(const MeshStore& store, const std::vector<BoundaryParam>& param,
-                           const std::vector<std::vector<std::array<double, 2>>>& facet_uv, const QuadFilter& filter = {});
+                           const std::vector<std::vector<std::array<double, 2>>>& facet_uv, const QuadFilter& filter = {},
+                           const BoundarySeams* seams = nullptr);
 
 // True when edge (a -> b) of a facet is an isovalue edge in its (u,v): both
 // ends on the same integer line u = i or v = j. `axis` receives which (0, 1).

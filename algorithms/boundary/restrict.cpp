@@ -65,4 +65,38 @@ std::vector<BoundaryParam> restrict_to_boundary(const TetMesh& mesh, const Param
   return out;
 }
 
+bool BoundarySeams::map(Index from, Index to, GridMap& out) const {
+  if (from == to) {
+    out = GridMap{};
+    return true;
+  }
+  if (to < 0 || to >= static_cast<Index>(edges.size())) return false;
+  for (const BoundaryEdgeTransition& e : edges[to])
+    if (e.neighbor == from && e.related) {
+      out = e.map;
+      return true;
+    }
+  return false;
+}
+
+BoundarySeams boundary_seams(const TetMesh& mesh, const Transitions& transitions, const std::vector<BoundaryParam>& param) {
+  std::vector<std::array<Index, 3>> triangles;
+  std::vector<Index> tets;
+  for (const BoundaryParam& b : param) {
+    triangles.push_back(b.triangle);
+    tets.push_back(b.tet);
+  }
+  BoundarySeams s;
+  s.edges = boundary_edge_transitions(mesh, transitions, triangles, tets);
+  s.singular_vertex = transitions.on_singular_edge;
+  return s;
+}
+
+UVW lift(const BoundaryParam& p, const std::array<double, 2>& uv) {
+  UVW x{};
+  int k = 0;
+  for (int a = 0; a < 3; ++a) x[a] = a == p.axis ? p.level : uv[k++];
+  return x;
+}
+
 }  // namespace hexgap

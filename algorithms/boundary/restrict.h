@@ -10,6 +10,7 @@
 #include <array>
 #include <vector>
 
+#include "algorithms/parameterization/transitions.h"
 #include "kernel/parameterization.h"
 #include "kernel/tet_mesh.h"
 
@@ -34,5 +35,23 @@ constexpr double kMaxCellsAcross = 64;
 
 // One entry per boundary triangle, in the order of tet_boundary_triangles(mesh).
 std::vector<BoundaryParam> restrict_to_boundary(const TetMesh& mesh, const Parameterization& param);
+
+// §3 across seams: how the frames of neighbouring boundary triangles relate.
+// `edges[i][k]` is edge k (triangle[k] -> triangle[k+1]) of entry i of the
+// restriction: the triangle across it and, when the tets between them all
+// glue (transitions.h), the grid map from that triangle's tet frame to i's.
+// `singular_vertex` flags the mesh vertices on a singular edge (no quad
+// corner may sit there).
+struct BoundarySeams {
+  std::vector<std::array<BoundaryEdgeTransition, 3>> edges;
+  std::vector<char> singular_vertex;
+  // The map from the frame of entry `from` to that of its neighbour `to`
+  // (identity when from == to); false when they are not related.
+  bool map(Index from, Index to, GridMap& out) const;
+};
+BoundarySeams boundary_seams(const TetMesh& mesh, const Transitions& transitions, const std::vector<BoundaryParam>& param);
+
+// The (u,v,w) of a point with 2D parameterization `uv` on a facet of `p`.
+UVW lift(const BoundaryParam& p, const std::array<double, 2>& uv);
 
 }  // namespace hexgap

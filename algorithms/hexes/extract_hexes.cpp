@@ -28,88 +28,9 @@
 namespace hexgap {
 namespace {
 
-constexpr double kMaxParam = 1 << 26;       // values beyond: the tet is unusable (too distorted)
 constexpr long kMaxPointsPerTet = 4096;      // integer points scanned per tet
 
-
-bool usable(const std::array<UVW, 4>& c) {
-  for (const auto& q : c)
-    for (double x : q)
-      if (!std::isfinite(x) || std::fabs(x) > kMaxParam) return false;
-  ParamTet t{Vec3{c[0][0], c[0][1], c[0][2]}, Vec3{c[1][0], c[1][1], c[1][2]}, Vec3{c[2][0], c[2][1], c[2][2]},
-             Vec3{c[3][0], c[3][1], c[3][2]}};
-  return orient3d(t[0], t[1], t[2], t[3]) != Sign::Zero;
-}
-
 Vec3 as_vec(const UVW& u) { return {u[0], u[1], u[2]}; }
-
-// A grid map x -> R x + t: R a signed permutation (the cube group), t integer.
-struct GridMap {
-  int perm[3] = {0, 1, 2};
-  int sign[3] = {1, 1, 1};
-  long shift[3] = {0, 0, 0};
-  std::array<long, 3> apply(const std::array<long, 3>& x) const {
-    std::array<long, 3> y{};
-    for (int r = 0; r < 3; ++r) y[r] = sign[r] * x[perm[r]] + shift[r];
-    return y;
-  }
-};
-
-// (a o b)(x) = a(b(x)).
-GridMap compose(const GridMap& a, const GridMap& b) {
-  GridMap c;
-  for (int r = 0; r < 3; ++r) {
-    c.perm[r] = b.perm[a.perm[r]];
-    c.sign[r] = a.sign[r] * b.sign[a.perm[r]];
-    c.shift[r] = a.sign[r] * b.shift[a.perm[r]] + a.shift[r];
-  }
-  return c;
-}
-
-std::vector<GridMap> cube_rotations() {
-  std::vector<GridMap> out;
-  const int perms[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
-  for (int p = 0; p < 6; ++p)
-    for (int s = 0; s < 8; ++s) {
-      GridMap g;
-      for (int r = 0; r < 3; ++r) {
-        g.perm[r] = perms[p][r];
-        g.sign[r] = (s >> r) & 1 ? -1 : 1;
-      }
-      // Keep rotations only (determinant +1): odd permutations need an odd number of -1.
-      const bool odd_perm = p >= 3;
-      const int minus = ((s & 1) != 0) + ((s & 2) != 0) + ((s & 4) != 0);
-      if ((minus % 2 == 1) == odd_perm) out.push_back(g);
-    }
-  return out;
-}
-
-constexpr double kTransitionTolerance = 1e-6;
-
-// The grid map sending each pair's first value onto its second, if one exists.
-bool find_transition(const std::array<std::pair<UVW, UVW>, 3>& pairs, const std::vector<GridMap>& rotations, GridMap& out) {
-  for (const GridMap& r : rotations) {
-    GridMap g = r;
-    bool fits = true;
-    for (int c = 0; c < 3 && fits; ++c) {
-      const double t = pairs[0].second[c] - g.sign[c] * pairs[0].first[g.perm[c]];
-      const double rounded = std::round(t);
-      if (!(std::fabs(t - rounded) <= kTransitionTolerance) || std::fabs(rounded) > kMaxParam) {
-        fits = false;
-        break;
-      }
-      g.shift[c] = static_cast<long>(rounded);
-      for (int k = 1; k < 3 && fits; ++k)
-        fits = std::fabs(g.sign[c] * pairs[k].first[g.perm[c]] + static_cast<double>(g.shift[c]) - pairs[k].second[c]) <=
-               kTransitionTolerance;
-    }
-    if (fits) {
-      out = g;
-      return true;
-    }
-  }
-  return false;
-}
 
 struct GridKey {
   Index chart;
@@ -260,22 +181,19 @@ std::array<double, 2> hex_dihedral_range(const std::array<Vec3, 8>& P) {
 }
 
 HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, const Parameterization& param,
-                            const HexExtractionOptions& options, const std::vector<BoundaryAnchor>& anchors) {
+                            const HexExtractionOptions& options, const std::vector<BoundaryAnchor>& anchors,
+                            const Transitions* transitions) {
   HexExtraction out;
   const std::size_t nt = mesh.tets.size();
-  std::vector<char> ok(nt, 0);
-  for (std::size_t t = 0; t < nt; ++t) ok[t] = t < param.size() && usable(param.corners[t]);
+  const Transitions own = transitions ? Transitions{} : compute_transitions(mesh, param);
+  const Transitions& tr = transitions ? *transitions : own;
+  const std::vector<char>& ok = tr.usable;
   out.usable_tets = static_cast<std::size_t>(std::count(ok.begin(), ok.end(), 1));
 
-  // Charts: a breadth-first walk glues a neighbour across a face flagged
-  // valid on both sides when a grid map (one of the 24 rotations of the cube
-  // group, then an integer translation) sends the neighbour's (u,v,w) at the
-  // three shared vertices onto this tet's, within kTransitionTolerance (the
-  // paper's snapping; this only decides gluing, never validity). Each tet
-  // gets the map from its own (u,v,w) to its chart's frame, so grid points
-  // are identified by exact integer keys in that frame.
-  const auto nb = tet_face_neighbors(mesh);
-  const std::vector<GridMap> rotations = cube_rotations();
+  // Charts: a breadth-first walk glues a neighbour across every face with a
+  // transition (parameterization/transitions.h). Each tet gets the map from
+  // its own (u,v,w) to its chart's frame, so grid points are identified by
+  // exact integer keys in that frame.
   std::vector<Index> chart_of(nt, kNone);
   std::vector<GridMap> to_chart(nt);
   std::vector<Index> queue;
@@ -287,22 +205,9 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
     for (std::size_t qi = 0; qi < queue.size(); ++qi) {
       const Index t = queue[qi];
       for (int f = 0; f < 4; ++f) {
-        const Index n = nb[t][f];
-        if (n == kNone || !ok[n] || chart_of[n] != kNone || !param.facet_valid[t][f]) continue;
-        int g = 0;  // n's local face towards t: the corner of n not in t
-        for (; g < 4; ++g)
-          if (std::find(mesh.tets[t].begin(), mesh.tets[t].end(), mesh.tets[n][g]) == mesh.tets[t].end()) break;
-        if (g == 4 || !param.facet_valid[n][g]) continue;
-        std::array<std::pair<UVW, UVW>, 3> pairs;  // (n's value, t's value) at the shared vertices
-        int m = 0;
-        for (int a = 0; a < 4; ++a) {
-          if (a == f) continue;
-          const Index v = mesh.tets[t][a];
-          const int b = static_cast<int>(std::find(mesh.tets[n].begin(), mesh.tets[n].end(), v) - mesh.tets[n].begin());
-          pairs[m++] = {param.corners[n][b], param.corners[t][a]};
-        }
-        GridMap local;
-        if (!find_transition(pairs, rotations, local)) continue;
+        const Index n = tr.neighbor[t][f];
+        GridMap local;  // n's values -> t's
+        if (n == kNone || chart_of[n] != kNone || !tr.across(t, f, local)) continue;
         chart_of[n] = chart_of[t];
         to_chart[n] = compose(to_chart[t], local);
         queue.push_back(n);
@@ -349,7 +254,7 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
         for (long k = lo[2]; k <= hi[2]; ++k) {
           const Vec3 q{double(i), double(j), double(k)};
           if (!point_in_tet_closed(q, ut)) continue;
-          const std::array<long, 3> g = to_chart[t].apply({i, j, k});
+          const std::array<long, 3> g = to_chart[t].apply(std::array<long, 3>{i, j, k});
           GridKey key{chart, g[0], g[1], g[2]};
           Eigen::Vector3d l = Ainv * Eigen::Vector3d(q.x - c[0][0], q.y - c[0][1], q.z - c[0][2]);
           const auto& T = mesh.tets[t];

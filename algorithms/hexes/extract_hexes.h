@@ -1,12 +1,10 @@
 // §4 of the paper: hexahedra from the integer grid of a parameterization.
 //
-// Charts: tets with a usable parameterization (finite, |values| < 2^26,
-// non-flat in (u,v,w)) glued by a breadth-first walk across faces flagged
-// valid on both sides, when a grid map (a rotation of the cube group and an
-// integer translation) sends the neighbour's (u,v,w) onto this tet's at the
-// three shared vertices (within 1e-6: this decides gluing only). A face with
-// no such map glues nothing: no hex crosses it (robust to parameterizations
-// that are not grid-compatible). Integer points are found exactly in each
+// Charts: tets with a usable parameterization glued by a breadth-first walk
+// across every face with a transition (parameterization/transitions.h: a
+// grid map, decided exactly or within its one tolerance; computed here when
+// `transitions` is null). A singular face glues nothing: no hex crosses it
+// (robust to parameterizations that are not grid-compatible). Integer points are found exactly in each
 // tet's own (u,v,w) (point_in_tet_closed), mapped to 3D by barycentric
 // coordinates (a floating construction) and identified by exact integer keys
 // in the chart's frame; a unit cell with its 8 corners present is a candidate
@@ -25,6 +23,7 @@
 
 #include "algorithms/boundary/boundary_anchor.h"
 #include "algorithms/hexes/push_to_boundary.h"
+#include "algorithms/parameterization/transitions.h"
 #include "kernel/cell_mesh.h"
 #include "kernel/parameterization.h"
 #include "kernel/surface.h"
@@ -75,7 +74,8 @@ struct HexExtraction {
 // is ignored. Precondition: `mesh` passed check_and_normalise_tet_mesh;
 // `param` has one entry per tet.
 HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, const Parameterization& param,
-                            const HexExtractionOptions& options = {}, const std::vector<BoundaryAnchor>& anchors = {});
+                            const HexExtractionOptions& options = {}, const std::vector<BoundaryAnchor>& anchors = {},
+                            const Transitions* transitions = nullptr);
 
 // The boundary faces of a set of hexes (faces used once), outward, as quads.
 PolySurface hex_union_boundary(const std::vector<Vec3>& points, const std::vector<std::array<Index, 8>>& hexes,

@@ -441,17 +441,22 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
 QuadDominantBoundary quad_dominant_boundary(MeshRun& run, const TetMesh& tets, const Parameterization& param,
                                             const PolySurface& boundary, double eps, const MeshOptions& options, StageClock& clock) {
   const std::vector<BoundaryParam> bp = restrict_to_boundary(tets, param);
+  const Transitions transitions = compute_transitions(tets, param);
+  const BoundarySeams seams = boundary_seams(tets, transitions, bp);
+  run.transitions = transitions.counts;
   clock.finish("restrict to the boundary (section 3.1)");
   MeshStore store(boundary);
-  const ImprintResult imp = imprint_isolines(store, bp);
+  const ImprintResult imp = imprint_isolines(store, bp, &seams);
   auto& b = run.boundary_stats;
   b.imprint_restarts = imp.restarts.restarts;
   b.imprint_bound = imp.restarts.bound;
   b.flagged_invalid = imp.flagged_invalid;
   b.vertices_added = imp.vertices_added;
   clock.finish("imprint isolines (section 3.2)");
-  const ChartPainting charts = paint_charts(store, bp, imp.facet_uv, options.quad_filter);
+  const ChartPainting charts = paint_charts(store, bp, imp.facet_uv, options.quad_filter, &seams);
   b.quad_charts = charts.quads.size();
+  b.inconsistent_charts = charts.inconsistent_charts;
+  b.singular_corner_charts = charts.singular_corner_charts;
   b.filtered_quads = charts.filtered_quads;
   clock.finish("paint charts (section 3.3)");
   QuadDominantBoundary q = simplify_charts(store, charts, boundary, eps);

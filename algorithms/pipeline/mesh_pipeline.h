@@ -140,8 +140,10 @@ struct MeshRun {
     std::size_t quad_charts = 0, quads = 0, demoted_quads = 0, removed_vertices = 0, rejected_removals = 0, screened_removals = 0;
     std::size_t simplify_restarts = 0, simplify_bound = 0, anchored_points = 0, snapped_points = 0;
     std::size_t triangles = 0;
+    std::size_t inconsistent_charts = 0, singular_corner_charts = 0;  // groups not made quads (paint_charts.h)
     double volume = 0;            // enclosed by it (floating)
   } boundary_stats;
+  TransitionCounts transitions;   // the parameterization's faces by kind (transitions.h)
   std::size_t hybrid_interfaces = 0;
   double interface_warp_volume = 0;  // see FilledMesh::interface_warp_volume
   RecombineStats recombination;      // --fill recombine

@@ -10,6 +10,7 @@
 #include "algorithms/models/builtin_part.h"
 #include "algorithms/pipeline/mesh_pipeline.h"
 #include "kernel/quality.h"
+#include "robust/cell_mesh_checks.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/report.h"
 #include "tools/io/mesh_io.h"
@@ -223,6 +224,15 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   progress(wr);
 
   nlohmann::json summary = cell_summary(r.mesh);
+  {
+    // The boundary's share in hex faces, measured as `hexgap validate` does.
+    ValidationOptions vo;
+    vo.allow_hybrid = true;
+    vo.check_self_intersection = false;
+    const CellMeshValidation bv = validate_cell_mesh(r.mesh, vo);
+    summary["boundary_quad_area_share"] = bv.boundary_quad_area_share();
+    summary["hexes_on_boundary"] = bv.hexes_on_boundary;
+  }
   const nlohmann::json quality = a.report.empty() && g.quiet ? nlohmann::json::object() : quality_summary(r.mesh);
   if (!a.report.empty()) {
     nlohmann::json stages = nlohmann::json::array();
@@ -247,7 +257,13 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
         {"quality", quality},
         {"counts", summary["cells"]},
         {"hex_volume_share", summary["hex_volume_share"]},
+        {"boundary_quad_area_share", summary["boundary_quad_area_share"]},
+        {"hexes_on_boundary", summary["hexes_on_boundary"]},
         {"parameterization_used", r.parameterization_used},
+        {"transitions",
+         {{"identity", r.transitions.identity}, {"translation", r.transitions.translation}, {"rotation", r.transitions.rotation},
+          {"singular", r.transitions.singular}, {"exact", r.transitions.exact}, {"within_tolerance", r.transitions.within_tolerance},
+          {"unusable_tets", r.transitions.unusable_tets}, {"singular_edges", r.transitions.singular_edges}}},
         {"hex_extraction",
          {{"usable_tets", r.hex_stats.usable_tets}, {"charts", r.hex_stats.charts}, {"candidates", r.hex_stats.candidates},
           {"dropped_inverted", r.hex_stats.dropped_inverted}, {"dropped_shape", r.hex_stats.dropped_shape},
@@ -275,6 +291,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
           {"hausdorff_certified", r.boundary_stats.hausdorff}, {"filtered_quads", r.boundary_stats.filtered_quads}, {"imprint_restarts", r.boundary_stats.imprint_restarts},
           {"imprint_restart_bound", r.boundary_stats.imprint_bound}, {"flagged_invalid", r.boundary_stats.flagged_invalid},
           {"vertices_added", r.boundary_stats.vertices_added}, {"quad_charts", r.boundary_stats.quad_charts},
+          {"inconsistent_charts", r.boundary_stats.inconsistent_charts}, {"singular_corner_charts", r.boundary_stats.singular_corner_charts},
           {"quads", r.boundary_stats.quads}, {"demoted_quads", r.boundary_stats.demoted_quads},
           {"triangles", r.boundary_stats.triangles}, {"removed_vertices", r.boundary_stats.removed_vertices}, {"rejected_removals", r.boundary_stats.rejected_removals}, {"screened_removals", r.boundary_stats.screened_removals},
           {"simplify_restarts", r.boundary_stats.simplify_restarts}, {"simplify_restart_bound", r.boundary_stats.simplify_bound},
@@ -296,10 +313,13 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   }
   if (!g.quiet) {
     for (const auto& n : r.notes) std::fprintf(stderr, "[hexgap] note: %s\n", n.c_str());
-    std::fprintf(stderr, "[hexgap] %s: %zu tets, %zu pyramids, %zu prisms, %zu hexes; %.1f%% of the volume in hexes\n",
+    std::fprintf(stderr,
+                 "[hexgap] %s: %zu tets, %zu pyramids, %zu prisms, %zu hexes; %.1f%% of the volume in hexes, %.1f%% of the "
+                 "boundary's area in quads, %zu hexes on the boundary\n",
                  source.c_str(), r.mesh.block(CellType::Tet).size(), r.mesh.block(CellType::Pyramid).size(),
                  r.mesh.block(CellType::Prism).size(), r.mesh.block(CellType::Hex).size(),
-                 100.0 * summary["hex_volume_share"].get<double>());
+                 100.0 * summary["hex_volume_share"].get<double>(), 100.0 * summary["boundary_quad_area_share"].get<double>(),
+                 summary["hexes_on_boundary"].get<std::size_t>());
     // Shape quality per type, so that poor cells (the thin layer's flat tets
     // among them) are stated, not only counted.
     std::string shapes;

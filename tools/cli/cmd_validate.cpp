@@ -73,6 +73,8 @@ int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
                 v.cells_by_type[0], v.cells_by_type[1], v.cells_by_type[2], v.cells_by_type[3], mesh.points.size(), v.total_volume);
     std::printf("boundary: %zu triangles, %zu quads, %zu components, Euler characteristic %ld; %zu hybrid interfaces\n",
                 v.boundary_triangles, v.boundary_quads, v.components, v.boundary_euler_characteristic, v.hybrid_interfaces);
+    std::printf("boundary area in quads: %.1f%%; hexes with a face on the boundary: %zu\n",
+                100.0 * v.boundary_quad_area_share(), v.hexes_on_boundary);
     if (v.unreferenced_vertices) std::printf("warning: %zu unreferenced vertices\n", v.unreferenced_vertices);
     for (const auto& c : v.checks) {
       std::printf("  %-28s %s", c.id.c_str(), c.passed ? "pass" : "FAIL");
@@ -93,7 +95,11 @@ int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
                         {"summary", cell_summary(mesh)},
                         {"quality", quality_summary(mesh)},
                         {"boundary", {{"triangles", v.boundary_triangles}, {"quads", v.boundary_quads},
-                                      {"components", v.components}, {"euler_characteristic", v.boundary_euler_characteristic}}},
+                                      {"components", v.components}, {"euler_characteristic", v.boundary_euler_characteristic},
+                                      {"area", v.boundary_area}, {"quad_area_share", v.boundary_quad_area_share()},
+                                      {"hexes_on_boundary", v.hexes_on_boundary}}},
+                        {"boundary_quad_area_share", v.boundary_quad_area_share()},
+                        {"hexes_on_boundary", v.hexes_on_boundary},
                         {"hybrid_interfaces", v.hybrid_interfaces},
                         {"unreferenced_vertices", v.unreferenced_vertices},
                         {"hausdorff", hausdorff_verdict}};
