@@ -2,9 +2,12 @@
 // cube split into 384 tets: the identity parameterization gives 8 interior hexes). Structured mutations of an exact grid
 // parameterization: Gaussian-like noise, snapping exactly onto integers,
 // inverted blocks, axes swapped between neighbouring tets, NaN / infinities,
-// huge values, random validity flags; the void filled with or without §6.1's
+// huge values, random validity flags, tets re-expressed through a random grid
+// map (a seam: one of the 24 cube rotations and an integer shift); the void filled with or without §6.1's
 // recombination, with or without pyramids (--conforming). The output must pass the validator and
-// keep the input volume; the hex conflict loop must stay within its bound.
+// keep the input volume; the hex conflict loop must stay within its bound;
+// and when every mutation is a re-expression (the map is then the identity
+// map seen through seams), the hex count must be the seamless map's.
 #include <cmath>
 #include <limits>
 
@@ -12,6 +15,7 @@
 #include "fuzz/cube_tets.h"
 #include "fuzz/fuzz_target.h"
 #include "kernel/cell_mesh.h"
+#include "kernel/grid_map.h"
 #include "robust/cell_mesh_checks.h"
 #include "robust/hausdorff.h"
 
@@ -26,8 +30,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     p.corners.push_back(c);
     p.facet_valid.push_back({1, 1, 1, 1});
   }
+  const Parameterization seamless = p;
   std::size_t pos = 0;
   auto next = [&]() -> unsigned { return pos < size ? data[pos++] : 0u; };
+  bool only_seams = size == 0 || data[0] % 64 == 0;  // no noise so far
   // First byte: a per-vertex noise amplitude (the same value in every tet, so
   // charts stay glued and hexes get distorted instead of disappearing).
   {
@@ -47,7 +53,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::size_t t = next() % p.size();
     const int corner = static_cast<int>(next() % 4), axis = static_cast<int>(next() % 3);
     double& x = p.corners[t][corner][axis];
-    switch (next() % 8) {
+    const unsigned kind = next() % 9;
+    only_seams = only_seams && kind == 8;
+    switch (kind) {
       case 0: x += (static_cast<int>(next()) - 128) / 128.0; break;          // noise up to one cell
       case 1: x = std::round(x); break;                                        // snap exactly
       case 2: std::swap(p.corners[t][0], p.corners[t][1]); break;              // invert the tet
@@ -55,7 +63,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 4: x = std::numeric_limits<double>::quiet_NaN(); break;
       case 5: x = (next() % 2 ? 1 : -1) * std::numeric_limits<double>::infinity(); break;
       case 6: x *= 1e300; break;
-      default: p.facet_valid[t][corner] = static_cast<unsigned char>(next() % 2); break;
+      case 7: p.facet_valid[t][corner] = static_cast<unsigned char>(next() % 2); break;
+      default: {  // a seam around tet t
+        GridMap g = cube_rotations()[next() % 24];
+        for (long& s : g.shift) s = static_cast<long>(next() % 9) - 4;
+        for (UVW& c : p.corners[t]) c = g.apply(c);
+        break;
+      }
     }
   }
   // The last byte's low bit: the void filled by TetGen alone, or with §6.1's
@@ -66,6 +80,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size > 0 && (data[size - 1] & 2)) options.conforming = true;
   auto run = mesh_tet_mesh(mesh, "fuzz", options, &p, nullptr);
   FUZZ_REQUIRE(run.ok());
+  if (only_seams) {
+    auto plain = mesh_tet_mesh(mesh, "fuzz", options, &seamless, nullptr);
+    FUZZ_REQUIRE(plain.ok());
+    FUZZ_REQUIRE(run.value().mesh.block(CellType::Hex).size() == plain.value().mesh.block(CellType::Hex).size());
+  }
   ValidationOptions vo;
   vo.allow_hybrid = true;  // hex quads against two void triangles are the documented interface
   CellMeshValidation v = validate_cell_mesh(run.value().mesh, vo);

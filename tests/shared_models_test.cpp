@@ -139,17 +139,23 @@ TEST(SelfIntersection, EverySharedModelAgreesWithCgal) {
   EXPECT_GT(intersecting, 1000u);  // the moves really create intersections
 }
 
-// The real, imperfect PGP parameterizations of shared/data/params: every
-// output valid (exact validator, hybrid interfaces allowed), the volume kept,
-// and at least the hexes a boundary-less extraction can give.
-TEST(SharedParams, PgpParameterizationsGiveValidHexDominantMeshes) {
+// The real, imperfect PGP parameterizations of shared/data/params, meshed
+// with the command line's defaults (recombined fill, push): every output
+// valid (exact validator, hybrid interfaces allowed), its boundary re-proven
+// within the Hausdorff bound, and at least what the reference implementation
+// made of the same map (its README: notch 90.9% of the volume in hexes with
+// quads on the boundary, hand 10.8%, octopus 0% with 1.2% of the volume lost).
+// The notch's quads cross the map's seams: 44% of its interior faces carry a
+// grid map other than the identity.
+TEST(SharedParams, PgpParameterizationsMeshAtLeastAsTheReferenceDoes) {
   HEXGAP_SHARED_MODELS_OR_SKIP(dir);
   const std::string params = dir + "/../params";
   struct Case {
     const char* name;
-    double min_hex_share;  // share of volume in hexes, measured 2026-12-12 (60.8%, 7.0%, 0%)
+    double min_hex_share;        // the reference's share of the volume in hexes
+    double min_quad_area_share;  // of the output boundary's area in quads (the floor for the notch)
   };
-  for (const Case& c : {Case{"hexme_s07u_notch", 0.55}, Case{"hand_tet", 0.05}, Case{"octopus_low_tet", 0.0}}) {
+  for (const Case& c : {Case{"hexme_s07u_notch", 0.909, 0.85}, Case{"hand_tet", 0.108, 0.0}, Case{"octopus_low_tet", 0.0, 0.0}}) {
     SCOPED_TRACE(c.name);
     const std::string tmp = test::temp_dir();
     for (const char* ext : {".mesh", ".uvw.txt"}) {
@@ -160,26 +166,34 @@ TEST(SharedParams, PgpParameterizationsGiveValidHexDominantMeshes) {
     ASSERT_TRUE(tets.ok()) << tets.error_message();
     auto p = io::read_parameterization(tmp + "/m.uvw.txt", static_cast<long long>(tets.value().tets.size()));
     ASSERT_TRUE(p.ok()) << p.error_message();
-    auto run = mesh_tet_mesh(tets.value(), c.name, MeshOptions{}, &p.value(), nullptr);
+    MeshOptions o;
+    o.fill = MeshOptions::Fill::Recombine;
+    o.push_min_scaled_jacobian = 0.7;
+    auto run = mesh_tet_mesh(tets.value(), c.name, o, &p.value(), nullptr);
     ASSERT_TRUE(run.ok()) << run.error_message();
+    const MeshRun& r = run.value();
     ValidationOptions vo;
     vo.allow_hybrid = true;
-    CellMeshValidation v = validate_cell_mesh(run.value().mesh, vo);
+    CellMeshValidation v = validate_cell_mesh(r.mesh, vo);
     for (const auto& chk : v.checks) EXPECT_TRUE(chk.passed) << chk.id << ": " << (chk.examples.empty() ? "" : chk.examples[0]);
     // The cells fill the output's boundary; that boundary is the input's or
     // certified within the Hausdorff bound of it (re-proven here).
-    EXPECT_NEAR(run.value().output_volume / run.value().boundary_volume, 1.0, 1e-9);
+    EXPECT_NEAR(r.output_volume / r.boundary_volume, 1.0, 1e-9);
     PolySurface input;
     input.points = tets.value().points;
     for (const auto& t : tet_boundary_triangles(tets.value())) input.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
-    if (run.value().boundary_stats.used) {
-      EXPECT_TRUE(certify_hausdorff(v.boundary, input, run.value().hausdorff_used).certified);
-      EXPECT_NEAR(run.value().boundary_volume / run.value().input_volume, 1.0, 1e-2);
+    if (r.boundary_stats.used) {
+      EXPECT_TRUE(certify_hausdorff(v.boundary, input, r.hausdorff_used).certified);
+      EXPECT_NEAR(r.boundary_volume / r.input_volume, 1.0, 1e-2);
     } else {
-      EXPECT_NEAR(run.value().output_volume / run.value().input_volume, 1.0, 1e-9);
+      EXPECT_NEAR(r.output_volume / r.input_volume, 1.0, 1e-9);
     }
-    const double share = v.volume_by_type[static_cast<int>(CellType::Hex)] / v.total_volume;
-    EXPECT_GE(share, c.min_hex_share);
+    EXPECT_GE(test::hex_volume_share(v), c.min_hex_share);
+    EXPECT_GE(v.boundary_quad_area_share(), c.min_quad_area_share);
+    if (c.min_quad_area_share > 0) {
+      EXPECT_TRUE(r.boundary_stats.used) << r.boundary_stats.fallback;
+      EXPECT_GT(r.transitions.translation + r.transitions.rotation, r.transitions.identity / 2);
+    }
   }
 }
 
