@@ -263,10 +263,11 @@ TEST(FrameAligned, GlobalFrameMapMeshesARotatedBoxInHexesOnly) {
   const auto& tried = best.value().auto_candidates;
   ASSERT_EQ(tried.size(), 5u);
   double largest = 0;
-  for (const auto& [name, share] : tried) largest = std::max(largest, share);
-  for (const auto& [name, share] : tried)
-    if (name == best.value().auto_kept) {
-      EXPECT_EQ(share, largest);
+  for (const auto& c : tried) largest = std::max(largest, c.hex_volume_share);
+  for (const auto& c : tried)
+    if (c.name == best.value().auto_kept) {
+      EXPECT_EQ(c.hex_volume_share, largest);
+      EXPECT_NEAR(c.boundary_quad_area_share, 1.0, 1e-9);  // the box's faces are the cells'
     }
   EXPECT_NEAR(largest, 1.0, 1e-9);
 }

@@ -519,6 +519,7 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
                         "the latter (boundary = input)",
                         100 * with_q, 100 * without);
           inside.stages = run.stages;
+          inside.transitions = run.transitions;
           inside.boundary_stats.used = false;
           inside.boundary_stats.fallback = line;
           inside.hausdorff_used = 0;
@@ -663,6 +664,15 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
   return p;
 }
 
+// The share of the output boundary's area in quads, as `hexgap validate`
+// measures it (hybrid interfaces are inside, not on the boundary).
+double boundary_quad_area_share(const CellMesh& m) {
+  ValidationOptions vo;
+  vo.allow_hybrid = true;
+  vo.check_self_intersection = false;
+  return validate_cell_mesh(m, vo).boundary_quad_area_share();
+}
+
 double hex_volume_share(const CellMesh& m) {
   double hex = 0, total = 0;
   for (int ti = 0; ti < kCellTypeCount; ++ti) {
@@ -709,7 +719,7 @@ void computed_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions&
   }
   // Only the best run so far is kept (memory: one candidate's mesh besides
   // the one being made).
-  std::vector<double> share(candidates.size(), 0);
+  std::vector<double> share(candidates.size(), 0), quads(candidates.size(), 0);
   std::size_t keep = 0;
   MeshRun best;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
@@ -723,18 +733,19 @@ void computed_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions&
     current.parameterization = computed_parameterization(current, tets, o, c);
     hex_dominant(current, tets, current.parameterization, o, c);
     share[k] = hex_volume_share(current.mesh);
+    quads[k] = boundary_quad_area_share(current.mesh);
     if (k == 0 || share[k] > share[keep]) {  // ties keep the earlier one
       keep = k;
       best = std::move(current);
     }
   }
   run = std::move(best);
-  for (std::size_t k = 0; k < candidates.size(); ++k) run.auto_candidates.emplace_back(candidates[k].name, share[k]);
+  for (std::size_t k = 0; k < candidates.size(); ++k) run.auto_candidates.push_back({candidates[k].name, share[k], quads[k]});
   run.auto_kept = candidates[keep].name;
-  std::string line = "--param auto, share of the volume in hexes:";
+  std::string line = "--param auto, share of the volume in hexes (of the boundary's area in quads):";
   for (std::size_t k = 0; k < candidates.size(); ++k) {
-    char part[100];
-    std::snprintf(part, sizeof part, "%s %s %.1f%%", k ? "," : "", candidates[k].name, 100 * share[k]);
+    char part[120];
+    std::snprintf(part, sizeof part, "%s %s %.1f%% (%.1f%%)", k ? "," : "", candidates[k].name, 100 * share[k], 100 * quads[k]);
     line += part;
   }
   run.notes.push_back(line + "; kept the " + candidates[keep].name + " one");

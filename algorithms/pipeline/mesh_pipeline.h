@@ -94,9 +94,14 @@ struct MeshRun {
   FeatureAlignment feature_alignment;  // of the output's hex edges along the input's feature curves
   std::vector<StageRecord> stages;
   std::vector<std::string> notes;  // warnings and decisions, one line each
-  // --param auto: every candidate's name and share of the volume in hexes,
-  // in the order run (the kept one is `auto_kept`); empty otherwise.
-  std::vector<std::pair<std::string, double>> auto_candidates;
+  // --param auto: every candidate's name, share of the volume in hexes and
+  // share of the boundary's area in quads, in the order run (the kept one is
+  // `auto_kept`); empty otherwise.
+  struct AutoCandidate {
+    std::string name;
+    double hex_volume_share = 0, boundary_quad_area_share = 0;
+  };
+  std::vector<AutoCandidate> auto_candidates;
   std::string auto_kept;
   bool input_was_surface = false;
   double input_volume = 0;         // floating point, reported

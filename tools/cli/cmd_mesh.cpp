@@ -24,7 +24,8 @@ namespace {
 nlohmann::json auto_report(const MeshRun& r) {
   if (r.auto_candidates.empty()) return nullptr;
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& [name, share] : r.auto_candidates) list.push_back({{"name", name}, {"hex_volume_share", share}});
+  for (const auto& c : r.auto_candidates)
+    list.push_back({{"name", c.name}, {"hex_volume_share", c.hex_volume_share}, {"boundary_quad_area_share", c.boundary_quad_area_share}});
   return {{"kept", r.auto_kept}, {"candidates", list}};
 }
 
