@@ -68,8 +68,7 @@ foreach(model bone.obj bunny.off cube_twist.obj decimated_knight.off defect_hexm
 endforeach()
 # The issue's models with every default (the hex edge too): at least the
 # paper's share of the volume in hexes (fandisk 75.5%, bone 70.0%,
-# fertility 79.9%, bunny 89.8%; measured in session 12: 97.0, 90.6, 87.9,
-# 90.0%).
+# fertility 79.9%, bunny 89.8%; docs/results.md has the current figures).
 foreach(case "fandisk.off 0.755" "bone.obj 0.70" "fertility.off 0.799" "bunny.off 0.898")
   separate_arguments(case)
   list(GET case 0 model)

@@ -163,9 +163,8 @@ TEST(HexPipeline, HalfCellShiftGivesTheShiftedLattice) {
 
 // The built-in part as the CLI meshes it by default (axis-aligned map,
 // recombined fill): no tet as flat as a boundary cap triangle makes it
-// (session 10: the quad-dominant boundary had triangles on three points of
-// one isoline, and the flattest tet's scaled Jacobian was -1.2e-17 in
-// floating point; now 2.5e-4). Oracle: the validator's shape measure.
+// (a quad-dominant boundary with triangles on three points of one isoline
+// gave a tet at -1.2e-17 in floating point; docs/decisions/004). Oracle: the validator's shape measure.
 TEST(HexPipeline, BuiltinPartHasNoCapFlatTets) {
   MeshOptions o;
   o.param_source = MeshOptions::ParamSource::Axis;
@@ -186,8 +185,8 @@ TEST(HexPipeline, BuiltinPartHasNoCapFlatTets) {
 // inherits), the fill fails after the push, again with the push
 // stopping a quarter cell from the boundary, and again without the push;
 // the notes say so in that order, the run falls back to the input's tets,
-// and the output is valid. (No shared model needs the retry since session
-// 10; this is its only exercise.)
+// and the output is valid. (No shared model needs the retry since TetGen's
+// regions are found from the facets; this is its only exercise.)
 TEST(HexPipeline, FillFailingAfterThePushRetriesWiderThenWithout) {
   const int n = 4;
   TetMesh m = box_tets(n);

@@ -263,8 +263,8 @@ PlainAndRecombined plain_and_recombined(bool conforming) {
 TEST(Recombine, CurvedPartWithTheFrameFieldGainsHexesAndStaysValid) {
   // End to end on the built-in part with the frame field: recombination
   // keeps the mesh valid and the volume, and puts more of it in hexes
-  // (measured 54.3% -> 72.7% in session 6; 78.6% -> 82.3% in session 12,
-  // since the push fills most of the layer the recombination used to).
+  // (measured 78.6% -> 82.3%: the push fills most of the layer the
+  // recombination would; docs/decisions/013-recombination.md).
   const PlainAndRecombined runs = plain_and_recombined(false);
   ASSERT_TRUE(runs.plain.ok() && runs.recombined.ok());
   const auto& rec = runs.recombined;
@@ -349,7 +349,7 @@ TEST(Recombine, ConformingRunKeepsRecombinedHexesAndMatchesEveryFace) {
   // the recombined hexes get pyramids like the extracted ones; the result
   // is valid with no hybrid face left but those without a safe pyramid,
   // keeps the volume, and has more in hexes than the conforming TetGen fill
-  // (measured in session 12: 72.3% -> 76.2%).
+  // (measured 72.3% -> 76.2%).
   const PlainAndRecombined runs = plain_and_recombined(true);
   ASSERT_TRUE(runs.plain.ok() && runs.recombined.ok());
   const auto& plain = runs.plain;

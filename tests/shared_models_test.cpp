@@ -224,8 +224,8 @@ TEST(SharedFrameField, TaggedHexMeNotchMeshesEndToEnd) {
 
 // The frame-field pipeline on fandisk with a hex edge of 3% of the diagonal
 // (the former default): valid, and most of the volume in hexes. Measured 2026-12-13:
-// 67.7% (57.6% before section 4 kept every sheet of a chart, 52.2% in
-// session 4); the bound leaves room for small changes of the field.
+// 67.7% (57.6% when section 4 kept one sheet per key); the bound leaves
+// room for small changes of the field.
 TEST(SharedFrameField, FandiskMeshesEndToEndWithMostVolumeInHexes) {
   HEXGAP_SHARED_MODELS_OR_SKIP(dir);
   auto s = io::read_surface(dir + "/fandisk.off");
@@ -289,8 +289,8 @@ TEST(SharedGlobalFrame, FandiskFertilityAndBoneBeatTheFrameField) {
   MeshOptions o;
   o.param_source = MeshOptions::ParamSource::Global;
   o.fill = MeshOptions::Fill::Recombine;
-  // With the push (the default); measured in session 9: fandisk 84.4%,
-  // fertility 60.0%, bone 69.9% (session 8, without it: 82.9, 53.7, 59.0%).
+  // With the push (the default); measured: fandisk 84.4%, fertility 60.0%,
+  // bone 69.9% (without it: 82.9, 53.7, 59.0%).
   for (const auto& [name, angle, inset, at_least] :
        {std::tuple{"fandisk.off", 30.0, 0.0, 0.82}, std::tuple{"fertility.off", 35.0, 0.25, 0.56},
         std::tuple{"bone.obj", 35.0, 0.25, 0.64}}) {
@@ -345,14 +345,14 @@ TEST(SharedGlobalFrame, ThePushFillsPartOfTheLayerTheInsetLeaves) {
   const CellMeshValidation a = test::expect_valid_with_volume_kept(plain.value());
   const CellMeshValidation b = test::expect_valid_with_volume_kept(pushed.value());
   EXPECT_EQ(pushed.value().hex_stats.push_retracted, false);
-  // Measured: 60.9% -> 70.4% (session 9).
+  // Measured: 60.9% -> 70.4%.
   EXPECT_GE(test::hex_volume_share(b), test::hex_volume_share(a) + 0.04);
   for (int ref : pushed.value().mesh.quad_refs) EXPECT_EQ(ref, kHybridInterfaceRef);
 }
 
 // HexMe i14c with its kept map (global frame, 35 degrees, inset 0.25): on
 // its pushed void TetGen once numbered some tets region 0, touching no
-// input facet, and the fill failed (session 9: the push given up, 82.0%).
+// input facet, and the fill failed (the push given up: 82.0%).
 // With the regions found from the facets the fill succeeds after the push
 // (measured 89.6%).
 TEST(SharedGlobalFrame, HexMeI14cFillsAfterThePush) {

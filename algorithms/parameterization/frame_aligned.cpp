@@ -365,7 +365,7 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
   // Per tet corner values; invalid: a tet inverted or flat in (u,v,w), a
   // facet left cut, or a facet on a singular edge (the tet's other facets
   // stay valid: measured better than flagging every tet with two singular
-  // corners, docs/architecture.md "Session 7").
+  // corners, docs/decisions/007-integer-grid-map.md).
   Parameterization out;
   out.corners.assign(nt, {});
   out.facet_valid.assign(nt, {1, 1, 1, 1});

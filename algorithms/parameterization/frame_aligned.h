@@ -56,7 +56,7 @@ struct FrameAlignedOptions {
   bool glue_seams = true;
   // A boundary triangle whose normal is within this angle of a matched axis
   // is a boundary patch (one integer value of that coordinate). Measured
-  // with one global frame at 3% (docs/architecture.md, "Session 8"): 10
+  // with one global frame at 3% (docs/decisions/010-global-frame-and-auto.md): 10
   // degrees suits curved models (fertility 36.6% -> 44.6%), 30 the CAD ones
   // (fandisk 82.9% against 80.7%), so --param auto tries both there.
   double patch_angle_degrees = 30;
@@ -67,7 +67,7 @@ struct FrameAlignedOptions {
   // below stay whole and inside, and the void between them and the input
   // boundary is a thin layer (no quad needed, the boundary stays the
   // input's). Measured with the global frame at 3% and 35 degrees, inset
-  // 0.25 (docs/architecture.md, "Session 8"): bunny 74.2%, bone 59.0%,
+  // 0.25 (docs/decisions/010-global-frame-and-auto.md): bunny 74.2%, bone 59.0%,
   // fertility 53.7%, rocker arm 52.9%, where no inset gives 54.4-61.8,
   // 33.8-42.1, 36.6-44.6, 24.2-30.1; fandisk 79.1% against 82.9%. At 40
   // degrees the sum over the 21 shared models is 1442.9 against 1421.5; at
@@ -82,7 +82,7 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
 // The same map for one frame everywhere (e.g. boundary_aligned_frame): no
 // seam and no singular edge, so the grid is one chart wherever the map is
 // valid, and only the boundary patches (normals within 30 degrees of an axis
-// of `frame`) bend it. Measured at 3% (docs/architecture.md, "Session 8"): on
+// of `frame`) bend it. Measured at 3% (docs/decisions/010-global-frame-and-auto.md): on
 // fandisk 82.9% of the volume in hexes against 76.7% with the frame field.
 Parameterization global_frame_parameterization(const TetMesh& mesh, const Frame& frame, double hex_edge,
                                                const FrameAlignedOptions& options = {}, FrameAlignedStats* stats = nullptr);

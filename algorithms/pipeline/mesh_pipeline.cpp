@@ -65,7 +65,7 @@ class StageClock {
 // smaller (the same at the default hex edge of 3%): tets much coarser than
 // the cells bend the map near the boundary (measured, bunny at --size 1.2%:
 // 85.1% of the volume in hexes with 4% tets, 91.1% with 1.6%, 91.2% with
-// 1.2%; docs/architecture.md, "Session 10").
+// 1.2%; docs/decisions/014-default-sizes.md).
 TetgenOptions tetgen_options(const MeshOptions& options, const std::vector<Vec3>& points) {
   BoundingBox box;
   for (const Vec3& p : points) box.add(p);
@@ -296,7 +296,7 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
     // corners of the void's surface nearly coplanar): the hexes at its
     // corners are given back to the void and it is filled again, at most
     // kSteinerRounds times, each round keeping its result only when it
-    // succeeds with fewer such corners (measured at the session-11 default:
+    // succeeds with fewer such corners (measured at the default size:
     // tets with scaled Jacobians of 2.6e-15 to -6e-18 in floating point on 6
     // of the 25 shared models; HexMe s11c 16 -> 4 tets below 1e-6).
     std::vector<Vec3> corners = flat_tet_hex_corners(filled.value().mesh, hexes);
