@@ -6,6 +6,7 @@ add_library(hexgap_kernel STATIC
   distance.cpp
   param_predicates.cpp
   grid_map.cpp
+  surface_distance.cpp
   hex_jacobian.cpp
   exact_point.cpp
   exact_volume.cpp

@@ -62,7 +62,7 @@ print(json.dumps({
     "hex_scaled_jacobian_min": hexq.get("scaled_jacobian_min"), "hex_scaled_jacobian_median": hexq.get("scaled_jacobian_median"),
     "seconds": r["total_seconds"], "peak_mib": r["peak_rss_kib"] / 1024,
     "parameterization": r["auto"]["kept"] if r["auto"] else
-        ("the reference's PGP" if ".uvw.txt" in command else (r["options"]["param"] or ("axis" if name == "builtin_part" else "auto")))),
+        ("the reference's PGP" if ".uvw.txt" in command else (r["options"]["param"] or ("axis" if name == "builtin_part" else "auto"))),
     "auto": r["auto"], "transitions": r["transitions"],
 }))
 PY
@@ -71,12 +71,15 @@ PY
 export -f run_case
 export hexgap work shared commit date machine
 
-cases | while read -r line; do
-  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 1; done
-  # shellcheck disable=SC2086
-  run_case $line &
-done
-wait
+# The loop runs in the pipeline's subshell: it waits for its own jobs.
+cases | {
+  while read -r line; do
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 1; done
+    # shellcheck disable=SC2086
+    run_case $line &
+  done
+  wait
+}
 mkdir -p "$root/docs/results" "$root/docs/img"
 /usr/bin/python3 - "$work" "$root/docs/results/runs.json" <<'PY'
 import glob, json, sys

@@ -1,10 +1,5 @@
 #include "algorithms/hexes/push_to_boundary.h"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -14,32 +9,13 @@
 #include "algorithms/hexes/hex_shape.h"
 #include "kernel/cells.h"
 #include "kernel/check.h"
+#include "kernel/surface_distance.h"
 
 namespace hexgap {
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Triangles = std::vector<K::Triangle_3>;
-using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
-
 constexpr int kHexEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
                                   {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-
-K::Point_3 to_cgal(Vec3 p) { return {p.x, p.y, p.z}; }
-
-// The distance from p along the unit direction d to the first boundary
-// triangle, HUGE_VAL when none (floating point: it only proposes a move).
-double distance_along(const Tree& tree, Vec3 p, Vec3 d) {
-  const K::Ray_3 ray(to_cgal(p), K::Vector_3(d.x, d.y, d.z));
-  const auto hit = tree.first_intersection(ray);
-  if (!hit) return HUGE_VAL;
-  if (const K::Point_3* q = boost::get<K::Point_3>(&hit->first))
-    return std::sqrt(CGAL::to_double(CGAL::squared_distance(*q, ray.source())));
-  return 0;  // the ray runs within a triangle: no room
-}
-
-double distance_to(const Tree& tree, Vec3 p) { return std::sqrt(CGAL::to_double(tree.squared_distance(to_cgal(p)))); }
 
 // A hex's volume as 24 tets around its centroid (floating point, a figure).
 double hex_volume(const std::vector<Vec3>& pts, const std::array<Index, 8>& h) {
@@ -65,7 +41,7 @@ double hex_volume(const std::vector<Vec3>& pts, const std::array<Index, 8>& h) {
 // `margin` cells to the boundary. A vertex within reach with no room left is
 // no longer active.
 std::vector<Vec3> proposed_moves(const std::vector<Vec3>& points, const std::vector<std::array<Index, 8>>& hexes,
-                                 const PolySurface& skin, std::vector<char>& active, const Tree& tree,
+                                 const PolySurface& skin, std::vector<char>& active, const SurfaceDistance& tree,
                                  const PushOptions& o) {
   const std::size_t np = points.size();
   std::vector<Vec3> normal(np, Vec3{0, 0, 0});
@@ -91,13 +67,13 @@ std::vector<Vec3> proposed_moves(const std::vector<Vec3>& points, const std::vec
     }
     const Vec3 d = (1 / nn) * normal[v];
     const double len = edge_sum[v] / edge_count[v];
-    const double gap = distance_along(tree, points[v], d);
+    const double gap = tree.distance_along(points[v], d);
     if (!(len > 0) || !(gap <= o.reach * len)) continue;
     double m = std::min(gap - o.margin * len, o.step * len);
     // The nearest boundary point may be nearer than along the normal (an
     // oblique boundary): halved until the margin holds, at most four times.
     for (int k = 0; k < 5 && m > 0; ++k, m *= 0.5) {
-      if (distance_to(tree, points[v] + m * d) >= o.margin * len) break;
+      if (tree.distance(points[v] + m * d) >= o.margin * len) break;
       if (k == 4) m = 0;
     }
     if (m > 0) move[v] = m * d;
@@ -115,11 +91,7 @@ PushStats push_hexes_to_boundary(std::vector<Vec3>& points, const std::vector<st
                                  const std::vector<Index>& id_of, const PushOptions& options) {
   PushStats st;
   if (hexes.empty()) return st;
-  Triangles tris;
-  for (const auto& t : triangulate(boundary))
-    tris.emplace_back(to_cgal(boundary.points[t[0]]), to_cgal(boundary.points[t[1]]), to_cgal(boundary.points[t[2]]));
-  Tree tree(tris.begin(), tris.end());
-  tree.accelerate_distance_queries();
+  const SurfaceDistance tree(boundary);  // floating point: proposes moves only
   const std::size_t np = points.size();
   // The union's boundary faces (its topology does not change; its positions do).
   const PolySurface skin = hex_union_boundary(points, hexes);
