@@ -13,6 +13,9 @@ namespace hexgap {
 
 struct Error {
   std::string message;  // one line: "FILE:LINE: what is wrong" or "FILE: element N: ..."
+  // Whose fault: the data's (the default), or hexgap's own (a checked
+  // postcondition that failed); the CLI maps them to exit codes 2 and 1.
+  enum class Kind : unsigned char { BadInput, Internal } kind = Kind::BadInput;
 };
 
 template <class T>

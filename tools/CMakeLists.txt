@@ -1,14 +1,18 @@
 # tools/: the hexgap command line (file formats live in tools/io).
+# The arguments' pure step to the library's options, unit-tested on its own.
+add_library(hexgap_cli_options STATIC cli/mesh_args.cpp)
+target_link_libraries(hexgap_cli_options PUBLIC hexgap_algorithms hexgap_kernel PRIVATE hexgap_warnings)
 add_executable(hexgap
   cli/main.cpp
   cli/cmd_mesh.cpp
+  cli/mesh_report.cpp
   cli/cmd_validate.cpp
   cli/cmd_stats.cpp
   cli/cmd_surface_check.cpp
   cli/report.cpp
   cli/run_command.cpp
 )
-target_link_libraries(hexgap PRIVATE hexgap_algorithms hexgap_robust hexgap_io hexgap_kernel
+target_link_libraries(hexgap PRIVATE hexgap_cli_options hexgap_algorithms hexgap_robust hexgap_io hexgap_kernel
   CLI11::CLI11 nlohmann_json::nlohmann_json hexgap_warnings)
 target_compile_definitions(hexgap PRIVATE HEXGAP_VERSION="${PROJECT_VERSION}")
 # The validator alone: kernel + robust + io, never the algorithms it judges.

@@ -834,7 +834,7 @@ Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, con
   clock.finish("tetrahedralize (TetGen)");
 
   auto tcheck = check_and_normalise_tet_mesh(tets, source + " (tetrahedralized)");
-  if (!tcheck) return Error{"internal: TetGen's output failed the tet-mesh checks: " + tcheck.error().message};
+  if (!tcheck) return Error{"internal: TetGen's output failed the tet-mesh checks: " + tcheck.error().message, Error::Kind::Internal};
   clock.finish("check tet mesh");
   finish_baseline(run, tets);
   if (options.param_source != MeshOptions::ParamSource::None) {

@@ -12,70 +12,14 @@
 #include "kernel/quality.h"
 #include "robust/cell_mesh_checks.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/mesh_args.h"
+#include "tools/cli/mesh_report.h"
 #include "tools/cli/report.h"
 #include "tools/io/mesh_io.h"
 #include "tools/io/param_io.h"
 
 namespace hexgap::cli {
 namespace {
-
-// --param auto's candidates ({"kept": name, "candidates": [{name, share}]}),
-// null for any other --param.
-nlohmann::json auto_report(const MeshRun& r) {
-  if (r.auto_candidates.empty()) return nullptr;
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& c : r.auto_candidates)
-    list.push_back({{"name", c.name}, {"hex_volume_share", c.hex_volume_share}, {"boundary_quad_area_share", c.boundary_quad_area_share}});
-  return {{"kept", r.auto_kept}, {"candidates", list}};
-}
-
-struct MeshArgs {
-  std::string input;
-  std::vector<std::string> outputs;
-  std::string size, tet_size, param, report, ff = "nonlinear", seams = "glue", save_param, fill;
-  double hausdorff = -1;
-  double feature_angle = 60;
-  double patch_angle = 0;   // 0: the maps' default (30)
-  double patch_inset = -1;  // < 0: the maps' default (0); auto also runs 'global' inset by 0.25 at 35 and 40 degrees
-  double quad_max_fold = 180, quad_min_angle = 0, hex_min_dihedral = 0;
-  std::string push = "0.7";  // the outer hexes' scaled-Jacobian floor, or "off"
-  bool conforming = false;
-  double tetgen_seconds = 600;
-  bool tetgen_seconds_given = false;
-  double tetgen_memory_gib = 8;
-};
-
-// "--size 0.1" (model units) or "--size 2%" (of the bounding-box diagonal).
-bool parse_size(const std::string& text, double diagonal, double& out) {
-  if (text.empty()) {
-    out = 0;
-    return true;
-  }
-  try {
-    std::size_t used = 0;
-    bool percent = text.back() == '%';
-    double v = std::stod(percent ? text.substr(0, text.size() - 1) : text, &used);
-    if (used != text.size() - (percent ? 1 : 0) || !(v > 0) || !std::isfinite(v)) return false;
-    out = percent ? v / 100.0 * diagonal : v;
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
-// The parameterizations named on the command line ("" is auto); false for
-// anything else, which is a file name.
-bool named_param_source(const std::string& name, MeshOptions::ParamSource& out) {
-  if (name.empty() || name == "auto") out = MeshOptions::ParamSource::Auto;
-  else if (name == "ff" || name == "cubecover") out = MeshOptions::ParamSource::FrameField;
-  else if (name == "pgp") out = MeshOptions::ParamSource::Pgp;
-  else if (name == "pgp-nocurl") out = MeshOptions::ParamSource::PgpNoCurl;
-  else if (name == "axis") out = MeshOptions::ParamSource::Axis;
-  else if (name == "global") out = MeshOptions::ParamSource::Global;
-  else if (name == "none") out = MeshOptions::ParamSource::None;
-  else return false;
-  return true;
-}
 
 std::vector<io::CellField> quality_fields(const CellMesh& m) {
   io::CellField sj{"scaled_jacobian", {}}, type{"hexgap_cell_type", {}};
@@ -116,51 +60,14 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
     if (::access(folder.c_str(), W_OK) != 0) return bad_input(o + ": cannot write there (folder '" + folder + "' is missing or read-only)");
   }
 
-  if (a.ff != "linear" && a.ff != "nonlinear") return bad_input("--ff '" + a.ff + "': expected linear or nonlinear");
-  if (a.seams != "glue" && a.seams != "cut") return bad_input("--seams '" + a.seams + "': expected glue or cut");
-  if (!a.fill.empty() && a.fill != "tetgen" && a.fill != "recombine")
-    return bad_input("--fill '" + a.fill + "': expected tetgen or recombine");
-  const std::string fill = !a.fill.empty() ? a.fill : "recombine";
-  if (!(a.feature_angle > 0 && a.feature_angle < 180))
-    return bad_input("--feature-angle " + std::to_string(a.feature_angle) + ": expected degrees strictly between 0 and 180");
-  if (!(a.patch_angle >= 0 && a.patch_angle < 90))
-    return bad_input("--patch-angle " + std::to_string(a.patch_angle) + ": expected degrees in [0, 90) (0: the default)");
-  if (a.patch_inset != -1 && !(a.patch_inset >= 0 && a.patch_inset < 0.5))
-    return bad_input("--patch-inset " + std::to_string(a.patch_inset) + ": expected a fraction of a cell in [0, 0.5)");
-  if (!(a.quad_max_fold > 0 && a.quad_max_fold <= 180))
-    return bad_input("--quad-max-fold " + std::to_string(a.quad_max_fold) + ": expected degrees in (0, 180]");
-  if (!(a.quad_min_angle >= 0 && a.quad_min_angle < 90))
-    return bad_input("--quad-min-angle " + std::to_string(a.quad_min_angle) + ": expected degrees in [0, 90)");
-  if (!(a.hex_min_dihedral >= 0 && a.hex_min_dihedral < 90))
-    return bad_input("--hex-min-dihedral " + std::to_string(a.hex_min_dihedral) + ": expected degrees in [0, 90)");
-  double push_floor = std::nan("");
-  if (a.push != "off") {
-    char* end = nullptr;
-    push_floor = std::strtod(a.push.c_str(), &end);
-    if (a.push.empty() || *end != '\0' || !(push_floor >= 0 && push_floor <= 1))
-      return bad_input("--push '" + a.push + "': expected a scaled Jacobian in [0, 1] or off");
-  }
   if (!a.save_param.empty()) {
     auto slash = a.save_param.find_last_of('/');
     std::string folder = slash == std::string::npos ? "." : (slash == 0 ? "/" : a.save_param.substr(0, slash));
     if (::access(folder.c_str(), W_OK) != 0) return bad_input(a.save_param + ": cannot write there");
   }
-  MeshOptions opt;
-  opt.ff_nonlinear = a.ff == "nonlinear";
-  opt.glue_seams = a.seams == "glue";
-  opt.feature_angle_degrees = a.feature_angle;
-  opt.patch_angle_degrees = a.patch_angle;
-  opt.patch_inset = a.patch_inset;
-  opt.quad_filter.max_fold_degrees = a.quad_max_fold;
-  opt.quad_filter.min_corner_degrees = a.quad_min_angle;
-  opt.hex_min_dihedral = a.hex_min_dihedral;
-  opt.push_min_scaled_jacobian = push_floor;
-  opt.hausdorff = a.hausdorff;
-  opt.conforming = a.conforming;
-  opt.fill = fill == "recombine" ? MeshOptions::Fill::Recombine : MeshOptions::Fill::Tetgen;
-  opt.limits.seconds = a.tetgen_seconds;
-  if (a.tetgen_seconds_given) opt.void_fill_seconds = a.tetgen_seconds;  // the user's limit for every call
-  opt.limits.memory_bytes = static_cast<std::size_t>(a.tetgen_memory_gib * double(1ull << 30));
+  Result<MeshOptions> options = mesh_options(a);
+  if (!options) return bad_input(options.error().message);
+  MeshOptions opt = std::move(options).value();
   Result<MeshRun> run = Error{""};
   nlohmann::json input_info;
   if (a.input.empty() || io::is_surface_format(a.input)) {
@@ -205,7 +112,7 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
     return bad_input(a.input + ": unknown input format '" + io::extension_of(a.input) +
                      "' (surfaces: .obj .off .stl .ply; tet meshes: .mesh .msh .vtk .vtu .node .ele)");
   }
-  if (!run) return bad_input(run.error().message);
+  if (!run) return failed(run.error());
   MeshRun& r = run.value();
   if (!a.save_param.empty()) {
     if (r.parameterization.size() == 0) return bad_input("--save-param: no parameterization was used (--param none)");
@@ -236,79 +143,8 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   }
   const nlohmann::json quality = a.report.empty() && g.quiet ? nlohmann::json::object() : quality_summary(r.mesh);
   if (!a.report.empty()) {
-    nlohmann::json stages = nlohmann::json::array();
-    for (const auto& s : r.stages)
-      stages.push_back({{"name", s.name}, {"seconds", s.seconds}, {"peak_rss_kib", s.peak_rss_kib}, {"peak_child_rss_kib", s.peak_child_rss_kib}});
-    nlohmann::json j = {
-        {"hexgap_version", HEXGAP_VERSION},
-        {"command", "mesh"},
-        {"input", source},
-        {"input_info", input_info},
-        {"options",
-         {{"size", a.size}, {"tet_size", a.tet_size}, {"tet_size_used", r.tet_size_used}, {"hausdorff", a.hausdorff},
-          {"param", a.param}, {"patch_angle", a.patch_angle}, {"patch_inset", a.patch_inset}, {"push", a.push}, {"conforming", a.conforming}, {"fill", fill}, {"hex_size_used", r.hex_size_used}, {"tetgen_switches", r.tetgen_switches}, {"tetgen_seconds", a.tetgen_seconds},
-          {"tetgen_memory_gib", a.tetgen_memory_gib}}},
-        {"outputs", outputs},
-        {"stages", stages},
-        {"total_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()},
-        {"peak_rss_kib", peak_rss_kib()},
-        {"input_volume", r.input_volume},
-        {"output_volume", r.output_volume},
-        {"summary", summary},
-        {"quality", quality},
-        {"counts", summary["cells"]},
-        {"hex_volume_share", summary["hex_volume_share"]},
-        {"boundary_quad_area_share", summary["boundary_quad_area_share"]},
-        {"hexes_on_boundary", summary["hexes_on_boundary"]},
-        {"parameterization_used", r.parameterization_used},
-        {"transitions",
-         {{"identity", r.transitions.identity}, {"translation", r.transitions.translation}, {"rotation", r.transitions.rotation},
-          {"singular", r.transitions.singular}, {"exact", r.transitions.exact}, {"within_tolerance", r.transitions.within_tolerance},
-          {"unusable_tets", r.transitions.unusable_tets}, {"singular_edges", r.transitions.singular_edges}}},
-        {"hex_extraction",
-         {{"usable_tets", r.hex_stats.usable_tets}, {"charts", r.hex_stats.charts}, {"candidates", r.hex_stats.candidates},
-          {"dropped_inverted", r.hex_stats.dropped_inverted}, {"dropped_shape", r.hex_stats.dropped_shape},
-          {"dropped_touching_boundary", r.hex_stats.dropped_boundary}, {"dropped_conflict", r.hex_stats.dropped_conflict},
-          {"dropped_dihedral", r.hex_stats.dropped_dihedral}, {"dropped_for_tetgen", r.hex_stats.dropped_for_tetgen}, {"dropped_for_flat_tets", r.hex_stats.dropped_for_flat_tets}, {"later_sheet_points", r.hex_stats.later_sheet_points}, {"pushed_points", r.hex_stats.pushed_points}, {"push_undone", r.hex_stats.push_undone}, {"push_left_band", r.hex_stats.push_left_band}, {"push_volume", r.hex_stats.push_volume}, {"push_retracted", r.hex_stats.push_retracted}, {"kept", r.hex_stats.kept}, {"conflict_rounds", r.hex_stats.rounds}, {"conflict_round_bound", r.hex_stats.round_bound}}},
-        {"frame_field",
-         {{"used", r.frame_stats.used}, {"mode", a.ff}, {"seams", a.seams}, {"relaxed_energy", r.frame_stats.relaxed_energy},
-          {"energy", r.frame_stats.energy}, {"boundary_vertices", r.frame_stats.boundary_vertices},
-          {"feature_vertices", r.frame_stats.feature_vertices}, {"tagged_feature_vertices", r.frame_stats.tagged_feature_vertices}, {"singular_edges", r.frame_stats.singular_edges},
-          {"singular_length", r.frame_stats.singular_length}, {"nonlinear_sweeps", r.frame_stats.nonlinear_sweeps}}},
-        {"parameterization",
-         {{"method", r.frame_stats.method}, {"fixed_phases", r.frame_stats.fixed_phases},
-          {"weak_tets", r.frame_stats.weak_tets}, {"inconsistent_tets", r.frame_stats.inconsistent_tets}, {"cut_faces", r.frame_stats.cut_faces},
-          {"curl_rms_before", r.frame_stats.curl_rms_before}, {"curl_rms_after", r.frame_stats.curl_rms_after},
-          {"boundary_patches", r.frame_stats.patches}, {"invalid_tets", r.frame_stats.invalid_tets},
-          {"valid_tet_share", r.frame_stats.valid_tet_share}, {"matching_failures", r.frame_stats.matching_failures}, {"seam_faces", r.frame_stats.seam_faces}, {"seams_glued", r.frame_stats.seams_glued}, {"relations_refused", r.frame_stats.relations_refused},
-          {"max_rounding", r.frame_stats.max_rounding}, {"distortion_median", r.frame_stats.distortion_median},
-          {"distortion_max", r.frame_stats.distortion_max}}},
-        {"feature_alignment",
-         {{"source", r.feature_alignment.tagged ? "tags" : "feature angle"}, {"curves", r.feature_alignment.curves},
-          {"curves_followed", r.feature_alignment.curves_followed}, {"length", r.feature_alignment.length},
-          {"length_followed", r.feature_alignment.length_followed}}},
-        {"quad_dominant_boundary",
-         {{"used", r.boundary_stats.used}, {"fallback", r.boundary_stats.fallback},
-          {"hausdorff_certified", r.boundary_stats.hausdorff}, {"filtered_quads", r.boundary_stats.filtered_quads}, {"imprint_restarts", r.boundary_stats.imprint_restarts},
-          {"imprint_restart_bound", r.boundary_stats.imprint_bound}, {"flagged_invalid", r.boundary_stats.flagged_invalid},
-          {"vertices_added", r.boundary_stats.vertices_added}, {"quad_charts", r.boundary_stats.quad_charts},
-          {"inconsistent_charts", r.boundary_stats.inconsistent_charts}, {"singular_corner_charts", r.boundary_stats.singular_corner_charts},
-          {"quads", r.boundary_stats.quads}, {"demoted_quads", r.boundary_stats.demoted_quads},
-          {"triangles", r.boundary_stats.triangles}, {"removed_vertices", r.boundary_stats.removed_vertices}, {"rejected_removals", r.boundary_stats.rejected_removals}, {"screened_removals", r.boundary_stats.screened_removals},
-          {"simplify_restarts", r.boundary_stats.simplify_restarts}, {"simplify_restart_bound", r.boundary_stats.simplify_bound},
-          {"anchored_hex_points", r.boundary_stats.anchored_points}, {"snapped_hex_points", r.boundary_stats.snapped_points}, {"volume", r.boundary_stats.volume}}},
-        {"recombination",
-         {{"lattice_points", r.recombination.lattice_points}, {"lattice_points_used", r.recombination.lattice_points_used}, {"seeds", r.recombination.seeds},
-          {"budget_reached", r.recombination.capped}, {"steps_near_surface", r.recombination.points_near_surface},
-          {"steps_near_point", r.recombination.points_near_point}, {"steps_crossing", r.recombination.points_crossing}, {"candidates", r.recombination.candidates},
-          {"hexes", r.recombination.hexes}, {"given_back", r.recombination.given_back}, {"refused_tiling", r.recombination.refused_tiling},
-          {"refused_shape", r.recombination.refused_shape}, {"refused_boundary", r.recombination.refused_boundary},
-          {"refused_conflict", r.recombination.refused_conflict}, {"fallback", r.recombination.fallback}}},
-        {"hybrid_interfaces", r.hybrid_interfaces},
-        {"paired_pyramids", r.paired_pyramids},
-        {"interface_warp_volume", r.interface_warp_volume},
-        {"auto", auto_report(r)},
-        {"notes", r.notes}};
+    const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const nlohmann::json j = mesh_report(a, r, source, input_info, outputs, summary, quality, total_seconds);
     Status st = write_json(j, a.report);
     if (!st) return bad_input(st.error().message);
   }

@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "kernel/result.h"
+
 namespace hexgap::cli {
 
 enum ExitCode : int { kOk = 0, kInternal = 1, kBadInput = 2, kInvalid = 3 };
@@ -24,6 +26,8 @@ void add_surface_check_command(CLI::App& app, GlobalOptions& g, std::function<in
 
 // Prints "hexgap: error: <message>" on stderr and returns kBadInput.
 int bad_input(const std::string& message);
+// The same for an error of the library: kInternal when it is hexgap's own fault.
+int failed(const Error& error);
 
 // Runs the chosen subcommand; exceptions stop here and become exit code 1
 // (tier 3 of the error model), printed under `program`.

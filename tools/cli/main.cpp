@@ -13,6 +13,11 @@ int bad_input(const std::string& message) {
   std::cerr << "hexgap: error: " << message << "\n";
   return kBadInput;
 }
+
+int failed(const Error& error) {
+  std::cerr << "hexgap: error: " << error.message << "\n";
+  return error.kind == Error::Kind::Internal ? kInternal : kBadInput;
+}
 }  // namespace hexgap::cli
 
 int main(int argc, char** argv) {

@@ -1,0 +1,40 @@
+// `hexgap mesh`'s arguments and the pure step from them to the library's
+// options: every value checked, nothing read or written (tests call it).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "algorithms/pipeline/mesh_pipeline.h"
+#include "kernel/result.h"
+
+namespace hexgap::cli {
+
+struct MeshArgs {
+  std::string input;
+  std::vector<std::string> outputs;
+  std::string size, tet_size, param, report, ff = "nonlinear", seams = "glue", save_param, fill;
+  double hausdorff = -1;
+  double feature_angle = 60;
+  double patch_angle = 0;   // 0: the maps' default (30)
+  double patch_inset = -1;  // < 0: the maps' default (0); auto also runs 'global' inset by 0.25 at 35 and 40 degrees
+  double quad_max_fold = 180, quad_min_angle = 0, hex_min_dihedral = 0;
+  std::string push = "0.7";  // the outer hexes' scaled-Jacobian floor, or "off"
+  bool conforming = false;
+  double tetgen_seconds = 600;
+  bool tetgen_seconds_given = false;
+  double tetgen_memory_gib = 8;
+};
+
+// The options of a run from its arguments; the sizes (which need the input's
+// bounding box) and the parameterization source are set by the caller
+// (parse_size, named_param_source). An error names the argument and what it expects.
+Result<MeshOptions> mesh_options(const MeshArgs& a);
+
+// "--size 0.1" (model units) or "--size 2%" (of `diagonal`); "" gives 0 (the default).
+bool parse_size(const std::string& text, double diagonal, double& out);
+
+// The parameterizations named on the command line ("" is auto); false for
+// anything else, which is a file name.
+bool named_param_source(const std::string& name, MeshOptions::ParamSource& out);
+
+}  // namespace hexgap::cli
