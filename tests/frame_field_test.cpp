@@ -259,17 +259,19 @@ TEST(FrameAligned, GlobalFrameMapMeshesARotatedBoxInHexesOnly) {
   auto best = mesh_tet_mesh(m, "box", o, nullptr, nullptr);
   ASSERT_TRUE(best.ok()) << best.error_message();
   EXPECT_EQ(best.value().mesh.block(CellType::Hex).size(), static_cast<std::size_t>(n * n * n));
-  // Its record: five candidates, the kept one with the largest share.
+  // Its record: five candidates, the kept one with the highest score (hex
+  // volume share plus half the boundary's quad area share).
   const auto& tried = best.value().auto_candidates;
   ASSERT_EQ(tried.size(), 5u);
   double largest = 0;
-  for (const auto& c : tried) largest = std::max(largest, c.hex_volume_share);
+  for (const auto& c : tried) largest = std::max(largest, output_score(c.hex_volume_share, c.boundary_quad_area_share));
   for (const auto& c : tried)
     if (c.name == best.value().auto_kept) {
-      EXPECT_EQ(c.hex_volume_share, largest);
+      EXPECT_EQ(output_score(c.hex_volume_share, c.boundary_quad_area_share), largest);
+      EXPECT_NEAR(c.hex_volume_share, 1.0, 1e-9);
       EXPECT_NEAR(c.boundary_quad_area_share, 1.0, 1e-9);  // the box's faces are the cells'
     }
-  EXPECT_NEAR(largest, 1.0, 1e-9);
+  EXPECT_NEAR(largest, 1.5, 1e-9);
 }
 
 // Inset patches on a box: each face's isovalue lies a quarter cell beyond

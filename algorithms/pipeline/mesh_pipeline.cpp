@@ -91,6 +91,7 @@ PolySurface boundary_of(const TetMesh& tets) {
 // checked by the validator. Returns "" on success (run.mesh replaced), else
 // the reason (run.mesh untouched).
 double hex_volume_share(const CellMesh& m);
+double boundary_quad_area_share(const CellMesh& m);
 
 // Drops the hexes of `ex` for which `drop(hex)` holds, their refs with
 // them; returns how many.
@@ -502,7 +503,7 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
                             std::to_string(eps) + " of the input boundary (Hausdorff)");
         // Hexes inside the input boundary can hold more volume (the
         // simplified boundary may cut cells the input one leaves whole): both
-        // are validated, the one with more volume in hexes is kept.
+        // are validated, the one with the higher output_score is kept.
         MeshRun inside = before;
         inside.boundary_stats = run.boundary_stats;
         std::string w;
@@ -512,12 +513,13 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
           w = e.what();
         }
         const double with_q = hex_volume_share(run.mesh), without = w.empty() ? hex_volume_share(inside.mesh) : -1;
-        if (without > with_q) {
-          char line[200];
+        const double quads_q = boundary_quad_area_share(run.mesh), quads_in = w.empty() ? boundary_quad_area_share(inside.mesh) : 0;
+        if (w.empty() && output_score(without, quads_in) > output_score(with_q, quads_q)) {
+          char line[240];
           std::snprintf(line, sizeof line,
-                        "the quad-dominant boundary gave %.1f%% of the volume in hexes, the input boundary %.1f%%: kept "
-                        "the latter (boundary = input)",
-                        100 * with_q, 100 * without);
+                        "the quad-dominant boundary gave %.1f%% of the volume in hexes and %.1f%% of the boundary in quads, "
+                        "the input boundary %.1f%% and %.1f%%: kept the latter (boundary = input)",
+                        100 * with_q, 100 * quads_q, 100 * without, 100 * quads_in);
           inside.stages = run.stages;
           inside.transitions = run.transitions;
           inside.boundary_stats.used = false;
@@ -689,9 +691,9 @@ double hex_volume_share(const CellMesh& m) {
 void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& param, const MeshOptions& options,
                   StageClock& clock);
 
-// §2 + §3-§6 with the parameterization the options name. Auto runs the
-// frame-field and the axis-aligned ones and keeps the output with more of
-// its volume in hexes (both validated; the other's figure is in the notes).
+// §2 + §3-§6 with the parameterization the options name. Auto runs its
+// candidates and keeps the validated output with the highest output_score
+// (every candidate's figures are in the notes and the report).
 void computed_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions& options, const ProgressFn& progress,
                            StageClock& clock) {
   if (options.param_source != MeshOptions::ParamSource::Auto) {
@@ -734,7 +736,7 @@ void computed_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions&
     hex_dominant(current, tets, current.parameterization, o, c);
     share[k] = hex_volume_share(current.mesh);
     quads[k] = boundary_quad_area_share(current.mesh);
-    if (k == 0 || share[k] > share[keep]) {  // ties keep the earlier one
+    if (k == 0 || output_score(share[k], quads[k]) > output_score(share[keep], quads[keep])) {  // ties: the earlier
       keep = k;
       best = std::move(current);
     }

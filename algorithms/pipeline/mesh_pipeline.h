@@ -81,6 +81,15 @@ constexpr double kMinDefaultHexSize = 0.005;
 double default_hex_size(double volume, double diagonal);
 // The default Hausdorff bound, as a fraction of the bounding-box diagonal.
 constexpr double kDefaultHausdorff = 1e-3;
+// How two valid outputs are compared (--param auto's candidates; the
+// quad-dominant boundary against the input's): the share of the volume in
+// hexes plus kBoundaryQuadWeight times the share of the boundary's area in
+// quads (docs/decisions/015-hexes-and-boundary-quads.md). Floating point: a
+// choice between validated meshes, never a decision of validity.
+constexpr double kBoundaryQuadWeight = 0.5;
+inline double output_score(double hex_volume_share, double boundary_quad_area_share) {
+  return hex_volume_share + kBoundaryQuadWeight * boundary_quad_area_share;
+}
 
 struct StageRecord {
   std::string name;
