@@ -21,6 +21,8 @@ print()
 print("summary")
 print(f"  cells: {c['tet']} tets, {c['pyramid']} pyramids, {c['prism']} prisms, {c['hex']} hexes")
 print(f"  share of volume in hexes: {100 * r['hex_volume_share']:.1f}%")
+print(f"  share of the boundary's area in quads: {100 * r['boundary_quad_area_share']:.1f}% "
+      f"({r['hexes_on_boundary']} hexes with a face on it)")
 print(f"  volume: input {r['input_volume']:.9g}, output {r['output_volume']:.9g}")
 q = r["quad_dominant_boundary"]
 if q["used"]:
