@@ -26,6 +26,11 @@ cases() {
     xz -dc "$shared/params/${m}_pgp.mesh.xz" > "$work/${m}_pgp.mesh"
     xz -dc "$shared/params/${m}_pgp.uvw.txt.xz" > "$work/${m}_pgp.uvw.txt"
   done
+  # A 200k-tet map not in the repository: hexgap's own PGP map of fandisk
+  # (the reference's §3-§4 on a 200k-tet map take about 70 s).
+  "$hexgap" mesh -q "$shared/models/fandisk.off" --param none --tet-size 1.5% -o "$work/fandisk_tets.mesh"
+  "$hexgap" mesh -q "$work/fandisk_tets.mesh" --param pgp --save-param "$work/fandisk_tets_pgp.uvw.txt" -o "$work/scratch.mesh"
+  case_line fandisk_200k_own_pgp - - "$work/fandisk_tets.mesh" --param "$work/fandisk_tets_pgp.uvw.txt"
   case_line notch_reference_pgp 0.909 - "$work/hexme_s07u_notch_pgp.mesh" --param "$work/hexme_s07u_notch_pgp.uvw.txt"
   case_line hand_reference_pgp 0.108 - "$work/hand_tet_pgp.mesh" --param "$work/hand_tet_pgp.uvw.txt"
   case_line octopus_reference_pgp 0.0 - "$work/octopus_low_tet_pgp.mesh" --param "$work/octopus_low_tet_pgp.uvw.txt"
@@ -42,7 +47,7 @@ run_case() {  # the arguments of one case line
   local in_args=("$input")
   [ "$input" = builtin ] && in_args=()
   local shown="hexgap mesh ${in_args[*]} $*"
-  shown="${shown//$work\//params\/}"
+  shown="${shown//$work\//work\/}"
   shown="${shown//$shared\//..\/shared\/data\/}"
   "$hexgap" mesh -q "${in_args[@]}" "$@" -o "$work/$name.mesh" --report "$work/$name.json" || { echo "$name: mesh failed" >&2; return 1; }
   local valid=true
@@ -62,8 +67,9 @@ print(json.dumps({
     "hex_scaled_jacobian_min": hexq.get("scaled_jacobian_min"), "hex_scaled_jacobian_median": hexq.get("scaled_jacobian_median"),
     "seconds": r["total_seconds"], "peak_mib": r["peak_rss_kib"] / 1024,
     "parameterization": r["auto"]["kept"] if r["auto"] else
-        ("the reference's PGP" if ".uvw.txt" in command else (r["options"]["param"] or ("axis" if name == "builtin_part" else "auto"))),
-    "auto": r["auto"], "transitions": r["transitions"],
+        (("hexgap's PGP, from a file" if "own_pgp" in name else "the reference's PGP") if ".uvw.txt" in command else (r["options"]["param"] or ("axis" if name == "builtin_part" else "auto"))),
+    "auto": r["auto"], "transitions": r["transitions"], "tets": r["input_info"].get("tets"),
+    "stages": [{"name": x["name"], "seconds": x["seconds"]} for x in r["stages"]],
 }))
 PY
   echo "$name done" >&2
