@@ -7,6 +7,7 @@
 
 #include "algorithms/parameterization/param_measures.h"
 #include "algorithms/solvers/conjugate_gradient.h"
+#include "kernel/grid_map.h"
 #include "kernel/predicates.h"
 #include "kernel/union_find.h"
 
@@ -25,29 +26,10 @@ constexpr double kNormalCos = 0.8660254037844386;   // cos 30 degrees: an axis f
 constexpr Index kMaxIterations = 2000;
 constexpr double kFrameTolerance = 1e-6;  // orthonormality of a usable frame
 
-// Axis k of frame a matches sign[k] * axis perm[k] of frame b.
-struct Matching {
-  std::array<int, 3> perm{0, 1, 2}, sign{1, 1, 1};
-  bool operator==(const Matching& o) const { return perm == o.perm && sign == o.sign; }
-};
-
-Matching compose(const Matching& ab, const Matching& bc) {
-  Matching ac;
-  for (int k = 0; k < 3; ++k) {
-    ac.perm[k] = bc.perm[ab.perm[k]];
-    ac.sign[k] = ab.sign[k] * bc.sign[ab.perm[k]];
-  }
-  return ac;
-}
-
-Matching inverse(const Matching& ab) {
-  Matching ba;
-  for (int k = 0; k < 3; ++k) {
-    ba.perm[ab.perm[k]] = k;
-    ba.sign[ab.perm[k]] = ab.sign[k];
-  }
-  return ba;
-}
+// Axis k of frame a matches sign[k] * axis perm[k] of frame b: a signed
+// permutation, the rotation part of a grid map (its shift stays 0), with the
+// group's compose and inverse (kernel/grid_map.h).
+using Matching = GridMap;
 
 // For each vertex, the ids of its edges in `edges` (a compressed table).
 class IncidentEdges {
