@@ -205,7 +205,8 @@ void frame_field_for_lattice(MeshRun& run, const TetMesh& tets, const MeshOption
   clock.finish("frame field for the void's lattice (section 6.1)");
 }
 
-std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Parameterization& param, const PolySurface& q,
+std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Parameterization& param,
+                                const Transitions& transitions, const PolySurface& q,
                                 const std::vector<BoundaryAnchor>& anchors, const MeshOptions& options, StageClock& clock) {
   HexExtractionOptions eo;
   eo.min_dihedral_degrees = options.hex_min_dihedral;
@@ -214,7 +215,7 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
     eo.push.min_scaled_jacobian = options.push_min_scaled_jacobian;
     if (options.push_margin > 0) eo.push.margin = options.push_margin;
   }
-  HexExtraction ex = extract_hexes(tets, q, param, eo, anchors);
+  HexExtraction ex = extract_hexes(tets, q, param, eo, anchors, &transitions);
   run.hex_stats = {ex.usable_tets, ex.charts, ex.candidates, ex.dropped_inverted, ex.dropped_shape, ex.dropped_boundary,
                    ex.dropped_conflict, ex.hexes.size(), ex.rounds, ex.round_bound, ex.dropped_dihedral};
   run.hex_stats.later_sheet_points = ex.later_sheet_points;
@@ -412,10 +413,10 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
 // improvement only: a thin void layer is where TetGen's regions have been
 // seen to mix or to miss the input's facets, measured on the bunny and on
 // the HexMe i14c model at 3%).
-std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameterization& param, const PolySurface& q,
-                           const std::vector<BoundaryAnchor>& anchors, const MeshOptions& options, StageClock& clock) {
+std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameterization& param, const Transitions& transitions,
+                           const PolySurface& q, const std::vector<BoundaryAnchor>& anchors, const MeshOptions& options, StageClock& clock) {
   const std::size_t notes = run.notes.size();
-  std::string why = hexes_and_fill_once(run, tets, param, q, anchors, options, clock);
+  std::string why = hexes_and_fill_once(run, tets, param, transitions, q, anchors, options, clock);
   if (why.empty() || !std::isfinite(options.push_min_scaled_jacobian) || run.hex_stats.pushed_points == 0) return why;
   std::string failures = "with the outer hexes pushed towards the boundary: " + why;
   MeshOptions retry = options;
@@ -423,7 +424,7 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
     if (wider) retry.push_margin = kRetryPushMargin;
     else retry.push_min_scaled_jacobian = std::nan("");
     run.notes.resize(notes);
-    why = hexes_and_fill_once(run, tets, param, q, anchors, retry, clock);
+    why = hexes_and_fill_once(run, tets, param, transitions, q, anchors, retry, clock);
     if (wider && !why.empty() && run.hex_stats.pushed_points > 0) {
       failures += "; and a quarter cell from it: " + why;
       continue;
@@ -440,11 +441,9 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
 // manifold, no self-intersection, Hausdorff <= eps); `ok` false when a
 // conflict could not be mended.
 QuadDominantBoundary quad_dominant_boundary(MeshRun& run, const TetMesh& tets, const Parameterization& param,
-                                            const PolySurface& boundary, double eps, const MeshOptions& options, StageClock& clock) {
+                                            const Transitions& transitions, const PolySurface& boundary, double eps, const MeshOptions& options, StageClock& clock) {
   const std::vector<BoundaryParam> bp = restrict_to_boundary(tets, param);
-  const Transitions transitions = compute_transitions(tets, param);
   const BoundarySeams seams = boundary_seams(tets, transitions, bp);
-  run.transitions = transitions.counts;
   clock.finish("restrict to the boundary (section 3.1)");
   MeshStore store(boundary);
   const ImprintResult imp = imprint_isolines(store, bp, &seams);
@@ -486,15 +485,18 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
   for (const Vec3& p : boundary.points) box.add(p);
   const double eps = options.hausdorff >= 0 ? options.hausdorff : kDefaultHausdorff * box.diagonal();
   std::string why;
+  // One decision of every face's transition serves §3 and every extraction below.
+  const Transitions transitions = compute_transitions(tets, param);
+  run.transitions = transitions.counts;
   const MeshRun before = run;
   try {
-    QuadDominantBoundary q = quad_dominant_boundary(run, tets, param, boundary, eps, options, clock);
+    QuadDominantBoundary q = quad_dominant_boundary(run, tets, param, transitions, boundary, eps, options, clock);
     if (q.unresolved) {
       why = "the quad-dominant boundary: " + q.unresolved_reason;
     } else if (q.quads == 0) {
       why = "the quad-dominant boundary has no quad";
     } else {
-      why = hexes_and_fill(run, tets, param, q.surface, q.anchors, options, clock);
+      why = hexes_and_fill(run, tets, param, transitions, q.surface, q.anchors, options, clock);
       if (why.empty()) {
         run.boundary_stats.used = true;
         run.hausdorff_used = eps;
@@ -508,7 +510,7 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
         inside.boundary_stats = run.boundary_stats;
         std::string w;
         try {
-          w = hexes_and_fill(inside, tets, param, boundary, {}, options, clock);
+          w = hexes_and_fill(inside, tets, param, transitions, boundary, {}, options, clock);
         } catch (const InternalError& e) {
           w = e.what();
         }
@@ -521,7 +523,6 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
                         "the input boundary %.1f%% and %.1f%%: kept the latter (boundary = input)",
                         100 * with_q, 100 * quads_q, 100 * without, 100 * quads_in);
           inside.stages = run.stages;
-          inside.transitions = run.transitions;
           inside.boundary_stats.used = false;
           inside.boundary_stats.fallback = line;
           inside.hausdorff_used = 0;
@@ -539,7 +540,7 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
   run.notes.push_back(why + "; hexes are extracted inside the input boundary instead (hexes touching it are dropped)");
   std::string why_input;
   try {
-    why_input = hexes_and_fill(run, tets, param, boundary, {}, options, clock);
+    why_input = hexes_and_fill(run, tets, param, transitions, boundary, {}, options, clock);
   } catch (const InternalError& e) {
     why_input = std::string("internal error in sections 4-6 (") + e.what() + ")";
   }
