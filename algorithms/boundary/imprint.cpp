@@ -106,11 +106,8 @@ class Imprinter {
     if (seams_ && o.owner != f && usable(f) && usable(o.owner) && seams_->map(o.owner, f, m)) {
       // Across a seam: the owner's point mapped into f's frame, so that both
       // sides put the isoline crossings at the same values.
-      const UVW x = m.apply(lift(p_[o.owner], on_edge(o.owner, o)));
-      UV r{};
-      for (int a = 0, k = 0; a < 3; ++a)
-        if (a != p_[f].axis) r[k++] = snap(x[a]);
-      return r;
+      const UV r = drop_axis(m.apply(lift(p_[o.owner], on_edge(o.owner, o))), p_[f].axis);
+      return {snap(r[0]), snap(r[1])};
     }
     UV r = on_edge(f, o);
     if (usable(f)) r = {snap(r[0]), snap(r[1])};

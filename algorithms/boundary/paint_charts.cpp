@@ -179,8 +179,7 @@ class Painter {
       auto& uv = out[g];
       for (int k = 0; k < static_cast<int>(s_.facet(g).corners.size()); ++k) {
         pts.push_back(m.apply(lifted(g, k)));
-        const UVW& x = pts.back();
-        uv.push_back(axis == 0 ? UV{x[1], x[2]} : (axis == 1 ? UV{x[0], x[2]} : UV{x[0], x[1]}));
+        uv.push_back(drop_axis(pts.back(), axis));
       }
     }
     for (FacetId g : facets) {

@@ -56,11 +56,7 @@ std::vector<BoundaryParam> restrict_to_boundary(const TetMesh& mesh, const Param
       r.valid = true;
       r.axis = axis;
       r.level = q[0][axis];
-      for (int i = 0; i < 3; ++i) {
-        int k = 0;
-        for (int a = 0; a < 3; ++a)
-          if (a != axis) r.uv[i][k++] = q[i][a];
-      }
+      for (int i = 0; i < 3; ++i) r.uv[i] = drop_axis(q[i], axis);
     }
   return out;
 }
@@ -90,6 +86,14 @@ BoundarySeams boundary_seams(const TetMesh& mesh, const Transitions& transitions
   s.edges = boundary_edge_transitions(mesh, transitions, triangles, tets);
   s.singular_vertex = transitions.on_singular_edge;
   return s;
+}
+
+std::array<double, 2> drop_axis(const UVW& x, int axis) {
+  std::array<double, 2> uv{};
+  int k = 0;
+  for (int a = 0; a < 3; ++a)
+    if (a != axis) uv[k++] = x[a];
+  return uv;
 }
 
 UVW lift(const BoundaryParam& p, const std::array<double, 2>& uv) {

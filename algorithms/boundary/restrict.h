@@ -51,7 +51,9 @@ struct BoundarySeams {
 };
 BoundarySeams boundary_seams(const TetMesh& mesh, const Transitions& transitions, const std::vector<BoundaryParam>& param);
 
-// The (u,v,w) of a point with 2D parameterization `uv` on a facet of `p`.
+// The (u,v,w) of a point with 2D parameterization `uv` on a facet of `p`,
+// and back: the two coordinates other than `axis`, in increasing axis order.
 UVW lift(const BoundaryParam& p, const std::array<double, 2>& uv);
+std::array<double, 2> drop_axis(const UVW& x, int axis);
 
 }  // namespace hexgap
