@@ -34,11 +34,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         for (Vec3& a : f) a = c * a + s * cross(about, a) + (1 - c) * dot(about, a) * about;
         break;
       }
-      case 1: std::swap(f[axis], f[(axis + 1) % 3]); break;
-      case 2: f[axis] = -1.0 * f[axis]; break;
-      case 3: f[axis] = (1 + next() / 16.0) * f[axis]; break;
-      case 4: f[axis] = Vec3{0, 0, 0}; break;
-      default: f[axis] = Vec3{std::numeric_limits<double>::quiet_NaN(), 0, 0}; break;
+      case 1:
+        std::swap(f[axis], f[(axis + 1) % 3]);
+        break;
+      case 2:
+        f[axis] = -1.0 * f[axis];
+        break;
+      case 3:
+        f[axis] = (1 + next() / 16.0) * f[axis];
+        break;
+      case 4:
+        f[axis] = Vec3{0, 0, 0};
+        break;
+      default:
+        f[axis] = Vec3{std::numeric_limits<double>::quiet_NaN(), 0, 0};
+        break;
     }
   }
   PgpStats st;

@@ -1,12 +1,10 @@
 // The pipeline on perturbed parameterizations of a small tet mesh (a 4x4x4
-// cube split into 384 tets: the identity parameterization gives 8 interior hexes). Structured mutations of an exact grid
-// parameterization: Gaussian-like noise, snapping exactly onto integers,
-// inverted blocks, axes swapped between neighbouring tets, NaN / infinities,
-// huge values, random validity flags, tets re-expressed through a random grid
-// map (a seam: one of the 24 cube rotations and an integer shift); the void filled with or without §6.1's
-// recombination, with or without pyramids (--conforming). The output must pass the validator and
-// keep the input volume; the hex conflict loop must stay within its bound;
-// and when every mutation is a re-expression (the map is then the identity
+// cube split into 384 tets: the identity parameterization gives 8 interior hexes). Structured mutations of an exact
+// grid parameterization: Gaussian-like noise, snapping exactly onto integers, inverted blocks, axes swapped between
+// neighbouring tets, NaN / infinities, huge values, random validity flags, tets re-expressed through a random grid map
+// (a seam: one of the 24 cube rotations and an integer shift); the void filled with or without §6.1's recombination,
+// with or without pyramids (--conforming). The output must pass the validator and keep the input volume; the hex
+// conflict loop must stay within its bound; and when every mutation is a re-expression (the map is then the identity
 // map seen through seams), the hex count must be the seamless map's.
 #include <cmath>
 #include <limits>
@@ -18,7 +16,6 @@
 #include "kernel/grid_map.h"
 #include "robust/cell_mesh_checks.h"
 #include "robust/hausdorff.h"
-
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace hexgap;
@@ -56,14 +53,30 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const unsigned kind = next() % 9;
     only_seams = only_seams && kind == 8;
     switch (kind) {
-      case 0: x += (static_cast<int>(next()) - 128) / 128.0; break;          // noise up to one cell
-      case 1: x = std::round(x); break;                                        // snap exactly
-      case 2: std::swap(p.corners[t][0], p.corners[t][1]); break;              // invert the tet
-      case 3: std::swap(p.corners[t][corner][0], p.corners[t][corner][1]); break;  // swap axes
-      case 4: x = std::numeric_limits<double>::quiet_NaN(); break;
-      case 5: x = (next() % 2 ? 1 : -1) * std::numeric_limits<double>::infinity(); break;
-      case 6: x *= 1e300; break;
-      case 7: p.facet_valid[t][corner] = static_cast<unsigned char>(next() % 2); break;
+      case 0:
+        x += (static_cast<int>(next()) - 128) / 128.0;
+        break;  // noise up to one cell
+      case 1:
+        x = std::round(x);
+        break;  // snap exactly
+      case 2:
+        std::swap(p.corners[t][0], p.corners[t][1]);
+        break;  // invert the tet
+      case 3:
+        std::swap(p.corners[t][corner][0], p.corners[t][corner][1]);
+        break;  // swap axes
+      case 4:
+        x = std::numeric_limits<double>::quiet_NaN();
+        break;
+      case 5:
+        x = (next() % 2 ? 1 : -1) * std::numeric_limits<double>::infinity();
+        break;
+      case 6:
+        x *= 1e300;
+        break;
+      case 7:
+        p.facet_valid[t][corner] = static_cast<unsigned char>(next() % 2);
+        break;
       default: {  // a seam around tet t
         GridMap g = cube_rotations()[next() % 24];
         for (long& s : g.shift) s = static_cast<long>(next() % 9) - 4;

@@ -1,9 +1,9 @@
 // Raw bytes into the parameterization reader, then a write / read round trip
 // of what it accepted must give the same values (NaN included).
+#include <unistd.h>
 #include <cmath>
 #include <cstring>
 #include <string>
-#include <unistd.h>
 
 #include "fuzz/fuzz_target.h"
 #include "tools/io/mesh_io.h"

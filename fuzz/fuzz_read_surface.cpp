@@ -19,7 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const hexgap::PolySurface& surface = s.value();
   for (const auto& f : surface.facets)
-    for (int k = 0; k < f.size(); ++k) FUZZ_REQUIRE(f.v[k] >= 0 && f.v[k] < static_cast<hexgap::Index>(surface.points.size()));
+    for (int k = 0; k < f.size(); ++k)
+      FUZZ_REQUIRE(f.v[k] >= 0 && f.v[k] < static_cast<hexgap::Index>(surface.points.size()));
   hexgap::analyse_surface_topology(surface);
   if (surface.facets.size() <= 2000) hexgap::intersecting_facet_pairs(surface);
   return 0;

@@ -35,7 +35,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         store.split_edge(corners[k], corners[(k + 1) % n], a + t * (b - a));
         break;
       }
-      case 1: store.split_facet(f, static_cast<int>(next() % n), static_cast<int>(next() % n)); break;
+      case 1:
+        store.split_facet(f, static_cast<int>(next() % n), static_cast<int>(next() % n));
+        break;
       case 2: {
         std::vector<std::array<int, 3>> tris;
         int apex = static_cast<int>(next() % n);
@@ -52,7 +54,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         store.remove_vertex(v, tris);
         break;
       }
-      case 4: store.flag_facet(f, next() % 2 == 0); break;
+      case 4:
+        store.flag_facet(f, next() % 2 == 0);
+        break;
       default: {  // locks may only name vertices that outlive the transaction
         VertexId v = corners[next() % n];
         if (v < 8) store.lock_vertex(v);

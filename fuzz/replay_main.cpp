@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (sec > 1.0) {
       std::ofstream(std::string(argv[0]) + ".slow-input", std::ios::binary) << s;
-      std::fprintf(stderr, "%s: slow input (%.1f s, %zu bytes) saved to %s.slow-input\n", argv[0], sec, s.size(), argv[0]);
+      std::fprintf(stderr, "%s: slow input (%.1f s, %zu bytes) saved to %s.slow-input\n", argv[0], sec, s.size(),
+                   argv[0]);
     }
   };
   for (const auto& s : seeds) run(s);
@@ -57,10 +58,18 @@ int main(int argc, char** argv) {
     for (int e = 0; e < edits; ++e) {
       const std::size_t at = s.empty() ? 0 : rng() % s.size();
       switch (rng() % 6) {
-        case 0: if (!s.empty()) s[at] = static_cast<char>(rng()); break;
-        case 1: s.insert(s.begin() + static_cast<long>(at), static_cast<char>(rng())); break;
-        case 2: if (!s.empty()) s.erase(at, 1 + rng() % 16); break;
-        case 3: s.resize(at); break;
+        case 0:
+          if (!s.empty()) s[at] = static_cast<char>(rng());
+          break;
+        case 1:
+          s.insert(s.begin() + static_cast<long>(at), static_cast<char>(rng()));
+          break;
+        case 2:
+          if (!s.empty()) s.erase(at, 1 + rng() % 16);
+          break;
+        case 3:
+          s.resize(at);
+          break;
         case 4: {  // splice a piece of another seed
           const std::string& o = seeds[rng() % seeds.size()];
           if (!o.empty()) {
@@ -70,7 +79,8 @@ int main(int argc, char** argv) {
           break;
         }
         default: {  // a digit or a special token where it hurts
-          static const char* tokens[] = {"nan", "inf", "-1", "0", "99999999999", "1e308", "-0", "4294967296", " ", "\n"};
+          static const char* tokens[] = {"nan",   "inf", "-1",         "0", "99999999999",
+                                         "1e308", "-0",  "4294967296", " ", "\n"};
           s.insert(at, tokens[rng() % 10]);
         }
       }

@@ -24,9 +24,9 @@ struct CellMesh {
   std::vector<int> triangle_refs;
   std::vector<std::array<Index, 4>> quads;
   std::vector<int> quad_refs;
-  std::vector<std::array<Index, 2>> edges;      // tagged curves
+  std::vector<std::array<Index, 2>> edges;  // tagged curves
   std::vector<int> edge_refs;
-  std::vector<Index> corners;                   // tagged vertices
+  std::vector<Index> corners;  // tagged vertices
   std::vector<int> corner_refs;
 
   CellBlock& block(CellType t) { return cells[static_cast<int>(t)]; }

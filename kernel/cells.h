@@ -29,14 +29,14 @@ constexpr int vertex_count(CellType t) {
 const char* cell_type_name(CellType t);  // "tet", "pyramid", "prism", "hex"
 
 struct LocalFace {
-  int size;                 // 3 or 4
-  std::array<int, 4> v;     // local vertex indices, outward orientation
+  int size;              // 3 or 4
+  std::array<int, 4> v;  // local vertex indices, outward orientation
 };
 
 struct CellTopology {
   int face_count;
   std::array<LocalFace, 6> faces;
-  int corner_tet_count;                    // corners checked for orientation
+  int corner_tet_count;                           // corners checked for orientation
   std::array<std::array<int, 4>, 8> corner_tets;  // positive for a positive cell
 };
 

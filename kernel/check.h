@@ -17,12 +17,12 @@ class InternalError : public std::logic_error {
 
 }  // namespace hexgap
 
-#define HEXGAP_CHECK(expr)                                                        \
-  do {                                                                            \
+#define HEXGAP_CHECK(expr)                                                          \
+  do {                                                                              \
     if (!(expr)) ::hexgap::fail_invariant(#expr, __FILE__, __LINE__, __func__, ""); \
   } while (0)
 
-#define HEXGAP_CHECK_MSG(expr, msg)                                                 \
-  do {                                                                              \
+#define HEXGAP_CHECK_MSG(expr, msg)                                                    \
+  do {                                                                                 \
     if (!(expr)) ::hexgap::fail_invariant(#expr, __FILE__, __LINE__, __func__, (msg)); \
   } while (0)

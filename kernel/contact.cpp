@@ -81,7 +81,8 @@ Contact classify_sound(const IndexedTriangle& t, const IndexedTriangle& u) {
   if (shared == 0 && boxes_disjoint(T, U)) return Contact::Disjoint;
   const K::Triangle_3 tt(T[0], T[1], T[2]), uu(U[0], U[1], U[2]);
   switch (shared) {
-    case 0: return CGAL::do_intersect(tt, uu) ? crossing() : Contact::Disjoint;
+    case 0:
+      return CGAL::do_intersect(tt, uu) ? crossing() : Contact::Disjoint;
     case 1: {
       int i = si[0], j = sj[0];
       return shared_vertex(T[(i + 1) % 3], T[(i + 2) % 3], tt, U[(j + 1) % 3], U[(j + 2) % 3], uu);
@@ -90,7 +91,8 @@ Contact classify_sound(const IndexedTriangle& t, const IndexedTriangle& u) {
       int r = 3 - si[0] - si[1], s = 3 - sj[0] - sj[1];
       return shared_edge(T[si[0]], T[si[1]], T[r], U[s]);
     }
-    default: return crossing();  // the same triangle twice
+    default:
+      return crossing();  // the same triangle twice
   }
 }
 
@@ -176,7 +178,8 @@ bool convex_flat_polygon(const std::vector<Vec3>& w) {
       if (!CGAL::collinear(a, b, P[k])) third = k;
     if (third == n) return false;
     for (std::size_t k = 0; k < n; ++k)
-      if (!CGAL::collinear(a, b, P[k]) && CGAL::coplanar_orientation(a, b, P[third], P[k]) == CGAL::NEGATIVE) return false;
+      if (!CGAL::collinear(a, b, P[k]) && CGAL::coplanar_orientation(a, b, P[third], P[k]) == CGAL::NEGATIVE)
+        return false;
   }
   return true;
 }

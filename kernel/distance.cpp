@@ -33,7 +33,8 @@ bool points_within(Vec3 p, Vec3 q, double eps) {
     if (d2.inf() > bound) return false;
   }
   note_filter_failure(FilterSite::PointsWithin);
-  CGAL::Gmpq dx = CGAL::Gmpq(p.x) - CGAL::Gmpq(q.x), dy = CGAL::Gmpq(p.y) - CGAL::Gmpq(q.y), dz = CGAL::Gmpq(p.z) - CGAL::Gmpq(q.z);
+  CGAL::Gmpq dx = CGAL::Gmpq(p.x) - CGAL::Gmpq(q.x), dy = CGAL::Gmpq(p.y) - CGAL::Gmpq(q.y),
+             dz = CGAL::Gmpq(p.z) - CGAL::Gmpq(q.z);
   return dx * dx + dy * dy + dz * dz <= CGAL::Gmpq(bound);
 }
 
@@ -101,8 +102,10 @@ bool surely_beyond(Vec3 p, Vec3 a, Vec3 b, Vec3 c, double bound) {
   I box2 = 0;
   for (int k = 0; k < 3; ++k) {
     const double lo = std::min({a[k], b[k], c[k]}), hi = std::max({a[k], b[k], c[k]});
-    if (p[k] < lo) box2 += CGAL::square(I(lo) - I(p[k]));
-    else if (p[k] > hi) box2 += CGAL::square(I(p[k]) - I(hi));
+    if (p[k] < lo)
+      box2 += CGAL::square(I(lo) - I(p[k]));
+    else if (p[k] > hi)
+      box2 += CGAL::square(I(p[k]) - I(hi));
   }
   if (box2.inf() > bound) return true;
   const I abx = I(b.x) - I(a.x), aby = I(b.y) - I(a.y), abz = I(b.z) - I(a.z);

@@ -10,8 +10,8 @@ namespace hexgap {
 
 namespace {
 template <class NT>
-NT det3(const NT& ax, const NT& ay, const NT& az, const NT& bx, const NT& by, const NT& bz, const NT& cx,
-        const NT& cy, const NT& cz) {
+NT det3(const NT& ax, const NT& ay, const NT& az, const NT& bx, const NT& by, const NT& bz, const NT& cx, const NT& cy,
+        const NT& cz) {
   return ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
 }
 
@@ -26,8 +26,7 @@ NT volume_sum(const std::vector<Vec3>& p, const std::vector<std::array<Index, 3>
 }
 }  // namespace
 
-Sign enclosed_volume_sign(const std::vector<Vec3>& points,
-                          const std::vector<std::array<Index, 3>>& triangles) {
+Sign enclosed_volume_sign(const std::vector<Vec3>& points, const std::vector<std::array<Index, 3>>& triangles) {
   for (const Vec3& q : points) HEXGAP_CHECK(is_finite(q));
   {
     CGAL::Interval_nt<false>::Protector protect;

@@ -11,8 +11,7 @@ namespace hexgap {
 
 // Exact sign of sum_i det(a_i, b_i, c_i): decided with interval arithmetic,
 // falling back to exact rationals. Inputs must be finite.
-Sign enclosed_volume_sign(const std::vector<Vec3>& points,
-                          const std::vector<std::array<Index, 3>>& triangles);
+Sign enclosed_volume_sign(const std::vector<Vec3>& points, const std::vector<std::array<Index, 3>>& triangles);
 
 // Floating-point value of the same volume (a construction: reported, never compared).
 double enclosed_volume(const std::vector<Vec3>& points, const std::vector<std::array<Index, 3>>& triangles);

@@ -19,7 +19,9 @@ struct GridMap {
   std::array<long, 3> apply(const std::array<long, 3>& x) const;
   // A floating construction (exact while |x| + |shift| < 2^52 and x has few fractional bits).
   UVW apply(const UVW& x) const;
-  bool is_rotation_identity() const { return perm == std::array<int, 3>{0, 1, 2} && sign == std::array<int, 3>{1, 1, 1}; }
+  bool is_rotation_identity() const {
+    return perm == std::array<int, 3>{0, 1, 2} && sign == std::array<int, 3>{1, 1, 1};
+  }
   bool is_identity() const { return is_rotation_identity() && shift == std::array<long, 3>{0, 0, 0}; }
   // The output row that input axis a lands on.
   int image_of_axis(int a) const;

@@ -11,7 +11,7 @@ namespace hexgap {
 using UVW = std::array<double, 3>;
 
 struct Parameterization {
-  std::vector<std::array<UVW, 4>> corners;               // per tet, per corner
+  std::vector<std::array<UVW, 4>> corners;                // per tet, per corner
   std::vector<std::array<unsigned char, 4>> facet_valid;  // per tet, per facet: 1 valid
   std::size_t size() const { return corners.size(); }
 };

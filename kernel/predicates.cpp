@@ -29,25 +29,23 @@ Sign to_sign(CGAL::Orientation o) {
 
 }  // namespace
 
-void fail_invariant(const char* expr, const char* file, int line, const char* func,
-                    const std::string& detail) {
-  std::string text = std::string("internal error: invariant `") + expr + "` failed in " + func +
-                     " (" + file + ":" + std::to_string(line) + ")";
+void fail_invariant(const char* expr, const char* file, int line, const char* func, const std::string& detail) {
+  std::string text = std::string("internal error: invariant `") + expr + "` failed in " + func + " (" + file + ":" +
+                     std::to_string(line) + ")";
   if (!detail.empty()) text += ": " + detail;
   throw InternalError(text);
 }
 
 Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
   HEXGAP_CHECK(is_finite(a) && is_finite(b) && is_finite(c) && is_finite(d));
-  Sign s = to_sign(CGAL::orientation(cgal::to_cgal(a), cgal::to_cgal(b), cgal::to_cgal(c),
-                                     cgal::to_cgal(d)));
+  Sign s = to_sign(CGAL::orientation(cgal::to_cgal(a), cgal::to_cgal(b), cgal::to_cgal(c), cgal::to_cgal(d)));
   g_orient3d.count(s == Sign::Zero);
   return s;
 }
 
 Sign orient2d(double ax, double ay, double bx, double by, double cx, double cy) {
-  HEXGAP_CHECK(std::isfinite(ax) && std::isfinite(ay) && std::isfinite(bx) && std::isfinite(by) &&
-               std::isfinite(cx) && std::isfinite(cy));
+  HEXGAP_CHECK(std::isfinite(ax) && std::isfinite(ay) && std::isfinite(bx) && std::isfinite(by) && std::isfinite(cx) &&
+               std::isfinite(cy));
   Sign s = to_sign(CGAL::orientation(cgal::Point2(ax, ay), cgal::Point2(bx, by), cgal::Point2(cx, cy)));
   g_orient2d.count(s == Sign::Zero);
   return s;

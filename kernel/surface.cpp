@@ -14,7 +14,8 @@ Index PolySurface::add_facet(const Facet& f, int ref) {
 }
 
 std::size_t PolySurface::triangle_count() const {
-  return static_cast<std::size_t>(std::count_if(facets.begin(), facets.end(), [](const Facet& f) { return f.size() == 3; }));
+  return static_cast<std::size_t>(
+      std::count_if(facets.begin(), facets.end(), [](const Facet& f) { return f.size() == 3; }));
 }
 
 std::size_t PolySurface::quad_count() const { return facets.size() - triangle_count(); }
@@ -48,8 +49,10 @@ std::vector<std::array<Index, 3>> triangulate(const PolySurface& s, std::vector<
 
 void flip_orientation(PolySurface& s) {
   for (Facet& f : s.facets) {
-    if (f.size() == 3) std::swap(f.v[1], f.v[2]);
-    else std::swap(f.v[1], f.v[3]);
+    if (f.size() == 3)
+      std::swap(f.v[1], f.v[2]);
+    else
+      std::swap(f.v[1], f.v[3]);
   }
 }
 

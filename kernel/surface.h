@@ -20,8 +20,8 @@ struct PolySurface {
   std::vector<Vec3> points;
   std::vector<Facet> facets;
   // Per-facet attributes, same size as facets (or empty = defaults).
-  std::vector<int> refs;          // reference / tag from the file (0 default)
-  std::vector<Index> origin;      // input facet this facet came from (kNone = itself)
+  std::vector<int> refs;                   // reference / tag from the file (0 default)
+  std::vector<Index> origin;               // input facet this facet came from (kNone = itself)
   std::vector<unsigned char> valid_param;  // 1 when the facet has a valid parameterization
 
   Index add_facet(const Facet& f, int ref = 0);

@@ -24,7 +24,8 @@ struct SurfaceDistance::Tree {
 
 SurfaceDistance::SurfaceDistance(const PolySurface& surface) : tree_(new Tree) {
   for (const auto& t : triangulate(surface))
-    tree_->triangles.emplace_back(to_cgal(surface.points[t[0]]), to_cgal(surface.points[t[1]]), to_cgal(surface.points[t[2]]));
+    tree_->triangles.emplace_back(to_cgal(surface.points[t[0]]), to_cgal(surface.points[t[1]]),
+                                  to_cgal(surface.points[t[2]]));
   tree_->tree.insert(tree_->triangles.begin(), tree_->triangles.end());
   tree_->tree.build();
   tree_->tree.accelerate_distance_queries();

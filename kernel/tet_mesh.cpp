@@ -27,9 +27,8 @@ std::vector<std::array<Index, 4>> tet_face_neighbors(const TetMesh& mesh) {
       std::sort(ids.begin(), ids.end());
       sides.push_back({ids, t, f});
     }
-  std::sort(sides.begin(), sides.end(), [](const Side& a, const Side& b) {
-    return a.key != b.key ? a.key < b.key : a.tet < b.tet;
-  });
+  std::sort(sides.begin(), sides.end(),
+            [](const Side& a, const Side& b) { return a.key != b.key ? a.key < b.key : a.tet < b.tet; });
   std::vector<std::array<Index, 4>> nb(mesh.tets.size(), {kNone, kNone, kNone, kNone});
   for (std::size_t i = 0; i < sides.size();) {
     std::size_t j = i + 1;
@@ -51,8 +50,8 @@ std::vector<std::array<Index, 3>> tet_boundary_triangles(const TetMesh& mesh) {
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
     for (int f = 0; f < 4; ++f)
       if (nb[t][f] == kNone)
-        out.push_back({mesh.tets[t][topo.faces[f].v[0]], mesh.tets[t][topo.faces[f].v[1]],
-                       mesh.tets[t][topo.faces[f].v[2]]});
+        out.push_back(
+            {mesh.tets[t][topo.faces[f].v[0]], mesh.tets[t][topo.faces[f].v[1]], mesh.tets[t][topo.faces[f].v[2]]});
   return out;
 }
 

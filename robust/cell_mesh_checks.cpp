@@ -61,7 +61,8 @@ CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOpti
   CheckResult indices("cells.indices", "every vertex index refers to an existing vertex");
   CheckResult degenerate("cells.degenerate", "no cell has a repeated vertex");
   CheckResult positive("cells.positive", "every corner tet of every cell is strictly positive (exact orient3d)");
-  CheckResult jacobian("cells.hex_jacobian", "every hex's trilinear Jacobian is proven positive everywhere (exact Bernstein bound)");
+  CheckResult jacobian("cells.hex_jacobian",
+                       "every hex's trilinear Jacobian is proven positive everywhere (exact Bernstein bound)");
   CheckResult duplicated("cells.duplicated", "no two cells on the same vertex set");
   std::set<std::vector<Index>> cell_keys;
   std::vector<char> used(mesh.points.size(), 0);
@@ -90,7 +91,8 @@ CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOpti
         std::vector<Index> sorted(v, v + nv);
         std::sort(sorted.begin(), sorted.end());
         sorted.push_back(-1 - ti);  // the type is part of the key
-        if (!cell_keys.insert(std::move(sorted)).second) add_example(duplicated, cell_name(t, i) + " repeats an earlier cell");
+        if (!cell_keys.insert(std::move(sorted)).second)
+          add_example(duplicated, cell_name(t, i) + " repeats an earlier cell");
       }
       bool corners_ok = true;
       for (int c = 0; c < topo.corner_tet_count; ++c) {
@@ -149,7 +151,8 @@ CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOpti
                                 std::to_string(list.size()) + " cells");
     } else if (!opposite(faces[list[0]], faces[list[1]])) {
       add_example(matching, "face between " + cell_name(faces[list[0]].type, faces[list[0]].cell) + " and " +
-                                cell_name(faces[list[1]].type, faces[list[1]].cell) + " has the same orientation on both sides");
+                                cell_name(faces[list[1]].type, faces[list[1]].cell) +
+                                " has the same orientation on both sides");
     }
   }
   std::sort(boundary.begin(), boundary.end());
@@ -218,7 +221,8 @@ CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOpti
     manifold.examples = topo.problems;
   }
   CheckResult selfx("boundary.self_intersection", "no two boundary faces intersect (exact, both quad diagonals)");
-  CheckResult hanging("faces.hanging", "no vertex lies on a boundary face or edge that does not use it (hanging vertex)");
+  CheckResult hanging("faces.hanging",
+                      "no vertex lies on a boundary face or edge that does not use it (hanging vertex)");
   if (opt.check_self_intersection && !surf.facets.empty()) {
     std::set<Index> hanging_vertices;
     for (auto [a, b] : intersecting_facet_pairs(surf)) {
@@ -242,7 +246,8 @@ CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOpti
       }
     }
   }
-  out.checks = {indices, degenerate, duplicated, positive, jacobian, dup_vertices, matching, hybrid, hanging, manifold, selfx};
+  out.checks = {indices,  degenerate, duplicated, positive, jacobian, dup_vertices,
+                matching, hybrid,     hanging,    manifold, selfx};
   out.boundary = std::move(surf);
   return out;
 }

@@ -11,10 +11,10 @@ namespace hexgap {
 
 struct CheckResult {
   CheckResult(std::string id_, std::string description_) : id(std::move(id_)), description(std::move(description_)) {}
-  std::string id;            // stable identifier, e.g. "cells.positive"
+  std::string id;  // stable identifier, e.g. "cells.positive"
   std::string description;
   bool passed = true;
-  std::size_t count = 0;     // offending elements
+  std::size_t count = 0;              // offending elements
   std::vector<std::string> examples;  // first offending elements, named
 };
 
@@ -29,17 +29,17 @@ struct CellMeshValidation {
   double boundary_area = 0, boundary_quad_area = 0;
   std::size_t hexes_on_boundary = 0;
   double boundary_quad_area_share() const { return boundary_area > 0 ? boundary_quad_area / boundary_area : 0.0; }
-  std::size_t hybrid_interfaces = 0;   // quad faces matched by two triangles
+  std::size_t hybrid_interfaces = 0;  // quad faces matched by two triangles
   std::size_t components = 0;
   long boundary_euler_characteristic = 0;
   std::size_t unreferenced_vertices = 0;
-  PolySurface boundary;                // the boundary faces (hybrid interfaces excluded)
+  PolySurface boundary;  // the boundary faces (hybrid interfaces excluded)
   bool valid() const;
   const CheckResult* find(const std::string& id) const;
 };
 
 struct ValidationOptions {
-  bool allow_hybrid = false;          // accept quad-vs-two-triangle interfaces
+  bool allow_hybrid = false;  // accept quad-vs-two-triangle interfaces
   bool check_self_intersection = true;
   std::size_t max_examples = 10;
 };

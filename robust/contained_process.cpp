@@ -51,10 +51,14 @@ bool write_all(int fd, const char* data, std::size_t size) {
 #ifndef HEXGAP_ASAN
   // (Under AddressSanitizer the shadow memory already exceeds any sensible
   // address-space limit: only the time limit applies in sanitizer builds.)
-  struct rlimit mem{limits.memory_bytes, limits.memory_bytes};
+  struct rlimit mem {
+    limits.memory_bytes, limits.memory_bytes
+  };
   setrlimit(RLIMIT_AS, &mem);
 #endif
-  struct rlimit core{0, 0};
+  struct rlimit core {
+    0, 0
+  };
   setrlimit(RLIMIT_CORE, &core);
   std::string output, error;
   try {
@@ -122,7 +126,8 @@ Result<std::string> run_contained(const ContainedJob& job, const ContainmentLimi
   char buf[1 << 16];
   bool open[2] = {true, true};
   while (open[0] || open[1]) {
-    auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
+    auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
     if (left <= 0) {
       timed_out = true;
       break;
@@ -150,8 +155,7 @@ Result<std::string> run_contained(const ContainedJob& job, const ContainmentLimi
   const std::string its_message = said.empty() ? "" : " (its last message: \"" + said + "\")";
   if (timed_out) ::kill(pid, SIGKILL);
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
   if (timed_out) {
     char limit[32];
     std::snprintf(limit, sizeof limit, "%.3g", limits.seconds);

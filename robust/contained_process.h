@@ -12,7 +12,7 @@
 namespace hexgap {
 
 struct ContainmentLimits {
-  double seconds = 600;                 // wall-clock limit
+  double seconds = 600;                   // wall-clock limit
   std::size_t memory_bytes = 8ull << 30;  // address-space limit of the child
 };
 
@@ -20,7 +20,6 @@ struct ContainmentLimits {
 // non-empty error message. The parent receives `output` (any size) or an Error
 // saying how the child failed (signal, limit, exit code, message).
 using ContainedJob = std::function<std::string(std::string& output)>;
-Result<std::string> run_contained(const ContainedJob& job, const ContainmentLimits& limits,
-                                  const std::string& what);
+Result<std::string> run_contained(const ContainedJob& job, const ContainmentLimits& limits, const std::string& what);
 
 }  // namespace hexgap

@@ -21,9 +21,9 @@ namespace {
 struct Tri {
   Vec3 p[3];
   Index facet;
-  Index id[3];    // vertex indices in the surface
-  int diagonal;   // -1: a triangle facet or a planar quad (choice-free);
-                  // 0 / 1: a triangle of that diagonal of a non-planar quad
+  Index id[3];                     // vertex indices in the surface
+  int diagonal;                    // -1: a triangle facet or a planar quad (choice-free);
+                                   // 0 / 1: a triangle of that diagonal of a non-planar quad
   std::size_t first_of_other = 0;  // non-planar quads: index of the other diagonal's first triangle
 };
 
@@ -62,8 +62,8 @@ using BoxD = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
 // union is within eps of it. Seams inside flat regions need them (no single
 // triangle covers a facet that straddles a diagonal).
 struct Patches {
-  std::vector<std::vector<std::size_t>> members;        // patch -> triangles
-  std::vector<std::vector<std::size_t>> of_triangle;    // triangle -> patches
+  std::vector<std::vector<std::size_t>> members;      // patch -> triangles
+  std::vector<std::vector<std::size_t>> of_triangle;  // triangle -> patches
 };
 
 // Outline of the union of facets around vertex v (each facet's corners after
@@ -131,8 +131,11 @@ Patches convex_patches(const PolySurface& s, const std::vector<Tri>& t) {
     const Facet &F = s.facets[fs[0]], &G = s.facets[fs[1]];
     std::vector<Index> loop;
     int kf = 0;
-    while (!(std::min(F.v[kf], F.v[(kf + 1) % F.size()]) == e.first && std::max(F.v[kf], F.v[(kf + 1) % F.size()]) == e.second)) ++kf;
-    for (int q = 1; q <= F.size(); ++q) loop.push_back(F.v[(kf + q) % F.size()]);  // starts after the edge start, ends at it
+    while (!(std::min(F.v[kf], F.v[(kf + 1) % F.size()]) == e.first &&
+             std::max(F.v[kf], F.v[(kf + 1) % F.size()]) == e.second))
+      ++kf;
+    for (int q = 1; q <= F.size(); ++q)
+      loop.push_back(F.v[(kf + q) % F.size()]);  // starts after the edge start, ends at it
     Index a = F.v[kf], b = F.v[(kf + 1) % F.size()];
     int kg = 0;
     while (G.v[kg] != a) ++kg;  // in G the edge runs a -> b... or b -> a
@@ -249,7 +252,9 @@ struct Certifier {
   }
   bool triangle_covers_exact(const ExactPoint X[3], std::size_t j, double e) const {
     const Tri& t = to[j];
-    auto all = [&](const Tri& u) { return within_exact(X[0], u, e) && within_exact(X[1], u, e) && within_exact(X[2], u, e); };
+    auto all = [&](const Tri& u) {
+      return within_exact(X[0], u, e) && within_exact(X[1], u, e) && within_exact(X[2], u, e);
+    };
     if (!all(t)) return false;
     if (t.diagonal < 0) return true;
     return all(to[t.first_of_other]) || all(to[t.first_of_other + 1]);
@@ -273,14 +278,16 @@ struct Certifier {
       for (std::size_t k = 0; k < n; ++k) {
         const Tri& t = to[cand[k]];
         if (!within_exact(X[0], t, half)) continue;
-        if (t.diagonal < 0 || within_exact(X[0], to[t.first_of_other], half) || within_exact(X[0], to[t.first_of_other + 1], half))
+        if (t.diagonal < 0 || within_exact(X[0], to[t.first_of_other], half) ||
+            within_exact(X[0], to[t.first_of_other + 1], half))
           return true;
       }
     return false;
   }
 
   // `cand` (n entries) may be reordered.
-  bool certify(const Tri& parent, const double bary[3][3], int depth, std::size_t* cand, std::size_t n, double delta) const {
+  bool certify(const Tri& parent, const double bary[3][3], int depth, std::size_t* cand, std::size_t n,
+               double delta) const {
     Vec3 c[3];
     for (int i = 0; i < 3; ++i)
       c[i] = parent.p[0] + bary[i][1] * (parent.p[1] - parent.p[0]) + bary[i][2] * (parent.p[2] - parent.p[0]);
@@ -394,17 +401,18 @@ OneSidedResult facets_not_within(const PolySurface& from, const PolySurface& to,
   // Pass 1 with single triangles only; pass 2, for what remains, with the
   // convex flat patches (built only when needed: they cost more than pass 1).
   auto run = [&](const Patches& patches, const std::vector<std::size_t>& todo) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, todo.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
-      Certifier cert{b, bb, patches, eps, options.max_depth, tests};
-      for (std::size_t q = r.begin(); q != r.end(); ++q) {
-        const std::size_t i = todo[q];
-        // Rounding of a constructed point p0 + s (p1-p0) + t (p2-p0) with dyadic s, t:
-        // a few ulps of the largest magnitude involved, per coordinate.
-        const double delta = 16.0 * std::ldexp(max_abs(a[i]), -52) * std::sqrt(3.0);
-        const double whole[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-        ok[i] = cert.certify(a[i], whole, 0, cand.data() + offset[i], offset[i + 1] - offset[i], delta);
-      }
-    });
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, todo.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
+          Certifier cert{b, bb, patches, eps, options.max_depth, tests};
+          for (std::size_t q = r.begin(); q != r.end(); ++q) {
+            const std::size_t i = todo[q];
+            // Rounding of a constructed point p0 + s (p1-p0) + t (p2-p0) with dyadic s, t:
+            // a few ulps of the largest magnitude involved, per coordinate.
+            const double delta = 16.0 * std::ldexp(max_abs(a[i]), -52) * std::sqrt(3.0);
+            const double whole[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+            ok[i] = cert.certify(a[i], whole, 0, cand.data() + offset[i], offset[i + 1] - offset[i], delta);
+          }
+        });
   };
   std::vector<std::size_t> todo(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) todo[i] = i;
@@ -440,7 +448,8 @@ OneSidedResult facets_not_within(const PolySurface& from, const PolySurface& to,
   return out;
 }
 
-HausdorffCertificate certify_hausdorff(const PolySurface& a, const PolySurface& b, double eps, const HausdorffOptions& options) {
+HausdorffCertificate certify_hausdorff(const PolySurface& a, const PolySurface& b, double eps,
+                                       const HausdorffOptions& options) {
   HausdorffCertificate c;
   c.eps = eps;
   OneSidedResult ab = facets_not_within(a, b, eps, options), ba = facets_not_within(b, a, eps, options);

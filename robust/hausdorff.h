@@ -23,12 +23,12 @@ struct HausdorffOptions {
 
 struct HausdorffCertificate {
   double eps = 0;
-  bool certified = false;               // both directions proven within eps
-  bool violation_proven = false;        // some corner is proven farther than eps from the other surface
-  Vec3 violation_point{};               // that corner, when violation_proven
-  std::vector<Index> far_facets_a;      // facets of A not proven within eps of B
-  std::vector<Index> far_facets_b;      // facets of B not proven within eps of A
-  std::size_t tests = 0;                // certified point-triangle comparisons made
+  bool certified = false;           // both directions proven within eps
+  bool violation_proven = false;    // some corner is proven farther than eps from the other surface
+  Vec3 violation_point{};           // that corner, when violation_proven
+  std::vector<Index> far_facets_a;  // facets of A not proven within eps of B
+  std::vector<Index> far_facets_b;  // facets of B not proven within eps of A
+  std::size_t tests = 0;            // certified point-triangle comparisons made
 };
 
 struct OneSidedResult {

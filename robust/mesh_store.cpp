@@ -11,26 +11,40 @@ namespace hexgap {
 
 const char* op_kind_name(OpKind k) {
   switch (k) {
-    case OpKind::SplitEdge: return "split_edge";
-    case OpKind::SplitFacet: return "split_facet";
-    case OpKind::TriangulateFacet: return "triangulate_facet";
-    case OpKind::RemoveVertex: return "remove_vertex";
-    case OpKind::FlagFacet: return "flag_facet";
+    case OpKind::SplitEdge:
+      return "split_edge";
+    case OpKind::SplitFacet:
+      return "split_facet";
+    case OpKind::TriangulateFacet:
+      return "triangulate_facet";
+    case OpKind::RemoveVertex:
+      return "remove_vertex";
+    case OpKind::FlagFacet:
+      return "flag_facet";
   }
   return "?";
 }
 
 const char* refusal_name(OpRefusal r) {
   switch (r) {
-    case OpRefusal::None: return "none";
-    case OpRefusal::DeadElement: return "dead element";
-    case OpRefusal::NotAnEdge: return "not an edge of two facets";
-    case OpRefusal::AdjacentCorners: return "cut between adjacent corners";
-    case OpRefusal::TooFewCorners: return "too few corners";
-    case OpRefusal::NotATriangulation: return "not a triangulation";
-    case OpRefusal::LockedVertex: return "locked vertex";
-    case OpRefusal::NonManifold: return "would be non-manifold";
-    case OpRefusal::NotFinite: return "non-finite position";
+    case OpRefusal::None:
+      return "none";
+    case OpRefusal::DeadElement:
+      return "dead element";
+    case OpRefusal::NotAnEdge:
+      return "not an edge of two facets";
+    case OpRefusal::AdjacentCorners:
+      return "cut between adjacent corners";
+    case OpRefusal::TooFewCorners:
+      return "too few corners";
+    case OpRefusal::NotATriangulation:
+      return "not a triangulation";
+    case OpRefusal::LockedVertex:
+      return "locked vertex";
+    case OpRefusal::NonManifold:
+      return "would be non-manifold";
+    case OpRefusal::NotFinite:
+      return "non-finite position";
   }
   return "?";
 }
@@ -88,7 +102,8 @@ PolySurface MeshStore::triangle_quad_surface(std::vector<FacetId>* facet_ids) co
   for (FacetId f = 0; f < static_cast<FacetId>(facets_.size()); ++f) {
     const StoreFacet& F = facets_[f];
     if (!F.alive) continue;
-    HEXGAP_CHECK_MSG(F.corners.size() == 3 || F.corners.size() == 4, "triangle_quad_surface: a polygon with more than 4 corners");
+    HEXGAP_CHECK_MSG(F.corners.size() == 3 || F.corners.size() == 4,
+                     "triangle_quad_surface: a polygon with more than 4 corners");
     s.facets.push_back(F.corners.size() == 3 ? Facet::triangle(F.corners[0], F.corners[1], F.corners[2])
                                              : Facet::quad(F.corners[0], F.corners[1], F.corners[2], F.corners[3]));
     s.valid_param.push_back(F.valid_param);
@@ -108,7 +123,8 @@ std::string MeshStore::manifold_problem() const {
     for (int k = 0; k < n; ++k) {
       VertexId a = c[k], b = c[(k + 1) % n];
       if (a == b) return "facet " + std::to_string(f) + " repeats a vertex";
-      if (++directed[{a, b}] > 1) return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ") used twice in one direction";
+      if (++directed[{a, b}] > 1)
+        return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ") used twice in one direction";
       fans[c[k]].push_back({c[(k + n - 1) % n], b});
     }
   }
@@ -132,7 +148,8 @@ std::string MeshStore::manifold_problem() const {
   return "";
 }
 
-bool MeshStore::would_duplicate_edge(const std::vector<std::vector<VertexId>>& polys, const std::vector<FacetId>& replaced) const {
+bool MeshStore::would_duplicate_edge(const std::vector<std::vector<VertexId>>& polys,
+                                     const std::vector<FacetId>& replaced) const {
   // A new directed edge must not already exist in a facet that survives.
   std::set<std::pair<VertexId, VertexId>> fresh;
   for (const auto& p : polys)
@@ -249,8 +266,8 @@ OpRefusal MeshStore::triangulate_facet(FacetId f, const std::vector<std::array<i
   return OpRefusal::None;
 }
 
-void MeshStore::replace_facets(OpKind kind, const std::vector<FacetId>& old_facets, std::vector<std::vector<VertexId>> polys,
-                               VertexId removed) {
+void MeshStore::replace_facets(OpKind kind, const std::vector<FacetId>& old_facets,
+                               std::vector<std::vector<VertexId>> polys, VertexId removed) {
   Operation op{kind, old_facets, {}, {}, {}, {}, {}};
   if (removed != kNone) op.killed_vertices.push_back(removed);
   Provenance prov{facets_[old_facets[0]].provenance.input_facet, static_cast<std::int64_t>(log_.size()), removed};

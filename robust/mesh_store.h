@@ -45,15 +45,15 @@ enum class OpRefusal : std::uint8_t {
 const char* refusal_name(OpRefusal r);
 
 struct Provenance {
-  FacetId input_facet = kNone;  // facet of the input surface this one descends from
-  std::int64_t created_by = -1; // log position of the creating operation (-1: input)
+  FacetId input_facet = kNone;      // facet of the input surface this one descends from
+  std::int64_t created_by = -1;     // log position of the creating operation (-1: input)
   VertexId removed_vertex = kNone;  // for RemoveVertex: the vertex whose hole this fills
 };
 
 struct StoreFacet {
   std::vector<VertexId> corners;  // oriented polygon, >= 3 corners
   bool alive = true;
-  bool valid_param = true;        // paper: "has a valid parameterization"
+  bool valid_param = true;  // paper: "has a valid parameterization"
   Provenance provenance;
   bool operator==(const StoreFacet& o) const;
 };
@@ -118,10 +118,10 @@ class MeshStore {
  private:
   struct Operation {
     OpKind kind;
-    std::vector<FacetId> killed;                 // facets made dead
-    std::vector<FacetId> created;                // facets appended (ids at the end)
+    std::vector<FacetId> killed;                                    // facets made dead
+    std::vector<FacetId> created;                                   // facets appended (ids at the end)
     std::vector<std::pair<FacetId, std::vector<VertexId>>> edited;  // facets whose corners changed: old corners
-    std::vector<VertexId> created_vertices;      // appended vertices
+    std::vector<VertexId> created_vertices;                         // appended vertices
     std::vector<VertexId> killed_vertices;
     std::vector<std::pair<FacetId, bool>> old_flags;
   };
@@ -130,7 +130,8 @@ class MeshStore {
   void replace_facets(OpKind kind, const std::vector<FacetId>& old_facets, std::vector<std::vector<VertexId>> polys,
                       VertexId removed);
   void undo(const Operation& op);
-  bool would_duplicate_edge(const std::vector<std::vector<VertexId>>& new_polys, const std::vector<FacetId>& replaced) const;
+  bool would_duplicate_edge(const std::vector<std::vector<VertexId>>& new_polys,
+                            const std::vector<FacetId>& replaced) const;
 
   std::vector<StoreVertex> vertices_;
   std::vector<StoreFacet> facets_;

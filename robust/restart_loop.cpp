@@ -30,8 +30,9 @@ RestartStats run_restart_loop(MeshStore& store, const RestartLoop& loop) {
         ++added;
       }
     }
-    HEXGAP_CHECK_MSG(added > 0, "a restart must lock at least one new item (the step touched a locked item, or the "
-                                "checks blame a state the step did not create)");
+    HEXGAP_CHECK_MSG(added > 0,
+                     "a restart must lock at least one new item (the step touched a locked item, or the "
+                     "checks blame a state the step did not create)");
     stats.locked += added;
     ++stats.restarts;
     HEXGAP_CHECK_MSG(stats.restarts <= stats.bound, "restart bound exceeded");

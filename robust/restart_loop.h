@@ -17,10 +17,10 @@
 namespace hexgap {
 
 struct RestartStats {
-  std::size_t runs = 0;       // executions of the step
-  std::size_t restarts = 0;   // rollbacks
-  std::size_t bound = 0;      // the proven maximum number of restarts
-  std::size_t locked = 0;     // items locked by this loop
+  std::size_t runs = 0;      // executions of the step
+  std::size_t restarts = 0;  // rollbacks
+  std::size_t bound = 0;     // the proven maximum number of restarts
+  std::size_t locked = 0;    // items locked by this loop
 };
 
 // Lockable items are plain integers in [0, lockable_items): vertices,

@@ -57,10 +57,11 @@ std::vector<std::pair<Index, Index>> intersecting_facet_pairs(const PolySurface&
     candidates.emplace_back(std::min(a.info(), b.info()), std::max(a.info(), b.info()));
   });
   std::vector<char> crosses(candidates.size(), 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidates.size(), 512), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i)
-      crosses[i] = facets_cross(indexed_facet(s, candidates[i].first), indexed_facet(s, candidates[i].second));
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, candidates.size(), 512), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i)
+          crosses[i] = facets_cross(indexed_facet(s, candidates[i].first), indexed_facet(s, candidates[i].second));
+      });
   std::vector<std::pair<Index, Index>> out;
   for (std::size_t i = 0; i < candidates.size(); ++i)
     if (crosses[i]) out.push_back(candidates[i]);
@@ -171,8 +172,8 @@ void IncrementalIntersectionIndex::update(const PolySurface& s, const std::vecto
   }
 }
 
-std::vector<std::pair<Index, Index>> IncrementalIntersectionIndex::intersections_of(const PolySurface& s,
-                                                                                     const std::vector<Index>& facets) const {
+std::vector<std::pair<Index, Index>> IncrementalIntersectionIndex::intersections_of(
+    const PolySurface& s, const std::vector<Index>& facets) const {
   std::vector<std::pair<Index, Index>> out;
   std::vector<CellKey> cells;
   std::vector<Index> candidates;

@@ -16,7 +16,8 @@ Result<SurfaceCheckReport> check_and_normalise_surface(PolySurface& s, const std
       if (s.facets[f].v[k] < 0 || s.facets[f].v[k] >= static_cast<Index>(s.points.size()))
         return fail("facet " + std::to_string(f) + " refers to a vertex out of range");
   for (std::size_t i = 0; i < s.points.size(); ++i)
-    if (!is_finite(s.points[i])) return fail("vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
+    if (!is_finite(s.points[i]))
+      return fail("vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
   rep.unreferenced_vertices_removed = remove_unreferenced_vertices(s);
   if (rep.unreferenced_vertices_removed)
     rep.warnings.push_back(std::to_string(rep.unreferenced_vertices_removed) + " unreferenced vertices were removed");
@@ -33,11 +34,13 @@ Result<SurfaceCheckReport> check_and_normalise_surface(PolySurface& s, const std
   }
   auto [a, b] = find_duplicated_point(s.points, {});
   if (a != kNone)
-    return fail("vertices " + std::to_string(a) + " and " + std::to_string(b) + " have identical coordinates (duplicated vertices)");
+    return fail("vertices " + std::to_string(a) + " and " + std::to_string(b) +
+                " have identical coordinates (duplicated vertices)");
   auto pairs = intersecting_facet_pairs(s);
   if (!pairs.empty())
-    return fail("the surface intersects itself: " + std::to_string(pairs.size()) + " intersecting facet pairs, e.g. facets " +
-                std::to_string(pairs[0].first) + " and " + std::to_string(pairs[0].second));
+    return fail("the surface intersects itself: " + std::to_string(pairs.size()) +
+                " intersecting facet pairs, e.g. facets " + std::to_string(pairs[0].first) + " and " +
+                std::to_string(pairs[0].second));
   Sign vol = enclosed_volume_sign(s.points, triangulate(s));
   if (vol == Sign::Zero) return fail("the surface encloses zero volume");
   if (vol == Sign::Negative) {

@@ -4,26 +4,23 @@
 #include <set>
 
 #include "kernel/face_key.h"
-#include "kernel/union_find.h"
 #include "kernel/predicates.h"
+#include "kernel/union_find.h"
 
 namespace hexgap {
 namespace {
 
 struct HalfEdge {
-  Index lo, hi;   // sorted endpoints
+  Index lo, hi;  // sorted endpoints
   Index facet;
-  int corner;     // local index of the edge start in the facet
-  bool forward;   // true when the facet walks lo -> hi
+  int corner;    // local index of the edge start in the facet
+  bool forward;  // true when the facet walks lo -> hi
   bool operator<(const HalfEdge& o) const {
     return std::tie(lo, hi, facet, corner) < std::tie(o.lo, o.hi, o.facet, o.corner);
   }
 };
 
-
-std::string edge_name(Index a, Index b) {
-  return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")";
-}
+std::string edge_name(Index a, Index b) { return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")"; }
 
 }  // namespace
 
@@ -40,8 +37,8 @@ SurfaceTopology analyse_surface_topology(const PolySurface& s, std::size_t max_p
   std::vector<HalfEdge> half;
   half.reserve(s.facets.size() * 4);
   std::set<FaceKey> seen_sets;
-  std::set<Index> problem;           // facets named in r.problem_facets
-  std::vector<Index> bad_vertices;   // non-manifold vertices
+  std::set<Index> problem;          // facets named in r.problem_facets
+  std::vector<Index> bad_vertices;  // non-manifold vertices
   for (Index f = 0; f < nf; ++f) {
     const Facet& F = s.facets[f];
     int n = F.size();
@@ -98,7 +95,8 @@ SurfaceTopology analyse_surface_topology(const PolySurface& s, std::size_t max_p
       for (std::size_t k = i; k < j; ++k) problem.insert(half[k].facet);
     if (count == 1) {
       ++r.border_edges;
-      note(edge_name(e.lo, e.hi) + " of facet " + std::to_string(e.facet) + " is on a border: the surface is not closed");
+      note(edge_name(e.lo, e.hi) + " of facet " + std::to_string(e.facet) +
+           " is on a border: the surface is not closed");
     } else if (count > 2) {
       ++r.nonmanifold_edges;
       note(edge_name(e.lo, e.hi) + " is shared by " + std::to_string(count) + " facets (non-manifold)");
@@ -106,8 +104,8 @@ SurfaceTopology analyse_surface_topology(const PolySurface& s, std::size_t max_p
       const HalfEdge& g = half[i + 1];
       if (e.forward == g.forward) {
         ++r.misoriented_edges;
-        note("facets " + std::to_string(e.facet) + " and " + std::to_string(g.facet) + " use " +
-             edge_name(e.lo, e.hi) + " in the same direction (inconsistent orientation)");
+        note("facets " + std::to_string(e.facet) + " and " + std::to_string(g.facet) + " use " + edge_name(e.lo, e.hi) +
+             " in the same direction (inconsistent orientation)");
       }
       facet_sets.unite(e.facet, g.facet);
       for (Index v : {e.lo, e.hi}) corner_sets.unite(corner_of(e.facet, v), corner_of(g.facet, v));
@@ -124,7 +122,8 @@ SurfaceTopology analyse_surface_topology(const PolySurface& s, std::size_t max_p
     const Facet& F = s.facets[f];
     for (int k = 0; k < F.size(); ++k) {
       Index v = F.v[k], root = corner_sets.find(4 * f + k);
-      if (root_of_vertex[v] == kNone) root_of_vertex[v] = root;
+      if (root_of_vertex[v] == kNone)
+        root_of_vertex[v] = root;
       else if (root_of_vertex[v] != root && !reported[v]) {
         reported[v] = 1;
         bad_vertices.push_back(v);

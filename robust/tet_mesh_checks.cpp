@@ -89,14 +89,13 @@ Result<TetMeshCheckReport> check_and_normalise_tet_mesh(TetMesh& mesh, const std
     rep.reoriented = true;
     rep.warnings.push_back("every tet was negatively oriented: all were flipped");
   } else if (negative > 0) {
-    return fail("tet " + std::to_string(first_negative) + " is inverted (" + std::to_string(negative) +
-                " of " + std::to_string(mesh.tets.size()) + " tets are negatively oriented)");
+    return fail("tet " + std::to_string(first_negative) + " is inverted (" + std::to_string(negative) + " of " +
+                std::to_string(mesh.tets.size()) + " tets are negatively oriented)");
   }
 
   rep.unreferenced_vertices_removed = remove_unreferenced_vertices(mesh);
   if (rep.unreferenced_vertices_removed > 0)
-    rep.warnings.push_back(std::to_string(rep.unreferenced_vertices_removed) +
-                           " unreferenced vertices were removed");
+    rep.warnings.push_back(std::to_string(rep.unreferenced_vertices_removed) + " unreferenced vertices were removed");
   auto [d0, d1] = find_duplicated_point(mesh.points, {});
   if (d0 != kNone)
     return fail("vertices " + std::to_string(d0) + " and " + std::to_string(d1) +
@@ -123,11 +122,13 @@ Result<TetMeshCheckReport> check_and_normalise_tet_mesh(TetMesh& mesh, const std
   rep.boundary_triangles = boundary.facets.size();
   SurfaceTopology topo = analyse_surface_topology(boundary, 1);
   if (!topo.is_solid_boundary())
-    return fail("the boundary is not a closed 2-manifold: " + (topo.problems.empty() ? std::string("?") : topo.problems[0]));
+    return fail("the boundary is not a closed 2-manifold: " +
+                (topo.problems.empty() ? std::string("?") : topo.problems[0]));
   auto pairs = intersecting_facet_pairs(boundary);
   if (!pairs.empty())
-    return fail("the boundary intersects itself: " + std::to_string(pairs.size()) + " pairs of boundary triangles, e.g. (" +
-                std::to_string(pairs[0].first) + ", " + std::to_string(pairs[0].second) + ")");
+    return fail("the boundary intersects itself: " + std::to_string(pairs.size()) +
+                " pairs of boundary triangles, e.g. (" + std::to_string(pairs[0].first) + ", " +
+                std::to_string(pairs[0].second) + ")");
   return rep;
 }
 

@@ -11,7 +11,7 @@ namespace hexgap {
 struct TetMeshCheckReport {
   std::size_t tets = 0, boundary_triangles = 0;
   std::size_t unreferenced_vertices_removed = 0;
-  bool reoriented = false;      // every tet was negative: all were flipped
+  bool reoriented = false;  // every tet was negative: all were flipped
   std::vector<std::string> warnings;
 };
 

@@ -41,25 +41,30 @@ const Vec3 O{0, 0, 0}, X{1, 0, 0}, Y{0, 1, 0}, Z{0, 0, 1};
 
 TEST(Contact, DisjointAndCrossingWithoutSharedVertices) {
   expect_contact(T(O, X, Y, 0, 1, 2), T(Vec3{0, 0, 1}, Vec3{1, 0, 1}, Vec3{0, 1, 1}, 3, 4, 5), Contact::Disjoint);
-  expect_contact(T(O, X, Y, 0, 1, 2), T(Vec3{0.2, 0.2, -1}, Vec3{0.2, 0.2, 1}, Vec3{2, 2, 0.5}, 3, 4, 5), Contact::Crossing);
+  expect_contact(T(O, X, Y, 0, 1, 2), T(Vec3{0.2, 0.2, -1}, Vec3{0.2, 0.2, 1}, Vec3{2, 2, 0.5}, 3, 4, 5),
+                 Contact::Crossing);
 }
 
 TEST(Contact, CoplanarOverlappingTrianglesCross) {
-  expect_contact(T(O, X, Y, 0, 1, 2), T(Vec3{0.1, 0.1, 0}, Vec3{2, 0.1, 0}, Vec3{0.1, 2, 0}, 3, 4, 5), Contact::Crossing);
+  expect_contact(T(O, X, Y, 0, 1, 2), T(Vec3{0.1, 0.1, 0}, Vec3{2, 0.1, 0}, Vec3{0.1, 2, 0}, 3, 4, 5),
+                 Contact::Crossing);
   // coplanar, apart
   expect_contact(T(O, X, Y, 0, 1, 2), T(Vec3{2, 2, 0}, Vec3{3, 2, 0}, Vec3{2, 3, 0}, 3, 4, 5), Contact::Disjoint);
 }
 
 TEST(Contact, VertexExactlyOnAFaceIsACrossing) {
-  expect_contact(T(O, X, Y, 0, 1, 2), T(Vec3{0.25, 0.25, 0}, Vec3{0.25, 0.25, 1}, Vec3{1, 1, 1}, 3, 4, 5), Contact::Crossing);
+  expect_contact(T(O, X, Y, 0, 1, 2), T(Vec3{0.25, 0.25, 0}, Vec3{0.25, 0.25, 1}, Vec3{1, 1, 1}, 3, 4, 5),
+                 Contact::Crossing);
   // ...one ulp above is disjoint.
   double above = std::nextafter(0.0, 1.0);
-  expect_contact(T(O, X, Y, 0, 1, 2), T(Vec3{0.25, 0.25, above}, Vec3{0.25, 0.25, 1}, Vec3{1, 1, 1}, 3, 4, 5), Contact::Disjoint);
+  expect_contact(T(O, X, Y, 0, 1, 2), T(Vec3{0.25, 0.25, above}, Vec3{0.25, 0.25, 1}, Vec3{1, 1, 1}, 3, 4, 5),
+                 Contact::Disjoint);
 }
 
 TEST(Contact, EdgeExactlyOnAnEdgeIsACrossing) {
   // u's edge lies on t's edge O-X (collinear overlap), u above the plane
-  expect_contact(T(O, X, Y, 0, 1, 2), T(Vec3{0.2, 0, 0}, Vec3{0.8, 0, 0}, Vec3{0.5, -1, 1}, 3, 4, 5), Contact::Crossing);
+  expect_contact(T(O, X, Y, 0, 1, 2), T(Vec3{0.2, 0, 0}, Vec3{0.8, 0, 0}, Vec3{0.5, -1, 1}, 3, 4, 5),
+                 Contact::Crossing);
 }
 
 TEST(Contact, SharedVertexOnly) {
@@ -75,10 +80,11 @@ TEST(Contact, SharedVertexOnly) {
 }
 
 TEST(Contact, SharedEdge) {
-  expect_contact(T(O, X, Y, 0, 1, 2), T(X, O, Vec3{0.5, -1, 0}, 1, 0, 3), Contact::SharedEdge);   // coplanar, opposite sides
-  expect_contact(T(O, X, Y, 0, 1, 2), T(X, O, Vec3{0.5, 0, 1}, 1, 0, 3), Contact::SharedEdge);     // a fold
-  expect_contact(T(O, X, Y, 0, 1, 2), T(X, O, Vec3{0.5, 0.5, 0}, 1, 0, 3), Contact::Crossing);     // folded flat onto it
-  expect_contact(T(O, X, Y, 0, 1, 2), T(X, O, Vec3{3, 3, 0}, 1, 0, 3), Contact::Crossing);         // coplanar, same side
+  expect_contact(T(O, X, Y, 0, 1, 2), T(X, O, Vec3{0.5, -1, 0}, 1, 0, 3),
+                 Contact::SharedEdge);  // coplanar, opposite sides
+  expect_contact(T(O, X, Y, 0, 1, 2), T(X, O, Vec3{0.5, 0, 1}, 1, 0, 3), Contact::SharedEdge);  // a fold
+  expect_contact(T(O, X, Y, 0, 1, 2), T(X, O, Vec3{0.5, 0.5, 0}, 1, 0, 3), Contact::Crossing);  // folded flat onto it
+  expect_contact(T(O, X, Y, 0, 1, 2), T(X, O, Vec3{3, 3, 0}, 1, 0, 3), Contact::Crossing);      // coplanar, same side
 }
 
 TEST(Contact, DuplicatedAndDegenerateTriangles) {
@@ -86,28 +92,32 @@ TEST(Contact, DuplicatedAndDegenerateTriangles) {
   expect_contact(T(O, X, Y, 0, 1, 2), T(Y, X, O, 2, 1, 0), Contact::Crossing);
   reset_contact_stats();
   // A needle (collinear) is degenerate: forbidden and counted.
-  EXPECT_EQ(classify_triangles(T(O, X, Y, 0, 1, 2), T(Vec3{5, 5, 5}, Vec3{6, 6, 6}, Vec3{7, 7, 7}, 3, 4, 5)), Contact::Crossing);
+  EXPECT_EQ(classify_triangles(T(O, X, Y, 0, 1, 2), T(Vec3{5, 5, 5}, Vec3{6, 6, 6}, Vec3{7, 7, 7}, 3, 4, 5)),
+            Contact::Crossing);
   EXPECT_EQ(contact_stats().degenerate_input, 1u);
 }
 
 TEST(Contact, NeedlesAndCapsThatAreNotDegenerate) {
   // A sliver needle almost on the x axis and a cap almost flat, disjoint.
   const double tiny = std::ldexp(1.0, -40);
-  expect_contact(T(O, Vec3{1, 0, 0}, Vec3{0.5, tiny, 0}, 0, 1, 2), T(Vec3{0, 0, tiny}, Vec3{1, 0, tiny}, Vec3{0.5, 0.5, tiny}, 3, 4, 5),
-                 Contact::Disjoint);
-  expect_contact(T(O, Vec3{1, 0, 0}, Vec3{0.5, tiny, 0}, 0, 1, 2), T(Vec3{0.5, tiny / 2, -1}, Vec3{0.5, tiny / 2, 1}, Vec3{3, 3, 0}, 3, 4, 5),
-                 Contact::Crossing);
+  expect_contact(T(O, Vec3{1, 0, 0}, Vec3{0.5, tiny, 0}, 0, 1, 2),
+                 T(Vec3{0, 0, tiny}, Vec3{1, 0, tiny}, Vec3{0.5, 0.5, tiny}, 3, 4, 5), Contact::Disjoint);
+  expect_contact(T(O, Vec3{1, 0, 0}, Vec3{0.5, tiny, 0}, 0, 1, 2),
+                 T(Vec3{0.5, tiny / 2, -1}, Vec3{0.5, tiny / 2, 1}, Vec3{3, 3, 0}, 3, 4, 5), Contact::Crossing);
 }
 
 TEST(Contact, ExtremeMagnitudes) {
   for (double s : {1e-300, 1e300}) {
     SCOPED_TRACE(s);
     auto S = [s](Vec3 p) { return s * p; };
-    EXPECT_EQ(classify_triangles(T(S(O), S(X), S(Y), 0, 1, 2), T(S(Vec3{0.25, 0.25, 0}), S(Vec3{0.25, 0.25, 1}), S(Vec3{1, 1, 1}), 3, 4, 5)),
+    EXPECT_EQ(classify_triangles(T(S(O), S(X), S(Y), 0, 1, 2),
+                                 T(S(Vec3{0.25, 0.25, 0}), S(Vec3{0.25, 0.25, 1}), S(Vec3{1, 1, 1}), 3, 4, 5)),
               Contact::Crossing);
-    EXPECT_EQ(classify_triangles(T(S(O), S(X), S(Y), 0, 1, 2), T(S(Vec3{0, 0, 1}), S(Vec3{1, 0, 1}), S(Vec3{0, 1, 1}), 3, 4, 5)),
+    EXPECT_EQ(classify_triangles(T(S(O), S(X), S(Y), 0, 1, 2),
+                                 T(S(Vec3{0, 0, 1}), S(Vec3{1, 0, 1}), S(Vec3{0, 1, 1}), 3, 4, 5)),
               Contact::Disjoint);
-    EXPECT_EQ(classify_triangles(T(S(O), S(X), S(Y), 0, 1, 2), T(S(X), S(O), S(Vec3{0.5, -1, 0}), 1, 0, 3)), Contact::SharedEdge);
+    EXPECT_EQ(classify_triangles(T(S(O), S(X), S(Y), 0, 1, 2), T(S(X), S(O), S(Vec3{0.5, -1, 0}), 1, 0, 3)),
+              Contact::SharedEdge);
   }
 }
 
@@ -121,7 +131,8 @@ TEST(Contact, QuadsAreTestedWithBothDiagonals) {
   IndexedFacet q = Q(O, X, Vec3{1, 1, h}, Y, 0);
   EXPECT_TRUE(facet_is_sound(q));
   // Point on the 1-3 diagonal at its middle is (0.5,0.5,0); the 0-2 diagonal's middle is (0.5,0.5,h/2).
-  IndexedFacet probe{{Vec3{0.5, 0.5, 0.25 * h}, Vec3{0.5, 0.5, 0.25 * h} + Vec3{3, 0, 2}, Vec3{0.5, 0.5, 0.25 * h} + Vec3{0, 3, 2}, Vec3{}},
+  IndexedFacet probe{{Vec3{0.5, 0.5, 0.25 * h}, Vec3{0.5, 0.5, 0.25 * h} + Vec3{3, 0, 2},
+                      Vec3{0.5, 0.5, 0.25 * h} + Vec3{0, 3, 2}, Vec3{}},
                      {10, 11, 12, kNone}};
   EXPECT_TRUE(facets_cross(q, probe));
   // Far away: no contact.

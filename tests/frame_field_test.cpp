@@ -17,8 +17,8 @@
 #include "algorithms/models/builtin_part.h"
 #include "algorithms/parameterization/frame_aligned.h"
 #include "algorithms/parameterization/relation_union_find.h"
-#include "algorithms/solvers/conjugate_gradient.h"
 #include "algorithms/pipeline/mesh_pipeline.h"
+#include "algorithms/solvers/conjugate_gradient.h"
 #include "robust/cell_mesh_checks.h"
 #include "tests/pipeline_expect.h"
 #include "tests/test_util.h"
@@ -32,7 +32,8 @@ using test::is_grid_map;
 
 Frame rotation(double a, double b, double c) {
   // R = Rz(a) Ry(b) Rx(c): its columns are the rotated axes.
-  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c), sc = std::sin(c);
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c),
+               sc = std::sin(c);
   const double R[3][3] = {{ca * cb, ca * sb * sc - sa * cc, ca * sb * cc + sa * sc},
                           {sa * cb, sa * sb * sc + ca * cc, sa * sb * cc - ca * sc},
                           {-sb, cb * sc, cb * cc}};
@@ -432,7 +433,8 @@ PolySurface cylinder_surface(int segments, int layers, int rings) {
         auto tri = [&](Index x, Index y, Index z) {
           s.facets.push_back(top ? Facet::triangle(x, y, z) : Facet::triangle(x, z, y));
         };
-        if (r == 0) tri(a, d, c);
+        if (r == 0)
+          tri(a, d, c);
         else {
           tri(a, d, c);
           tri(a, c, b);
@@ -473,7 +475,7 @@ TEST(FrameField, CylinderSingularitiesFollowTheAxis) {
               field.singular_edges.size(), total, vertical, 100 * inside / total, zmin, zmax);
   EXPECT_GE(vertical, 4 * 2 * 0.8);  // about four curves from cap to cap
   EXPECT_LE(vertical, 4 * 2 * 1.5);
-  EXPECT_LE(total, 4 * vertical);    // running along the axis, not around it
+  EXPECT_LE(total, 4 * vertical);  // running along the axis, not around it
   EXPECT_GE(inside, 0.9 * total);
   EXPECT_LT(zmin, -0.8);
   EXPECT_GT(zmax, 0.8);
@@ -500,8 +502,10 @@ TEST(FrameAligned, GluedSeamsAreExactGridMaps) {
     FrameAlignedStats st;
     const Parameterization p = frame_aligned_parameterization(m, field, 0.3, fo, &st);
     EXPECT_GT(st.seam_faces, 0u);
-    if (glue) EXPECT_GT(st.seams_glued, 0u);
-    else EXPECT_EQ(st.seams_glued, 0u);
+    if (glue)
+      EXPECT_GT(st.seams_glued, 0u);
+    else
+      EXPECT_EQ(st.seams_glued, 0u);
     std::size_t valid_faces = 0, non_identity = 0;
     for (Index t = 0; t < static_cast<Index>(m.tets.size()); ++t)
       for (int f = 0; f < 4; ++f) {
@@ -518,8 +522,10 @@ TEST(FrameAligned, GluedSeamsAreExactGridMaps) {
         non_identity += identity ? 0 : 1;
       }
     EXPECT_GT(valid_faces, m.tets.size());
-    if (glue) EXPECT_GT(non_identity, 0u);  // some valid faces are glued seams
-    else EXPECT_EQ(non_identity, 0u);
+    if (glue)
+      EXPECT_GT(non_identity, 0u);  // some valid faces are glued seams
+    else
+      EXPECT_EQ(non_identity, 0u);
   }
   for (bool glue : {true, false}) {
     MeshOptions e;

@@ -45,19 +45,21 @@ TEST(Distance, ShortcutsAgreeWithExactRationals) {
   int checked = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     Vec3 a{u(rng), u(rng), u(rng)}, b{u(rng), u(rng), u(rng)}, c{u(rng), u(rng), u(rng)};
-    if (trial % 5 == 1) c = a + 0.37 * (b - a);                  // degenerate (collinear up to rounding)
-    if (trial % 5 == 2) c = b + Vec3{1e-12, -1e-12, 3e-13};      // sliver
+    if (trial % 5 == 1) c = a + 0.37 * (b - a);              // degenerate (collinear up to rounding)
+    if (trial % 5 == 2) c = b + Vec3{1e-12, -1e-12, 3e-13};  // sliver
     const double s = t(rng), r = t(rng) * (1 - s);
-    Vec3 p = a + s * (b - a) + r * (c - a);                      // on the triangle (up to rounding)
-    if (trial % 4 == 1) p = a + t(rng) * (b - a);                // on an edge
+    Vec3 p = a + s * (b - a) + r * (c - a);        // on the triangle (up to rounding)
+    if (trial % 4 == 1) p = a + t(rng) * (b - a);  // on an edge
     if (trial % 4 == 2) p = p + 1e-9 * Vec3{u(rng), u(rng), u(rng)};
     if (trial % 4 == 3) p = Vec3{2 * u(rng), 2 * u(rng), 2 * u(rng)};
     // The exact distance rounded, and its neighbours, as thresholds.
     const Q::Point_3 P(p.x, p.y, p.z);
-    const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(P, Q::Triangle_3({a.x, a.y, a.z}, {b.x, b.y, b.z}, {c.x, c.y, c.z}))));
+    const double d = std::sqrt(
+        CGAL::to_double(CGAL::squared_distance(P, Q::Triangle_3({a.x, a.y, a.z}, {b.x, b.y, b.z}, {c.x, c.y, c.z}))));
     for (double eps : {0.0, d, std::nextafter(d, 0.0), std::nextafter(d, 10.0), 1e-12, 0.5}) {
       if (!(eps >= 0) || !std::isfinite(eps)) continue;
-      EXPECT_EQ(distance_at_most(p, a, b, c, eps), exact_at_most(p, a, b, c, eps)) << "trial " << trial << " eps " << eps;
+      EXPECT_EQ(distance_at_most(p, a, b, c, eps), exact_at_most(p, a, b, c, eps))
+          << "trial " << trial << " eps " << eps;
       ++checked;
     }
   }

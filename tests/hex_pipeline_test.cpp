@@ -174,7 +174,8 @@ TEST(HexPipeline, BuiltinPartHasNoCapFlatTets) {
   ASSERT_TRUE(r.value().boundary_stats.used);
   const CellMesh& m = r.value().mesh;
   double flattest = HUGE_VAL;
-  for (std::size_t t = 0; t < m.block(CellType::Tet).size(); ++t) flattest = std::min(flattest, scaled_jacobian(m, CellType::Tet, t));
+  for (std::size_t t = 0; t < m.block(CellType::Tet).size(); ++t)
+    flattest = std::min(flattest, scaled_jacobian(m, CellType::Tet, t));
   EXPECT_GT(flattest, 1e-5);
   EXPECT_GT(test::hex_volume_share(test::expect_valid_with_volume_kept(r.value())), 0.95);
 }
@@ -218,8 +219,9 @@ TEST(HexPipeline, RotatedParameterizationGivesValidHexesInside) {
   const int n = 6;
   TetMesh m = box_tets(n);
   const double a = 0.3, c = std::cos(a), s = std::sin(a);
-  Parameterization p =
-      test::parameterization_of(m, [&](Vec3 x) { return UVW{c * x.x - s * x.y + 0.1, s * x.x + c * x.y + 0.2, x.z + 0.3}; });
+  Parameterization p = test::parameterization_of(m, [&](Vec3 x) {
+    return UVW{c * x.x - s * x.y + 0.1, s * x.x + c * x.y + 0.2, x.z + 0.3};
+  });
   auto r = mesh_tet_mesh(m, "rotated", MeshOptions{}, &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
   EXPECT_GT(r.value().mesh.block(CellType::Hex).size(), 20u);
@@ -241,11 +243,21 @@ TEST(HexPipeline, PerturbedParameterizationsAlwaysGiveValidMeshes) {
     for (int k = 0; k < 10; ++k) {
       auto& c = p.corners[pick(rng)];
       switch (k % 5) {
-        case 0: c[0][0] = std::nan(""); break;
-        case 1: std::swap(c[0], c[1]); break;                  // inverted tet
-        case 2: for (auto& q : c) for (double& x : q) x = std::round(x); break;  // snapped exactly
-        case 3: c[2][1] = k < 5 ? 1e300 : HUGE_VAL; break;  // huge, then infinite
-        default: p.facet_valid[pick(rng)][k % 4] = 0;
+        case 0:
+          c[0][0] = std::nan("");
+          break;
+        case 1:
+          std::swap(c[0], c[1]);
+          break;  // inverted tet
+        case 2:
+          for (auto& q : c)
+            for (double& x : q) x = std::round(x);
+          break;  // snapped exactly
+        case 3:
+          c[2][1] = k < 5 ? 1e300 : HUGE_VAL;
+          break;  // huge, then infinite
+        default:
+          p.facet_valid[pick(rng)][k % 4] = 0;
       }
     }
     auto r = mesh_tet_mesh(m, "perturbed", MeshOptions{}, &p, nullptr);
@@ -284,11 +296,9 @@ TEST(HexPipeline, ConsistentVertexNoiseKeepsChartsAndStaysValid) {
     ASSERT_TRUE(r.ok()) << r.error_message();
     expect_valid(r.value(), n * n * n);
     total_hexes += r.value().mesh.block(CellType::Hex).size();
-
   }
   EXPECT_GT(total_hexes, 64u);
 }
-
 
 // TetGen's mesh of a test solid (the pipeline's checked tetrahedralization).
 TetMesh tetrahedralized(const PolySurface& s, double tet_size) {
@@ -323,7 +333,8 @@ TEST(HexPipeline, DefaultHexEdgeHoldsTwelveThousandCubes) {
   ASSERT_TRUE(t.ok()) << t.error_message();
   EXPECT_NEAR(t.value().hex_size_used, 3 / std::cbrt(12000.0), 1e-12);
   bool said = false;
-  for (const auto& n : t.value().notes) said = said || n.find("the edge of 12000 cubes holding the volume") != std::string::npos;
+  for (const auto& n : t.value().notes)
+    said = said || n.find("the edge of 12000 cubes holding the volume") != std::string::npos;
   EXPECT_TRUE(said);
 }
 
@@ -415,11 +426,10 @@ TEST(HexPipeline, CylinderWithASingularAxisStaysValid) {
   // The sectors glue across their quarter-turn transitions (the gluing walk
   // is a tree, so the singularity only shows where two branches meet), and
   // cells away from the axis and the boundary become hexes.
-  EXPECT_GT(r.value().hex_stats.candidates, 30u);                 // measured: 48
-  EXPECT_GE(r.value().mesh.block(CellType::Hex).size(), 10u);     // measured: 19
+  EXPECT_GT(r.value().hex_stats.candidates, 30u);              // measured: 48
+  EXPECT_GE(r.value().mesh.block(CellType::Hex).size(), 10u);  // measured: 19
   EXPECT_LE(r.value().boundary_stats.imprint_restarts, r.value().boundary_stats.imprint_bound);
 }
-
 
 // A tube (radii 2 and 3, height 2) as a closed surface, `segments` around.
 PolySurface tube_surface(int segments) {
@@ -454,7 +464,10 @@ TEST(HexPipeline, ConcentricCurvedFeaturesGiveBoundaryQuadsAndHexes) {
   const TetMesh m = tetrahedralized(tube_surface(64), 0.35);
   ASSERT_FALSE(m.tets.empty());
   const Parameterization p = polar_parameterization(
-      m, [](double tc) { return tc; }, [](double, double a, double r, double z) { return UVW{2 * r, 2 * 2.5 * a, 2 * z}; });
+      m, [](double tc) { return tc; },
+      [](double, double a, double r, double z) {
+        return UVW{2 * r, 2 * 2.5 * a, 2 * z};
+      });
   MeshOptions loose;
   // A quad spanning 0.2 rad of the outer wall is about 0.015 off the input's
   // facets: the default bound (0.1% of the diagonal, 0.0087) refuses every

@@ -14,8 +14,8 @@
 namespace hexgap {
 namespace {
 
-using test::box_tets;
 using test::boundary_surface;
+using test::box_tets;
 
 Parameterization scaled(const TetMesh& m, double k) {
   return test::parameterization_of(m, [k](Vec3 x) { return UVW{k * x.x, k * x.y, k * x.z}; });

@@ -12,9 +12,9 @@ namespace hexgap {
 namespace {
 
 struct Broken {
-  const char* name;      // file name (extension picks the reader)
+  const char* name;  // file name (extension picks the reader)
   std::string content;
-  const char* expect;    // substring of the message
+  const char* expect;  // substring of the message
 };
 
 const std::string kTet = "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n";
@@ -40,14 +40,18 @@ std::vector<Broken> broken_files() {
       {"nan.off", "OFF\n3 1 0\n0 0 0\nNaN 0 0\n0 1 0\n3 0 1 2\n", "expected x (a finite number), found 'NaN'"},
       {"short.stl", "abc", "too short"},
       {"bad.stl", "solid x\n facet normal 0 0 0\n  outer loop\n   vertex 0 0 0\n   vertex 1 0\n", "expected"},
-      {"count.stl", std::string(80, ' ') + std::string("\x05\x00\x00\x00", 4) + std::string(60, '\0'), "declares 5 triangles"},
+      {"count.stl", std::string(80, ' ') + std::string("\x05\x00\x00\x00", 4) + std::string(60, '\0'),
+       "declares 5 triangles"},
       {"magic.ply", "plx\n", "not a PLY file"},
       {"noend.ply", "ply\nformat ascii 1.0\nelement vertex 1\n", "no 'end_header'"},
-      {"range.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n",
+      {"range.ply",
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n",
        "face 0: vertex index 9"},
-      {"trunc.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n" + std::string(20, '\0'),
+      {"trunc.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+       "element face 1\nproperty list uchar int vertex_indices\nend_header\n" +
+           std::string(20, '\0'),
        "unexpected end of file"},
       // MEDIT
       {"unknown.mesh", kTet + "Bogus\n1\n", "unknown MEDIT section 'Bogus'"},
@@ -60,28 +64,46 @@ std::vector<Broken> broken_files() {
       // Gmsh
       {"binary.msh", "$MeshFormat\n4.1 1 8\n$EndMeshFormat\n", "binary .msh files are not supported"},
       {"version.msh", "$MeshFormat\n3.0 0 8\n$EndMeshFormat\n", "unsupported .msh version 3.0"},
-      {"node.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n1 4 0 1 2 3 4\n$EndElements\n",
+      {"node.msh",
+       "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n1 4 0 1 2 3 "
+       "4\n$EndElements\n",
        "refers to node 2, which is not defined"},
-      {"type.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n1 11 0 1 1 1 1 1 1 1 1 1 1\n$EndElements\n",
+      {"type.msh",
+       "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n1 11 0 1 1 1 1 1 1 1 1 1 "
+       "1\n$EndElements\n",
        "unsupported element type 11"},
-      {"count41.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 2 1 2\n3 1 0 1\n1\n0 0 0\n$EndNodes\n", "the node blocks hold 1 nodes, the header says 2"},
-      {"dup.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n2\n1 0 0 0\n1 1 0 0\n$EndNodes\n", "node 1 is defined twice"},
+      {"count41.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 2 1 2\n3 1 0 1\n1\n0 0 0\n$EndNodes\n",
+       "the node blocks hold 1 nodes, the header says 2"},
+      {"dup.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n2\n1 0 0 0\n1 1 0 0\n$EndNodes\n",
+       "node 1 is defined twice"},
       // VTK
       {"header.vtk", "hello\n", "not a legacy VTK file"},
-      {"binary.vtk", "# vtk DataFile Version 2.0\nx\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n\x01\x02", "do not fit in the rest of the file"},
+      {"binary.vtk", "# vtk DataFile Version 2.0\nx\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n\x01\x02",
+       "do not fit in the rest of the file"},
       {"poly.vtk", "# vtk DataFile Version 2.0\nx\nASCII\nDATASET POLYDATA\n", "only DATASET UNSTRUCTURED_GRID"},
-      {"count.vtk", "# vtk DataFile Version 2.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\n"
-                    "CELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n10\n", "has 3 nodes, expected 4"},
-      {"range.vtk", "# vtk DataFile Version 2.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\n"
-                    "CELLS 1 5\n4 0 1 2 4\nCELL_TYPES 1\n10\n", "refers to point 4, out of range"},
-      {"celltype.vtk", "# vtk DataFile Version 2.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\n"
-                       "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n42\n", "unsupported VTK cell type 42"},
-      {"types.vtk", "# vtk DataFile Version 2.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\n"
-                    "CELLS 1 5\n4 0 1 2 3\n", "CELL_TYPES has 0 entries for 1 cells"},
-      {"inf.vtk", "# vtk DataFile Version 2.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 1 double\n0 inf 0\n", ":6: expected y"},
+      {"count.vtk",
+       "# vtk DataFile Version 2.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\n"
+       "CELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n10\n",
+       "has 3 nodes, expected 4"},
+      {"range.vtk",
+       "# vtk DataFile Version 2.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\n"
+       "CELLS 1 5\n4 0 1 2 4\nCELL_TYPES 1\n10\n",
+       "refers to point 4, out of range"},
+      {"celltype.vtk",
+       "# vtk DataFile Version 2.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\n"
+       "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n42\n",
+       "unsupported VTK cell type 42"},
+      {"types.vtk",
+       "# vtk DataFile Version 2.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\n"
+       "CELLS 1 5\n4 0 1 2 3\n",
+       "CELL_TYPES has 0 entries for 1 cells"},
+      {"inf.vtk", "# vtk DataFile Version 2.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 1 double\n0 inf 0\n",
+       ":6: expected y"},
       // VTU
-      {"binary.vtu", "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"1\" NumberOfCells=\"0\"><Points>"
-                     "<DataArray type=\"Float64\" format=\"binary\">AAAA</DataArray></Points><Cells></Cells></Piece></UnstructuredGrid></VTKFile>",
+      {"binary.vtu",
+       "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"1\" NumberOfCells=\"0\"><Points>"
+       "<DataArray type=\"Float64\" "
+       "format=\"binary\">AAAA</DataArray></Points><Cells></Cells></Piece></UnstructuredGrid></VTKFile>",
        "not in ASCII format"},
       {"notvtu.vtu", "<xml/>", "not a VTK XML UnstructuredGrid"},
       // TetGen
@@ -107,7 +129,8 @@ TEST(MalformedInput, EveryReaderNamesFileAndFault) {
       message = r.error().message;
     }
     EXPECT_NE(message.find(b.name), std::string::npos) << b.name << ": " << message;
-    EXPECT_NE(message.find(b.expect), std::string::npos) << b.name << ": '" << message << "' lacks '" << b.expect << "'";
+    EXPECT_NE(message.find(b.expect), std::string::npos)
+        << b.name << ": '" << message << "' lacks '" << b.expect << "'";
     EXPECT_EQ(message.find('\n'), std::string::npos) << b.name << ": message is not one line";
   }
 }
@@ -115,12 +138,19 @@ TEST(MalformedInput, EveryReaderNamesFileAndFault) {
 // Fuzz finding (fuzz_read_surface, replay, 2026-12-12): a form feed inside a
 // PLY header line made TextScanner::rest_of_line loop forever, allocating.
 TEST(FuzzFindings, FormFeedInAHeaderLineIsWhiteSpace) {
-  const std::string bytes("ply\nfoist uchar int vertex_in\x0c" "dices\nend_header\n\0\0\0\0rmat binary_little_\x1bndian \x05" "1.0\nelem", 84);
+  const std::string bytes(
+      "ply\nfoist uchar int vertex_in\x0c"
+      "dices\nend_header\n\0\0\0\0rmat binary_little_\x1bndian \x05"
+      "1.0\nelem",
+      84);
   auto r = io::parse_surface("ff.ply", bytes);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("ff.ply:2: unknown PLY header line 'foist'"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("ff.ply:2: unknown PLY header line 'foist'"), std::string::npos)
+      << r.error().message;
   // And in OBJ, a form feed between tokens is a separator.
-  auto obj = io::parse_surface("ff.obj", "v 0 0 0\nv 1\x0c" "0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  auto obj = io::parse_surface("ff.obj",
+                               "v 0 0 0\nv 1\x0c"
+                               "0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
   ASSERT_TRUE(obj.ok()) << obj.error_message();
   EXPECT_EQ(obj.value().points[1].x, 1.0);
 }
@@ -129,8 +159,9 @@ TEST(FuzzFindings, FormFeedInAHeaderLineIsWhiteSpace) {
 // PLY list length stored as a float NaN passed the range test and was cast
 // to int (undefined behaviour).
 TEST(FuzzFindings, PlyListLengthThatIsNotANumber) {
-  std::string bytes = "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty double x\nproperty double y\n"
-                      "property double z\nelement face 1\nproperty list float int vertex_indices\nend_header\n";
+  std::string bytes =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty double x\nproperty double y\n"
+      "property double z\nelement face 1\nproperty list float int vertex_indices\nend_header\n";
   bytes.append(24, '\0');
   const float nan = std::numeric_limits<float>::quiet_NaN();
   bytes.append(reinterpret_cast<const char*>(&nan), 4);
@@ -145,9 +176,11 @@ TEST(FuzzFindings, VtuIndexBeyondAnyInteger) {
   const std::string xml =
       "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"4\" NumberOfCells=\"1\"><Points>"
       "<DataArray type=\"Float64\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points><Cells>"
-      "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2 4444444444444444444444444444444444444444444444444444444444444</DataArray>"
+      "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2 "
+      "4444444444444444444444444444444444444444444444444444444444444</DataArray>"
       "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">4</DataArray>"
-      "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10</DataArray></Cells></Piece></UnstructuredGrid></VTKFile>";
+      "<DataArray type=\"UInt8\" Name=\"types\" "
+      "format=\"ascii\">10</DataArray></Cells></Piece></UnstructuredGrid></VTKFile>";
   auto r = io::parse_cell_mesh("huge.vtu", xml);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("not an integer in range"), std::string::npos) << r.error().message;
@@ -164,8 +197,10 @@ TEST(MalformedInput, MissingFileAndUnknownExtension) {
 
 TEST(MalformedInput, TetMeshReaderRejectsOtherCells) {
   std::string p = test::temp_dir() + "/h.mesh";
-  test::write_text(p, "MeshVersionFormatted 2\nDimension 3\nVertices\n8\n0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\n"
-                      "Hexahedra\n1\n1 2 3 4 5 6 7 8 0\nEnd\n");
+  test::write_text(p,
+                   "MeshVersionFormatted 2\nDimension 3\nVertices\n8\n0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n0 0 1 0\n1 0 "
+                   "1 0\n1 1 1 0\n0 1 1 0\n"
+                   "Hexahedra\n1\n1 2 3 4 5 6 7 8 0\nEnd\n");
   auto r = io::read_tet_mesh(p);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("1 hex cells"), std::string::npos) << r.error().message;

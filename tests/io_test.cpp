@@ -110,9 +110,10 @@ TEST(SurfaceReaders, ObjOffAndTheirWritersAgree) {
 
 TEST(SurfaceReaders, ObjSlashesNegativeIndicesAndQuads) {
   std::string p = test::temp_dir() + "/q.obj";
-  test::write_text(p,
-                   "# a quad cube\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
-                   "vn 0 0 1\ng cube\nf 1/1/1 4/1/1 3//1 2\nf -4 -3 -2 -1\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
+  test::write_text(
+      p,
+      "# a quad cube\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+      "vn 0 0 1\ng cube\nf 1/1/1 4/1/1 3//1 2\nf -4 -3 -2 -1\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
   auto s = io::read_surface(p);
   ASSERT_TRUE(s.ok()) << s.error_message();
   EXPECT_EQ(s.value().quad_count(), 6u);
@@ -156,7 +157,8 @@ TEST(SurfaceReaders, StlAsciiAndBinaryMergeCorners) {
 }
 
 std::string ply_header(const std::string& format, bool extra) {
-  std::string h = "ply\nformat " + format + " 1.0\ncomment test\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n";
+  std::string h = "ply\nformat " + format +
+                  " 1.0\ncomment test\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n";
   if (extra) h += "property uchar red\n";
   return h + "element face 12\nproperty list uchar int vertex_indices\nend_header\n";
 }
@@ -165,8 +167,10 @@ TEST(SurfaceReaders, PlyAsciiAndBinary) {
   std::string d = test::temp_dir();
   PolySurface cube = test::unit_cube_triangles();
   std::string ascii = ply_header("ascii", true);
-  for (const Vec3& p : cube.points) ascii += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + " 255\n";
-  for (const Facet& f : cube.facets) ascii += "3 " + std::to_string(f.v[0]) + " " + std::to_string(f.v[1]) + " " + std::to_string(f.v[2]) + "\n";
+  for (const Vec3& p : cube.points)
+    ascii += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + " 255\n";
+  for (const Facet& f : cube.facets)
+    ascii += "3 " + std::to_string(f.v[0]) + " " + std::to_string(f.v[1]) + " " + std::to_string(f.v[2]) + "\n";
   test::write_text(d + "/a.ply", ascii);
   expect_cube(d + "/a.ply");
   std::string bin = ply_header("binary_little_endian", false);

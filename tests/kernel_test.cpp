@@ -55,7 +55,8 @@ TEST(Predicates, CoplanarOrientationInATiltedPlane) {
   EXPECT_EQ(coplanar_orientation(P(0, 0), P(1, 0), P(0, 1), P(3, -5)), Sign::Negative);
   EXPECT_EQ(coplanar_orientation(P(0, 0), P(1, 0), P(0, 1), P(7, 0)), Sign::Zero);
   EXPECT_THROW(coplanar_orientation(P(0, 0), P(1, 0), P(2, 0), P(0, 1)), InternalError);  // collinear a, b, c
-  EXPECT_THROW(coplanar_orientation(P(0, 0), P(1, 0), P(0, 1), Vec3{0, 0, 1}), InternalError);  // d off the plane z = x + y
+  EXPECT_THROW(coplanar_orientation(P(0, 0), P(1, 0), P(0, 1), Vec3{0, 0, 1}),
+               InternalError);  // d off the plane z = x + y
 }
 
 TEST(Predicates, CountersCountCallsAndDegenerateOutcomes) {
@@ -75,9 +76,15 @@ TEST(Predicates, NonFiniteInputIsAnInvariantFailure) {
 CellMesh reference_cell(CellType t) {
   CellMesh m;
   switch (t) {
-    case CellType::Tet: m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}; break;
-    case CellType::Pyramid: m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}}; break;
-    case CellType::Prism: m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}}; break;
+    case CellType::Tet:
+      m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+      break;
+    case CellType::Pyramid:
+      m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}};
+      break;
+    case CellType::Prism:
+      m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
+      break;
     case CellType::Hex:
       m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
       break;
@@ -179,7 +186,8 @@ TEST(Volume, PyramidOnAWarpedQuadTakesTheBilinearBase) {
   m.points[4] = {0.4, 0.5, 1.2};
   const Vec3 a = m.points[4];
   auto B = [&](double u, double v) {
-    return (1 - u) * (1 - v) * m.points[0] + u * (1 - v) * m.points[1] + u * v * m.points[2] + (1 - u) * v * m.points[3];
+    return (1 - u) * (1 - v) * m.points[0] + u * (1 - v) * m.points[1] + u * v * m.points[2] +
+           (1 - u) * v * m.points[3];
   };
   double flux = 0;
   const int n = 400;
@@ -192,8 +200,10 @@ TEST(Volume, PyramidOnAWarpedQuadTakesTheBilinearBase) {
       flux += dot(B(u, v) - a, cross(bv, bu)) / (n * n);
     }
   EXPECT_NEAR(cell_volume(m, CellType::Pyramid, 0), flux / 3, 1e-9);
-  const double split02 = tet_volume(m.points[0], m.points[1], m.points[2], a) + tet_volume(m.points[0], m.points[2], m.points[3], a);
-  const double split13 = tet_volume(m.points[0], m.points[1], m.points[3], a) + tet_volume(m.points[1], m.points[2], m.points[3], a);
+  const double split02 =
+      tet_volume(m.points[0], m.points[1], m.points[2], a) + tet_volume(m.points[0], m.points[2], m.points[3], a);
+  const double split13 =
+      tet_volume(m.points[0], m.points[1], m.points[3], a) + tet_volume(m.points[1], m.points[2], m.points[3], a);
   EXPECT_GT(std::fabs(split02 - split13), 1e-3);
   EXPECT_NEAR(cell_volume(m, CellType::Pyramid, 0), 0.5 * (split02 + split13), 1e-12);
 }
@@ -203,16 +213,17 @@ TEST(Volume, PyramidOnAWarpedQuadTakesTheBilinearBase) {
 // its quads planar, so any triangulation of it gives that volume exactly).
 TEST(Volume, HexAndThePyramidOnItsWarpedTopAddUpToTheirUnion) {
   CellMesh m;
-  m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1.0}, {1, 0, 1.3}, {1, 1, 0.8}, {0, 1, 1.1}, {0.5, 0.4, 2.0}};
+  m.points = {{0, 0, 0},   {1, 0, 0},   {1, 1, 0},   {0, 1, 0},      {0, 0, 1.0},
+              {1, 0, 1.3}, {1, 1, 0.8}, {0, 1, 1.1}, {0.5, 0.4, 2.0}};
   const Index hex[8] = {0, 1, 2, 3, 4, 5, 6, 7};
   const Index pyramid[5] = {4, 5, 6, 7, 8};  // the hex's top quad, counter-clockwise seen from the apex
   m.add_cell(CellType::Hex, hex);
   m.add_cell(CellType::Pyramid, pyramid);
   EXPECT_GT(cell_volume(m, CellType::Pyramid, 0), 0.0);
   // The union's boundary: bottom, four vertical sides (planar), the pyramid's four triangles.
-  const std::vector<std::array<Index, 3>> tris = {{0, 3, 2}, {0, 2, 1}, {0, 1, 5}, {0, 5, 4}, {1, 2, 6}, {1, 6, 5},
-                                                  {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}, {4, 5, 8}, {5, 6, 8},
-                                                  {6, 7, 8}, {7, 4, 8}};
+  const std::vector<std::array<Index, 3>> tris = {{0, 3, 2}, {0, 2, 1}, {0, 1, 5}, {0, 5, 4}, {1, 2, 6},
+                                                  {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7},
+                                                  {4, 5, 8}, {5, 6, 8}, {6, 7, 8}, {7, 4, 8}};
   const double union_volume = enclosed_volume(m.points, tris);
   EXPECT_NEAR(cell_volume(m, CellType::Hex, 0) + cell_volume(m, CellType::Pyramid, 0), union_volume, 1e-12);
 }

@@ -35,7 +35,8 @@ bool random_operation(MeshStore& s, std::mt19937& rng) {
     }
     case 1: {
       if (n < 4) return false;
-      int i = std::uniform_int_distribution<int>(0, n - 1)(rng), j = (i + 2 + std::uniform_int_distribution<int>(0, n - 4)(rng)) % n;
+      int i = std::uniform_int_distribution<int>(0, n - 1)(rng),
+          j = (i + 2 + std::uniform_int_distribution<int>(0, n - 4)(rng)) % n;
       return s.split_facet(f, i, j) == OpRefusal::None;
     }
     case 2: {  // fan triangulation
@@ -49,7 +50,8 @@ bool random_operation(MeshStore& s, std::mt19937& rng) {
       if (loop.size() < 3) return false;
       return s.remove_vertex(v, fan(loop)) == OpRefusal::None;
     }
-    default: return s.flag_facet(f, std::uniform_int_distribution<int>(0, 1)(rng) == 1) == OpRefusal::None;
+    default:
+      return s.flag_facet(f, std::uniform_int_distribution<int>(0, 1)(rng) == 1) == OpRefusal::None;
   }
 }
 
@@ -155,7 +157,8 @@ TEST(RestartLoop, TerminatesWithinItsBoundUnderAdversarialBlame) {
         if (!locked[i]) unlocked.push_back(static_cast<Index>(i));
       if (unlocked.empty()) return out;
       out.push_back(unlocked[std::uniform_int_distribution<std::size_t>(0, unlocked.size() - 1)(rng)]);
-      for (int k = 0; k < 5; ++k) out.push_back(static_cast<Index>(std::uniform_int_distribution<std::size_t>(0, items - 1)(rng)));
+      for (int k = 0; k < 5; ++k)
+        out.push_back(static_cast<Index>(std::uniform_int_distribution<std::size_t>(0, items - 1)(rng)));
       return out;
     };
     RestartStats st = run_restart_loop(store, loop);

@@ -20,9 +20,9 @@ ParamTet shifted(const ParamTet& t, Vec3 d) {
 
 TEST(PointInTet, StrictAndClosedOnExactBoundaries) {
   EXPECT_TRUE(point_in_tet_strict({0.1, 0.1, 0.1}, kUnit));
-  EXPECT_FALSE(point_in_tet_strict({0.5, 0.5, 0}, kUnit));   // on a face
+  EXPECT_FALSE(point_in_tet_strict({0.5, 0.5, 0}, kUnit));  // on a face
   EXPECT_TRUE(point_in_tet_closed({0.5, 0.5, 0}, kUnit));
-  EXPECT_TRUE(point_in_tet_closed({0, 0, 0}, kUnit));        // a vertex
+  EXPECT_TRUE(point_in_tet_closed({0, 0, 0}, kUnit));  // a vertex
   EXPECT_FALSE(point_in_tet_strict({0, 0, 0}, kUnit));
   EXPECT_FALSE(point_in_tet_closed({0.5, 0.5, 0.0000001}, kUnit));  // just outside the slanted face
   // An inverted tet (negative in parameter space) contains the same points.
@@ -49,11 +49,11 @@ TEST(TetOverlap, TouchingIsNotOverlapping) {
   EXPECT_TRUE(tets_overlap(kUnit, shifted(kUnit, {0.25, 0.25, 0.25})));
   // Mirror through the face x+y+z=1 ... simpler: the tet on the other side of face z=0.
   ParamTet below = {Vec3{0, 0, 0}, Vec3{0, 1, 0}, Vec3{1, 0, 0}, Vec3{0, 0, -1}};
-  EXPECT_FALSE(tets_overlap(kUnit, below));                            // share a face
-  EXPECT_FALSE(tets_overlap(kUnit, shifted(kUnit, {1, 0, 0})));        // share a vertex
-  EXPECT_FALSE(tets_overlap(kUnit, shifted(kUnit, {0, 0, 1})));        // share a vertex
+  EXPECT_FALSE(tets_overlap(kUnit, below));                      // share a face
+  EXPECT_FALSE(tets_overlap(kUnit, shifted(kUnit, {1, 0, 0})));  // share a vertex
+  EXPECT_FALSE(tets_overlap(kUnit, shifted(kUnit, {0, 0, 1})));  // share a vertex
   ParamTet edge_touch = {Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{0.5, -1, 0}, Vec3{0.5, -1, -1}};
-  EXPECT_FALSE(tets_overlap(kUnit, edge_touch));                       // share an edge
+  EXPECT_FALSE(tets_overlap(kUnit, edge_touch));  // share an edge
   // One ulp into the other: overlap.
   ParamTet into = below;
   into[3] = {0.25, 0.25, -1};

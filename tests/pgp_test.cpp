@@ -4,14 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <map>
+#include <random>
 
 #include "algorithms/boundary/restrict.h"
 #include "algorithms/frame_field/frame_field.h"
 #include "algorithms/models/builtin_part.h"
-#include "algorithms/parameterization/pgp.h"
 #include "algorithms/parameterization/frame_aligned.h"
+#include "algorithms/parameterization/pgp.h"
 #include "algorithms/pipeline/mesh_pipeline.h"
 #include "robust/cell_mesh_checks.h"
 #include "tests/pipeline_expect.h"
@@ -22,7 +22,6 @@ namespace {
 
 using test::box_tets;
 using test::expect_valid_with_volume_kept;
-
 
 Vec3 rotated(Vec3 p) {
   // A fixed rotation (about a skew axis), to keep the box off the axes.
@@ -152,7 +151,8 @@ TEST(Pgp, RandomFramesStillGiveValidMeshes) {
     for (Frame& f : field.vertex_frames) {
       if (unit(rng) > 0.3) continue;
       const double a = angle(rng), b = angle(rng), c = angle(rng);
-      const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c), sc = std::sin(c);
+      const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c),
+                   sc = std::sin(c);
       f = Frame{Vec3{ca * cb, sa * cb, -sb}, Vec3{ca * sb * sc - sa * cc, sa * sb * sc + ca * cc, cb * sc},
                 Vec3{ca * sb * cc + sa * sc, sa * sb * cc - ca * sc, cb * cc}};
       if (trial == 2 && unit(rng) < 0.1) f[0] = Vec3{std::nan(""), 0, 0};

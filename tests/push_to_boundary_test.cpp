@@ -48,7 +48,7 @@ std::vector<Index> ids_past(const PolySurface& boundary, std::size_t points) {
 
 TEST(PushToBoundary, ABlockInACubeGrowsToTheMarginAndStaysMadeOfBoxes) {
   const PolySurface cube = scaled(test::unit_cube_triangles(), 4);  // [0, 4]^3
-  Hexes b = block(3, 1.0, {0.5, 0.5, 0.5});                          // [0.5, 3.5]^3: a gap of half a cell
+  Hexes b = block(3, 1.0, {0.5, 0.5, 0.5});                         // [0.5, 3.5]^3: a gap of half a cell
   const std::vector<Vec3> before = b.points;
   const std::vector<Index> id = ids_past(cube, b.points.size());
   const PushOptions o;

@@ -42,7 +42,9 @@ Built build(const TetMesh& m, const Parameterization& p, double eps, const QuadF
 }
 
 Parameterization scaled(const TetMesh& m, double k, Vec3 shift = {}) {
-  return test::parameterization_of(m, [=](Vec3 x) { return UVW{k * x.x + shift.x, k * x.y + shift.y, k * x.z + shift.z}; });
+  return test::parameterization_of(m, [=](Vec3 x) {
+    return UVW{k * x.x + shift.x, k * x.y + shift.y, k * x.z + shift.z};
+  });
 }
 
 // Closed, manifold, no self-intersection, certified within eps of the input.
@@ -133,7 +135,9 @@ TEST(QuadBoundary, OffGridBoundaryKeepsTrianglesAndTheInputShape) {
 TEST(QuadBoundary, RotatedGridOnABoxGivesQuadsOnlyOnItsIsovalueFaces) {
   TetMesh m = box_tets(4);
   const double a = 0.3, c = std::cos(a), s = std::sin(a);
-  Parameterization p = test::parameterization_of(m, [&](Vec3 x) { return UVW{c * x.x - s * x.y, s * x.x + c * x.y, x.z}; });
+  Parameterization p = test::parameterization_of(m, [&](Vec3 x) {
+    return UVW{c * x.x - s * x.y, s * x.x + c * x.y, x.z};
+  });
   const double eps = 1e-3 * 4 * std::sqrt(3.0);
   Built b = build(m, p, eps);
   // The faces z = 0 and z = 4 are isovalues: their rotated grid gives quads
@@ -171,8 +175,8 @@ double brute_min_weight(const std::vector<Vec3>& P, int i, int j) {
   if (j - i < 2) return 0;
   double best = HUGE_VAL;
   for (int k = i + 1; k < j; ++k)
-    best = std::min(best, brute_min_weight(P, i, k) + brute_min_weight(P, k, j) + norm(P[k] - P[i]) + norm(P[j] - P[k]) +
-                              norm(P[j] - P[i]));
+    best = std::min(best, brute_min_weight(P, i, k) + brute_min_weight(P, k, j) + norm(P[k] - P[i]) +
+                              norm(P[j] - P[k]) + norm(P[j] - P[i]));
   return best;
 }
 

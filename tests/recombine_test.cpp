@@ -50,7 +50,8 @@ GridBox grid_box(int n, const LatticeFrame& frame) {
         id[f.v[k]] = static_cast<Index>(box.quads.points.size());
         box.quads.points.push_back(rotate(frame, g.points[f.v[k]]));
       }
-  for (const Facet& f : all.facets) box.quads.facets.push_back(Facet::quad(id[f.v[0]], id[f.v[1]], id[f.v[2]], id[f.v[3]]));
+  for (const Facet& f : all.facets)
+    box.quads.facets.push_back(Facet::quad(id[f.v[0]], id[f.v[1]], id[f.v[2]], id[f.v[3]]));
   for (std::size_t i = 0; i < g.points.size(); ++i)
     if (id[i] == kNone) box.interior.push_back(rotate(frame, g.points[i]));
   return box;
@@ -117,7 +118,8 @@ void expect_cells_recombined(const Filled& f, int n, bool all) {
     if (!all && f.rec.hex_of_tet[t] == kNone) continue;
     ASSERT_NE(f.rec.hex_of_tet[t], kNone) << "tet " << t << " is in no hex";
     const auto& q = f.tets.tets[t];
-    volume[f.rec.hex_of_tet[t]] += tet_volume(f.tets.points[q[0]], f.tets.points[q[1]], f.tets.points[q[2]], f.tets.points[q[3]]);
+    volume[f.rec.hex_of_tet[t]] +=
+        tet_volume(f.tets.points[q[0]], f.tets.points[q[1]], f.tets.points[q[2]], f.tets.points[q[3]]);
   }
   for (double v : volume) EXPECT_NEAR(v, 1.0 / (n * n * n), 1e-12);
 }
@@ -217,7 +219,8 @@ TEST(LatticePoints, FillTheGridInsideAndKeepTheirDistances) {
   Vec3 centre{0, 0, 0};
   for (int k = 0; k < 4; ++k) centre = centre + 0.25 * box.quads.points[box.quads.facets[bottom].v[k]];
   const Vec3 target = centre + Vec3{0, 0, h};
-  const std::vector<LatticeSeed> seeds = {{centre, Vec3{std::floor(target.x / h + 0.5) * h, std::floor(target.y / h + 0.5) * h, h}, bottom}};
+  const std::vector<LatticeSeed> seeds = {
+      {centre, Vec3{std::floor(target.x / h + 0.5) * h, std::floor(target.y / h + 0.5) * h, h}, bottom}};
   const LatticePoints lp = frontal_lattice_points(box.quads, seeds, frames, h, 1000);
   EXPECT_EQ(lp.points.size(), box.interior.size());
   EXPECT_FALSE(lp.capped);
@@ -227,8 +230,9 @@ TEST(LatticePoints, FillTheGridInsideAndKeepTheirDistances) {
     EXPECT_LT(nearest, 1e-12);
     for (std::size_t j = 0; j < i; ++j) EXPECT_GE(norm(lp.points[i] - lp.points[j]), kPointSpacing * h);
     for (const auto& t : triangulate(box.quads))
-      EXPECT_GE(point_triangle_distance(lp.points[i], box.quads.points[t[0]], box.quads.points[t[1]], box.quads.points[t[2]]),
-                kSurfaceMargin * h);
+      EXPECT_GE(
+          point_triangle_distance(lp.points[i], box.quads.points[t[0]], box.quads.points[t[1]], box.quads.points[t[2]]),
+          kSurfaceMargin * h);
   }
   // The budget bounds the front.
   const LatticePoints few = frontal_lattice_points(box.quads, seeds, frames, h, 5);
@@ -275,7 +279,6 @@ TEST(Recombine, CurvedPartWithTheFrameFieldGainsHexesAndStaysValid) {
   EXPECT_EQ(test::recombined_hex_count(rec.value().mesh), rec.value().recombination.hexes);
 }
 
-
 TEST(AbsorbRecombined, AWholeGridOfRecombinedHexesIsKept) {
   // Every cell recombined: the void left is empty, nothing is given back.
   const int n = 3;
@@ -296,7 +299,8 @@ TEST(AbsorbRecombined, AWholeGridOfRecombinedHexesIsKept) {
         continue;
       }
       auto it = interior.emplace(h[k], static_cast<Index>(filled.recombined_points.size())).first;
-      if (it->second == static_cast<Index>(filled.recombined_points.size())) filled.recombined_points.push_back(f.tets.points[h[k]]);
+      if (it->second == static_cast<Index>(filled.recombined_points.size()))
+        filled.recombined_points.push_back(f.tets.points[h[k]]);
       w[k] = np + it->second;
     }
     filled.recombined.push_back(w);

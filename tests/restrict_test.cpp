@@ -42,7 +42,9 @@ TEST(Restrict, TrianglesSpanningTooManyCellsAreInvalid) {
   const TetMesh m = box_tets(2);
   for (double k : {kMaxCellsAcross, 2 * kMaxCellsAcross}) {
     SCOPED_TRACE(k);
-    const auto b = restrict_to_boundary(m, test::parameterization_of(m, [k](Vec3 x) { return UVW{k * x.x, k * x.y, k * x.z}; }));
+    const auto b = restrict_to_boundary(m, test::parameterization_of(m, [k](Vec3 x) {
+                                          return UVW{k * x.x, k * x.y, k * x.z};
+                                        }));
     std::size_t valid = 0;
     for (const auto& t : b) valid += t.valid ? 1 : 0;
     EXPECT_EQ(valid, k <= kMaxCellsAcross ? b.size() : 0u);
@@ -54,8 +56,8 @@ TEST(Restrict, NonIntegerOrNonConstantLevelsAreInvalid) {
   auto half = restrict_to_boundary(m, affine(m, [](Vec3 x, int a) { return x[a] + 0.5; }));
   for (const auto& b : half) EXPECT_FALSE(b.valid);
   auto rotated = restrict_to_boundary(m, affine(m, [](Vec3 x, int a) {
-    return a == 0 ? 0.8 * x.x - 0.6 * x.y : (a == 1 ? 0.6 * x.x + 0.8 * x.y : x.z);
-  }));
+                                        return a == 0 ? 0.8 * x.x - 0.6 * x.y : (a == 1 ? 0.6 * x.x + 0.8 * x.y : x.z);
+                                      }));
   std::size_t valid = 0;
   for (const auto& b : rotated) valid += b.valid;
   EXPECT_EQ(valid, 2u * 4 * 2);  // only the z = 0 and z = 2 faces keep a constant integer w

@@ -6,15 +6,14 @@
 #include <random>
 
 #include "algorithms/models/builtin_part.h"
+#include "robust/reference/cgal_self_intersections.h"
 #include "robust/self_intersection.h"
 #include "robust/surface_topology.h"
-#include "robust/reference/cgal_self_intersections.h"
 #include "tests/test_util.h"
 #include "tools/io/mesh_io.h"
 
 namespace hexgap {
 namespace {
-
 
 TEST(SelfIntersection, AgreesWithCgalOnThePerturbedBuiltinPart) {
   PolySurface base = make_block_with_hole();

@@ -14,20 +14,20 @@
 #include "algorithms/fill/tetgen_fill.h"
 #include "algorithms/pipeline/mesh_pipeline.h"
 #include "algorithms/tetrahedralize/tetgen_contained.h"
-#include "robust/cell_mesh_checks.h"
-#include "robust/hausdorff.h"
-#include "tools/io/param_io.h"
 #include "kernel/exact_volume.h"
 #include "kernel/predicates.h"
 #include "kernel/quality.h"
+#include "robust/cell_mesh_checks.h"
+#include "robust/hausdorff.h"
+#include "robust/reference/cgal_self_intersections.h"
 #include "robust/self_intersection.h"
 #include "robust/surface_checks.h"
 #include "robust/surface_topology.h"
-#include "robust/reference/cgal_self_intersections.h"
 #include "robust/tet_mesh_checks.h"
 #include "tests/pipeline_expect.h"
 #include "tests/test_util.h"
 #include "tools/io/mesh_io.h"
+#include "tools/io/param_io.h"
 
 namespace hexgap {
 namespace {
@@ -155,11 +155,13 @@ TEST(SharedParams, PgpParameterizationsMeshAtLeastAsTheReferenceDoes) {
     double min_hex_share;        // the reference's share of the volume in hexes
     double min_quad_area_share;  // of the output boundary's area in quads (the floor for the notch)
   };
-  for (const Case& c : {Case{"hexme_s07u_notch", 0.909, 0.85}, Case{"hand_tet", 0.108, 0.0}, Case{"octopus_low_tet", 0.0, 0.0}}) {
+  for (const Case& c :
+       {Case{"hexme_s07u_notch", 0.909, 0.85}, Case{"hand_tet", 0.108, 0.0}, Case{"octopus_low_tet", 0.0, 0.0}}) {
     SCOPED_TRACE(c.name);
     const std::string tmp = test::temp_dir();
     for (const char* ext : {".mesh", ".uvw.txt"}) {
-      std::string cmd = std::string("xz -dc '") + params + "/" + c.name + "_pgp" + ext + ".xz' > '" + tmp + "/m" + ext + "'";
+      std::string cmd =
+          std::string("xz -dc '") + params + "/" + c.name + "_pgp" + ext + ".xz' > '" + tmp + "/m" + ext + "'";
       ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     }
     auto tets = io::read_tet_mesh(tmp + "/m.mesh");
@@ -175,13 +177,15 @@ TEST(SharedParams, PgpParameterizationsMeshAtLeastAsTheReferenceDoes) {
     ValidationOptions vo;
     vo.allow_hybrid = true;
     CellMeshValidation v = validate_cell_mesh(r.mesh, vo);
-    for (const auto& chk : v.checks) EXPECT_TRUE(chk.passed) << chk.id << ": " << (chk.examples.empty() ? "" : chk.examples[0]);
+    for (const auto& chk : v.checks)
+      EXPECT_TRUE(chk.passed) << chk.id << ": " << (chk.examples.empty() ? "" : chk.examples[0]);
     // The cells fill the output's boundary; that boundary is the input's or
     // certified within the Hausdorff bound of it (re-proven here).
     EXPECT_NEAR(r.output_volume / r.boundary_volume, 1.0, 1e-9);
     PolySurface input;
     input.points = tets.value().points;
-    for (const auto& t : tet_boundary_triangles(tets.value())) input.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
+    for (const auto& t : tet_boundary_triangles(tets.value()))
+      input.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
     if (r.boundary_stats.used) {
       EXPECT_TRUE(certify_hausdorff(v.boundary, input, r.hausdorff_used).certified);
       EXPECT_NEAR(r.boundary_volume / r.input_volume, 1.0, 1e-2);
@@ -196,7 +200,6 @@ TEST(SharedParams, PgpParameterizationsMeshAtLeastAsTheReferenceDoes) {
     }
   }
 }
-
 
 // The frame-field pipeline end to end on a feature-tagged HexMe model: its
 // CAD curves are followed (tagged feature vertices), the output is valid, and

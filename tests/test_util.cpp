@@ -3,9 +3,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <cstdlib>
-#include <cmath>
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <random>
@@ -25,7 +25,7 @@ void write_text(const std::string& path, const std::string& content) {
 }
 
 bool file_exists(const std::string& path) {
-  struct stat st{};
+  struct stat st {};
   return stat(path.c_str(), &st) == 0;
 }
 
@@ -71,8 +71,8 @@ CellMesh hex_grid(int n) {
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
-        Index v[8] = {id(i, j, k),         id(i + 1, j, k),         id(i + 1, j + 1, k),     id(i, j + 1, k),
-                      id(i, j, k + 1),     id(i + 1, j, k + 1),     id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
+        Index v[8] = {id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
+                      id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
         m.add_cell(CellType::Hex, v, 1);
       }
   return m;
@@ -160,7 +160,8 @@ bool is_grid_map(const std::vector<std::pair<UVW, UVW>>& pairs, double tol) {
         const double sign = (sg >> k) & 1 ? -1 : 1;
         const double shift = pairs[0].second[k] - sign * pairs[0].first[perms[q][k]];
         fits = std::fabs(shift - std::round(shift)) <= tol;
-        for (const auto& pr : pairs) fits = fits && std::fabs(pr.second[k] - sign * pr.first[perms[q][k]] - shift) <= tol;
+        for (const auto& pr : pairs)
+          fits = fits && std::fabs(pr.second[k] - sign * pr.first[perms[q][k]] - shift) <= tol;
       }
       if (fits) return true;
     }
@@ -170,11 +171,11 @@ bool is_grid_map(const std::vector<std::pair<UVW, UVW>>& pairs, double tol) {
 PolySurface icosphere(int levels) {
   const double t = (1 + std::sqrt(5.0)) / 2;
   PolySurface s;
-  s.points = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-              {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  const int faces[20][3] = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                            {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-                            {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  s.points = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+              {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  const int faces[20][3] = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                            {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                            {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   std::vector<std::array<Index, 3>> tris;
   for (const auto& f : faces) tris.push_back({f[0], f[1], f[2]});
   for (int l = 0; l < levels; ++l) {

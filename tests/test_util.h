@@ -7,8 +7,8 @@
 
 #include "kernel/cell_mesh.h"
 #include "kernel/parameterization.h"
-#include "kernel/tet_mesh.h"
 #include "kernel/surface.h"
+#include "kernel/tet_mesh.h"
 
 namespace hexgap::test {
 
@@ -20,11 +20,11 @@ bool file_exists(const std::string& path);
 // Shared models directory; when it is missing the test is skipped, or fails
 // when HEXGAP_REQUIRE_SHARED=1 (CI).
 std::string shared_models_or_skip();
-#define HEXGAP_SHARED_MODELS_OR_SKIP(var)                                   \
-  std::string var = ::hexgap::test::shared_models_or_skip();                \
-  if (var.empty()) {                                                        \
+#define HEXGAP_SHARED_MODELS_OR_SKIP(var)                                                                           \
+  std::string var = ::hexgap::test::shared_models_or_skip();                                                        \
+  if (var.empty()) {                                                                                                \
     if (::hexgap::test::shared_required()) FAIL() << "../shared/data/models is required (HEXGAP_REQUIRE_SHARED=1)"; \
-    GTEST_SKIP() << "../shared/data/models not found";                      \
+    GTEST_SKIP() << "../shared/data/models not found";                                                              \
   }
 bool shared_required();
 

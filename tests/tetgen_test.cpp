@@ -38,7 +38,8 @@ TEST(Tetgen, BuiltinPartIsTetrahedralizedExactlyWithinItsBoundary) {
   auto r = tetrahedralize_surface(s, o);
   ASSERT_TRUE(r.ok()) << r.error_message();
   TetMesh m = r.value().mesh;
-  for (const auto& t : m.tets) ASSERT_EQ(orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]), Sign::Positive);
+  for (const auto& t : m.tets)
+    ASSERT_EQ(orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]), Sign::Positive);
   auto check = check_and_normalise_tet_mesh(m, "tetgen output");
   ASSERT_TRUE(check.ok()) << check.error_message();
   EXPECT_NEAR(tet_mesh_volume(m) / block_with_hole_volume(params), 1.0, 1e-9);
@@ -80,7 +81,8 @@ TEST(Tetgen, CavitiesInsideInnerShellsStayEmpty) {
   for (Vec3& p : s.points) p = 3.0 * p;
   const Index base = static_cast<Index>(s.points.size());
   for (const Vec3& p : inner.points) s.points.push_back(p + Vec3{1, 1, 1});
-  for (Facet f : inner.facets) s.facets.push_back(Facet::quad(f.v[3] + base, f.v[2] + base, f.v[1] + base, f.v[0] + base));
+  for (Facet f : inner.facets)
+    s.facets.push_back(Facet::quad(f.v[3] + base, f.v[2] + base, f.v[1] + base, f.v[0] + base));
   TetgenOptions o;
   o.max_edge = 0.5;
   auto r = tetrahedralize_surface(s, o);
@@ -90,7 +92,8 @@ TEST(Tetgen, CavitiesInsideInnerShellsStayEmpty) {
   PolySurface bad = outer;
   for (Vec3& p : bad.points) p = 3.0 * p;
   for (const Vec3& p : inner.points) bad.points.push_back(p + Vec3{1, 1, 1});
-  for (Facet f : inner.facets) bad.facets.push_back(Facet::quad(f.v[0] + base, f.v[1] + base, f.v[2] + base, f.v[3] + base));
+  for (Facet f : inner.facets)
+    bad.facets.push_back(Facet::quad(f.v[0] + base, f.v[1] + base, f.v[2] + base, f.v[3] + base));
   // Closed, manifold, not self-intersecting, positive volume (27 + 1): the
   // local checks pass, but the region between the shells is inside the outer
   // shell and outside the inner one. The material test refuses it clearly.
@@ -98,7 +101,8 @@ TEST(Tetgen, CavitiesInsideInnerShellsStayEmpty) {
   ASSERT_TRUE(check_and_normalise_surface(copy, "nested").ok());
   auto both = tetrahedralize_surface(copy, o);
   ASSERT_FALSE(both.ok());
-  EXPECT_NE(both.error().message.find("does not bound a solid consistently"), std::string::npos) << both.error().message;
+  EXPECT_NE(both.error().message.find("does not bound a solid consistently"), std::string::npos)
+      << both.error().message;
 }
 
 // The material test splits TetGen's tets by the input facets itself: a
@@ -119,14 +123,17 @@ TEST(Tetgen, MaterialRegionsComeFromTheFacetsNotFromTetgenNumbers) {
       if (same_coordinates(m.points[i], want)) return i;
     return kNone;
   };
-  const int split[5][4][3] = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{1, 1, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 1}},
-                              {{1, 0, 1}, {1, 0, 0}, {0, 0, 1}, {1, 1, 1}}, {{0, 1, 1}, {0, 0, 1}, {0, 1, 0}, {1, 1, 1}},
+  const int split[5][4][3] = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+                              {{1, 1, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 1}},
+                              {{1, 0, 1}, {1, 0, 0}, {0, 0, 1}, {1, 1, 1}},
+                              {{0, 1, 1}, {0, 0, 1}, {0, 1, 0}, {1, 1, 1}},
                               {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}}};
   for (int base = 0; base < 2; ++base)
     for (const auto& t : split) {
       std::array<Index, 4> q{};
       for (int k = 0; k < 4; ++k) q[k] = corner(base, t[k][0], t[k][1], t[k][2]);
-      if (orient3d(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]) == Sign::Negative) std::swap(q[0], q[1]);
+      if (orient3d(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]) == Sign::Negative)
+        std::swap(q[0], q[1]);
       m.tets.push_back(q);
       m.tet_refs.push_back(base == 0 ? 0 : 7);  // TetGen's numbers: ignored
     }
@@ -161,7 +168,12 @@ TEST(Tetgen, QuadSurfaceComesBackAsTwoTrianglesPerQuad) {
 
 TEST(Containment, CrashingChildBecomesAnError) {
   ContainmentLimits lim;
-  auto r = run_contained([](std::string&) -> std::string { std::raise(SIGSEGV); return ""; }, lim, "test job");
+  auto r = run_contained(
+      [](std::string&) -> std::string {
+        std::raise(SIGSEGV);
+        return "";
+      },
+      lim, "test job");
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("crashed (signal 11"), std::string::npos) << r.error().message;
   auto a = run_contained([](std::string&) -> std::string { std::abort(); }, lim, "test job");
@@ -186,7 +198,8 @@ TEST(Containment, ChildMessagesGoIntoTheErrorNotTheTerminal) {
   const std::string printed = testing::internal::GetCapturedStderr();
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("signal 6"), std::string::npos) << r.error().message;
-  EXPECT_NE(r.error().message.find("its last message: \"tetgen.cxx:24475: Assertion `rd != 0' failed.\""), std::string::npos)
+  EXPECT_NE(r.error().message.find("its last message: \"tetgen.cxx:24475: Assertion `rd != 0' failed.\""),
+            std::string::npos)
       << r.error().message;
   EXPECT_EQ(printed, "");
   // A child that succeeds after printing returns its result alone.
@@ -204,7 +217,11 @@ TEST(Containment, ChildMessagesGoIntoTheErrorNotTheTerminal) {
 TEST(Containment, HangingChildIsStoppedAtTheTimeLimit) {
   ContainmentLimits lim;
   lim.seconds = 0.5;
-  auto r = run_contained([](std::string&) -> std::string { for (;;) { } }, lim, "test job");
+  auto r = run_contained(
+      [](std::string&) -> std::string {
+        for (;;) {}
+      },
+      lim, "test job");
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("time limit"), std::string::npos) << r.error().message;
 }

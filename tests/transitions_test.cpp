@@ -80,7 +80,8 @@ TEST(GridMap, ExactFitRefusesValuesOneUlpOff) {
     const UVW x = random_point(rng);
     UVW y = m.apply(x);
     // x + t rounds for most x: the exact image is only known for dyadic values.
-    const UVW dyadic{std::ldexp(std::round(std::ldexp(x[0], 20)), -20), std::ldexp(std::round(std::ldexp(x[1], 20)), -20),
+    const UVW dyadic{std::ldexp(std::round(std::ldexp(x[0], 20)), -20),
+                     std::ldexp(std::round(std::ldexp(x[1], 20)), -20),
                      std::ldexp(std::round(std::ldexp(x[2], 20)), -20)};
     y = m.apply(dyadic);
     EXPECT_TRUE(maps_exactly(m, dyadic, y));
@@ -123,7 +124,7 @@ TEST(Transitions, RecoverTheMapsThatMadeThem) {
       GridMap got;
       ASSERT_TRUE(tr.across(static_cast<Index>(t), f, got));
       EXPECT_TRUE(got == compose(maps[t], inverse(maps[n])));  // n's values -> t's
-      EXPECT_TRUE(tr.face[t][f].exact);  // integer values: decided exactly
+      EXPECT_TRUE(tr.face[t][f].exact);                        // integer values: decided exactly
     }
   const TransitionCounts& c = tr.counts;
   EXPECT_EQ(c.identity + c.translation + c.rotation + c.singular, interior / 2);

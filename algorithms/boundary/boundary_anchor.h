@@ -9,8 +9,8 @@
 namespace hexgap {
 
 struct BoundaryAnchor {
-  Index vertex = kNone;     // in the quad-dominant boundary
-  Index tet = kNone;        // the tet whose frame `grid` is in
+  Index vertex = kNone;        // in the quad-dominant boundary
+  Index tet = kNone;           // the tet whose frame `grid` is in
   std::array<long, 3> grid{};  // integer (u,v,w)
 };
 

@@ -98,7 +98,8 @@ bool RemovalScreen::accepts(Index v, const std::vector<Index>& star, const std::
   // Input to output: the points the star owns, and the removed vertex.
   owned_.assign(1, P_[v]);
   for (Index f : star)
-    if (static_cast<std::size_t>(f) < owned_by_.size()) owned_.insert(owned_.end(), owned_by_[f].begin(), owned_by_[f].end());
+    if (static_cast<std::size_t>(f) < owned_by_.size())
+      owned_.insert(owned_.end(), owned_by_[f].begin(), owned_by_[f].end());
   owner_.assign(owned_.size(), -1);
   for (std::size_t i = 0; i < owned_.size(); ++i) {
     double best = HUGE_VAL;
@@ -120,7 +121,8 @@ bool RemovalScreen::quad_stays_near(const std::array<Index, 4>& corners, const s
   for (std::size_t i = 0; i < owned_.size(); ++i)
     if (std::find(in_chart.begin(), in_chart.end(), owner_[i]) != in_chart.end()) points.push_back(owned_[i]);
   for (Index f : others)
-    if (static_cast<std::size_t>(f) < owned_by_.size()) points.insert(points.end(), owned_by_[f].begin(), owned_by_[f].end());
+    if (static_cast<std::size_t>(f) < owned_by_.size())
+      points.insert(points.end(), owned_by_[f].begin(), owned_by_[f].end());
   const Vec3 c0 = P_[corners[0]], c1 = P_[corners[1]], c2 = P_[corners[2]], c3 = P_[corners[3]];
   const std::array<std::array<Vec3, 3>, 4> tri{{{c0, c1, c2}, {c0, c2, c3}, {c1, c2, c3}, {c1, c3, c0}}};
   for (const auto& t : tri)
@@ -129,7 +131,8 @@ bool RemovalScreen::quad_stays_near(const std::array<Index, 4>& corners, const s
     const auto& a = tri[2 * diagonal];
     const auto& b = tri[2 * diagonal + 1];
     for (const Vec3& p : points)
-      if (!(std::min(point_triangle_distance(p, a[0], a[1], a[2]), point_triangle_distance(p, b[0], b[1], b[2])) <= eps_))
+      if (!(std::min(point_triangle_distance(p, a[0], a[1], a[2]), point_triangle_distance(p, b[0], b[1], b[2])) <=
+            eps_))
         return false;
   }
   return true;

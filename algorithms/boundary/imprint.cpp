@@ -257,7 +257,9 @@ class Imprinter {
   // intersection check blames the facet and the loop flags it).
   static std::vector<std::array<int, 3>> clip_ears(const std::vector<UV>& q, Sign orientation) {
     const int n = static_cast<int>(q.size());
-    auto convex = [&](int a, int b, int d) { return orient2d(q[a][0], q[a][1], q[b][0], q[b][1], q[d][0], q[d][1]) == orientation; };
+    auto convex = [&](int a, int b, int d) {
+      return orient2d(q[a][0], q[a][1], q[b][0], q[b][1], q[d][0], q[d][1]) == orientation;
+    };
     auto area = [&](int a, int b, int d) {
       return std::fabs((q[b][0] - q[a][0]) * (q[d][1] - q[a][1]) - (q[d][0] - q[a][0]) * (q[b][1] - q[a][1]));
     };

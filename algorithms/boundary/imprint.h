@@ -26,7 +26,7 @@ namespace hexgap {
 
 struct ImprintResult {
   RestartStats restarts;
-  std::size_t flagged_invalid = 0;   // input facets flagged by the loop
+  std::size_t flagged_invalid = 0;  // input facets flagged by the loop
   std::size_t vertices_added = 0;
   // Per store facet id: the (u,v) of its corners in its input facet's frame,
   // after the accepted pass (empty for facets without a usable parameterization).

@@ -276,8 +276,8 @@ class Painter {
     const auto& v = s_.vertices();
     const QuadShape shape = quad_shape(v[q.corners[0]].position, v[q.corners[1]].position, v[q.corners[2]].position,
                                        v[q.corners[3]].position);
-    return !shape.degenerate && shape.fold <= filter_.max_fold_degrees && shape.min_corner >= filter_.min_corner_degrees &&
-           shape.max_corner <= 180 - filter_.min_corner_degrees;
+    return !shape.degenerate && shape.fold <= filter_.max_fold_degrees &&
+           shape.min_corner >= filter_.min_corner_degrees && shape.max_corner <= 180 - filter_.min_corner_degrees;
   }
 
   const MeshStore& s_;

@@ -27,8 +27,8 @@ namespace hexgap {
 constexpr double kChartGlue = 1e-9;
 
 struct QuadChart {
-  std::array<VertexId, 4> corners{};           // oriented like the surface
-  std::vector<FacetId> facets;                 // store facets of the chart
+  std::array<VertexId, 4> corners{};  // oriented like the surface
+  std::vector<FacetId> facets;        // store facets of the chart
   // The integer (u,v,w) of each corner in the frame of the tet owning the
   // input facet of `corner_facet[k]` (restrict.h: BoundaryParam::tet).
   std::array<std::array<long, 3>, 4> grid{};
@@ -55,12 +55,12 @@ struct QuadShape {
 QuadShape quad_shape(Vec3 a, Vec3 b, Vec3 c, Vec3 d);
 
 struct ChartPainting {
-  std::vector<Index> chart_of;      // per store facet id (kNone for dead facets); quad charts first
+  std::vector<Index> chart_of;  // per store facet id (kNone for dead facets); quad charts first
   std::size_t chart_count = 0;
-  std::vector<QuadChart> quads;     // chart id q < quads.size() is quads[q]
-  std::vector<char> quad_corner;    // per store vertex: a corner of some quad chart
-  std::size_t valid_groups = 0;     // groups of valid facets examined (quads + rejected)
-  std::size_t filtered_quads = 0;   // quad charts the QuadFilter painted as triangles
+  std::vector<QuadChart> quads;            // chart id q < quads.size() is quads[q]
+  std::vector<char> quad_corner;           // per store vertex: a corner of some quad chart
+  std::size_t valid_groups = 0;            // groups of valid facets examined (quads + rejected)
+  std::size_t filtered_quads = 0;          // quad charts the QuadFilter painted as triangles
   std::size_t inconsistent_charts = 0;     // groups whose frames disagree around a point inside
   std::size_t singular_corner_charts = 0;  // groups refused: a corner on a singular edge
 };
@@ -68,8 +68,8 @@ struct ChartPainting {
 // `facet_uv` as returned by imprint_isolines; `param` the §3.1 restriction
 // (one entry per input facet).
 ChartPainting paint_charts(const MeshStore& store, const std::vector<BoundaryParam>& param,
-                           const std::vector<std::vector<std::array<double, 2>>>& facet_uv, const QuadFilter& filter = {},
-                           const BoundarySeams* seams = nullptr);
+                           const std::vector<std::vector<std::array<double, 2>>>& facet_uv,
+                           const QuadFilter& filter = {}, const BoundarySeams* seams = nullptr);
 
 // True when edge (a -> b) of a facet is an isovalue edge in its (u,v): both
 // ends on the same integer line u = i or v = j. `axis` receives which (0, 1).

@@ -75,7 +75,8 @@ bool BoundarySeams::map(Index from, Index to, GridMap& out) const {
   return false;
 }
 
-BoundarySeams boundary_seams(const TetMesh& mesh, const Transitions& transitions, const std::vector<BoundaryParam>& param) {
+BoundarySeams boundary_seams(const TetMesh& mesh, const Transitions& transitions,
+                             const std::vector<BoundaryParam>& param) {
   std::vector<std::array<Index, 3>> triangles;
   std::vector<Index> tets;
   for (const BoundaryParam& b : param) {

@@ -17,12 +17,12 @@
 namespace hexgap {
 
 struct BoundaryParam {
-  std::array<Index, 3> triangle{};            // outward, as tet_boundary_triangles
-  Index tet = kNone;                           // the tet owning it
+  std::array<Index, 3> triangle{};  // outward, as tet_boundary_triangles
+  Index tet = kNone;                // the tet owning it
   bool valid = false;
-  int axis = -1;                               // the constant coordinate (0 u, 1 v, 2 w)
-  double level = 0;                            // its integer value
-  std::array<std::array<double, 2>, 3> uv{};   // the other two, in increasing axis order
+  int axis = -1;                              // the constant coordinate (0 u, 1 v, 2 w)
+  double level = 0;                           // its integer value
+  std::array<std::array<double, 2>, 3> uv{};  // the other two, in increasing axis order
 };
 
 constexpr double kSnapToInteger = 1e-10;  // the paper's snapping distance
@@ -49,7 +49,8 @@ struct BoundarySeams {
   // (identity when from == to); false when they are not related.
   bool map(Index from, Index to, GridMap& out) const;
 };
-BoundarySeams boundary_seams(const TetMesh& mesh, const Transitions& transitions, const std::vector<BoundaryParam>& param);
+BoundarySeams boundary_seams(const TetMesh& mesh, const Transitions& transitions,
+                             const std::vector<BoundaryParam>& param);
 
 // The (u,v,w) of a point with 2D parameterization `uv` on a facet of `p`,
 // and back: the two coordinates other than `axis`, in increasing axis order.

@@ -20,7 +20,7 @@ namespace hexgap {
 namespace {
 
 constexpr double kRoundingScale = 1e-9;  // of the diagonal: "below the imprint's rounding"
-constexpr int kSweeps = 4;                // sweeps of one pass (the first over every vertex)
+constexpr int kSweeps = 4;               // sweeps of one pass (the first over every vertex)
 
 bool has_edge(const MeshStore& s, VertexId a, VertexId b) {
   for (FacetId f : s.facets_around(a)) {
@@ -51,8 +51,8 @@ bool nearly_flat(Vec3 a, Vec3 b, Vec3 c) {
 
 // MWT of loop[i..j] (a sub-polygon, indices into loop), chords that already
 // exist as edges of the surface excluded (the store would refuse them).
-std::vector<std::array<VertexId, 3>> mwt(const MeshStore* s, const std::vector<Vec3>& P, const std::vector<VertexId>& loop,
-                                         bool avoid_flat = true) {
+std::vector<std::array<VertexId, 3>> mwt(const MeshStore* s, const std::vector<Vec3>& P,
+                                         const std::vector<VertexId>& loop, bool avoid_flat = true) {
   const int n = static_cast<int>(loop.size());
   if (n < 3) return {};
   const double inf = HUGE_VAL;
@@ -194,7 +194,6 @@ bool completed_quads_stay_near(const RemovalScreen& screen, const ChartPainting&
 // undone. `rejected` counts the removals rolled back here.
 std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector<Index>& chart_of,
                           const InputProximity* input_near, double eps, std::size_t& rejected, std::size_t& screened) {
-
   const std::vector<Vec3> P = positions(s);  // no vertex moves or is created here
   std::size_t removed = 0;
   // A mirror of the store's facets (ids = store facet ids; dead ones unindexed).
@@ -212,7 +211,7 @@ std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector
     index.update(mirror, dead, {});
   }
   const VertexId nv = static_cast<VertexId>(charts.quad_corner.size());
-  std::optional<RemovalScreen> screen;  // none when eps = 0
+  std::optional<RemovalScreen> screen;                                 // none when eps = 0
   std::vector<std::vector<FacetId>> quad_facets(charts.quads.size());  // alive facets of each quad chart
   if (input_near) {
     for (FacetId f = 0; f < static_cast<FacetId>(s.facets().size()); ++f) {
@@ -229,103 +228,106 @@ std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector
   std::vector<VertexId> todo(static_cast<std::size_t>(nv));
   std::iota(todo.begin(), todo.end(), VertexId{0});
   for (int sweep = 0; sweep < kSweeps && !todo.empty(); ++sweep) {
-  std::vector<VertexId> retry;
-  const std::size_t removed_before = removed;
-  for (VertexId v : todo) {
-    if (!s.vertices()[v].alive || charts.quad_corner[v] || s.is_locked(v)) continue;
-    const std::vector<FacetId> star = s.facets_around(v);
-    if (star.empty()) continue;
-    std::map<VertexId, Index> chart_after;  // loop vertex -> chart of the facet that follows it
-    bool triangles = true;
-    for (FacetId f : star) {
-      const auto& c = s.facet(f).corners;
-      if (c.size() != 3) triangles = false;
-      const int k = static_cast<int>(std::find(c.begin(), c.end(), v) - c.begin());
-      chart_after[c[(k + 1) % 3]] = f < static_cast<FacetId>(chart_of.size()) ? chart_of[f] : kNone;
-    }
-    if (!triangles) continue;
-    const std::vector<VertexId> loop = s.link_loop(v);
-    if (loop.size() != star.size()) continue;
-    std::vector<Index> ch;
-    for (VertexId a : loop) ch.push_back(chart_after.at(a));
-    if (std::find(ch.begin(), ch.end(), kNone) != ch.end()) continue;
-    const int n = static_cast<int>(loop.size());
-    std::vector<int> changes;
-    for (int i = 0; i < n; ++i)
-      if (ch[i] != ch[(i + n - 1) % n]) changes.push_back(i);
-    std::vector<std::array<VertexId, 3>> tris;
-    std::vector<Index> tri_chart;
-    // Flat triangles are avoided where they would stay: in triangle charts
-    // (inside a quad chart they are a step towards its quad, and refusing
-    // them there left PGP's boxes with triangles).
-    auto final_chart = [&](Index c) { return c >= static_cast<Index>(charts.quads.size()); };
-    if (changes.empty()) {
-      tris = mwt(&s, P, loop, final_chart(ch[0]));
-      tri_chart.assign(tris.size(), ch[0]);
-    } else if (changes.size() == 2) {
-      // Two charts: the chord loop[p] - loop[q] follows the chart boundary.
-      const int p = changes[0], q = changes[1];
-      std::vector<VertexId> side_a, side_b;
-      for (int i = p; i != q; i = (i + 1) % n) side_a.push_back(loop[i]);
-      side_a.push_back(loop[q]);
-      for (int i = q; i != p; i = (i + 1) % n) side_b.push_back(loop[i]);
-      side_b.push_back(loop[p]);
-      if (side_a.size() < 2 || side_b.size() < 2 || (side_a.size() > 2 && side_b.size() > 2 && has_edge(s, loop[p], loop[q]))) continue;
-      auto ta = side_a.size() > 2 ? mwt(&s, P, side_a, final_chart(ch[p])) : std::vector<std::array<VertexId, 3>>{};
-      auto tb = side_b.size() > 2 ? mwt(&s, P, side_b, final_chart(ch[q])) : std::vector<std::array<VertexId, 3>>{};
-      if ((side_a.size() > 2 && ta.empty()) || (side_b.size() > 2 && tb.empty())) continue;
-      tris = ta;
-      tri_chart.assign(ta.size(), ch[p]);
-      tris.insert(tris.end(), tb.begin(), tb.end());
-      tri_chart.resize(tris.size(), ch[q]);
-    } else {
-      continue;
-    }
-    if (tris.empty()) continue;
-    if (screen && !(screen->accepts(v, star, tris) && completed_quads_stay_near(*screen, charts, quad_facets, star, tris, tri_chart))) {
-      ++screened;
-      retry.push_back(v);
-      continue;
-    }
-    const std::size_t before = s.facets().size();
-    const std::size_t mark = s.begin();
-    if (s.remove_vertex(v, tris) != OpRefusal::None) continue;
-    HEXGAP_CHECK(s.facets().size() == before + tris.size());
-    std::vector<Index> added;
-    for (std::size_t i = 0; i < tris.size(); ++i) {
-      added.push_back(static_cast<Index>(before + i));
-      mirror.facets.push_back(Facet::triangle(tris[i][0], tris[i][1], tris[i][2]));
-    }
-    const std::vector<Index> old_star(star.begin(), star.end());
-    index.update(mirror, old_star, added);
-    if (!index.intersections_of(mirror, added).empty()) {
-      index.update(mirror, added, old_star);
-      mirror.facets.resize(before);
-      s.rollback(mark);
-      ++rejected;
-      retry.push_back(v);
-      continue;
-    }
-    s.commit(mark);
-    chart_of.resize(s.facets().size(), kNone);
-    for (std::size_t i = 0; i < tris.size(); ++i) chart_of[before + i] = tri_chart[i];
-    if (screen) {
-      screen->commit(star, static_cast<FacetId>(before), tris.size());
+    std::vector<VertexId> retry;
+    const std::size_t removed_before = removed;
+    for (VertexId v : todo) {
+      if (!s.vertices()[v].alive || charts.quad_corner[v] || s.is_locked(v)) continue;
+      const std::vector<FacetId> star = s.facets_around(v);
+      if (star.empty()) continue;
+      std::map<VertexId, Index> chart_after;  // loop vertex -> chart of the facet that follows it
+      bool triangles = true;
       for (FacetId f : star) {
-        const Index c = f < static_cast<FacetId>(chart_of.size()) ? chart_of[f] : kNone;
-        if (c != kNone && c < static_cast<Index>(quad_facets.size())) {
-          auto& list = quad_facets[c];
-          list.erase(std::remove(list.begin(), list.end(), f), list.end());
-        }
+        const auto& c = s.facet(f).corners;
+        if (c.size() != 3) triangles = false;
+        const int k = static_cast<int>(std::find(c.begin(), c.end(), v) - c.begin());
+        chart_after[c[(k + 1) % 3]] = f < static_cast<FacetId>(chart_of.size()) ? chart_of[f] : kNone;
       }
-      for (std::size_t i = 0; i < tris.size(); ++i)
-        if (tri_chart[i] != kNone && tri_chart[i] < static_cast<Index>(quad_facets.size()))
-          quad_facets[tri_chart[i]].push_back(static_cast<FacetId>(before + i));
+      if (!triangles) continue;
+      const std::vector<VertexId> loop = s.link_loop(v);
+      if (loop.size() != star.size()) continue;
+      std::vector<Index> ch;
+      for (VertexId a : loop) ch.push_back(chart_after.at(a));
+      if (std::find(ch.begin(), ch.end(), kNone) != ch.end()) continue;
+      const int n = static_cast<int>(loop.size());
+      std::vector<int> changes;
+      for (int i = 0; i < n; ++i)
+        if (ch[i] != ch[(i + n - 1) % n]) changes.push_back(i);
+      std::vector<std::array<VertexId, 3>> tris;
+      std::vector<Index> tri_chart;
+      // Flat triangles are avoided where they would stay: in triangle charts
+      // (inside a quad chart they are a step towards its quad, and refusing
+      // them there left PGP's boxes with triangles).
+      auto final_chart = [&](Index c) { return c >= static_cast<Index>(charts.quads.size()); };
+      if (changes.empty()) {
+        tris = mwt(&s, P, loop, final_chart(ch[0]));
+        tri_chart.assign(tris.size(), ch[0]);
+      } else if (changes.size() == 2) {
+        // Two charts: the chord loop[p] - loop[q] follows the chart boundary.
+        const int p = changes[0], q = changes[1];
+        std::vector<VertexId> side_a, side_b;
+        for (int i = p; i != q; i = (i + 1) % n) side_a.push_back(loop[i]);
+        side_a.push_back(loop[q]);
+        for (int i = q; i != p; i = (i + 1) % n) side_b.push_back(loop[i]);
+        side_b.push_back(loop[p]);
+        if (side_a.size() < 2 || side_b.size() < 2 ||
+            (side_a.size() > 2 && side_b.size() > 2 && has_edge(s, loop[p], loop[q])))
+          continue;
+        auto ta = side_a.size() > 2 ? mwt(&s, P, side_a, final_chart(ch[p])) : std::vector<std::array<VertexId, 3>>{};
+        auto tb = side_b.size() > 2 ? mwt(&s, P, side_b, final_chart(ch[q])) : std::vector<std::array<VertexId, 3>>{};
+        if ((side_a.size() > 2 && ta.empty()) || (side_b.size() > 2 && tb.empty())) continue;
+        tris = ta;
+        tri_chart.assign(ta.size(), ch[p]);
+        tris.insert(tris.end(), tb.begin(), tb.end());
+        tri_chart.resize(tris.size(), ch[q]);
+      } else {
+        continue;
+      }
+      if (tris.empty()) continue;
+      if (screen && !(screen->accepts(v, star, tris) &&
+                      completed_quads_stay_near(*screen, charts, quad_facets, star, tris, tri_chart))) {
+        ++screened;
+        retry.push_back(v);
+        continue;
+      }
+      const std::size_t before = s.facets().size();
+      const std::size_t mark = s.begin();
+      if (s.remove_vertex(v, tris) != OpRefusal::None) continue;
+      HEXGAP_CHECK(s.facets().size() == before + tris.size());
+      std::vector<Index> added;
+      for (std::size_t i = 0; i < tris.size(); ++i) {
+        added.push_back(static_cast<Index>(before + i));
+        mirror.facets.push_back(Facet::triangle(tris[i][0], tris[i][1], tris[i][2]));
+      }
+      const std::vector<Index> old_star(star.begin(), star.end());
+      index.update(mirror, old_star, added);
+      if (!index.intersections_of(mirror, added).empty()) {
+        index.update(mirror, added, old_star);
+        mirror.facets.resize(before);
+        s.rollback(mark);
+        ++rejected;
+        retry.push_back(v);
+        continue;
+      }
+      s.commit(mark);
+      chart_of.resize(s.facets().size(), kNone);
+      for (std::size_t i = 0; i < tris.size(); ++i) chart_of[before + i] = tri_chart[i];
+      if (screen) {
+        screen->commit(star, static_cast<FacetId>(before), tris.size());
+        for (FacetId f : star) {
+          const Index c = f < static_cast<FacetId>(chart_of.size()) ? chart_of[f] : kNone;
+          if (c != kNone && c < static_cast<Index>(quad_facets.size())) {
+            auto& list = quad_facets[c];
+            list.erase(std::remove(list.begin(), list.end(), f), list.end());
+          }
+        }
+        for (std::size_t i = 0; i < tris.size(); ++i)
+          if (tri_chart[i] != kNone && tri_chart[i] < static_cast<Index>(quad_facets.size()))
+            quad_facets[tri_chart[i]].push_back(static_cast<FacetId>(before + i));
+      }
+      ++removed;
     }
-    ++removed;
-  }
-  if (removed == removed_before) break;
-  todo = std::move(retry);
+    if (removed == removed_before) break;
+    todo = std::move(retry);
   }
   return removed;
 }
@@ -333,9 +335,9 @@ std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector
 // The quad-dominant surface of the store's current state: quad charts that
 // are two triangles on their four corners (and not demoted) become quads.
 struct Assembled {
-  PolySurface surface;                        // points: every store vertex (ids kept)
-  std::vector<std::vector<FacetId>> pieces;   // store facets of each output facet
-  std::vector<Index> quad_chart;              // per output facet: the quad chart, or kNone
+  PolySurface surface;                       // points: every store vertex (ids kept)
+  std::vector<std::vector<FacetId>> pieces;  // store facets of each output facet
+  std::vector<Index> quad_chart;             // per output facet: the quad chart, or kNone
 };
 
 Assembled assemble(const MeshStore& s, const ChartPainting& charts, const std::vector<Index>& chart_of,
@@ -385,7 +387,6 @@ bool overlap(const BoundingBox& a, const BoundingBox& b) {
   return true;
 }
 
-
 // The certified Hausdorff test of the loop, with memory across rounds (every
 // answer is still the certifier's): a facet of Q proven within eps of the
 // input stays proven (store vertices never move, so the same corner ids are
@@ -414,8 +415,10 @@ class CachedHausdorff {
       std::vector<char> far(sub.facets.size(), 0);
       for (Index i : facets_not_within(sub, input_, eps_).far_facets) far[i] = 1;
       for (std::size_t i = 0; i < far.size(); ++i) {
-        if (far[i]) far_q.push_back(sub_of[i]);
-        else q_ok_.insert(key[sub_of[i]]);
+        if (far[i])
+          far_q.push_back(sub_of[i]);
+        else
+          q_ok_.insert(key[sub_of[i]]);
       }
     }
     // The facets of Q near each input facet.
@@ -489,7 +492,7 @@ class CachedHausdorff {
 }  // namespace
 
 std::vector<std::array<VertexId, 3>> min_weight_triangulation(const std::vector<Vec3>& points,
-                                                             const std::vector<VertexId>& loop) {
+                                                              const std::vector<VertexId>& loop) {
   return mwt(nullptr, points, loop);
 }
 
@@ -510,7 +513,8 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
         const auto around = store.facets_around(v);
         if (around.empty()) continue;
         const Facet& F = input.facets.at(store.facet(around.front()).provenance.input_facet);
-        if (!point_on_triangle(store.vertices()[v].position, input.points[F.v[0]], input.points[F.v[1]], input.points[F.v[2]])) {
+        if (!point_on_triangle(store.vertices()[v].position, input.points[F.v[0]], input.points[F.v[1]],
+                               input.points[F.v[2]])) {
           out.unresolved = true;
           out.unresolved_reason = "the Hausdorff bound is below the rounding of the imprinted vertices (vertex " +
                                   std::to_string(v) + " is not exactly on its input triangle)";
@@ -531,8 +535,10 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
     return static_cast<std::size_t>(i) < nv ? store.is_locked(i) : demoted[static_cast<std::size_t>(i) - nv] != 0;
   };
   loop.lock = [&](Index i) {
-    if (static_cast<std::size_t>(i) < nv) store.lock_vertex(i);
-    else demoted[static_cast<std::size_t>(i) - nv] = 1;
+    if (static_cast<std::size_t>(i) < nv)
+      store.lock_vertex(i);
+    else
+      demoted[static_cast<std::size_t>(i) - nv] = 1;
   };
   loop.step = [&](MeshStore& s) {
     chart_of = charts.chart_of;
@@ -605,8 +611,9 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
       if (!loop.is_locked(i)) fresh.push_back(i);
     if (conflict && fresh.empty()) {
       out.unresolved = true;
-      out.unresolved_reason = "a conflict that no vertex lock can mend (the imprinted surface itself is not within the "
-                              "Hausdorff bound, or crosses itself)";
+      out.unresolved_reason =
+          "a conflict that no vertex lock can mend (the imprinted surface itself is not within the "
+          "Hausdorff bound, or crosses itself)";
     }
     return fresh;
   };

@@ -34,11 +34,12 @@ struct QuadDominantBoundary {
   std::vector<BoundaryAnchor> anchors;  // the quads' corners
   RestartStats restarts;
   std::size_t removed_vertices = 0, quads = 0, demoted_quads = 0;
-  std::size_t screened_removals = 0;    // removals not tried: a removed vertex would end farther than eps from the new triangles (all rounds)
-  std::size_t rejected_removals = 0;    // removals rolled back at once: a new triangle crossed the surface (all rounds)
-  bool unresolved = false;              // a conflict no lock could mend (see above)
+  std::size_t screened_removals =
+      0;  // removals not tried: a removed vertex would end farther than eps from the new triangles (all rounds)
+  std::size_t rejected_removals = 0;  // removals rolled back at once: a new triangle crossed the surface (all rounds)
+  bool unresolved = false;            // a conflict no lock could mend (see above)
   std::string unresolved_reason;
-  double hausdorff = 0;                 // the certified bound
+  double hausdorff = 0;  // the certified bound
 };
 
 // `store` holds the imprinted surface (imprint_isolines); `input` is the
@@ -51,6 +52,6 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
 // the triangles' edges; no triangle with exactly collinear corners), oriented
 // like the loop. Empty when none exists. O(n^3); n is a vertex's degree.
 std::vector<std::array<VertexId, 3>> min_weight_triangulation(const std::vector<Vec3>& points,
-                                                             const std::vector<VertexId>& loop);
+                                                              const std::vector<VertexId>& loop);
 
 }  // namespace hexgap

@@ -17,8 +17,8 @@
 namespace hexgap {
 
 struct AbsorbedHexes {
-  HexExtraction hexes;       // the extracted hexes, then the recombined ones kept (hex_ref kRecombinedHexRef)
-  std::size_t offered = 0;   // recombined hexes of the first fill
+  HexExtraction hexes;      // the extracted hexes, then the recombined ones kept (hex_ref kRecombinedHexRef)
+  std::size_t offered = 0;  // recombined hexes of the first fill
   std::size_t kept = 0;
   std::size_t rounds = 0, round_bound = 0;
 };

@@ -36,9 +36,7 @@ class TriangleIndex {
   // Some triangle within r of p (r <= the cell size).
   bool within(Vec3 p, double r) const {
     bool hit = false;
-    visit(p, p, [&](Index f) {
-      hit = hit || point_triangle_distance(p, tris_[f][0], tris_[f][1], tris_[f][2]) < r;
-    });
+    visit(p, p, [&](Index f) { hit = hit || point_triangle_distance(p, tris_[f][0], tris_[f][1], tris_[f][2]) < r; });
     return hit;
   }
 

@@ -53,8 +53,10 @@ TetPairPyramids pyramids_from_tet_pairs(CellMesh& m, int hybrid_ref) {
     const auto& b = m.quads[q];
     // Either diagonal: the void's tets use one of them.
     for (int d = 0; d < 2; ++d) {
-      const std::array<Index, 3> t1 = d == 0 ? std::array<Index, 3>{b[0], b[1], b[2]} : std::array<Index, 3>{b[0], b[1], b[3]};
-      const std::array<Index, 3> t2 = d == 0 ? std::array<Index, 3>{b[0], b[2], b[3]} : std::array<Index, 3>{b[1], b[2], b[3]};
+      const std::array<Index, 3> t1 =
+          d == 0 ? std::array<Index, 3>{b[0], b[1], b[2]} : std::array<Index, 3>{b[0], b[1], b[3]};
+      const std::array<Index, 3> t2 =
+          d == 0 ? std::array<Index, 3>{b[0], b[2], b[3]} : std::array<Index, 3>{b[1], b[2], b[3]};
       std::pair<Index, Index> a, c;
       if (!only_tet(t1, a) || !only_tet(t2, c)) continue;
       if (a.first == c.first || a.second != c.second || gone[a.first] || gone[c.first]) continue;
@@ -104,7 +106,7 @@ PyramidLayer add_pyramids(const VoidBoundary& v) {
   std::vector<Vec3> centre, step;  // apex = centre + step / 2^level
   for (std::size_t f = 0; f < s.facets.size(); ++f) {
     const Facet& F = s.facets[f];
-    if (F.size() != 4 || v.hex_owner[f] == kNone) continue;  // only hex faces of the interface
+    if (F.size() != 4 || v.hex_owner[f] == kNone) continue;           // only hex faces of the interface
     const std::array<Index, 4> base{F.v[3], F.v[2], F.v[1], F.v[0]};  // outward from the hex
     Vec3 c{0, 0, 0};
     double edge = 0;
@@ -142,7 +144,7 @@ PyramidLayer add_pyramids(const VoidBoundary& v) {
     HEXGAP_CHECK_MSG(out.rounds <= bound, "pyramid conflict rounds exceeded their bound");
     PolySurface t;
     t.points = points;
-    std::vector<Index> owner;  // pyramid of each facet, kNone for others
+    std::vector<Index> owner;      // pyramid of each facet, kNone for others
     std::vector<Index> hex_owner;  // as VoidSurface::hex_owner
     std::set<std::size_t> replaced;
     for (std::size_t p = 0; p < cand.size(); ++p)

@@ -15,8 +15,8 @@
 namespace hexgap {
 
 struct PyramidLayer {
-  VoidBoundary void_surface;                     // interface quads replaced by pyramid sides
-  std::vector<std::array<Index, 5>> pyramids;    // indices into void_surface.surface.points
+  VoidBoundary void_surface;                   // interface quads replaced by pyramid sides
+  std::vector<std::array<Index, 5>> pyramids;  // indices into void_surface.surface.points
   std::size_t kept_hybrid = 0, rounds = 0;
 };
 

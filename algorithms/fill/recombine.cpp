@@ -104,7 +104,8 @@ class Recombiner {
         good.push_back(std::move(cand));
       }
     }
-    std::stable_sort(good.begin(), good.end(), [](const Candidate& x, const Candidate& y) { return x.shape < y.shape; });
+    std::stable_sort(good.begin(), good.end(),
+                     [](const Candidate& x, const Candidate& y) { return x.shape < y.shape; });
     std::vector<std::array<FaceKey, 6>> hex_faces;
     for (const Candidate& c : good) {
       if (!compatible(c, out, hex_faces)) {
@@ -205,8 +206,10 @@ class Recombiner {
         for (int i = 0; i < 3; ++i) ids[i] = m_.tets[t][tt.faces[f].v[i]];
         const FaceKey key = make_key(ids);
         auto it = once.find(key);
-        if (it == once.end()) once.emplace(key, ids);
-        else once.erase(it);
+        if (it == once.end())
+          once.emplace(key, ids);
+        else
+          once.erase(it);
       }
     if (once.size() != 12) return false;
     const auto& ht = topology(CellType::Hex);
@@ -254,7 +257,8 @@ class Recombiner {
 
   // No tet already in a hex; across each face, either tets that stay, the
   // boundary, or one hex with this same face.
-  bool compatible(const Candidate& c, const Recombination& out, const std::vector<std::array<FaceKey, 6>>& faces) const {
+  bool compatible(const Candidate& c, const Recombination& out,
+                  const std::vector<std::array<FaceKey, 6>>& faces) const {
     for (Index t : c.tets)
       if (out.hex_of_tet[t] != kNone) return false;
     for (int f = 0; f < 6; ++f)
@@ -282,7 +286,8 @@ class Recombiner {
 
 }  // namespace
 
-Recombination recombine_hexes(const TetMesh& tets, const std::unordered_map<FaceKey, Index, FaceKeyHash>& boundary_facet_of,
+Recombination recombine_hexes(const TetMesh& tets,
+                              const std::unordered_map<FaceKey, Index, FaceKeyHash>& boundary_facet_of,
                               const std::vector<char>& facet_is_quad, const FrameSampler& frames,
                               const RecombineOptions& options) {
   return Recombiner(tets, boundary_facet_of, facet_is_quad, frames, options).run();

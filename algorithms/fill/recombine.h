@@ -29,8 +29,8 @@
 namespace hexgap {
 
 struct RecombineOptions {
-  double hex_edge = 1;         // the target edge (candidate edges between 0.5 and 1.6 of it)
-  double max_condition = 10;   // as HexExtractionOptions::max_condition
+  double hex_edge = 1;        // the target edge (candidate edges between 0.5 and 1.6 of it)
+  double max_condition = 10;  // as HexExtractionOptions::max_condition
 };
 
 struct Recombination {
@@ -42,7 +42,8 @@ struct Recombination {
 
 // `boundary_facet_of`: for every boundary triangle of `tets`, the boundary
 // facet it belongs to; `facet_is_quad`: per boundary facet.
-Recombination recombine_hexes(const TetMesh& tets, const std::unordered_map<FaceKey, Index, FaceKeyHash>& boundary_facet_of,
+Recombination recombine_hexes(const TetMesh& tets,
+                              const std::unordered_map<FaceKey, Index, FaceKeyHash>& boundary_facet_of,
                               const std::vector<char>& facet_is_quad, const FrameSampler& frames,
                               const RecombineOptions& options);
 

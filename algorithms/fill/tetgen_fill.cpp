@@ -100,8 +100,9 @@ std::size_t lattice_points_used(const TetMesh& tets, std::size_t surface_points,
 
 // recombine_hexes on the void's tets, whose boundary is `surface`, given to
 // TetGen as `split` (triangulate; facet_of: each triangle's facet).
-Recombination recombine_void(const TetMesh& tets, const PolySurface& surface, const std::vector<std::array<Index, 3>>& split,
-                             const std::vector<Index>& facet_of, const RecombineRequest& request, RecombineStats& stats) {
+Recombination recombine_void(const TetMesh& tets, const PolySurface& surface,
+                             const std::vector<std::array<Index, 3>>& split, const std::vector<Index>& facet_of,
+                             const RecombineRequest& request, RecombineStats& stats) {
   std::unordered_map<FaceKey, Index, FaceKeyHash> boundary_facet_of;
   for (std::size_t t = 0; t < split.size(); ++t) boundary_facet_of[make_key(split[t])] = facet_of[t];
   std::vector<char> is_quad(surface.facets.size());
@@ -146,7 +147,8 @@ void add_recombined_hexes(const Recombination& rec, const PolySurface& surface, 
       m.quads.push_back(q);
       m.quad_refs.push_back(kHybridInterfaceRef);
       ++out.hybrid_interfaces;
-      out.interface_warp_volume += std::fabs(tet_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]));
+      out.interface_warp_volume +=
+          std::fabs(tet_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]));
     }
 }
 
@@ -188,12 +190,14 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
       // The lattice's cubes must not be split for size: tets of the 5-tet
       // cube split reach h^3/3, the bound's volume (1.5 h)^3/(6 sqrt 2) ~ 0.4 h^3.
       first.max_edge = std::max(first.max_edge, 1.5 * recombine->hex_edge);
-      if (recombine->tetgen_seconds > 0) first.limits.seconds = std::min(first.limits.seconds, recombine->tetgen_seconds);
+      if (recombine->tetgen_seconds > 0)
+        first.limits.seconds = std::min(first.limits.seconds, recombine->tetgen_seconds);
       if (first.radius_edge > 0) first.radius_edge = std::max(first.radius_edge, recombine->radius_edge);
     }
     auto tg = tetrahedralize_surface(triangles, first, boundary_steiner, lattice.empty() ? nullptr : &lattice);
     if (!tg && !lattice.empty()) {
-      out.recombination.fallback = "TetGen failed with the lattice points (" + tg.error().message + "): filled without them";
+      out.recombination.fallback =
+          "TetGen failed with the lattice points (" + tg.error().message + "): filled without them";
       lattice.clear();
       if (boundary_steiner) boundary_steiner->clear();
       tg = tetrahedralize_surface(triangles, options, boundary_steiner);
@@ -205,12 +209,15 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
       plain.radius_edge = 0;
       plain.max_edge = 0;
       auto retry = tetrahedralize_surface(triangles, plain, boundary_steiner);
-      if (!retry) return Error{"filling the void failed: " + tg.error().message + "; without refinement: " + retry.error().message};
+      if (!retry)
+        return Error{"filling the void failed: " + tg.error().message +
+                     "; without refinement: " + retry.error().message};
       tg = std::move(retry);
       out.plain_retry = true;
     }
     const TetMesh& tets = tg.value().mesh;
-    if (!lattice.empty()) out.recombination.lattice_points_used = lattice_points_used(tets, surface.points.size(), lattice);
+    if (!lattice.empty())
+      out.recombination.lattice_points_used = lattice_points_used(tets, surface.points.size(), lattice);
     m.points = tets.points;  // void surface points first (renumbered), then the lattice's, then TetGen's Steiner points
     if (recombine) {
       rec = recombine_void(tets, surface, split, facet_of, *recombine, out.recombination);
@@ -269,7 +276,8 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
       m.add_cell(CellType::Pyramid, w, 1);
       // Its base is a hex face: the pyramid's split of it and the hex's
       // bilinear face differ by at most the tet on the 4 base corners.
-      out.interface_warp_volume += std::fabs(tet_volume(m.points[w[0]], m.points[w[1]], m.points[w[2]], m.points[w[3]]));
+      out.interface_warp_volume +=
+          std::fabs(tet_volume(m.points[w[0]], m.points[w[1]], m.points[w[2]], m.points[w[3]]));
       double vol = 0;
       for (const auto& t : split_quad(Facet::quad(w[0], w[1], w[2], w[3])))
         vol += tet_volume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[w[4]]);
@@ -319,9 +327,8 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
     m.quads.push_back({renumber[F.v[3]], renumber[F.v[2]], renumber[F.v[1]], renumber[F.v[0]]});
     m.quad_refs.push_back(kHybridInterfaceRef);
     ++out.hybrid_interfaces;
-    out.interface_warp_volume +=
-        std::fabs(tet_volume(m.points[renumber[F.v[0]]], m.points[renumber[F.v[1]]], m.points[renumber[F.v[2]]],
-                             m.points[renumber[F.v[3]]]));
+    out.interface_warp_volume += std::fabs(tet_volume(m.points[renumber[F.v[0]]], m.points[renumber[F.v[1]]],
+                                                      m.points[renumber[F.v[2]]], m.points[renumber[F.v[3]]]));
   }
   // Hybrid quads whose two void tets close a pyramid on them become matching faces.
   const TetPairPyramids paired = pyramids_from_tet_pairs(m, kHybridInterfaceRef);

@@ -39,20 +39,21 @@ struct RecombineStats {
   std::size_t lattice_points_used = 0;  // vertices of the void's tets (the others fell outside it)
   std::size_t points_near_surface = 0, points_near_point = 0, points_crossing = 0;  // front steps refused
   std::size_t refused_tiling = 0, refused_shape = 0, refused_boundary = 0, refused_conflict = 0;
-  std::size_t given_back = 0;  // --conforming: returned to the void so that it stays a valid boundary (absorb_recombined.h)
+  std::size_t given_back =
+      0;  // --conforming: returned to the void so that it stays a valid boundary (absorb_recombined.h)
   bool capped = false;
   std::string fallback;  // why the void was filled without the lattice points, when it was
 };
 
 struct FilledMesh {
-  CellMesh mesh;                 // tets of the void + hexes; boundary facets of the quad-dominant boundary
+  CellMesh mesh;                            // tets of the void + hexes; boundary facets of the quad-dominant boundary
   std::size_t void_tets = 0, pyramids = 0;  // pyramids: --conforming's and paired_pyramids
-  std::size_t paired_pyramids = 0;  // two void tets on a hybrid quad closing a pyramid on it (pyramids.h)
-  bool plain_retry = false;      // TetGen with refinement failed; the void was filled without (-pY)
+  std::size_t paired_pyramids = 0;          // two void tets on a hybrid quad closing a pyramid on it (pyramids.h)
+  bool plain_retry = false;                 // TetGen with refinement failed; the void was filled without (-pY)
   std::size_t hybrid_interfaces = 0;
-  double void_volume = 0;        // floating sums, for the volume invariant:
-  double hex_volume = 0;         // hexes (and pyramids) as polyhedra, their faces split as the void's
-  double boundary_volume = 0;    // enclosed by the output's boundary (quads split as everywhere: split_quad)
+  double void_volume = 0;      // floating sums, for the volume invariant:
+  double hex_volume = 0;       // hexes (and pyramids) as polyhedra, their faces split as the void's
+  double boundary_volume = 0;  // enclosed by the output's boundary (quads split as everywhere: split_quad)
   // Sum over interface quads (hybrid ones and pyramid bases) of the volume of
   // the tet on their 4 corners: it bounds the volume between any two of their
   // surfaces (two diagonal splits, the hex's bilinear face), so the cells'
@@ -78,6 +79,7 @@ struct FilledMesh {
 Result<FilledMesh> fill_void(const VoidBoundary& void_surface, const HexExtraction& hexes,
                              const PolySurface& quad_boundary, const TetgenOptions& options,
                              const std::vector<std::array<Index, 5>>* pyramids = nullptr,
-                             std::vector<Vec3>* boundary_steiner = nullptr, const RecombineRequest* recombine = nullptr);
+                             std::vector<Vec3>* boundary_steiner = nullptr,
+                             const RecombineRequest* recombine = nullptr);
 
 }  // namespace hexgap

@@ -190,7 +190,7 @@ NormalFrameFamily frames_around(Vec3 n) {
   for (int k = 0; k < 9; ++k) {
     out.s0[k] = 0.5 * (f0[k] + f45[k]);  // cos(4t) = 1 at 0, -1 at pi/4
     out.s1[k] = 0.5 * (f0[k] - f45[k]);
-    out.s2[k] = f22[k] - out.s0[k];        // sin(4t) = 1 at pi/8
+    out.s2[k] = f22[k] - out.s0[k];  // sin(4t) = 1 at pi/8
   }
   return out;
 }

@@ -1,8 +1,8 @@
 #include "algorithms/frame_field/frame_field.h"
 
-#include <Eigen/Sparse>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
+#include <Eigen/Sparse>
 
 #include <algorithm>
 #include <cmath>
@@ -103,7 +103,9 @@ bool match_frames(const Frame& a, const Frame& b, std::array<int, 3>& perm, std:
   }
   // A rotation only (b is right-handed like a): a reflection flips the
   // weakest axis, whose sign is the least certain.
-  const int parity = (perm[0] == 0 ? (perm[1] == 1 ? 1 : -1) : perm[0] == 1 ? (perm[1] == 2 ? 1 : -1) : (perm[1] == 0 ? 1 : -1));
+  const int parity = (perm[0] == 0   ? (perm[1] == 1 ? 1 : -1)
+                      : perm[0] == 1 ? (perm[1] == 2 ? 1 : -1)
+                                     : (perm[1] == 0 ? 1 : -1));
   const Vec3 a3 = cross(a[0], a[1]), b3 = cross(b[0], b[1]);
   const int handed = dot(a3, a[2]) * dot(b3, b[2]) >= 0 ? 1 : -1;
   if (parity * sign[0] * sign[1] * sign[2] != handed) {
@@ -189,8 +191,10 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
           for (int cb = 0; cb < count(ends[b]); ++cb) {
             // B_a^T B_b; an inside vertex's columns are unit vectors.
             double v = 0;
-            if (kind[ends[a]] == Inside) v = column(ends[b], cb, ca);
-            else if (kind[ends[b]] == Inside) v = column(ends[a], ca, cb);
+            if (kind[ends[a]] == Inside)
+              v = column(ends[b], cb, ca);
+            else if (kind[ends[b]] == Inside)
+              v = column(ends[a], ca, cb);
             else
               for (int k = 0; k < 9; ++k) v += column(ends[a], ca, k) * column(ends[b], cb, k);
             if (v != 0) trip.emplace_back(ra, first[ends[b]] + cb, sgn[a] * sgn[b] * v);  // inside: 9 of 81
@@ -233,7 +237,8 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
       }
       const double t = std::atan2(b, a);
       SH9 g;
-      for (int k = 0; k < 9; ++k) g[k] = family[v].s0[k] + std::cos(t) * family[v].s1[k] + std::sin(t) * family[v].s2[k];
+      for (int k = 0; k < 9; ++k)
+        g[k] = family[v].s0[k] + std::cos(t) * family[v].s1[k] + std::sin(t) * family[v].s2[k];
       return g;
     }
     const Frame fr = nearest_frame(f, frame);
@@ -288,47 +293,51 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
       ++out.nonlinear_sweeps_done;
       for (const std::vector<Index>& group : by_colour) {
         ++phase;
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, group.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
-          for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            const Index v = group[i];
-            std::size_t latest = 0;
-            for (Index u : nbr[v]) latest = std::max(latest, changed_at[u]);
-            if (looked_at[v] != 0 && latest <= looked_at[v]) continue;
-            looked_at[v] = phase;
-            SH9 mean{};
-            for (Index u : nbr[v])
-              for (int k = 0; k < 9; ++k) mean[k] += out.vertex_sh[u][k] / static_cast<double>(nbr[v].size());
-            Frame frame = inside_frame[v];
-            const SH9 candidate = project(v, mean, kind[v] == Inside ? &frame : nullptr);
-            double before = 0, after = 0;
-            for (Index u : nbr[v]) {
-              before += sq_dist(out.vertex_sh[v], out.vertex_sh[u]);
-              after += sq_dist(candidate, out.vertex_sh[u]);
-            }
-            if (after < before) {  // every accepted step lowers the energy
-              out.vertex_sh[v] = candidate;
-              inside_frame[v] = frame;
-              changed_at[v] = phase;
-            }
-          }
-        });
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, group.size(), 64),
+                          [&](const tbb::blocked_range<std::size_t>& r) {
+                            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                              const Index v = group[i];
+                              std::size_t latest = 0;
+                              for (Index u : nbr[v]) latest = std::max(latest, changed_at[u]);
+                              if (looked_at[v] != 0 && latest <= looked_at[v]) continue;
+                              looked_at[v] = phase;
+                              SH9 mean{};
+                              for (Index u : nbr[v])
+                                for (int k = 0; k < 9; ++k)
+                                  mean[k] += out.vertex_sh[u][k] / static_cast<double>(nbr[v].size());
+                              Frame frame = inside_frame[v];
+                              const SH9 candidate = project(v, mean, kind[v] == Inside ? &frame : nullptr);
+                              double before = 0, after = 0;
+                              for (Index u : nbr[v]) {
+                                before += sq_dist(out.vertex_sh[v], out.vertex_sh[u]);
+                                after += sq_dist(candidate, out.vertex_sh[u]);
+                              }
+                              if (after < before) {  // every accepted step lowers the energy
+                                out.vertex_sh[v] = candidate;
+                                inside_frame[v] = frame;
+                                changed_at[v] = phase;
+                              }
+                            }
+                          });
       }
     }
   }
   out.energy = frame_field_energy(mesh, out.vertex_sh);
   out.vertex_frames.resize(nv);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 256), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t v = r.begin(); v != r.end(); ++v) out.vertex_frames[v] = kind[v] == Inside ? inside_frame[v] : nearest_frame(out.vertex_sh[v]);
+    for (std::size_t v = r.begin(); v != r.end(); ++v)
+      out.vertex_frames[v] = kind[v] == Inside ? inside_frame[v] : nearest_frame(out.vertex_sh[v]);
   });
   out.tet_frames.resize(mesh.tets.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.tets.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t t = r.begin(); t != r.end(); ++t) {
-      SH9 mean{};
-      for (Index v : mesh.tets[t])
-        for (int k = 0; k < 9; ++k) mean[k] += 0.25 * out.vertex_sh[v][k];
-      out.tet_frames[t] = nearest_frame(mean, &out.vertex_frames[mesh.tets[t][0]]);
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.tets.size(), 1024),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t t = r.begin(); t != r.end(); ++t) {
+                        SH9 mean{};
+                        for (Index v : mesh.tets[t])
+                          for (int k = 0; k < 9; ++k) mean[k] += 0.25 * out.vertex_sh[v][k];
+                        out.tet_frames[t] = nearest_frame(mean, &out.vertex_frames[mesh.tets[t][0]]);
+                      }
+                    });
 
   // Singular edges: the matchings around an interior edge do not compose to the identity.
   // (edge, tet) pairs sorted by edge: each edge's tets are one run.
@@ -345,7 +354,8 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
         pairs.push_back({{std::min(p, q), std::max(p, q)}, t});
       }
   // A total order (no two pairs are equal): the parallel sort gives the one result.
-  tbb::parallel_sort(pairs.begin(), pairs.end(), [](const EdgeTet& l, const EdgeTet& r) { return l.e != r.e ? l.e < r.e : l.t < r.t; });
+  tbb::parallel_sort(pairs.begin(), pairs.end(),
+                     [](const EdgeTet& l, const EdgeTet& r) { return l.e != r.e ? l.e < r.e : l.t < r.t; });
   std::vector<char> on_boundary(nv, 0);
   for (std::size_t v = 0; v < nv; ++v) on_boundary[v] = !groups[v].empty();
   std::vector<Index> tets;

@@ -38,17 +38,17 @@ struct FrameFieldOptions {
 };
 
 struct FrameField {
-  std::vector<SH9> vertex_sh;          // projected, per vertex
+  std::vector<SH9> vertex_sh;  // projected, per vertex
   std::vector<Frame> vertex_frames;
-  std::vector<Frame> tet_frames;       // nearest frame of the mean of the tet's corners
-  double relaxed_energy = 0;           // of the linear solution
-  double energy = 0;                   // of the projected (and optimised) field
+  std::vector<Frame> tet_frames;  // nearest frame of the mean of the tet's corners
+  double relaxed_energy = 0;      // of the linear solution
+  double energy = 0;              // of the projected (and optimised) field
   std::size_t boundary_vertices = 0, feature_vertices = 0;
   std::size_t tagged_feature_vertices = 0;  // on a feature curve tagged in the input (smooth normals)
   std::vector<std::array<Index, 2>> singular_edges;
   double singular_length = 0;
   std::size_t nonlinear_sweeps_done = 0;
-  std::size_t solver_iterations = 0;   // conjugate gradient iterations of the linear solve
+  std::size_t solver_iterations = 0;  // conjugate gradient iterations of the linear solve
 };
 
 FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& options = {});

@@ -97,7 +97,8 @@ BoundaryContacts::BoundaryContacts(const PolySurface& boundary, double cell) : b
   }
 }
 
-std::vector<char> BoundaryContacts::touching(const std::vector<Vec3>& pts, const std::vector<std::array<Index, 8>>& hexes,
+std::vector<char> BoundaryContacts::touching(const std::vector<Vec3>& pts,
+                                             const std::vector<std::array<Index, 8>>& hexes,
                                              const std::vector<Index>& id_of) const {
   std::vector<char> touch(hexes.size(), 0);
   std::vector<Index> near;

@@ -10,6 +10,11 @@
 #include <set>
 #include <unordered_map>
 
+#include "algorithms/hexes/boundary_contact.h"
+#include "algorithms/hexes/hex_shape.h"
+#include "algorithms/hexes/push_to_boundary.h"
+#include "algorithms/hexes/void_conflicts.h"
+#include "algorithms/void/void_surface.h"
 #include "kernel/cells.h"
 #include "kernel/check.h"
 #include "kernel/contact.h"
@@ -19,16 +24,11 @@
 #include "kernel/quality.h"
 #include "robust/self_intersection.h"
 #include "robust/surface_topology.h"
-#include "algorithms/void/void_surface.h"
-#include "algorithms/hexes/boundary_contact.h"
-#include "algorithms/hexes/hex_shape.h"
-#include "algorithms/hexes/push_to_boundary.h"
-#include "algorithms/hexes/void_conflicts.h"
 
 namespace hexgap {
 namespace {
 
-constexpr long kMaxPointsPerTet = 4096;      // integer points scanned per tet
+constexpr long kMaxPointsPerTet = 4096;  // integer points scanned per tet
 
 Vec3 as_vec(const UVW& u) { return {u[0], u[1], u[2]}; }
 
@@ -37,7 +37,6 @@ struct GridKey {
   long i, j, k;
   bool operator<(const GridKey& o) const { return std::tie(chart, i, j, k) < std::tie(o.chart, o.i, o.j, o.k); }
 };
-
 
 // The point of `sheets` nearest to p (floating point: a choice of candidate,
 // never a decision of validity).
@@ -173,7 +172,7 @@ std::array<double, 2> hex_dihedral_range(const std::array<Vec3, 8>& P) {
       if (shared != 2) continue;  // opposite faces
       double between;
       if (!angle_degrees(normal[f], normal[g], between)) between = 180;  // a flat face: the worst angle
-      const double dihedral = 180 - between;  // interior angle at the shared edge
+      const double dihedral = 180 - between;                             // interior angle at the shared edge
       range[0] = std::min(range[0], dihedral);
       range[1] = std::max(range[1], dihedral);
     }
@@ -258,7 +257,8 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
           GridKey key{chart, g[0], g[1], g[2]};
           Eigen::Vector3d l = Ainv * Eigen::Vector3d(q.x - c[0][0], q.y - c[0][1], q.z - c[0][2]);
           const auto& T = mesh.tets[t];
-          Vec3 x = (1 - l.sum()) * mesh.points[T[0]] + l[0] * mesh.points[T[1]] + l[1] * mesh.points[T[2]] + l[2] * mesh.points[T[3]];
+          Vec3 x = (1 - l.sum()) * mesh.points[T[0]] + l[0] * mesh.points[T[1]] + l[1] * mesh.points[T[2]] +
+                   l[2] * mesh.points[T[3]];
           if (!is_finite(x)) continue;
           auto& sheets = point_of[key];
           bool known = false;
@@ -305,7 +305,8 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
   const std::vector<Index> alias = merge_near_points(out, boundary);
   std::vector<Index> id_of(out.points.size());
   for (std::size_t i = 0; i < out.points.size(); ++i)
-    id_of[i] = out.boundary_vertex[i] != kNone ? out.boundary_vertex[i] : static_cast<Index>(boundary.points.size() + i);
+    id_of[i] =
+        out.boundary_vertex[i] != kNone ? out.boundary_vertex[i] : static_cast<Index>(boundary.points.size() + i);
 
   // Candidate hexes: unit cells with all 8 corners in the same chart.
   std::vector<std::array<Index, 8>> cand;
@@ -348,8 +349,10 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
     std::vector<char> touch = touching_boundary(out.points, kept, boundary, id_of);
     std::vector<std::array<Index, 8>> inside;
     for (std::size_t h = 0; h < kept.size(); ++h) {
-      if (touch[h]) ++out.dropped_boundary;
-      else inside.push_back(kept[h]);
+      if (touch[h])
+        ++out.dropped_boundary;
+      else
+        inside.push_back(kept[h]);
     }
     kept.swap(inside);
   }

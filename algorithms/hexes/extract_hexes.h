@@ -56,11 +56,12 @@ struct HexExtraction {
   std::size_t dropped_dihedral = 0;  // by min_dihedral_degrees
   std::size_t rounds = 0, round_bound = 0;
   std::size_t anchored_points = 0, anchors_refused = 0;
-  std::size_t snapped_points = 0;  // unanchored grid points within 1e-9 of the diagonal of a boundary vertex, given its id
-  std::size_t merged_points = 0;   // grid points within 1e-9 of the diagonal of another (other charts), aliased to it
+  std::size_t snapped_points =
+      0;  // unanchored grid points within 1e-9 of the diagonal of a boundary vertex, given its id
+  std::size_t merged_points = 0;  // grid points within 1e-9 of the diagonal of another (other charts), aliased to it
   std::size_t later_sheet_points = 0;  // grid points of a key its chart already covers elsewhere (a later sheet)
   std::size_t pushed_points = 0, push_undone = 0;  // push_to_boundary: vertices moved, moves undone
-  std::size_t push_left_band = 0;                   // push_to_boundary: hexes that left the 0.95 band
+  std::size_t push_left_band = 0;                  // push_to_boundary: hexes that left the 0.95 band
   double push_volume = 0;                          // the hexes' volume it added (floating point)
 };
 

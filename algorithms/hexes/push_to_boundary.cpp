@@ -76,8 +76,10 @@ std::vector<Vec3> proposed_moves(const std::vector<Vec3>& points, const std::vec
       if (tree.distance(points[v] + m * d) >= o.margin * len) break;
       if (k == 4) m = 0;
     }
-    if (m > 0) move[v] = m * d;
-    else active[v] = 0;
+    if (m > 0)
+      move[v] = m * d;
+    else
+      active[v] = 0;
   }
   return move;
 }
@@ -97,7 +99,8 @@ PushStats push_hexes_to_boundary(std::vector<Vec3>& points, const std::vector<st
   const PolySurface skin = hex_union_boundary(points, hexes);
   double edge = 0;
   for (const Facet& f : skin.facets) edge += norm(points[f.v[1]] - points[f.v[0]]);
-  const BoundaryContacts contacts(boundary, skin.facets.empty() ? 0 : 2 * edge / static_cast<double>(skin.facets.size()));
+  const BoundaryContacts contacts(boundary,
+                                  skin.facets.empty() ? 0 : 2 * edge / static_cast<double>(skin.facets.size()));
   std::vector<std::vector<Index>> hexes_at(np);
   for (Index h = 0; h < static_cast<Index>(hexes.size()); ++h)
     for (Index v : hexes[h]) hexes_at[v].push_back(h);
@@ -114,7 +117,8 @@ PushStats push_hexes_to_boundary(std::vector<Vec3>& points, const std::vector<st
     const double own = min_corner_scaled_jacobian(points, hexes[h]);
     in_band[h] = own >= high;
     band += in_band[h];
-    floor_sj[h] = std::max(kMinHexScaledJacobian, in_band[h] ? options.min_scaled_jacobian : own - options.below_floor_slack);
+    floor_sj[h] =
+        std::max(kMinHexScaledJacobian, in_band[h] ? options.min_scaled_jacobian : own - options.below_floor_slack);
     before += hex_volume(points, hexes[h]);
   }
   const double keep = std::ceil(options.keep_high_share * static_cast<double>(hexes.size()));

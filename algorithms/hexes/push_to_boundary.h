@@ -36,22 +36,22 @@ namespace hexgap {
 
 struct PushOptions {
   int passes = 30;
-  double step = 0.07;    // cells: the largest move of one pass
-  double margin = 0.1;   // cells left between a moved vertex and the boundary
-  double reach = 3;      // cells: a vertex whose normal meets the boundary farther away stays
+  double step = 0.07;                  // cells: the largest move of one pass
+  double margin = 0.1;                 // cells left between a moved vertex and the boundary
+  double reach = 3;                    // cells: a vertex whose normal meets the boundary farther away stays
   double high_scaled_jacobian = 0.95;  // the band whose share the budget keeps
   double keep_high_share = 0.6;        // of all the hexes, kept at high_scaled_jacobian or more
   double min_scaled_jacobian = 0.7;    // the floor of a hex from that band while the budget lasts
-  double below_floor_slack = 0.15;  // a hex below the band may lose this much (never below kMinHexScaledJacobian)
-  double max_condition = 10;  // as HexExtractionOptions::max_condition
+  double below_floor_slack = 0.15;     // a hex below the band may lose this much (never below kMinHexScaledJacobian)
+  double max_condition = 10;           // as HexExtractionOptions::max_condition
 };
 
 struct PushStats {
-  std::size_t moved = 0;   // vertices moved in some pass (fully or in part)
-  std::size_t undone = 0;  // moves undone (summed over the passes)
-  std::size_t rounds = 0;  // check rounds, over all passes
+  std::size_t moved = 0;      // vertices moved in some pass (fully or in part)
+  std::size_t undone = 0;     // moves undone (summed over the passes)
+  std::size_t rounds = 0;     // check rounds, over all passes
   std::size_t left_band = 0;  // hexes that started at high_scaled_jacobian or more and end below it
-  double volume_gained = 0;  // the hexes' volume after minus before (floating point)
+  double volume_gained = 0;   // the hexes' volume after minus before (floating point)
 };
 
 // Moves points of `hexes` in place; `anchored[v]` true: v stays. `id_of` as

@@ -125,8 +125,10 @@ ConflictStats drop_conflicting_hexes(const PolySurface& boundary, const std::vec
         const Index h = vs.hex_owner[f];
         if (h != kNone && (pick == kNone || worse(h, pick))) pick = h;
       }
-      if (pick != kNone) blamed_hexes.insert(pick);
-      else problems.insert(problems.end(), cluster.begin(), cluster.end());
+      if (pick != kNone)
+        blamed_hexes.insert(pick);
+      else
+        problems.insert(problems.end(), cluster.begin(), cluster.end());
     }
     if (blamed_hexes.empty()) {
       // Only boundary facets are involved (e.g. a boundary vertex in the

@@ -40,7 +40,8 @@ std::vector<RingPoint> outer_ring(const BlockWithHole& p) {
   }
   std::sort(ring.begin(), ring.end(), [](const RingPoint& a, const RingPoint& b) { return a.angle < b.angle; });
   for (std::size_t i = 1; i < ring.size(); ++i)
-    HEXGAP_CHECK_MSG(!(ring[i].x == ring[i - 1].x && ring[i].y == ring[i - 1].y), "a hole ray hits a block corner: change segments");
+    HEXGAP_CHECK_MSG(!(ring[i].x == ring[i - 1].x && ring[i].y == ring[i - 1].y),
+                     "a hole ray hits a block corner: change segments");
   return ring;
 }
 
@@ -87,8 +88,10 @@ PolySurface make_block_with_hole(const BlockWithHole& p) {
         c = O[l][(j + 1) % K];
         ++j;
       }
-      if (cap == 0) s.facets.push_back(Facet::triangle(a, b, c));
-      else s.facets.push_back(Facet::triangle(a, c, b));
+      if (cap == 0)
+        s.facets.push_back(Facet::triangle(a, b, c));
+      else
+        s.facets.push_back(Facet::triangle(a, c, b));
     }
   }
   for (int l = 0; l < layers; ++l) {

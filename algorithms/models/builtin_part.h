@@ -8,8 +8,8 @@ namespace hexgap {
 
 struct BlockWithHole {
   double half_x = 2.0, half_y = 1.25, height = 1.5;  // block [-hx,hx] x [-hy,hy] x [0,h]
-  double hole_radius = 0.6;                         // hole along z through the centre
-  int segments = 48;                                // polygon segments of the hole
+  double hole_radius = 0.6;                          // hole along z through the centre
+  int segments = 48;                                 // polygon segments of the hole
 };
 
 PolySurface make_block_with_hole(const BlockWithHole& params = {});

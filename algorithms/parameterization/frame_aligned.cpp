@@ -16,10 +16,10 @@
 namespace hexgap {
 namespace {
 
-constexpr double kSnap = 1e-6;        // in cells: root values this close to an integer become it
-constexpr double kMaxShift = 1e9;     // seam shifts beyond this are not glued (exactness of the offsets)
-constexpr Index kMaxIterations = 2000;  // conjugate gradient iterations per fit
-constexpr Index kDiagonalAbove = 500000;   // unknowns above which the fits' CG uses the diagonal preconditioner
+constexpr double kSnap = 1e-6;            // in cells: root values this close to an integer become it
+constexpr double kMaxShift = 1e9;         // seam shifts beyond this are not glued (exactness of the offsets)
+constexpr Index kMaxIterations = 2000;    // conjugate gradient iterations per fit
+constexpr Index kDiagonalAbove = 500000;  // unknowns above which the fits' CG uses the diagonal preconditioner
 
 // The scalar unknown of coordinate k at corner c of tet t.
 Index scalar_id(Index t, int c, int k) { return static_cast<Index>((4 * t + c) * 3 + k); }
@@ -30,8 +30,8 @@ int local_index(const TetMesh& m, Index t, Index v) {
 
 // The frames re-labelled by a breadth-first walk so that face neighbours
 // agree wherever the field allows it.
-std::vector<Frame> matched_axes(const TetMesh& mesh, const FrameField& field, const std::vector<std::array<Index, 4>>& nb,
-                                std::size_t& failures) {
+std::vector<Frame> matched_axes(const TetMesh& mesh, const FrameField& field,
+                                const std::vector<std::array<Index, 4>>& nb, std::size_t& failures) {
   const std::size_t nt = mesh.tets.size();
   std::vector<Frame> axes(nt);
   std::vector<char> seen(nt, 0);
@@ -67,7 +67,8 @@ std::vector<Frame> matched_axes(const TetMesh& mesh, const FrameField& field, co
 // relations themselves hold exactly by the form of the result.
 class GradientFit {
  public:
-  GradientFit(const TetMesh& mesh, const std::vector<Frame>& axes, double hex_edge) : mesh_(mesh), axes_(axes), h_(hex_edge) {
+  GradientFit(const TetMesh& mesh, const std::vector<Frame>& axes, double hex_edge)
+      : mesh_(mesh), axes_(axes), h_(hex_edge) {
     const std::size_t nt = mesh.tets.size();
     grads_.resize(nt);
     vols_.assign(nt, 0);
@@ -173,8 +174,8 @@ class GradientFit {
 
 struct InteriorFace {
   Index t, n;
-  int f;                      // t's local face
-  int g;                      // n's local face
+  int f;  // t's local face
+  int g;  // n's local face
   bool matched, identity;
   std::array<int, 3> perm, sign;  // sign[k] * axes[n][perm[k]] ~ axes[t][k]
 };
@@ -385,12 +386,12 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
     for (int f = 0; f < 4; ++f)
       if (!glued[t][f]) out.facet_valid[t][f] = 0;
     for (int f = 0; f < 4; ++f)
-        for (int a = 0; a < 4; ++a)
-          for (int b = a + 1; b < 4; ++b) {
-            if (a == f || b == f) continue;
-            const Index p = mesh.tets[t][a], q = mesh.tets[t][b];
-            if (singular_edge_set.count({std::min(p, q), std::max(p, q)})) out.facet_valid[t][f] = 0;
-          }
+      for (int a = 0; a < 4; ++a)
+        for (int b = a + 1; b < 4; ++b) {
+          if (a == f || b == f) continue;
+          const Index p = mesh.tets[t][a], q = mesh.tets[t][b];
+          if (singular_edge_set.count({std::min(p, q), std::max(p, q)})) out.facet_valid[t][f] = 0;
+        }
   }
   if (!distortion.empty()) {
     std::sort(distortion.begin(), distortion.end());

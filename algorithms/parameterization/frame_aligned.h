@@ -44,8 +44,8 @@ struct FrameAlignedStats {
   std::size_t seams_glued = 0;        // of those, glued by an integer grid map
   std::size_t relations_refused = 0;  // scalar relations contradicting earlier ones (faces left cut)
   double distortion_median = 0, distortion_max = 0;  // per tet: condition number of the map's Jacobian
-  std::size_t solver_iterations = 0;  // conjugate gradient iterations, the three fits together
-  std::size_t unconverged_fits = 0;   // fits stopped by the iteration cap (the result is used as is)
+  std::size_t solver_iterations = 0;                 // conjugate gradient iterations, the three fits together
+  std::size_t unconverged_fits = 0;                  // fits stopped by the iteration cap (the result is used as is)
 };
 
 struct FrameAlignedOptions {
@@ -77,7 +77,8 @@ struct FrameAlignedOptions {
 };
 
 Parameterization frame_aligned_parameterization(const TetMesh& mesh, const FrameField& field, double hex_edge,
-                                                const FrameAlignedOptions& options = {}, FrameAlignedStats* stats = nullptr);
+                                                const FrameAlignedOptions& options = {},
+                                                FrameAlignedStats* stats = nullptr);
 
 // The same map for one frame everywhere (e.g. boundary_aligned_frame): no
 // seam and no singular edge, so the grid is one chart wherever the map is
@@ -85,6 +86,7 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
 // of `frame`) bend it. Measured at 3% (docs/decisions/010-global-frame-and-auto.md): on
 // fandisk 82.9% of the volume in hexes against 76.7% with the frame field.
 Parameterization global_frame_parameterization(const TetMesh& mesh, const Frame& frame, double hex_edge,
-                                               const FrameAlignedOptions& options = {}, FrameAlignedStats* stats = nullptr);
+                                               const FrameAlignedOptions& options = {},
+                                               FrameAlignedStats* stats = nullptr);
 
 }  // namespace hexgap

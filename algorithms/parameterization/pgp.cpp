@@ -21,8 +21,8 @@ constexpr double kSnapPhase = 1e-6;                // in cells: phases this clos
 // notch): 0.5 gave 18.3% / 73.5% of the volume in hexes, 0.3 19.7 / 83.0,
 // 0.1 24.9 / 91.1 (before the curl scales were normalised), 0 the same as 0.1.
 constexpr double kWeakCoherence = 0.1;
-constexpr int kUnitSweeps = 30;                     // Gauss-Seidel sweeps on the unit circle
-constexpr double kNormalCos = 0.8660254037844386;   // cos 30 degrees: an axis follows a boundary normal
+constexpr int kUnitSweeps = 30;                    // Gauss-Seidel sweeps on the unit circle
+constexpr double kNormalCos = 0.8660254037844386;  // cos 30 degrees: an axis follows a boundary normal
 constexpr Index kMaxIterations = 2000;
 constexpr double kFrameTolerance = 1e-6;  // orthonormality of a usable frame
 
@@ -313,15 +313,14 @@ std::vector<double> coherence(const TetMesh& mesh, const Predictions& pred, cons
 
 // The phases: two reals per (vertex, axis) node, minimising the edge energy
 // with the fixed nodes at (1, 0).
-std::vector<double> solve_phases(const TetMesh& mesh, const EdgeField& ef, const Predictions& pred, std::vector<char> fixed,
-                                 PgpStats& st) {
+std::vector<double> solve_phases(const TetMesh& mesh, const EdgeField& ef, const Predictions& pred,
+                                 std::vector<char> fixed, PgpStats& st) {
   const std::size_t nodes = 3 * mesh.points.size();
   // One node fixed in every coupled set that has none (its phase is free).
   UnionFind sets(nodes);
   for (std::size_t e = 0; e < ef.edges().size(); ++e) {
     if (!ef.ok(e)) continue;
-    for (int k = 0; k < 3; ++k)
-      sets.unite(3 * ef.edges()[e][0] + k, 3 * ef.edges()[e][1] + ef.matching(e).perm[k]);
+    for (int k = 0; k < 3; ++k) sets.unite(3 * ef.edges()[e][0] + k, 3 * ef.edges()[e][1] + ef.matching(e).perm[k]);
   }
   std::vector<char> anchored(nodes, 0);
   for (Index i = 0; i < static_cast<Index>(nodes); ++i)
@@ -482,15 +481,18 @@ Parameterization pgp_parameterization(const TetMesh& mesh, const FrameField& fie
   out.corners.assign(nt, {});
   out.facet_valid.assign(nt, {1, 1, 1, 1});
   const auto nb = tet_face_neighbors(mesh);
-  auto theta = [&](Index t, int c, int k) { return match[t][c].sign[k] * phase[3 * mesh.tets[t][c] + match[t][c].perm[k]]; };
+  auto theta = [&](Index t, int c, int k) {
+    return match[t][c].sign[k] * phase[3 * mesh.tets[t][c] + match[t][c].perm[k]];
+  };
   auto unwrap = [](double value, double target) { return value + std::round(target - value); };
   // Sets the corners of t not in `known` from the anchor corner a.
   auto fill_from = [&](Index t, int a, const std::array<char, 4>& known) {
     for (int c = 0; c < 4; ++c) {
       if (known[c]) continue;
       for (int k = 0; k < 3; ++k)
-        out.corners[t][c][k] =
-            unwrap(theta(t, c, k), out.corners[t][a][k] + (c == a ? 0.0 : ef.turn_from_frame(mesh.tets[t][a], mesh.tets[t][c], k, match[t][a])));
+        out.corners[t][c][k] = unwrap(
+            theta(t, c, k), out.corners[t][a][k] +
+                                (c == a ? 0.0 : ef.turn_from_frame(mesh.tets[t][a], mesh.tets[t][c], k, match[t][a])));
     }
   };
   std::vector<char> done(nt, 0);
@@ -567,9 +569,11 @@ Parameterization pgp_parameterization(const TetMesh& mesh, const FrameField& fie
       }
     auto as_vec = [&](int c) { return Vec3{out.corners[t][c][0], out.corners[t][c][1], out.corners[t][c][2]}; };
     bool finite = true;
-    for (const UVW& c : out.corners[t]) finite = finite && std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]);
+    for (const UVW& c : out.corners[t])
+      finite = finite && std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]);
     // orient3d needs finite values (a field with NaN axes gives NaN phases).
-    const bool inverted = !consistent[t] || !finite || orient3d(as_vec(0), as_vec(1), as_vec(2), as_vec(3)) != Sign::Positive;
+    const bool inverted =
+        !consistent[t] || !finite || orient3d(as_vec(0), as_vec(1), as_vec(2), as_vec(3)) != Sign::Positive;
     std::array<Vec3, 4> g;
     double vol;
     if (consistent[t] && tet_gradients(mesh, t, g, vol)) distortion.push_back(map_condition_number(g, out.corners[t]));

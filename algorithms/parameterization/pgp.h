@@ -43,16 +43,16 @@ struct PgpOptions {
 };
 
 struct PgpStats {
-  std::size_t fixed_phases = 0;        // boundary (vertex, axis) phases fixed at 0
-  std::size_t free_components = 0;     // coupled sets with no boundary phase (one phase fixed each)
-  std::size_t unmatched_edges = 0;     // neighbour frames with no clear matching
-  std::size_t inconsistent_tets = 0;   // corner matchings that do not compose
-  std::size_t weak_tets = 0;           // a collapsed phase magnitude at a corner
-  std::size_t cut_faces = 0;           // interior faces whose transition is not an exact grid map (a phase slip)
-  std::size_t invalid_tets = 0;        // all reasons, inverted and flat included
-  double curl_rms_before = 0, curl_rms_after = 0;  // triangle curl of the predicted turns, in cells
-  double scale_min = 1, scale_max = 1;              // of the curl correction
-  double distortion_median = 0, distortion_max = 0; // per tet: condition number of the map's Jacobian
+  std::size_t fixed_phases = 0;       // boundary (vertex, axis) phases fixed at 0
+  std::size_t free_components = 0;    // coupled sets with no boundary phase (one phase fixed each)
+  std::size_t unmatched_edges = 0;    // neighbour frames with no clear matching
+  std::size_t inconsistent_tets = 0;  // corner matchings that do not compose
+  std::size_t weak_tets = 0;          // a collapsed phase magnitude at a corner
+  std::size_t cut_faces = 0;          // interior faces whose transition is not an exact grid map (a phase slip)
+  std::size_t invalid_tets = 0;       // all reasons, inverted and flat included
+  double curl_rms_before = 0, curl_rms_after = 0;    // triangle curl of the predicted turns, in cells
+  double scale_min = 1, scale_max = 1;               // of the curl correction
+  double distortion_median = 0, distortion_max = 0;  // per tet: condition number of the map's Jacobian
   std::size_t solver_iterations = 0, unconverged_fits = 0;
 };
 

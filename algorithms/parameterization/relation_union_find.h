@@ -53,7 +53,7 @@ class RelationUnionFind {
   bool relate(Index a, Index b, int s, double o) {
     const Expr ea = find(a), eb = find(b);
     // x_a = sa*ra + oa, x_b = sb*rb + ob, so sa*ra + oa = s*(sb*rb + ob) + o.
-    const int k = ea.sign * s * eb.sign;                          // ra = k * rb + c
+    const int k = ea.sign * s * eb.sign;  // ra = k * rb + c
     const double c = ea.sign * (s * eb.offset + o - ea.offset);
     if (ea.root == eb.root) return k == 1 && c == 0;
     parent_[ea.root] = eb.root;

@@ -112,9 +112,10 @@ Transitions compute_transitions(const TetMesh& mesh, const Parameterization& par
         fitted = fit_grid_map(pairs, here.map, exact);
       }
       TransitionKind kind = TransitionKind::Singular;
-      if (fitted) kind = here.map.is_identity()             ? TransitionKind::Identity
-                         : here.map.is_rotation_identity() ? TransitionKind::Translation
-                                                           : TransitionKind::Rotation;
+      if (fitted)
+        kind = here.map.is_identity()            ? TransitionKind::Identity
+               : here.map.is_rotation_identity() ? TransitionKind::Translation
+                                                 : TransitionKind::Rotation;
       here.kind = kind;
       here.exact = exact;
       if (g >= 0) {
@@ -124,10 +125,18 @@ Transitions compute_transitions(const TetMesh& mesh, const Parameterization& par
         there.map = inverse(here.map);
       }
       switch (kind) {
-        case TransitionKind::Identity: ++tr.counts.identity; break;
-        case TransitionKind::Translation: ++tr.counts.translation; break;
-        case TransitionKind::Rotation: ++tr.counts.rotation; break;
-        case TransitionKind::Singular: ++tr.counts.singular; break;
+        case TransitionKind::Identity:
+          ++tr.counts.identity;
+          break;
+        case TransitionKind::Translation:
+          ++tr.counts.translation;
+          break;
+        case TransitionKind::Rotation:
+          ++tr.counts.rotation;
+          break;
+        case TransitionKind::Singular:
+          ++tr.counts.singular;
+          break;
       }
       if (fitted) ++(exact ? tr.counts.exact : tr.counts.within_tolerance);
     }

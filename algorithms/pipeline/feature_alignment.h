@@ -16,7 +16,7 @@
 namespace hexgap {
 
 struct FeatureAlignment {
-  bool tagged = false;              // curves from the input's tags, else from the feature angle
+  bool tagged = false;  // curves from the input's tags, else from the feature angle
   std::size_t curves = 0, curves_followed = 0;
   double length = 0, length_followed = 0;
 };

@@ -18,18 +18,18 @@
 #include "algorithms/fill/absorb_recombined.h"
 #include "algorithms/fill/pyramids.h"
 #include "algorithms/fill/tetgen_fill.h"
+#include "algorithms/frame_field/frame_field.h"
 #include "algorithms/hexes/extract_hexes.h"
 #include "algorithms/hexes/void_conflicts.h"
-#include "algorithms/frame_field/frame_field.h"
 #include "algorithms/parameterization/axis_aligned.h"
 #include "algorithms/parameterization/frame_aligned.h"
 #include "algorithms/parameterization/pgp.h"
 #include "algorithms/tetrahedralize/tetgen_contained.h"
 #include "algorithms/void/void_boundary.h"
 #include "kernel/check.h"
-#include "robust/cell_mesh_checks.h"
 #include "kernel/exact_volume.h"
 #include "kernel/quality.h"
+#include "robust/cell_mesh_checks.h"
 #include "robust/surface_checks.h"
 #include "robust/tet_mesh_checks.h"
 
@@ -44,7 +44,8 @@ class StageClock {
     StageRecord r;
     r.name = name;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    struct rusage self{}, children{};
+    struct rusage self {
+    }, children{};
     getrusage(RUSAGE_SELF, &self);
     getrusage(RUSAGE_CHILDREN, &children);
     r.peak_rss_kib = self.ru_maxrss;
@@ -73,7 +74,8 @@ TetgenOptions tetgen_options(const MeshOptions& options, const std::vector<Vec3>
   // (Within 0.1% of the 4% the default stays exactly diagonal / 25, so that
   // --size 3% and the default give one TetGen call.)
   const double coarse = box.diagonal() / 25.0, follow = 4.0 / 3.0 * options.hex_size;
-  to.max_edge = options.tet_size > 0 ? options.tet_size : (options.hex_size > 0 && follow < 0.999 * coarse ? follow : coarse);
+  to.max_edge =
+      options.tet_size > 0 ? options.tet_size : (options.hex_size > 0 && follow < 0.999 * coarse ? follow : coarse);
   to.radius_edge = options.radius_edge;
   to.limits = options.limits;
   return to;
@@ -167,8 +169,8 @@ std::size_t drop_hexes_at(HexExtraction& ex, const std::vector<Vec3>& points) {
 std::size_t drop_pinching_hexes(HexExtraction& ex, const PolySurface& boundary) {
   std::map<std::array<Index, 8>, int> ref;
   for (std::size_t i = 0; i < ex.hex_ref.size() && i < ex.hexes.size(); ++i) ref[ex.hexes[i]] = ex.hex_ref[i];
-  const ConflictStats st = drop_conflicting_hexes(boundary, ex.points, ex.boundary_vertex,
-                                                  std::vector<char>(ex.points.size(), 0), ex.hexes);
+  const ConflictStats st =
+      drop_conflicting_hexes(boundary, ex.points, ex.boundary_vertex, std::vector<char>(ex.points.size(), 0), ex.hexes);
   if (!ex.hex_ref.empty()) {
     ex.hex_ref.clear();
     for (const auto& h : ex.hexes) ex.hex_ref.push_back(ref[h]);
@@ -178,7 +180,8 @@ std::size_t drop_pinching_hexes(HexExtraction& ex, const PolySurface& boundary) 
 
 // The mean edge of the extracted hexes (the lattice's step), 0 without hexes.
 double mean_hex_edge(const HexExtraction& ex) {
-  static const int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  static const int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                    {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   double sum = 0;
   std::size_t n = 0;
   for (const auto& h : ex.hexes)
@@ -207,7 +210,8 @@ void frame_field_for_lattice(MeshRun& run, const TetMesh& tets, const MeshOption
 
 std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Parameterization& param,
                                 const Transitions& transitions, const PolySurface& q,
-                                const std::vector<BoundaryAnchor>& anchors, const MeshOptions& options, StageClock& clock) {
+                                const std::vector<BoundaryAnchor>& anchors, const MeshOptions& options,
+                                StageClock& clock) {
   HexExtractionOptions eo;
   eo.min_dihedral_degrees = options.hex_min_dihedral;
   eo.push_to_boundary = std::isfinite(options.push_min_scaled_jacobian);
@@ -216,8 +220,9 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
     if (options.push_margin > 0) eo.push.margin = options.push_margin;
   }
   HexExtraction ex = extract_hexes(tets, q, param, eo, anchors, &transitions);
-  run.hex_stats = {ex.usable_tets, ex.charts, ex.candidates, ex.dropped_inverted, ex.dropped_shape, ex.dropped_boundary,
-                   ex.dropped_conflict, ex.hexes.size(), ex.rounds, ex.round_bound, ex.dropped_dihedral};
+  run.hex_stats = {ex.usable_tets,   ex.charts,           ex.candidates,       ex.dropped_inverted,
+                   ex.dropped_shape, ex.dropped_boundary, ex.dropped_conflict, ex.hexes.size(),
+                   ex.rounds,        ex.round_bound,      ex.dropped_dihedral};
   run.hex_stats.later_sheet_points = ex.later_sheet_points;
   run.boundary_stats.anchored_points = ex.anchored_points;
   run.boundary_stats.snapped_points = ex.snapped_points;
@@ -271,10 +276,12 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
       clock.finish("pyramids (--conforming)");
     }
     auto r = fill_void(v, hexes, q, to, conforming ? &layer.pyramids : nullptr, steiner, rec);
-    clock.finish(rec ? "fill the void (lattice, TetGen, recombination: section 6.1)" : "fill the void (TetGen, section 6)");
+    clock.finish(rec ? "fill the void (lattice, TetGen, recombination: section 6.1)"
+                     : "fill the void (TetGen, section 6)");
     return r;
   };
-  auto fill_and_validate = [&](HexExtraction& hexes, const RecombineRequest* rec, bool conforming, bool validate) -> std::string {
+  auto fill_and_validate = [&](HexExtraction& hexes, const RecombineRequest* rec, bool conforming,
+                               bool validate) -> std::string {
     filled = Error{"not run"};
     for (int round = 0;; ++round) {
       std::vector<Vec3> steiner;
@@ -289,8 +296,9 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
       dropped += drop_pinching_hexes(hexes, q);
       run.hex_stats.dropped_for_tetgen += dropped;
       if (hexes.hexes.empty()) break;
-      run.notes.push_back("TetGen put " + std::to_string(steiner.size()) + " Steiner point(s) on the void's boundary; the " +
-                          std::to_string(dropped) + " hexes around them were given back to the void and it was filled again");
+      run.notes.push_back("TetGen put " + std::to_string(steiner.size()) +
+                          " Steiner point(s) on the void's boundary; the " + std::to_string(dropped) +
+                          " hexes around them were given back to the void and it was filled again");
     }
     if (!filled) return filled.error().message;
     // A tet of the fill flat to rounding against an extracted hex (a hex
@@ -331,7 +339,8 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
       std::string failed;
       for (const auto& c : check.checks)
         if (!c.passed) failed += " " + c.id;
-      return "internal: the hex-dominant mesh failed its own validation (" + (failed.empty() ? " volume" : failed) + ")";
+      return "internal: the hex-dominant mesh failed its own validation (" + (failed.empty() ? " volume" : failed) +
+             ")";
     }
     return "";
   };
@@ -350,7 +359,8 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
     HexExtraction second = std::move(joined.hexes);
     failed = fill_and_validate(second, nullptr, true, true);
     if (!failed.empty()) return failed;
-    const std::size_t kept = static_cast<std::size_t>(std::count(second.hex_ref.begin(), second.hex_ref.end(), kRecombinedHexRef));
+    const std::size_t kept =
+        static_cast<std::size_t>(std::count(second.hex_ref.begin(), second.hex_ref.end(), kRecombinedHexRef));
     stats.given_back = stats.hexes - kept;
     stats.hexes = kept;
     filled.value().recombination = stats;
@@ -381,12 +391,13 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
     const RecombineStats& r = f.recombination;
     if (!r.fallback.empty()) run.notes.push_back("--fill recombine: " + r.fallback);
     char line[300];
-    std::snprintf(line, sizeof line,
-                  "--fill recombine: %zu lattice points (%zu of them inside the void; %zu seeds%s), %zu hex candidates, %zu "
-                  "hexes recombined from void tets (refused: %zu not tiled by their tets, %zu shape, %zu boundary, %zu "
-                  "conflicts)",
-                  r.lattice_points, r.lattice_points_used, r.seeds, r.capped ? ", budget reached" : "", r.candidates, r.hexes, r.refused_tiling,
-                  r.refused_shape, r.refused_boundary, r.refused_conflict);
+    std::snprintf(
+        line, sizeof line,
+        "--fill recombine: %zu lattice points (%zu of them inside the void; %zu seeds%s), %zu hex candidates, %zu "
+        "hexes recombined from void tets (refused: %zu not tiled by their tets, %zu shape, %zu boundary, %zu "
+        "conflicts)",
+        r.lattice_points, r.lattice_points_used, r.seeds, r.capped ? ", budget reached" : "", r.candidates, r.hexes,
+        r.refused_tiling, r.refused_shape, r.refused_boundary, r.refused_conflict);
     run.notes.push_back(line);
     if (options.conforming)
       run.notes.push_back("--fill recombine --conforming: " + std::to_string(r.hexes) + " recombined hexes kept, " +
@@ -397,11 +408,14 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
                         " pyramids on the hex faces of the void; " + std::to_string(f.hybrid_interfaces) +
                         " quads left hybrid (no safe pyramid)");
   if (f.paired_pyramids > 0)
-    run.notes.push_back(std::to_string(f.paired_pyramids) +
-                        " pairs of void tets on a hybrid quad closed a pyramid on it and became one (its face now matches)");
+    run.notes.push_back(
+        std::to_string(f.paired_pyramids) +
+        " pairs of void tets on a hybrid quad closed a pyramid on it and became one (its face now matches)");
   run.paired_pyramids = f.paired_pyramids;
-  run.notes.push_back(std::to_string(f.hybrid_interfaces) + " hex quads face two void triangles (hybrid interface; "
-                      "volume between their two triangulations " + std::to_string(run.interface_warp_volume) + ")");
+  run.notes.push_back(std::to_string(f.hybrid_interfaces) +
+                      " hex quads face two void triangles (hybrid interface; "
+                      "volume between their two triangulations " +
+                      std::to_string(run.interface_warp_volume) + ")");
   run.mesh = std::move(filled.value().mesh);
   clock.finish("validate");
   return "";
@@ -413,16 +427,19 @@ std::string hexes_and_fill_once(MeshRun& run, const TetMesh& tets, const Paramet
 // improvement only: a thin void layer is where TetGen's regions have been
 // seen to mix or to miss the input's facets, measured on the bunny and on
 // the HexMe i14c model at 3%).
-std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameterization& param, const Transitions& transitions,
-                           const PolySurface& q, const std::vector<BoundaryAnchor>& anchors, const MeshOptions& options, StageClock& clock) {
+std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameterization& param,
+                           const Transitions& transitions, const PolySurface& q,
+                           const std::vector<BoundaryAnchor>& anchors, const MeshOptions& options, StageClock& clock) {
   const std::size_t notes = run.notes.size();
   std::string why = hexes_and_fill_once(run, tets, param, transitions, q, anchors, options, clock);
   if (why.empty() || !std::isfinite(options.push_min_scaled_jacobian) || run.hex_stats.pushed_points == 0) return why;
   std::string failures = "with the outer hexes pushed towards the boundary: " + why;
   MeshOptions retry = options;
   for (const bool wider : {true, false}) {
-    if (wider) retry.push_margin = kRetryPushMargin;
-    else retry.push_min_scaled_jacobian = std::nan("");
+    if (wider)
+      retry.push_margin = kRetryPushMargin;
+    else
+      retry.push_min_scaled_jacobian = std::nan("");
     run.notes.resize(notes);
     why = hexes_and_fill_once(run, tets, param, transitions, q, anchors, retry, clock);
     if (wider && !why.empty() && run.hex_stats.pushed_points > 0) {
@@ -441,7 +458,8 @@ std::string hexes_and_fill(MeshRun& run, const TetMesh& tets, const Parameteriza
 // manifold, no self-intersection, Hausdorff <= eps); `ok` false when a
 // conflict could not be mended.
 QuadDominantBoundary quad_dominant_boundary(MeshRun& run, const TetMesh& tets, const Parameterization& param,
-                                            const Transitions& transitions, const PolySurface& boundary, double eps, const MeshOptions& options, StageClock& clock) {
+                                            const Transitions& transitions, const PolySurface& boundary, double eps,
+                                            const MeshOptions& options, StageClock& clock) {
   const std::vector<BoundaryParam> bp = restrict_to_boundary(tets, param);
   const BoundarySeams seams = boundary_seams(tets, transitions, bp);
   clock.finish("restrict to the boundary (section 3.1)");
@@ -515,13 +533,15 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
           w = e.what();
         }
         const double with_q = hex_volume_share(run.mesh), without = w.empty() ? hex_volume_share(inside.mesh) : -1;
-        const double quads_q = boundary_quad_area_share(run.mesh), quads_in = w.empty() ? boundary_quad_area_share(inside.mesh) : 0;
+        const double quads_q = boundary_quad_area_share(run.mesh),
+                     quads_in = w.empty() ? boundary_quad_area_share(inside.mesh) : 0;
         if (w.empty() && output_score(without, quads_in) > output_score(with_q, quads_q)) {
           char line[240];
-          std::snprintf(line, sizeof line,
-                        "the quad-dominant boundary gave %.1f%% of the volume in hexes and %.1f%% of the boundary in quads, "
-                        "the input boundary %.1f%% and %.1f%%: kept the latter (boundary = input)",
-                        100 * with_q, 100 * quads_q, 100 * without, 100 * quads_in);
+          std::snprintf(
+              line, sizeof line,
+              "the quad-dominant boundary gave %.1f%% of the volume in hexes and %.1f%% of the boundary in quads, "
+              "the input boundary %.1f%% and %.1f%%: kept the latter (boundary = input)",
+              100 * with_q, 100 * quads_q, 100 * without, 100 * quads_in);
           inside.stages = run.stages;
           inside.boundary_stats.used = false;
           inside.boundary_stats.fallback = line;
@@ -550,8 +570,8 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
 
 // What every frame-field parameterization reports alike (a distortion of
 // HUGE_VAL, a singular map, is reported as -1).
-void record_map_measures(MeshRun::FrameStats& f, std::size_t invalid_tets, double distortion_median, double distortion_max,
-                         std::size_t tets) {
+void record_map_measures(MeshRun::FrameStats& f, std::size_t invalid_tets, double distortion_median,
+                         double distortion_max, std::size_t tets) {
   f.invalid_tets = invalid_tets;
   f.distortion_median = distortion_median;
   f.distortion_max = std::isfinite(distortion_max) ? distortion_max : -1;
@@ -595,7 +615,8 @@ Parameterization global_parameterization(MeshRun& run, const TetMesh& tets, cons
 
 // The parameterization named by options.param_source (hex edge: hex_size,
 // which mesh_surface and mesh_tet_mesh have set: with_hex_size).
-Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, const MeshOptions& options, StageClock& clock) {
+Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, const MeshOptions& options,
+                                           StageClock& clock) {
   HEXGAP_CHECK_MSG(options.hex_size > 0, "the hex edge is set before any parameterization");
   const double h = options.hex_size;
   run.hex_size_used = h;
@@ -607,11 +628,13 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
     clock.finish("parameterization (axis-aligned)");
     return p;
   }
-  if (options.param_source == MeshOptions::ParamSource::Global) return global_parameterization(run, tets, options, h, clock);
+  if (options.param_source == MeshOptions::ParamSource::Global)
+    return global_parameterization(run, tets, options, h, clock);
   const FrameFieldOptions fo = frame_field_options(options);
   const FrameField field = compute_frame_field(tets, fo);
   clock.finish(std::string("frame field (") + (fo.nonlinear ? "non-linear" : "linear") + ")");
-  if (options.fill == MeshOptions::Fill::Recombine) run.field_tet_frames.assign(field.tet_frames.begin(), field.tet_frames.end());
+  if (options.fill == MeshOptions::Fill::Recombine)
+    run.field_tet_frames.assign(field.tet_frames.begin(), field.tet_frames.end());
   auto& f = run.frame_stats;
   f.used = true;
   f.relaxed_energy = field.relaxed_energy;
@@ -622,13 +645,15 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
   f.singular_edges = field.singular_edges.size();
   f.singular_length = field.singular_length;
   f.nonlinear_sweeps = field.nonlinear_sweeps_done;
-  if (options.param_source == MeshOptions::ParamSource::Pgp || options.param_source == MeshOptions::ParamSource::PgpNoCurl) {
+  if (options.param_source == MeshOptions::ParamSource::Pgp ||
+      options.param_source == MeshOptions::ParamSource::PgpNoCurl) {
     PgpOptions po;
     po.curl_correction = options.param_source == MeshOptions::ParamSource::Pgp;
     PgpStats st;
     Parameterization p = pgp_parameterization(tets, field, h, po, &st);
     f.method = po.curl_correction ? "pgp" : "pgp-nocurl";
-    clock.finish(std::string("parameterization (PGP3D") + (po.curl_correction ? ", curl corrected)" : ", no curl correction)"));
+    clock.finish(std::string("parameterization (PGP3D") +
+                 (po.curl_correction ? ", curl corrected)" : ", no curl correction)"));
     f.matching_failures = st.unmatched_edges;
     f.fixed_phases = st.fixed_phases;
     f.weak_tets = st.weak_tets;
@@ -638,12 +663,13 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
     f.curl_rms_after = st.curl_rms_after;
     record_map_measures(f, st.invalid_tets, st.distortion_median, st.distortion_max, tets.tets.size());
     char line[300];
-    std::snprintf(line, sizeof line,
-                  "parameterization: PGP3D (%s), hex edge %g; %zu boundary phases fixed; triangle curl %.3g -> %.3g cells "
-                  "(rms); %zu tets invalid (%zu where the phases disagree, %zu with matchings that do not compose); %zu faces "
-                  "cut (phase slips)",
-                  po.curl_correction ? "curl corrected" : "no curl correction", h, st.fixed_phases, st.curl_rms_before,
-                  st.curl_rms_after, st.invalid_tets, st.weak_tets, st.inconsistent_tets, st.cut_faces);
+    std::snprintf(
+        line, sizeof line,
+        "parameterization: PGP3D (%s), hex edge %g; %zu boundary phases fixed; triangle curl %.3g -> %.3g cells "
+        "(rms); %zu tets invalid (%zu where the phases disagree, %zu with matchings that do not compose); %zu faces "
+        "cut (phase slips)",
+        po.curl_correction ? "curl corrected" : "no curl correction", h, st.fixed_phases, st.curl_rms_before,
+        st.curl_rms_after, st.invalid_tets, st.weak_tets, st.inconsistent_tets, st.cut_faces);
     run.notes.push_back(line);
     return p;
   }
@@ -659,11 +685,11 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
   f.relations_refused = st.relations_refused;
   f.max_rounding = st.max_rounding;
   record_map_measures(f, st.invalid_tets, st.distortion_median, st.distortion_max, tets.tets.size());
-  run.notes.push_back("parameterization: frame-aligned integer-grid map (CubeCover-style, greedy rounding), hex edge " +
-                      std::to_string(h) + "; " + std::to_string(st.seams_glued) + " of " + std::to_string(st.seam_faces) +
-                      " seam faces glued by integer grid maps; " + std::to_string(field.singular_edges.size()) +
-                      " singular edges; facets on them flagged invalid, and inverted tets (" +
-                      std::to_string(st.invalid_tets) + ")");
+  run.notes.push_back(
+      "parameterization: frame-aligned integer-grid map (CubeCover-style, greedy rounding), hex edge " +
+      std::to_string(h) + "; " + std::to_string(st.seams_glued) + " of " + std::to_string(st.seam_faces) +
+      " seam faces glued by integer grid maps; " + std::to_string(field.singular_edges.size()) +
+      " singular edges; facets on them flagged invalid, and inverted tets (" + std::to_string(st.invalid_tets) + ")");
   return p;
 }
 
@@ -743,12 +769,14 @@ void computed_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions&
     }
   }
   run = std::move(best);
-  for (std::size_t k = 0; k < candidates.size(); ++k) run.auto_candidates.push_back({candidates[k].name, share[k], quads[k]});
+  for (std::size_t k = 0; k < candidates.size(); ++k)
+    run.auto_candidates.push_back({candidates[k].name, share[k], quads[k]});
   run.auto_kept = candidates[keep].name;
   std::string line = "--param auto, share of the volume in hexes (of the boundary's area in quads):";
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     char part[120];
-    std::snprintf(part, sizeof part, "%s %s %.1f%% (%.1f%%)", k ? "," : "", candidates[k].name, 100 * share[k], 100 * quads[k]);
+    std::snprintf(part, sizeof part, "%s %s %.1f%% (%.1f%%)", k ? "," : "", candidates[k].name, 100 * share[k],
+                  100 * quads[k]);
     line += part;
   }
   run.notes.push_back(line + "; kept the " + candidates[keep].name + " one");
@@ -803,11 +831,15 @@ MeshOptions with_hex_size(const MeshOptions& options, double volume, double diag
   run.hex_size_used = o.hex_size;
   char buf[200];
   if (o.hex_size > kMinDefaultHexSize * diagonal)
-    std::snprintf(buf, sizeof buf, "hex edge %.6g, the default: the edge of %.0f cubes holding the volume (%.3g%% of "
-                  "the bounding-box diagonal)", o.hex_size, kDefaultCells, 100 * o.hex_size / diagonal);
+    std::snprintf(buf, sizeof buf,
+                  "hex edge %.6g, the default: the edge of %.0f cubes holding the volume (%.3g%% of "
+                  "the bounding-box diagonal)",
+                  o.hex_size, kDefaultCells, 100 * o.hex_size / diagonal);
   else
-    std::snprintf(buf, sizeof buf, "hex edge %.6g, the default's floor: %.3g%% of the bounding-box diagonal (%.0f cubes "
-                  "of that edge would hold more than the volume)", o.hex_size, 100 * kMinDefaultHexSize, kDefaultCells);
+    std::snprintf(buf, sizeof buf,
+                  "hex edge %.6g, the default's floor: %.3g%% of the bounding-box diagonal (%.0f cubes "
+                  "of that edge would hold more than the volume)",
+                  o.hex_size, 100 * kMinDefaultHexSize, kDefaultCells);
   run.notes.push_back(buf);
   return o;
 }
@@ -837,7 +869,9 @@ Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, con
   clock.finish("tetrahedralize (TetGen)");
 
   auto tcheck = check_and_normalise_tet_mesh(tets, source + " (tetrahedralized)");
-  if (!tcheck) return Error{"internal: TetGen's output failed the tet-mesh checks: " + tcheck.error().message, Error::Kind::Internal};
+  if (!tcheck)
+    return Error{"internal: TetGen's output failed the tet-mesh checks: " + tcheck.error().message,
+                 Error::Kind::Internal};
   clock.finish("check tet mesh");
   finish_baseline(run, tets);
   if (options.param_source != MeshOptions::ParamSource::None) {

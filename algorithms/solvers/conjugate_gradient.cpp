@@ -31,7 +31,9 @@ ConjugateGradientResult solve_conjugate_gradient(const Eigen::SparseMatrix<doubl
     return out;
   }
   if (preconditioner == Preconditioner::Diagonal) {
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cg;
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                             Eigen::DiagonalPreconditioner<double>>
+        cg;
     return run(cg, A, b, guess, tolerance, max_iterations);
   }
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,

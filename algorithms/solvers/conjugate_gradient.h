@@ -14,9 +14,10 @@
 namespace hexgap {
 
 struct ConjugateGradientResult {
-  Eigen::VectorXd x;           // `guess` when the factorisation failed or b is not finite; may be non-finite (the caller picks its fallback)
+  Eigen::VectorXd
+      x;  // `guess` when the factorisation failed or b is not finite; may be non-finite (the caller picks its fallback)
   std::size_t iterations = 0;
-  bool converged = false;      // false: the factorisation failed or the iteration cap stopped it
+  bool converged = false;  // false: the factorisation failed or the iteration cap stopped it
 };
 
 // Solves A x = b (A symmetric positive definite, both triangles stored)

@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "kernel/vec3.h"
 #include <cstring>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
+#include "kernel/vec3.h"
 
 #include "kernel/cells.h"
 #include "kernel/face_key.h"
@@ -75,7 +75,8 @@ std::string tetgen_job(const PolySurface& surface, const std::string& switches, 
   // Region numbers (-A): one per tet, 0 when TetGen gave none.
   std::vector<double> region(static_cast<std::size_t>(nt), 0.0);
   if (out.numberoftetrahedronattributes > 0 && out.tetrahedronattributelist)
-    for (std::int64_t t = 0; t < nt; ++t) region[t] = out.tetrahedronattributelist[t * out.numberoftetrahedronattributes];
+    for (std::int64_t t = 0; t < nt; ++t)
+      region[t] = out.tetrahedronattributelist[t * out.numberoftetrahedronattributes];
   append_raw(output, region.data(), region.size());
   return "";
 }
@@ -91,10 +92,12 @@ Result<TetMesh> decode(const std::string& bytes) {
   };
   TetMesh m;
   std::int64_t np = 0, nt = 0;
-  if (!take(&np, 8) || np < 0 || static_cast<std::size_t>(np) > bytes.size() / 24) return Error{"TetGen result: malformed"};
+  if (!take(&np, 8) || np < 0 || static_cast<std::size_t>(np) > bytes.size() / 24)
+    return Error{"TetGen result: malformed"};
   std::vector<double> xyz(static_cast<std::size_t>(3 * np));
   if (!take(xyz.data(), xyz.size() * 8)) return Error{"TetGen result: truncated points"};
-  if (!take(&nt, 8) || nt < 0 || static_cast<std::size_t>(nt) > bytes.size() / 16) return Error{"TetGen result: malformed"};
+  if (!take(&nt, 8) || nt < 0 || static_cast<std::size_t>(nt) > bytes.size() / 16)
+    return Error{"TetGen result: malformed"};
   std::vector<int> tets(static_cast<std::size_t>(4 * nt));
   if (!take(tets.data(), tets.size() * sizeof(int))) return Error{"TetGen result: truncated tets"};
   m.points.resize(static_cast<std::size_t>(np));
@@ -188,14 +191,16 @@ Result<TetMesh> keep_material_regions(TetMesh m, const PolySurface& surface) {
       int verdict = side == Sign::Negative ? 1 : -1;
       auto [r, inserted] = material.emplace(m.tet_refs[t], verdict);
       if (!inserted && r->second != verdict)
-        return Error{"the surface does not bound a solid consistently: a region between its shells lies inside one shell's "
-                     "orientation and outside another's (nested shells with the same orientation?)"};
+        return Error{
+            "the surface does not bound a solid consistently: a region between its shells lies inside one shell's "
+            "orientation and outside another's (nested shells with the same orientation?)"};
     }
   TetMesh out;
   out.points = std::move(m.points);
   for (std::size_t t = 0; t < m.tets.size(); ++t) {
     auto r = material.find(m.tet_refs[t]);
-    if (r == material.end()) return Error{"TetGen result: tets (tet " + std::to_string(t) + ") in a region that touches no input facet"};
+    if (r == material.end())
+      return Error{"TetGen result: tets (tet " + std::to_string(t) + ") in a region that touches no input facet"};
     if (r->second > 0) {
       out.tets.push_back(m.tets[t]);
       out.tet_refs.push_back(0);
@@ -308,8 +313,10 @@ Result<TetgenResult> tetrahedralize_surface(const PolySurface& surface_only, con
     std::unordered_set<FaceKey, FaceKeyHash> tri_keys;
     std::unordered_set<FaceKey, FaceKeyHash> quad_keys;
     for (const Facet& f : surface.facets) {
-      if (f.size() == 3) tri_keys.insert(make_key(f.v, 3));
-      else quad_keys.insert(make_key(f.v, 4));
+      if (f.size() == 3)
+        tri_keys.insert(make_key(f.v, 3));
+      else
+        quad_keys.insert(make_key(f.v, 4));
     }
     auto boundary = tet_boundary_triangles(m);
     std::size_t from_quads = 0;

@@ -12,15 +12,15 @@
 namespace hexgap {
 
 struct TetgenOptions {
-  double max_edge = 0;          // target edge length; 0 = no volume bound
-  double radius_edge = 1.5;     // TetGen -q quality bound (radius-edge ratio)
+  double max_edge = 0;            // target edge length; 0 = no volume bound
+  double radius_edge = 1.5;       // TetGen -q quality bound (radius-edge ratio)
   bool preserve_boundary = true;  // -Y: no Steiner point on the boundary
   ContainmentLimits limits;
 };
 
 struct TetgenResult {
-  TetMesh mesh;                 // input points first, in input order
-  std::string switches;         // the TetGen command line used
+  TetMesh mesh;          // input points first, in input order
+  std::string switches;  // the TetGen command line used
 };
 
 // Precondition (checked by the caller with the exact input checks; the child

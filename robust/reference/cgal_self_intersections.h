@@ -1,7 +1,7 @@
-// Reference implementation kept as the oracle of tests and benchmarks: CGAL::Polygon_mesh_processing::self_intersections
-// on a triangle surface (Epick), mapped back to facet pairs. Precondition: a
-// closed, manifold, oriented triangle surface. Quads: every quad split along
-// 0-2 (diagonal 0) or 1-3 (diagonal 1).
+// Reference implementation kept as the oracle of tests and benchmarks:
+// CGAL::Polygon_mesh_processing::self_intersections on a triangle surface (Epick), mapped back to facet pairs.
+// Precondition: a closed, manifold, oriented triangle surface. Quads: every quad split along 0-2 (diagonal 0) or 1-3
+// (diagonal 1).
 #pragma once
 #include <utility>
 #include <vector>

@@ -41,12 +41,13 @@ int main(int argc, char** argv) {
   FrameAlignedStats st;
   const Parameterization p = frame_aligned_parameterization(m, f, 2 * fraction * box.diagonal(), {}, &st);
   auto t2 = std::chrono::steady_clock::now();
-  struct rusage u{};
+  struct rusage u {};
   getrusage(RUSAGE_SELF, &u);
-  std::printf("%zu tets  frame field %.2f s (CG %zu iterations)  parameterization %.2f s (CG %zu iterations, %zu fits capped)  "
-              "peak %ld MiB  (%zu singular edges, %zu seam faces)\n",
-              m.tets.size(), std::chrono::duration<double>(t1 - t0).count(), f.solver_iterations,
-              std::chrono::duration<double>(t2 - t1).count(), st.solver_iterations, st.unconverged_fits, u.ru_maxrss / 1024,
-              f.singular_edges.size(), st.seam_faces);
+  std::printf(
+      "%zu tets  frame field %.2f s (CG %zu iterations)  parameterization %.2f s (CG %zu iterations, %zu fits capped)  "
+      "peak %ld MiB  (%zu singular edges, %zu seam faces)\n",
+      m.tets.size(), std::chrono::duration<double>(t1 - t0).count(), f.solver_iterations,
+      std::chrono::duration<double>(t2 - t1).count(), st.solver_iterations, st.unconverged_fits, u.ru_maxrss / 1024,
+      f.singular_edges.size(), st.seam_faces);
   return p.size() == m.tets.size() ? 0 : 1;
 }

@@ -23,7 +23,8 @@ PolySurface torus(int n, int m, bool quads) {
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < m; ++j) {
       double u = 2 * M_PI * i / n, v = 2 * M_PI * j / m;
-      s.points.push_back({(1 + 0.35 * std::cos(v)) * std::cos(u), (1 + 0.35 * std::cos(v)) * std::sin(u), 0.35 * std::sin(v)});
+      s.points.push_back(
+          {(1 + 0.35 * std::cos(v)) * std::cos(u), (1 + 0.35 * std::cos(v)) * std::sin(u), 0.35 * std::sin(v)});
     }
   auto id = [&](int i, int j) { return static_cast<Index>((i % n) * m + (j % m)); };
   for (int i = 0; i < n; ++i)
@@ -97,7 +98,8 @@ void BM_IncrementalRecheck10(benchmark::State& state) {
     benchmark::DoNotOptimize(index.intersections_of(s, touched).size());
     checked += touched.size();
   }
-  state.counters["facets_per_edit"] = benchmark::Counter(static_cast<double>(checked), benchmark::Counter::kAvgIterations);
+  state.counters["facets_per_edit"] =
+      benchmark::Counter(static_cast<double>(checked), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_IncrementalRecheck10)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 

@@ -1,6 +1,6 @@
 // hexgap mesh [IN] -o OUT...: surface or tet mesh in, volume mesh out.
-#include <chrono>
 #include <unistd.h>
+#include <chrono>
 
 #include <cmath>
 #include <cstdio>
@@ -36,7 +36,9 @@ std::vector<io::CellField> quality_fields(const CellMesh& m) {
 int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   const auto t0 = std::chrono::steady_clock::now();
   ProgressFn progress = [&](const StageRecord& r) {
-    if (!g.quiet) std::fprintf(stderr, "[hexgap] %-28s %8.3f s  (peak %ld MiB)\n", r.name.c_str(), r.seconds, r.peak_rss_kib / 1024);
+    if (!g.quiet)
+      std::fprintf(stderr, "[hexgap] %-28s %8.3f s  (peak %ld MiB)\n", r.name.c_str(), r.seconds,
+                   r.peak_rss_kib / 1024);
   };
   std::vector<std::string> outputs = a.outputs;
   const std::string source = a.input.empty() ? std::string("builtin:block_with_hole") : a.input;
@@ -57,7 +59,8 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   for (const auto& o : targets) {
     auto slash = o.find_last_of('/');
     std::string folder = slash == std::string::npos ? "." : (slash == 0 ? "/" : o.substr(0, slash));
-    if (::access(folder.c_str(), W_OK) != 0) return bad_input(o + ": cannot write there (folder '" + folder + "' is missing or read-only)");
+    if (::access(folder.c_str(), W_OK) != 0)
+      return bad_input(o + ": cannot write there (folder '" + folder + "' is missing or read-only)");
   }
 
   if (!a.save_param.empty()) {
@@ -82,13 +85,16 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
     if (a.input.empty() && a.param.empty()) {
       opt.param_source = MeshOptions::ParamSource::Axis;  // the built-in part is axis-aligned: its default
     } else if (!named_param_source(a.param, opt.param_source)) {
-      return bad_input("--param FILE needs a tet mesh input (the parameterization refers to its tets); for a surface use "
-                       "--param auto, ff (cubecover), pgp, pgp-nocurl, global, axis or none");
+      return bad_input(
+          "--param FILE needs a tet mesh input (the parameterization refers to its tets); for a surface use "
+          "--param auto, ff (cubecover), pgp, pgp-nocurl, global, axis or none");
     }
     BoundingBox box;
     for (const Vec3& p : surface.points) box.add(p);
-    if (!parse_size(a.tet_size, box.diagonal(), opt.tet_size)) return bad_input("--tet-size '" + a.tet_size + "' is not a positive length or percentage");
-    if (!parse_size(a.size, box.diagonal(), opt.hex_size)) return bad_input("--size '" + a.size + "' is not a positive length or percentage");
+    if (!parse_size(a.tet_size, box.diagonal(), opt.tet_size))
+      return bad_input("--tet-size '" + a.tet_size + "' is not a positive length or percentage");
+    if (!parse_size(a.size, box.diagonal(), opt.hex_size))
+      return bad_input("--size '" + a.size + "' is not a positive length or percentage");
     input_info = {{"kind", "surface"}, {"facets", surface.facets.size()}, {"vertices", surface.points.size()}};
     run = mesh_surface(std::move(surface), source, opt, progress);
   } else if (io::is_volume_format(a.input)) {
@@ -97,7 +103,8 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
     TetMesh tets = std::move(t).value();
     BoundingBox box;
     for (const Vec3& p : tets.points) box.add(p);
-    if (!parse_size(a.size, box.diagonal(), opt.hex_size)) return bad_input("--size '" + a.size + "' is not a positive length or percentage");
+    if (!parse_size(a.size, box.diagonal(), opt.hex_size))
+      return bad_input("--size '" + a.size + "' is not a positive length or percentage");
     input_info = {{"kind", "tet mesh"}, {"tets", tets.tets.size()}, {"vertices", tets.points.size()}};
     Parameterization param;
     bool from_file = false;
@@ -127,7 +134,8 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
     Status st = io::write_cell_mesh(r.mesh, o, fields);
     if (!st) return bad_input(st.error().message);
   }
-  StageRecord wr{"write output", std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count(), peak_rss_kib(), 0};
+  StageRecord wr{"write output", std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count(),
+                 peak_rss_kib(), 0};
   r.stages.push_back(wr);
   progress(wr);
 
@@ -150,13 +158,14 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   }
   if (!g.quiet) {
     for (const auto& n : r.notes) std::fprintf(stderr, "[hexgap] note: %s\n", n.c_str());
-    std::fprintf(stderr,
-                 "[hexgap] %s: %zu tets, %zu pyramids, %zu prisms, %zu hexes; %.1f%% of the volume in hexes, %.1f%% of the "
-                 "boundary's area in quads, %zu hexes on the boundary\n",
-                 source.c_str(), r.mesh.block(CellType::Tet).size(), r.mesh.block(CellType::Pyramid).size(),
-                 r.mesh.block(CellType::Prism).size(), r.mesh.block(CellType::Hex).size(),
-                 100.0 * summary["hex_volume_share"].get<double>(), 100.0 * summary["boundary_quad_area_share"].get<double>(),
-                 summary["hexes_on_boundary"].get<std::size_t>());
+    std::fprintf(
+        stderr,
+        "[hexgap] %s: %zu tets, %zu pyramids, %zu prisms, %zu hexes; %.1f%% of the volume in hexes, %.1f%% of the "
+        "boundary's area in quads, %zu hexes on the boundary\n",
+        source.c_str(), r.mesh.block(CellType::Tet).size(), r.mesh.block(CellType::Pyramid).size(),
+        r.mesh.block(CellType::Prism).size(), r.mesh.block(CellType::Hex).size(),
+        100.0 * summary["hex_volume_share"].get<double>(), 100.0 * summary["boundary_quad_area_share"].get<double>(),
+        summary["hexes_on_boundary"].get<std::size_t>());
     // Shape quality per type, so that poor cells (the thin layer's flat tets
     // among them) are stated, not only counted.
     std::string shapes;
@@ -164,8 +173,9 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
     for (const auto& [type, plural] : types) {
       if (!quality.contains(type)) continue;
       char buf[160];
-      std::snprintf(buf, sizeof buf, "%s%s min %.3g / 1st percentile %.3g / median %.3g", shapes.empty() ? "" : "; ", plural,
-                    quality[type]["scaled_jacobian_min"].get<double>(), quality[type]["scaled_jacobian_p01"].get<double>(),
+      std::snprintf(buf, sizeof buf, "%s%s min %.3g / 1st percentile %.3g / median %.3g", shapes.empty() ? "" : "; ",
+                    plural, quality[type]["scaled_jacobian_min"].get<double>(),
+                    quality[type]["scaled_jacobian_p01"].get<double>(),
                     quality[type]["scaled_jacobian_median"].get<double>());
       shapes += buf;
     }
@@ -181,62 +191,76 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
 void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run) {
   auto a = std::make_shared<MeshArgs>();
   CLI::App* c = app.add_subcommand("mesh", "Mesh a closed surface or a tet mesh (default input: the built-in part)");
-  c->add_option("input", a->input, "Surface (.obj .off .stl .ply) or tet mesh (.mesh .msh .vtk .vtu .node/.ele); omit for the built-in part");
-  c->add_option("-o,--output", a->outputs, "Output file(s); format from the extension: .mesh .msh .vtu .vtk (repeatable)");
-  c->add_option("--size", a->size, "Target hex edge length, in model units or as a percentage of the bounding-box diagonal (e.g. 2%; default: the "
-                "edge of 12,000 cubes holding the model's volume, at least 0.5% of the diagonal)");
-  c->add_option("--tet-size", a->tet_size, "Target tet edge length for surface inputs (default: 4/3 of the hex edge, at most 4% of the bounding-box diagonal)");
+  c->add_option(
+      "input", a->input,
+      "Surface (.obj .off .stl .ply) or tet mesh (.mesh .msh .vtk .vtu .node/.ele); omit for the built-in part");
+  c->add_option("-o,--output", a->outputs,
+                "Output file(s); format from the extension: .mesh .msh .vtu .vtk (repeatable)");
+  c->add_option(
+      "--size", a->size,
+      "Target hex edge length, in model units or as a percentage of the bounding-box diagonal (e.g. 2%; default: the "
+      "edge of 12,000 cubes holding the model's volume, at least 0.5% of the diagonal)");
+  c->add_option("--tet-size", a->tet_size,
+                "Target tet edge length for surface inputs (default: 4/3 of the hex edge, at most 4% of the "
+                "bounding-box diagonal)");
   c->add_option("--hausdorff", a->hausdorff,
-                 "Certified bound on the distance between the output's boundary and the input's (default 0.1% of the "
-                 "bounding-box diagonal; 0 keeps the input boundary wherever it would move)");
-  c->add_option("--param", a->param,
-                 "Parameterization: 'auto' (default: runs 'ff', 'axis' and 'global', keeps the output with the most volume in "
-                 "hexes), 'ff' or 'cubecover' (frame field, then a CubeCover-style integer-grid map: seams glued, boundary "
-                 "on integer isovalues; singular edges not constrained to grid lines), 'pgp' / 'pgp-nocurl' (frame "
-                 "field, then PGP3D with / without curl correction), 'global' (the same integer-grid map for one "
-                 "frame everywhere, the one the boundary is most aligned with: one chart, no singular edge), 'axis' (analytic, "
-                 "axis-aligned; the built-in part's default), 'none' (tetrahedral baseline), or a file "
-                 "(docs/formats.md, tet mesh inputs)");
-  c->add_option("--ff", a->ff, "Frame field: nonlinear (default: the projected field improved by energy-lowering sweeps) or linear");
+                "Certified bound on the distance between the output's boundary and the input's (default 0.1% of the "
+                "bounding-box diagonal; 0 keeps the input boundary wherever it would move)");
+  c->add_option(
+      "--param", a->param,
+      "Parameterization: 'auto' (default: runs 'ff', 'axis' and 'global', keeps the output with the most volume in "
+      "hexes), 'ff' or 'cubecover' (frame field, then a CubeCover-style integer-grid map: seams glued, boundary "
+      "on integer isovalues; singular edges not constrained to grid lines), 'pgp' / 'pgp-nocurl' (frame "
+      "field, then PGP3D with / without curl correction), 'global' (the same integer-grid map for one "
+      "frame everywhere, the one the boundary is most aligned with: one chart, no singular edge), 'axis' (analytic, "
+      "axis-aligned; the built-in part's default), 'none' (tetrahedral baseline), or a file "
+      "(docs/formats.md, tet mesh inputs)");
+  c->add_option("--ff", a->ff,
+                "Frame field: nonlinear (default: the projected field improved by energy-lowering sweeps) or linear");
   c->add_option("--quad-max-fold", a->quad_max_fold,
-                 "Section 3.3 filter: a quad chart folding by more than DEG (between the normals of the triangles of "
-                 "either diagonal) is painted as triangles (default 180: off)");
+                "Section 3.3 filter: a quad chart folding by more than DEG (between the normals of the triangles of "
+                "either diagonal) is painted as triangles (default 180: off)");
   c->add_option("--quad-min-angle", a->quad_min_angle,
-                 "Section 3.3 filter: a quad chart with a corner angle outside [DEG, 180-DEG] is painted as triangles "
-                 "(default 0: off)");
+                "Section 3.3 filter: a quad chart with a corner angle outside [DEG, 180-DEG] is painted as triangles "
+                "(default 0: off)");
   c->add_option("--hex-min-dihedral", a->hex_min_dihedral,
-                 "Section 4 filter: hexes with a dihedral angle outside [DEG, 180-DEG] are dropped (default 0: off)");
-  c->add_option("--push", a->push,
-                "Section 4: the outer hexes stretched towards the boundary in small steps (the void between them and "
-                "the boundary thinner, more of the volume in hexes), or 'off'. A hex at scaled Jacobian 0.95 or more stays "
-                "there, except that some may fall to FLOOR (default 0.7) as long as 60% of all the hexes stay at 0.95 or "
-                "more; a hex below 0.95 loses at most 0.15, and none falls below 0.5");
+                "Section 4 filter: hexes with a dihedral angle outside [DEG, 180-DEG] are dropped (default 0: off)");
+  c->add_option(
+      "--push", a->push,
+      "Section 4: the outer hexes stretched towards the boundary in small steps (the void between them and "
+      "the boundary thinner, more of the volume in hexes), or 'off'. A hex at scaled Jacobian 0.95 or more stays "
+      "there, except that some may fall to FLOOR (default 0.7) as long as 60% of all the hexes stay at 0.95 or "
+      "more; a hex below 0.95 loses at most 0.15, and none falls below 0.5");
   c->add_option("--feature-angle", a->feature_angle,
                 "Frame field: boundary normals more than this many degrees apart at a vertex make it a sharp feature "
                 "(default 60)");
   c->add_option("--patch-angle", a->patch_angle,
                 "Integer-grid maps (ff, global): boundary triangles whose normal is within DEG of a grid axis lie on "
                 "one isovalue (default 30)");
-  c->add_option("--patch-inset", a->patch_inset,
-                "Integer-grid maps (ff, global): those isovalues lie F cells beyond an integer on the outward side, in "
-                "[0, 0.5) (default 0: on integers, so boundary cells may become boundary quads; an inset keeps them whole "
-                "and inside, a thin layer of tets between them and the input boundary). Without --patch-angle or "
-                "--patch-inset, --param auto runs 'global' both at the defaults and inset by 0.25 at 35 and at 40 degrees");
-  c->add_option("--seams", a->seams, "Frame-aligned map: 'glue' (default: seams glued by integer grid maps, so hexes cross "
-                                     "them) or 'cut' (seams left cut and invalid)");
-  c->add_option("--save-param", a->save_param, "Write the parameterization used (docs/formats.md), to read back with --param");
+  c->add_option(
+      "--patch-inset", a->patch_inset,
+      "Integer-grid maps (ff, global): those isovalues lie F cells beyond an integer on the outward side, in "
+      "[0, 0.5) (default 0: on integers, so boundary cells may become boundary quads; an inset keeps them whole "
+      "and inside, a thin layer of tets between them and the input boundary). Without --patch-angle or "
+      "--patch-inset, --param auto runs 'global' both at the defaults and inset by 0.25 at 35 and at 40 degrees");
+  c->add_option("--seams", a->seams,
+                "Frame-aligned map: 'glue' (default: seams glued by integer grid maps, so hexes cross "
+                "them) or 'cut' (seams left cut and invalid)");
+  c->add_option("--save-param", a->save_param,
+                "Write the parameterization used (docs/formats.md), to read back with --param");
   c->add_option("--report", a->report, "Write a JSON report");
   c->add_option("--fill", a->fill,
-                 "How the void is filled: 'recombine' (default; section 6.1: points on the local hex grid inside the "
-                 "void, TetGen, then hexes recombined from its tets; with --conforming they get pyramids like the "
-                 "extracted hexes) or 'tetgen' (TetGen's tets only)");
+                "How the void is filled: 'recombine' (default; section 6.1: points on the local hex grid inside the "
+                "void, TetGen, then hexes recombined from its tets; with --conforming they get pyramids like the "
+                "extracted hexes) or 'tetgen' (TetGen's tets only)");
   c->add_flag("--conforming", a->conforming, "Pyramids on the hex faces of the void, so that every face matches");
   c->add_option("--tetgen-timeout", a->tetgen_seconds,
                 "Wall-clock limit of each TetGen call, seconds (default 600; the void's fills: 30 s + 0.1 ms per tet, "
                 "at most 600)")
       ->check(CLI::PositiveNumber)
       ->each([a](const std::string&) { a->tetgen_seconds_given = true; });
-  c->add_option("--tetgen-memory", a->tetgen_memory_gib, "Memory limit of each TetGen call, GiB")->check(CLI::PositiveNumber);
+  c->add_option("--tetgen-memory", a->tetgen_memory_gib, "Memory limit of each TetGen call, GiB")
+      ->check(CLI::PositiveNumber);
   c->add_flag("-q,--quiet", g.quiet, "No progress on stderr");
   c->callback([a, &g, &run] { run = [a, &g] { return run_mesh(*a, g); }; });
 }

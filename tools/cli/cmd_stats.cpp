@@ -24,14 +24,16 @@ int run_stats(const StatsArgs& a, const GlobalOptions& g) {
       for (int k = 0; k < vertex_count(t); ++k) {
         Index v = mesh.cell(t, i)[k];
         if (v < 0 || v >= static_cast<Index>(mesh.points.size()))
-          return bad_input(a.mesh + ": " + cell_type_name(t) + " " + std::to_string(i) + " refers to a vertex out of range");
+          return bad_input(a.mesh + ": " + cell_type_name(t) + " " + std::to_string(i) +
+                           " refers to a vertex out of range");
       }
   }
   nlohmann::json j = cell_summary(mesh);
   j["quality"] = quality_summary(mesh);
   BoundingBox box;
   for (const Vec3& p : mesh.points) box.add(p);
-  if (!box.empty()) j["bounding_box"] = {{"min", {box.min.x, box.min.y, box.min.z}}, {"max", {box.max.x, box.max.y, box.max.z}}};
+  if (!box.empty())
+    j["bounding_box"] = {{"min", {box.min.x, box.min.y, box.min.z}}, {"max", {box.max.x, box.max.y, box.max.z}}};
   if (!g.quiet) std::printf("%s\n", j.dump(2).c_str());
   if (!a.report.empty()) {
     Status st = write_json(j, a.report);

@@ -23,21 +23,24 @@ int run_surface_check(const SurfaceCheckArgs& a, const GlobalOptions& g) {
   std::vector<std::pair<Index, Index>> pairs, all = intersecting_facet_pairs(surf);
   std::vector<Index> unsound;
   for (auto [f, h] : all) {
-    if (f == h) unsound.push_back(f);
-    else pairs.emplace_back(f, h);
+    if (f == h)
+      unsound.push_back(f);
+    else
+      pairs.emplace_back(f, h);
   }
   const bool valid = topo.is_solid_boundary() && all.empty();
   if (!g.quiet) {
     std::printf("%s: %zu facets (%zu triangles, %zu quads), %zu vertices\n", a.surface.c_str(), surf.facets.size(),
                 surf.triangle_count(), surf.quad_count(), surf.points.size());
     std::printf("  closed: %s, 2-manifold: %s, consistently oriented: %s, components: %zu, Euler characteristic: %ld\n",
-                topo.closed() ? "yes" : "no", topo.manifold() ? "yes" : "no", topo.oriented() ? "yes" : "no", topo.components,
-                topo.euler_characteristic);
+                topo.closed() ? "yes" : "no", topo.manifold() ? "yes" : "no", topo.oriented() ? "yes" : "no",
+                topo.components, topo.euler_characteristic);
     std::printf("  intersecting facet pairs: %zu", pairs.size());
     if (!pairs.empty()) std::printf(" (e.g. facets %d and %d)", pairs[0].first, pairs[0].second);
     std::printf("\n");
     if (!unsound.empty())
-      std::printf("  unsound facets (degenerate, or a quad folding onto itself): %zu (e.g. facet %d)\n", unsound.size(), unsound[0]);
+      std::printf("  unsound facets (degenerate, or a quad folding onto itself): %zu (e.g. facet %d)\n", unsound.size(),
+                  unsound[0]);
     for (const auto& p : topo.problems) std::printf("  problem: %s\n", p.c_str());
     std::printf("verdict: %s\n", valid ? "valid solid boundary" : "NOT a valid solid boundary");
   }
@@ -67,7 +70,8 @@ int run_surface_check(const SurfaceCheckArgs& a, const GlobalOptions& g) {
 
 void add_surface_check_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run) {
   auto a = std::make_shared<SurfaceCheckArgs>();
-  CLI::App* c = app.add_subcommand("surface-check", "Check that a surface is a closed, oriented, self-intersection-free 2-manifold");
+  CLI::App* c = app.add_subcommand("surface-check",
+                                   "Check that a surface is a closed, oriented, self-intersection-free 2-manifold");
   c->add_option("surface", a->surface, "Surface (.obj .off .stl .ply)")->required();
   c->add_option("--report", a->report, "Write a JSON report");
   c->add_flag("-q,--quiet", g.quiet, "Print nothing");

@@ -32,36 +32,42 @@ int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
   CellMeshValidation v = validate_cell_mesh(mesh, opt);
 
   // Reference surface: volume equality within a stated relative tolerance.
-  CheckResult volume_check("volume.reference", "total volume equals the reference surface's volume (relative tolerance " +
-                                                   std::to_string(a.volume_tolerance) + ")");
+  CheckResult volume_check("volume.reference",
+                           "total volume equals the reference surface's volume (relative tolerance " +
+                               std::to_string(a.volume_tolerance) + ")");
   double reference_volume = 0;
-  std::string hausdorff_verdict = a.surface.empty() || a.hausdorff < 0 ? "not checked (needs --surface and --hausdorff)" : "";
+  std::string hausdorff_verdict =
+      a.surface.empty() || a.hausdorff < 0 ? "not checked (needs --surface and --hausdorff)" : "";
   if (!a.surface.empty()) {
     auto s = io::read_surface(a.surface);
     if (!s) return bad_input(s.error().message);
     SurfaceTopology topo = analyse_surface_topology(s.value(), 1);
-    if (!topo.is_solid_boundary()) return bad_input(a.surface + ": the reference surface does not bound a solid: " + (topo.problems.empty() ? "" : topo.problems[0]));
+    if (!topo.is_solid_boundary())
+      return bad_input(a.surface + ": the reference surface does not bound a solid: " +
+                       (topo.problems.empty() ? "" : topo.problems[0]));
     reference_volume = std::fabs(enclosed_volume(s.value().points, triangulate(s.value())));
     double rel = std::fabs(v.total_volume - reference_volume) / std::max(reference_volume, 1e-300);
     if (!(rel <= a.volume_tolerance)) {
       volume_check.passed = false;
       volume_check.count = 1;
-      volume_check.examples.push_back("mesh volume " + std::to_string(v.total_volume) + ", reference " + std::to_string(reference_volume));
+      volume_check.examples.push_back("mesh volume " + std::to_string(v.total_volume) + ", reference " +
+                                      std::to_string(reference_volume));
     }
     v.checks.push_back(volume_check);
     if (a.hausdorff >= 0) {
       // Certified: pass only when proven, fail only when a violation is proven.
       HausdorffCertificate cert = certify_hausdorff(v.boundary, s.value(), a.hausdorff);
-      CheckResult h("boundary.hausdorff", "symmetric Hausdorff distance to the reference surface <= " + std::to_string(a.hausdorff) +
-                                              " (certified: pass, fail or inconclusive)");
+      CheckResult h("boundary.hausdorff", "symmetric Hausdorff distance to the reference surface <= " +
+                                              std::to_string(a.hausdorff) + " (certified: pass, fail or inconclusive)");
       if (!cert.certified) {
         h.passed = false;
         h.count = cert.far_facets_a.size() + cert.far_facets_b.size();
         const Vec3& q = cert.violation_point;
         h.examples.push_back(cert.violation_proven
-                                 ? "fail: point (" + std::to_string(q.x) + ", " + std::to_string(q.y) + ", " + std::to_string(q.z) +
-                                       ") is proven farther than eps from the other surface"
-                                 : "inconclusive: " + std::to_string(h.count) + " facets could not be proven within eps");
+                                 ? "fail: point (" + std::to_string(q.x) + ", " + std::to_string(q.y) + ", " +
+                                       std::to_string(q.z) + ") is proven farther than eps from the other surface"
+                                 : "inconclusive: " + std::to_string(h.count) +
+                                       " facets could not be proven within eps");
       }
       hausdorff_verdict = cert.certified ? "pass" : (cert.violation_proven ? "fail" : "inconclusive");
       v.checks.push_back(h);
@@ -70,9 +76,11 @@ int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
   const bool valid = v.valid();
   if (!g.quiet) {
     std::printf("%s: %zu tets, %zu pyramids, %zu prisms, %zu hexes, %zu vertices; volume %.9g\n", a.mesh.c_str(),
-                v.cells_by_type[0], v.cells_by_type[1], v.cells_by_type[2], v.cells_by_type[3], mesh.points.size(), v.total_volume);
+                v.cells_by_type[0], v.cells_by_type[1], v.cells_by_type[2], v.cells_by_type[3], mesh.points.size(),
+                v.total_volume);
     std::printf("boundary: %zu triangles, %zu quads, %zu components, Euler characteristic %ld; %zu hybrid interfaces\n",
-                v.boundary_triangles, v.boundary_quads, v.components, v.boundary_euler_characteristic, v.hybrid_interfaces);
+                v.boundary_triangles, v.boundary_quads, v.components, v.boundary_euler_characteristic,
+                v.hybrid_interfaces);
     std::printf("boundary area in quads: %.1f%%; hexes with a face on the boundary: %zu\n",
                 100.0 * v.boundary_quad_area_share(), v.hexes_on_boundary);
     if (v.unreferenced_vertices) std::printf("warning: %zu unreferenced vertices\n", v.unreferenced_vertices);
@@ -86,18 +94,25 @@ int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
   if (!a.report.empty()) {
     nlohmann::json checks = nlohmann::json::array();
     for (const auto& c : v.checks)
-      checks.push_back({{"id", c.id}, {"description", c.description}, {"verdict", c.passed ? "pass" : "fail"},
-                        {"count", c.count}, {"examples", c.examples}});
+      checks.push_back({{"id", c.id},
+                        {"description", c.description},
+                        {"verdict", c.passed ? "pass" : "fail"},
+                        {"count", c.count},
+                        {"examples", c.examples}});
     nlohmann::json j = {{"command", "validate"},
                         {"mesh", a.mesh},
                         {"valid", valid},
                         {"checks", checks},
                         {"summary", cell_summary(mesh)},
                         {"quality", quality_summary(mesh)},
-                        {"boundary", {{"triangles", v.boundary_triangles}, {"quads", v.boundary_quads},
-                                      {"components", v.components}, {"euler_characteristic", v.boundary_euler_characteristic},
-                                      {"area", v.boundary_area}, {"quad_area_share", v.boundary_quad_area_share()},
-                                      {"hexes_on_boundary", v.hexes_on_boundary}}},
+                        {"boundary",
+                         {{"triangles", v.boundary_triangles},
+                          {"quads", v.boundary_quads},
+                          {"components", v.components},
+                          {"euler_characteristic", v.boundary_euler_characteristic},
+                          {"area", v.boundary_area},
+                          {"quad_area_share", v.boundary_quad_area_share()},
+                          {"hexes_on_boundary", v.hexes_on_boundary}}},
                         {"boundary_quad_area_share", v.boundary_quad_area_share()},
                         {"hexes_on_boundary", v.hexes_on_boundary},
                         {"hybrid_interfaces", v.hybrid_interfaces},
@@ -114,11 +129,15 @@ int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
 
 void add_validate_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run) {
   auto a = std::make_shared<ValidateArgs>();
-  CLI::App* c = app.add_subcommand("validate", "Check a volume mesh exactly: positive cells, matching faces, closed manifold boundary");
+  CLI::App* c = app.add_subcommand(
+      "validate", "Check a volume mesh exactly: positive cells, matching faces, closed manifold boundary");
   c->add_option("mesh", a->mesh, "Mesh to check (.mesh .msh .vtk .vtu .node/.ele)")->required();
   c->add_option("--surface", a->surface, "Reference surface: the mesh volume must equal its volume");
-  c->add_option("--hausdorff", a->hausdorff, "With --surface: certify the boundary's Hausdorff distance to it is <= EPS")->check(CLI::NonNegativeNumber);
-  c->add_option("--volume-tolerance", a->volume_tolerance, "Relative tolerance of the volume comparison (default 1e-6)");
+  c->add_option("--hausdorff", a->hausdorff,
+                "With --surface: certify the boundary's Hausdorff distance to it is <= EPS")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--volume-tolerance", a->volume_tolerance,
+                "Relative tolerance of the volume comparison (default 1e-6)");
   c->add_option("--report", a->report, "Write a JSON report");
   c->add_flag("--allow-hybrid", a->allow_hybrid, "Accept hex quads matched by two tet triangles");
   c->add_flag("-q,--quiet", g.quiet, "Print nothing; the exit code is the verdict");

@@ -12,7 +12,8 @@ Result<MeshOptions> mesh_options(const MeshArgs& a) {
     return Error{"--fill '" + a.fill + "': expected tetgen or recombine"};
   const std::string fill = !a.fill.empty() ? a.fill : "recombine";
   if (!(a.feature_angle > 0 && a.feature_angle < 180))
-    return Error{"--feature-angle " + std::to_string(a.feature_angle) + ": expected degrees strictly between 0 and 180"};
+    return Error{"--feature-angle " + std::to_string(a.feature_angle) +
+                 ": expected degrees strictly between 0 and 180"};
   if (!(a.patch_angle >= 0 && a.patch_angle < 90))
     return Error{"--patch-angle " + std::to_string(a.patch_angle) + ": expected degrees in [0, 90) (0: the default)"};
   if (a.patch_inset != -1 && !(a.patch_inset >= 0 && a.patch_inset < 0.5))
@@ -67,14 +68,22 @@ bool parse_size(const std::string& text, double diagonal, double& out) {
 }
 
 bool named_param_source(const std::string& name, MeshOptions::ParamSource& out) {
-  if (name.empty() || name == "auto") out = MeshOptions::ParamSource::Auto;
-  else if (name == "ff" || name == "cubecover") out = MeshOptions::ParamSource::FrameField;
-  else if (name == "pgp") out = MeshOptions::ParamSource::Pgp;
-  else if (name == "pgp-nocurl") out = MeshOptions::ParamSource::PgpNoCurl;
-  else if (name == "axis") out = MeshOptions::ParamSource::Axis;
-  else if (name == "global") out = MeshOptions::ParamSource::Global;
-  else if (name == "none") out = MeshOptions::ParamSource::None;
-  else return false;
+  if (name.empty() || name == "auto")
+    out = MeshOptions::ParamSource::Auto;
+  else if (name == "ff" || name == "cubecover")
+    out = MeshOptions::ParamSource::FrameField;
+  else if (name == "pgp")
+    out = MeshOptions::ParamSource::Pgp;
+  else if (name == "pgp-nocurl")
+    out = MeshOptions::ParamSource::PgpNoCurl;
+  else if (name == "axis")
+    out = MeshOptions::ParamSource::Axis;
+  else if (name == "global")
+    out = MeshOptions::ParamSource::Global;
+  else if (name == "none")
+    out = MeshOptions::ParamSource::None;
+  else
+    return false;
   return true;
 }
 

@@ -13,8 +13,8 @@ namespace hexgap::cli {
 
 // `summary` and `quality` as cell_summary / quality_summary made them (with
 // the boundary's shares added to the summary).
-nlohmann::json mesh_report(const MeshArgs& a, const MeshRun& r, const std::string& source, const nlohmann::json& input_info,
-                           const std::vector<std::string>& outputs, const nlohmann::json& summary,
-                           const nlohmann::json& quality, double total_seconds);
+nlohmann::json mesh_report(const MeshArgs& a, const MeshRun& r, const std::string& source,
+                           const nlohmann::json& input_info, const std::vector<std::string>& outputs,
+                           const nlohmann::json& summary, const nlohmann::json& quality, double total_seconds);
 
 }  // namespace hexgap::cli

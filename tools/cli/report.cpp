@@ -28,7 +28,8 @@ nlohmann::json cell_summary(const CellMesh& mesh) {
           {"volume_by_type", volume},
           {"volume", total},
           {"hex_volume_share", total > 0 ? by_type[static_cast<int>(CellType::Hex)] / total : 0.0},
-          {"hex_count_share", mesh.cell_count() ? double(mesh.block(CellType::Hex).size()) / double(mesh.cell_count()) : 0.0}};
+          {"hex_count_share",
+           mesh.cell_count() ? double(mesh.block(CellType::Hex).size()) / double(mesh.cell_count()) : 0.0}};
 }
 
 nlohmann::json quality_summary(const CellMesh& mesh) {
@@ -63,7 +64,7 @@ Status write_json(const nlohmann::json& j, const std::string& path) {
 }
 
 long peak_rss_kib() {
-  struct rusage u{};
+  struct rusage u {};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_maxrss;
 }

@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   add_validate_command(app, global, run);
   // Accept both "hexgap-validate validate MESH ..." and "hexgap-validate MESH ...".
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || (args[0] != "validate" && args[0] != "--help" && args[0] != "-h")) args.insert(args.begin(), "validate");
+  if (args.empty() || (args[0] != "validate" && args[0] != "--help" && args[0] != "-h"))
+    args.insert(args.begin(), "validate");
   std::reverse(args.begin(), args.end());
   try {
     app.parse(args);

@@ -17,15 +17,24 @@ namespace {
 
 int gmsh_node_count(int type) {
   switch (type) {
-    case 1: return 2;
-    case 2: return 3;
-    case 3: return 4;
-    case 4: return 4;
-    case 5: return 8;
-    case 6: return 6;
-    case 7: return 5;
-    case 15: return 1;
-    default: return -1;
+    case 1:
+      return 2;
+    case 2:
+      return 3;
+    case 3:
+      return 4;
+    case 4:
+      return 4;
+    case 5:
+      return 8;
+    case 6:
+      return 6;
+    case 7:
+      return 5;
+    case 15:
+      return 1;
+    default:
+      return -1;
   }
 }
 
@@ -40,12 +49,27 @@ struct NodeTable {
 
 void add_element(TextScanner& sc, CellMesh& m, int type, const std::vector<Index>& v, int ref) {
   switch (type) {
-    case 15: m.corners.push_back(v[0]); m.corner_refs.push_back(ref); break;
-    case 1: m.edges.push_back({v[0], v[1]}); m.edge_refs.push_back(ref); break;
-    case 2: m.triangles.push_back({v[0], v[1], v[2]}); m.triangle_refs.push_back(ref); break;
-    case 3: m.quads.push_back({v[0], v[1], v[2], v[3]}); m.quad_refs.push_back(ref); break;
+    case 15:
+      m.corners.push_back(v[0]);
+      m.corner_refs.push_back(ref);
+      break;
+    case 1:
+      m.edges.push_back({v[0], v[1]});
+      m.edge_refs.push_back(ref);
+      break;
+    case 2:
+      m.triangles.push_back({v[0], v[1], v[2]});
+      m.triangle_refs.push_back(ref);
+      break;
+    case 3:
+      m.quads.push_back({v[0], v[1], v[2], v[3]});
+      m.quad_refs.push_back(ref);
+      break;
     default: {
-      CellType t = type == 4 ? CellType::Tet : type == 5 ? CellType::Hex : type == 6 ? CellType::Prism : CellType::Pyramid;
+      CellType t = type == 4   ? CellType::Tet
+                   : type == 5 ? CellType::Hex
+                   : type == 6 ? CellType::Prism
+                               : CellType::Pyramid;
       long long in[8] = {}, out[8] = {};
       for (int k = 0; k < vertex_count(t); ++k) in[k] = v[k];
       permute_nodes(Format::Gmsh, t, in, out);
@@ -94,8 +118,7 @@ void apply_named_refs(CellMesh& m, const std::map<std::pair<int, int>, int>& nam
 
 void skip_section(TextScanner& sc, const std::string& name) {
   std::string end = "$End" + name.substr(1);
-  while (sc.token(("'" + end + "'").c_str()) != end) {
-  }
+  while (sc.token(("'" + end + "'").c_str()) != end) {}
 }
 
 void read_nodes_22(TextScanner& sc, CellMesh& m, NodeTable& nodes) {
@@ -105,7 +128,8 @@ void read_nodes_22(TextScanner& sc, CellMesh& m, NodeTable& nodes) {
   for (long long i = 0; i < n; ++i) {
     long long tag = sc.integer("node tag");
     Vec3 p{sc.real("x"), sc.real("y"), sc.real("z")};
-    if (!nodes.index_of.emplace(tag, static_cast<Index>(m.points.size())).second) sc.fail("node " + std::to_string(tag) + " is defined twice");
+    if (!nodes.index_of.emplace(tag, static_cast<Index>(m.points.size())).second)
+      sc.fail("node " + std::to_string(tag) + " is defined twice");
     m.points.push_back(p);
   }
   sc.expect("$EndNodes");
@@ -119,7 +143,9 @@ void read_elements_22(TextScanner& sc, CellMesh& m, const NodeTable& nodes) {
     sc.integer("element tag");
     int type = static_cast<int>(sc.integer("element type"));
     int nn = gmsh_node_count(type);
-    if (nn < 0) sc.fail("unsupported element type " + std::to_string(type) + " (only first-order points, lines, triangles, quads, tets, hexes, prisms, pyramids)");
+    if (nn < 0)
+      sc.fail("unsupported element type " + std::to_string(type) +
+              " (only first-order points, lines, triangles, quads, tets, hexes, prisms, pyramids)");
     long long ntags = sc.integer_in("tag count", 0, 100);
     int ref = 0;
     for (long long k = 0; k < ntags; ++k) {
@@ -173,11 +199,13 @@ void read_nodes_41(TextScanner& sc, CellMesh& m, NodeTable& nodes) {
     for (long long t : tags) {
       Vec3 p{sc.real("x"), sc.real("y"), sc.real("z")};
       if (parametric) sc.fail("parametric node coordinates are not supported");
-      if (!nodes.index_of.emplace(t, static_cast<Index>(m.points.size())).second) sc.fail("node " + std::to_string(t) + " is defined twice");
+      if (!nodes.index_of.emplace(t, static_cast<Index>(m.points.size())).second)
+        sc.fail("node " + std::to_string(t) + " is defined twice");
       m.points.push_back(p);
     }
   }
-  if (static_cast<long long>(m.points.size()) != n) sc.fail("the node blocks hold " + std::to_string(m.points.size()) + " nodes, the header says " + std::to_string(n));
+  if (static_cast<long long>(m.points.size()) != n)
+    sc.fail("the node blocks hold " + std::to_string(m.points.size()) + " nodes, the header says " + std::to_string(n));
   sc.expect("$EndNodes");
 }
 
@@ -195,7 +223,9 @@ void read_elements_41(TextScanner& sc, CellMesh& m, const NodeTable& nodes,
     int tag = static_cast<int>(sc.integer("entity tag"));
     int type = static_cast<int>(sc.integer("element type"));
     int nn = gmsh_node_count(type);
-    if (nn < 0) sc.fail("unsupported element type " + std::to_string(type) + " (only first-order points, lines, triangles, quads, tets, hexes, prisms, pyramids)");
+    if (nn < 0)
+      sc.fail("unsupported element type " + std::to_string(type) +
+              " (only first-order points, lines, triangles, quads, tets, hexes, prisms, pyramids)");
     long long k = sc.integer_in("elements in block", 0, n);
     auto ph = physical.find({dim, tag});
     int ref = ph != physical.end() ? ph->second : tag;
@@ -207,7 +237,8 @@ void read_elements_41(TextScanner& sc, CellMesh& m, const NodeTable& nodes,
     }
     seen += k;
   }
-  if (seen != n) sc.fail("the element blocks hold " + std::to_string(seen) + " elements, the header says " + std::to_string(n));
+  if (seen != n)
+    sc.fail("the element blocks hold " + std::to_string(seen) + " elements, the header says " + std::to_string(n));
   sc.expect("$EndElements");
 }
 
@@ -221,7 +252,8 @@ CellMesh read_gmsh(const std::string& path, const std::string& text) {
   sc.integer("data size");
   if (file_type != 0) sc.fail("binary .msh files are not supported (save as ASCII)");
   const bool v4 = version == "4.1";
-  if (!v4 && version != "2.2") sc.fail("unsupported .msh version " + std::string(version.substr(0, 10)) + " (2.2 and 4.1 are supported)");
+  if (!v4 && version != "2.2")
+    sc.fail("unsupported .msh version " + std::string(version.substr(0, 10)) + " (2.2 and 4.1 are supported)");
   sc.expect("$EndMeshFormat");
   CellMesh m;
   NodeTable nodes;
@@ -272,14 +304,19 @@ std::string write_gmsh41(const CellMesh& m) {
     return blocks.back();
   };
   auto ref_at = [](const std::vector<int>& r, std::size_t i) { return i < r.size() ? r[i] : 0; };
-  for (std::size_t i = 0; i < m.corners.size(); ++i) block_for(0, 15, ref_at(m.corner_refs, i)).elems.push_back(&m.corners[i]);
-  for (std::size_t i = 0; i < m.edges.size(); ++i) block_for(1, 1, ref_at(m.edge_refs, i)).elems.push_back(m.edges[i].data());
-  for (std::size_t i = 0; i < m.triangles.size(); ++i) block_for(2, 2, ref_at(m.triangle_refs, i)).elems.push_back(m.triangles[i].data());
-  for (std::size_t i = 0; i < m.quads.size(); ++i) block_for(2, 3, ref_at(m.quad_refs, i)).elems.push_back(m.quads[i].data());
+  for (std::size_t i = 0; i < m.corners.size(); ++i)
+    block_for(0, 15, ref_at(m.corner_refs, i)).elems.push_back(&m.corners[i]);
+  for (std::size_t i = 0; i < m.edges.size(); ++i)
+    block_for(1, 1, ref_at(m.edge_refs, i)).elems.push_back(m.edges[i].data());
+  for (std::size_t i = 0; i < m.triangles.size(); ++i)
+    block_for(2, 2, ref_at(m.triangle_refs, i)).elems.push_back(m.triangles[i].data());
+  for (std::size_t i = 0; i < m.quads.size(); ++i)
+    block_for(2, 3, ref_at(m.quad_refs, i)).elems.push_back(m.quads[i].data());
   const int gtype[kCellTypeCount] = {4, 7, 6, 5};
   for (int ti = 0; ti < kCellTypeCount; ++ti) {
     CellType t = static_cast<CellType>(ti);
-    for (std::size_t i = 0; i < m.block(t).size(); ++i) block_for(3, gtype[ti], m.block(t).refs[i]).elems.push_back(m.cell(t, i));
+    for (std::size_t i = 0; i < m.block(t).size(); ++i)
+      block_for(3, gtype[ti], m.block(t).refs[i]).elems.push_back(m.cell(t, i));
   }
   // Entity tags, and physical tags, per dimension: one per distinct ref. Every
   // block gets a physical tag named "hexgap ref R" (any R reads back).
@@ -330,12 +367,17 @@ std::string write_gmsh41(const CellMesh& m) {
   for (const Block& b : blocks) {
     line(out, b.dim, entity[{b.dim, b.ref}], b.type, static_cast<long long>(b.elems.size()));
     int nn = gmsh_node_count(b.type);
-    CellType t = b.type == 4 ? CellType::Tet : b.type == 5 ? CellType::Hex : b.type == 6 ? CellType::Prism : CellType::Pyramid;
+    CellType t = b.type == 4   ? CellType::Tet
+                 : b.type == 5 ? CellType::Hex
+                 : b.type == 6 ? CellType::Prism
+                               : CellType::Pyramid;
     for (const Index* e : b.elems) {
       long long in[8], file[8];
       for (int k = 0; k < nn; ++k) in[k] = e[k];
-      if (b.dim == 3) permute_nodes(Format::Gmsh, t, in, file);
-      else std::copy(in, in + nn, file);
+      if (b.dim == 3)
+        permute_nodes(Format::Gmsh, t, in, file);
+      else
+        std::copy(in, in + nn, file);
       put(out, tag++);
       for (int k = 0; k < nn; ++k) {
         out += ' ';

@@ -12,20 +12,28 @@ namespace {
 
 struct Section {
   const char* name;
-  int nodes;         // index columns
-  int kind;          // 0 cell, 1 triangle, 2 quad, 3 edge, 4 corner, 5 skip-ints, 6 skip-reals
+  int nodes;  // index columns
+  int kind;   // 0 cell, 1 triangle, 2 quad, 3 edge, 4 corner, 5 skip-ints, 6 skip-reals
   CellType type;
 };
 
 const Section kSections[] = {
-    {"Tetrahedra", 4, 0, CellType::Tet},        {"Pyramids", 5, 0, CellType::Pyramid},
-    {"Prisms", 6, 0, CellType::Prism},          {"Hexahedra", 8, 0, CellType::Hex},
-    {"Triangles", 3, 1, CellType::Tet},         {"Quadrilaterals", 4, 2, CellType::Tet},
-    {"Edges", 2, 3, CellType::Tet},             {"Corners", 1, 4, CellType::Tet},
-    {"RequiredVertices", 1, 5, CellType::Tet},  {"Ridges", 1, 5, CellType::Tet},
-    {"RequiredEdges", 1, 5, CellType::Tet},     {"RequiredTriangles", 1, 5, CellType::Tet},
-    {"NormalAtVertices", 2, 5, CellType::Tet},  {"TangentAtVertices", 2, 5, CellType::Tet},
-    {"Normals", 3, 6, CellType::Tet},           {"Tangents", 3, 6, CellType::Tet},
+    {"Tetrahedra", 4, 0, CellType::Tet},
+    {"Pyramids", 5, 0, CellType::Pyramid},
+    {"Prisms", 6, 0, CellType::Prism},
+    {"Hexahedra", 8, 0, CellType::Hex},
+    {"Triangles", 3, 1, CellType::Tet},
+    {"Quadrilaterals", 4, 2, CellType::Tet},
+    {"Edges", 2, 3, CellType::Tet},
+    {"Corners", 1, 4, CellType::Tet},
+    {"RequiredVertices", 1, 5, CellType::Tet},
+    {"Ridges", 1, 5, CellType::Tet},
+    {"RequiredEdges", 1, 5, CellType::Tet},
+    {"RequiredTriangles", 1, 5, CellType::Tet},
+    {"NormalAtVertices", 2, 5, CellType::Tet},
+    {"TangentAtVertices", 2, 5, CellType::Tet},
+    {"Normals", 3, 6, CellType::Tet},
+    {"Tangents", 3, 6, CellType::Tet},
 };
 
 }  // namespace
@@ -74,7 +82,8 @@ CellMesh read_medit(const std::string& path, const std::string& text) {
         for (int k = 0; k < sec->nodes; ++k) sc.real("value");
         continue;
       }
-      for (int k = 0; k < sec->nodes; ++k) ids[k] = sec->kind == 5 ? sc.integer("value") : sc.integer_in("vertex index", 1, nv) - 1;
+      for (int k = 0; k < sec->nodes; ++k)
+        ids[k] = sec->kind == 5 ? sc.integer("value") : sc.integer_in("vertex index", 1, nv) - 1;
       if (sec->kind == 5) continue;
       int ref = sec->kind == 4 ? 0 : static_cast<int>(sc.integer_in("reference", -2147483647LL, 2147483647LL));
       switch (sec->kind) {

@@ -25,7 +25,8 @@ Result<CellMesh> read_cell_mesh(const std::string& path) {
     std::string ext = extension_of(path);
     if (ext == ".node" || ext == ".ele") return finish_cell_mesh(read_tetgen_files(path), path);
     if (!is_volume_format(path))
-      return Error{path + ": unknown volume mesh format '" + ext + "' (expected .mesh, .msh, .vtk, .vtu, .node or .ele)"};
+      return Error{path + ": unknown volume mesh format '" + ext +
+                   "' (expected .mesh, .msh, .vtk, .vtu, .node or .ele)"};
     return parse_cell_mesh(path, read_file_bytes(path));
   } catch (const ParseFailure& e) {
     return Error{e.what()};
@@ -38,11 +39,16 @@ Result<CellMesh> parse_cell_mesh(const std::string& path, const std::string& tex
   try {
     std::string ext = extension_of(path);
     CellMesh m;
-    if (ext == ".mesh") m = read_medit(path, text);
-    else if (ext == ".msh") m = read_gmsh(path, text);
-    else if (ext == ".vtk") m = read_vtk_legacy(path, text);
-    else if (ext == ".vtu") m = read_vtu(path, text);
-    else return Error{path + ": unknown volume mesh format '" + ext + "' (expected .mesh, .msh, .vtk or .vtu)"};
+    if (ext == ".mesh")
+      m = read_medit(path, text);
+    else if (ext == ".msh")
+      m = read_gmsh(path, text);
+    else if (ext == ".vtk")
+      m = read_vtk_legacy(path, text);
+    else if (ext == ".vtu")
+      m = read_vtu(path, text);
+    else
+      return Error{path + ": unknown volume mesh format '" + ext + "' (expected .mesh, .msh, .vtk or .vtu)"};
     return finish_cell_mesh(std::move(m), path);
   } catch (const ParseFailure& e) {
     return Error{e.what()};
@@ -65,7 +71,9 @@ Result<CellMesh> finish_cell_mesh(CellMesh m, const std::string& path) {
       if (!in_range(v)) return Error{path + ": quad " + std::to_string(i) + " refers to a vertex out of range"};
   for (int ti = 0; ti < kCellTypeCount; ++ti)
     for (Index v : m.cells[ti].vertices)
-      if (!in_range(v)) return Error{path + ": a " + std::string(cell_type_name(static_cast<CellType>(ti))) + " refers to a vertex out of range"};
+      if (!in_range(v))
+        return Error{path + ": a " + std::string(cell_type_name(static_cast<CellType>(ti))) +
+                     " refers to a vertex out of range"};
   return m;
 }
 }  // namespace
@@ -85,11 +93,16 @@ Result<TetMesh> read_tet_mesh(const std::string& path) {
 Status write_cell_mesh(const CellMesh& mesh, const std::string& path, const std::vector<CellField>& fields) {
   std::string ext = extension_of(path);
   std::string content;
-  if (ext == ".mesh") content = write_medit(mesh);
-  else if (ext == ".msh") content = write_gmsh41(mesh);
-  else if (ext == ".vtu") content = write_vtu(mesh, fields);
-  else if (ext == ".vtk") content = write_vtk_legacy(mesh, fields);
-  else return Error{path + ": unknown output format '" + ext + "' (expected .mesh, .msh, .vtu or .vtk)"};
+  if (ext == ".mesh")
+    content = write_medit(mesh);
+  else if (ext == ".msh")
+    content = write_gmsh41(mesh);
+  else if (ext == ".vtu")
+    content = write_vtu(mesh, fields);
+  else if (ext == ".vtk")
+    content = write_vtk_legacy(mesh, fields);
+  else
+    return Error{path + ": unknown output format '" + ext + "' (expected .mesh, .msh, .vtu or .vtk)"};
   return write_file_atomically(path, content);
 }
 

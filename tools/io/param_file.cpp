@@ -67,9 +67,12 @@ Status write_parameterization(const Parameterization& p, const std::string& path
   for (std::size_t t = 0; t < p.size(); ++t) {
     for (const auto& c : p.corners[t])
       for (double x : c) {
-        if (std::isnan(x)) out += "nan";
-        else if (std::isinf(x)) out += x > 0 ? "inf" : "-inf";
-        else put(out, x);
+        if (std::isnan(x))
+          out += "nan";
+        else if (std::isinf(x))
+          out += x > 0 ? "inf" : "-inf";
+        else
+          put(out, x);
         out += ' ';
       }
     const auto& f = p.facet_valid[t];

@@ -12,15 +12,24 @@ namespace {
 enum class Scalar { I8, U8, I16, U16, I32, U32, F32, F64 };
 
 bool scalar_from_name(std::string_view n, Scalar& s) {
-  if (n == "char" || n == "int8") s = Scalar::I8;
-  else if (n == "uchar" || n == "uint8") s = Scalar::U8;
-  else if (n == "short" || n == "int16") s = Scalar::I16;
-  else if (n == "ushort" || n == "uint16") s = Scalar::U16;
-  else if (n == "int" || n == "int32") s = Scalar::I32;
-  else if (n == "uint" || n == "uint32") s = Scalar::U32;
-  else if (n == "float" || n == "float32") s = Scalar::F32;
-  else if (n == "double" || n == "float64") s = Scalar::F64;
-  else return false;
+  if (n == "char" || n == "int8")
+    s = Scalar::I8;
+  else if (n == "uchar" || n == "uint8")
+    s = Scalar::U8;
+  else if (n == "short" || n == "int16")
+    s = Scalar::I16;
+  else if (n == "ushort" || n == "uint16")
+    s = Scalar::U16;
+  else if (n == "int" || n == "int32")
+    s = Scalar::I32;
+  else if (n == "uint" || n == "uint32")
+    s = Scalar::U32;
+  else if (n == "float" || n == "float32")
+    s = Scalar::F32;
+  else if (n == "double" || n == "float64")
+    s = Scalar::F64;
+  else
+    return false;
   return true;
 }
 
@@ -37,14 +46,22 @@ struct Element {
 
 double read_binary(BinaryCursor& c, Scalar s) {
   switch (s) {
-    case Scalar::I8: return c.read<std::int8_t>("int8");
-    case Scalar::U8: return c.read<std::uint8_t>("uint8");
-    case Scalar::I16: return c.read<std::int16_t>("int16");
-    case Scalar::U16: return c.read<std::uint16_t>("uint16");
-    case Scalar::I32: return c.read<std::int32_t>("int32");
-    case Scalar::U32: return c.read<std::uint32_t>("uint32");
-    case Scalar::F32: return c.read<float>("float32");
-    case Scalar::F64: return c.read<double>("float64");
+    case Scalar::I8:
+      return c.read<std::int8_t>("int8");
+    case Scalar::U8:
+      return c.read<std::uint8_t>("uint8");
+    case Scalar::I16:
+      return c.read<std::int16_t>("int16");
+    case Scalar::U16:
+      return c.read<std::uint16_t>("uint16");
+    case Scalar::I32:
+      return c.read<std::int32_t>("int32");
+    case Scalar::U32:
+      return c.read<std::uint32_t>("uint32");
+    case Scalar::F32:
+      return c.read<float>("float32");
+    case Scalar::F64:
+      return c.read<double>("float64");
   }
   return 0;
 }
@@ -80,7 +97,8 @@ PolySurface read_ply_impl(const std::string& path, const std::string& data) {
       Property p;
       if (tok.size() == 5 && tok[1] == "list") {
         p.is_list = true;
-        if (!scalar_from_name(tok[2], p.count_type) || !scalar_from_name(tok[3], p.type)) hs.fail("unknown list property types");
+        if (!scalar_from_name(tok[2], p.count_type) || !scalar_from_name(tok[3], p.type))
+          hs.fail("unknown list property types");
         p.name = std::string(tok[4]);
       } else if (tok.size() == 3) {
         if (!scalar_from_name(tok[1], p.type)) hs.fail("unknown property type '" + std::string(tok[1]) + "'");
@@ -102,7 +120,8 @@ PolySurface read_ply_impl(const std::string& path, const std::string& data) {
   long long nv_total = 0;
   for (const Element& e : elements)
     if (e.name == "vertex") nv_total = e.count;
-  if (ascii) ts.check_count_fits(nv_total, 6, "vertices");
+  if (ascii)
+    ts.check_count_fits(nv_total, 6, "vertices");
   else if (static_cast<unsigned long long>(nv_total) > bc.remaining())
     throw ParseFailure(path + ": PLY declares " + std::to_string(nv_total) + " vertices but the file is too short");
 
@@ -114,8 +133,10 @@ PolySurface read_ply_impl(const std::string& path, const std::string& data) {
       int found = 0;
       for (const Property& pr : e.props) {
         if (pr.is_list) {
-          double n = ascii ? static_cast<double>(ts.integer_in("list length", 0, 1000)) : read_binary(bc, pr.count_type);
-          if (!(n >= 0 && n <= 1000) || n != std::floor(n)) throw ParseFailure(path + ": element " + e.name + " " + std::to_string(i) + ": list length out of range");
+          double n =
+              ascii ? static_cast<double>(ts.integer_in("list length", 0, 1000)) : read_binary(bc, pr.count_type);
+          if (!(n >= 0 && n <= 1000) || n != std::floor(n))
+            throw ParseFailure(path + ": element " + e.name + " " + std::to_string(i) + ": list length out of range");
           const bool indices = is_face && (pr.name == "vertex_indices" || pr.name == "vertex_index");
           if (indices) ids.clear();
           for (int k = 0; k < static_cast<int>(n); ++k) {
@@ -128,8 +149,10 @@ PolySurface read_ply_impl(const std::string& path, const std::string& data) {
             }
           }
           if (indices) {
-            if (ids.size() == 3) s.facets.push_back(Facet::triangle(ids[0], ids[1], ids[2]));
-            else if (ids.size() == 4) s.facets.push_back(Facet::quad(ids[0], ids[1], ids[2], ids[3]));
+            if (ids.size() == 3)
+              s.facets.push_back(Facet::triangle(ids[0], ids[1], ids[2]));
+            else if (ids.size() == 4)
+              s.facets.push_back(Facet::quad(ids[0], ids[1], ids[2], ids[3]));
             else
               throw ParseFailure(path + ": face " + std::to_string(i) + " has " + std::to_string(ids.size()) +
                                  " vertices: only triangles and quads are supported");
@@ -138,7 +161,8 @@ PolySurface read_ply_impl(const std::string& path, const std::string& data) {
           double v = ascii ? ts.real(pr.name.c_str()) : read_binary(bc, pr.type);
           if (is_vertex && (pr.name == "x" || pr.name == "y" || pr.name == "z")) {
             if (!std::isfinite(v))
-              throw ParseFailure(path + ": vertex " + std::to_string(i) + ": coordinate " + pr.name + " is not a finite number");
+              throw ParseFailure(path + ": vertex " + std::to_string(i) + ": coordinate " + pr.name +
+                                 " is not a finite number");
             p[pr.name[0] - 'x'] = v;
             ++found;
           }

@@ -13,10 +13,13 @@ namespace {
 constexpr long long kMaxIndex = 2000000000LL;
 
 void add_polygon(PolySurface& s, const std::vector<Index>& ids, TextScanner* sc, const std::string& where) {
-  if (ids.size() == 3) s.facets.push_back(Facet::triangle(ids[0], ids[1], ids[2]));
-  else if (ids.size() == 4) s.facets.push_back(Facet::quad(ids[0], ids[1], ids[2], ids[3]));
+  if (ids.size() == 3)
+    s.facets.push_back(Facet::triangle(ids[0], ids[1], ids[2]));
+  else if (ids.size() == 4)
+    s.facets.push_back(Facet::quad(ids[0], ids[1], ids[2], ids[3]));
   else {
-    std::string msg = "a facet with " + std::to_string(ids.size()) + " vertices: only triangles and quads are supported";
+    std::string msg =
+        "a facet with " + std::to_string(ids.size()) + " vertices: only triangles and quads are supported";
     if (sc) sc->fail(msg);
     throw ParseFailure(where + ": " + msg);
   }
@@ -33,7 +36,8 @@ PolySurface read_obj(const std::string& path, const std::string& text) {
       if (tok.size() < 4) sc.fail("a vertex needs three coordinates");
       Vec3 p;
       for (int i = 0; i < 3; ++i)
-        if (!parse_real(tok[1 + i], p[i])) sc.fail("vertex coordinate '" + std::string(tok[1 + i].substr(0, 40)) + "' is not a finite number");
+        if (!parse_real(tok[1 + i], p[i]))
+          sc.fail("vertex coordinate '" + std::string(tok[1 + i].substr(0, 40)) + "' is not a finite number");
       s.points.push_back(p);
     } else if (key == "f") {
       ids.clear();
@@ -48,8 +52,8 @@ PolySurface read_obj(const std::string& path, const std::string& text) {
         ids.push_back(static_cast<Index>(idx));
       }
       add_polygon(s, ids, &sc, path);
-    } else if (key == "vt" || key == "vn" || key == "vp" || key == "g" || key == "o" || key == "s" ||
-               key == "usemtl" || key == "mtllib" || key == "l" || key == "p") {
+    } else if (key == "vt" || key == "vn" || key == "vp" || key == "g" || key == "o" || key == "s" || key == "usemtl" ||
+               key == "mtllib" || key == "l" || key == "p") {
       // not geometry of the solid: ignored
     } else {
       sc.fail("unknown OBJ statement '" + std::string(key.substr(0, 40)) + "'");
@@ -61,7 +65,8 @@ PolySurface read_obj(const std::string& path, const std::string& text) {
 PolySurface read_off(const std::string& path, const std::string& text) {
   TextScanner sc(path, text);
   std::string_view head = sc.token("the OFF header");
-  if (head != "OFF" && head != "COFF" && head != "NOFF" && head != "CNOFF") sc.fail("expected the header 'OFF', found '" + std::string(head.substr(0, 40)) + "'");
+  if (head != "OFF" && head != "COFF" && head != "NOFF" && head != "CNOFF")
+    sc.fail("expected the header 'OFF', found '" + std::string(head.substr(0, 40)) + "'");
   PolySurface s;
   long long nv = sc.integer_in("vertex count", 0, kMaxIndex);
   long long nf = sc.integer_in("face count", 0, kMaxIndex);
@@ -126,8 +131,8 @@ PolySurface read_stl_binary(const std::string& path, const std::string& data) {
       std::memcpy(c, rec + 12 + 12 * k, 12);
       Vec3 p{c[0], c[1], c[2]};
       if (!is_finite(p))
-        throw ParseFailure(path + ": triangle " + std::to_string(f) + " (byte offset " + std::to_string(84 + 50ull * f) +
-                           ") has a coordinate that is not a finite number");
+        throw ParseFailure(path + ": triangle " + std::to_string(f) + " (byte offset " +
+                           std::to_string(84 + 50ull * f) + ") has a coordinate that is not a finite number");
       ids[k] = merge.get(s, p);
     }
     s.facets.push_back(Facet::triangle(ids[0], ids[1], ids[2]));
@@ -169,11 +174,13 @@ PolySurface read_stl(const std::string& path, const std::string& data) {
     if (data.size() == 84 + 50ull * n) return read_stl_binary(path, data);
   }
   if (data.compare(0, 5, "solid") == 0) return read_stl_ascii(path, data);
-  if (data.size() < 84) throw ParseFailure(path + ": too short for a binary STL (" + std::to_string(data.size()) + " bytes)");
+  if (data.size() < 84)
+    throw ParseFailure(path + ": too short for a binary STL (" + std::to_string(data.size()) + " bytes)");
   std::uint32_t n = 0;
   std::memcpy(&n, data.data() + 80, 4);
-  throw ParseFailure(path + ": binary STL declares " + std::to_string(n) + " triangles (" + std::to_string(84 + 50ull * n) +
-                     " bytes) but the file has " + std::to_string(data.size()) + " bytes (truncated or not STL)");
+  throw ParseFailure(path + ": binary STL declares " + std::to_string(n) + " triangles (" +
+                     std::to_string(84 + 50ull * n) + " bytes) but the file has " + std::to_string(data.size()) +
+                     " bytes (truncated or not STL)");
 }
 
 }  // namespace
@@ -192,11 +199,16 @@ Result<PolySurface> parse_surface(const std::string& path, const std::string& da
   try {
     std::string ext = extension_of(path);
     PolySurface s;
-    if (ext == ".obj") s = read_obj(path, data);
-    else if (ext == ".off") s = read_off(path, data);
-    else if (ext == ".stl") s = read_stl(path, data);
-    else if (ext == ".ply") s = read_ply_impl(path, data);
-    else return Error{path + ": unknown surface format '" + ext + "' (expected .obj, .off, .stl or .ply)"};
+    if (ext == ".obj")
+      s = read_obj(path, data);
+    else if (ext == ".off")
+      s = read_off(path, data);
+    else if (ext == ".stl")
+      s = read_stl(path, data);
+    else if (ext == ".ply")
+      s = read_ply_impl(path, data);
+    else
+      return Error{path + ": unknown surface format '" + ext + "' (expected .obj, .off, .stl or .ply)"};
     if (s.facets.empty()) return Error{path + ": the file holds no facets"};
     return s;
   } catch (const ParseFailure& e) {

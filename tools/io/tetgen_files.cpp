@@ -29,7 +29,8 @@ CellMesh read_tetgen_files(const std::string& path) {
       if (id != 0 && id != 1) ns.fail("the first node number must be 0 or 1, found " + std::to_string(id));
       base = id;
     }
-    if (id != base + i) ns.fail("node number " + std::to_string(id) + " out of sequence (expected " + std::to_string(base + i) + ")");
+    if (id != base + i)
+      ns.fail("node number " + std::to_string(id) + " out of sequence (expected " + std::to_string(base + i) + ")");
     Vec3& p = m.points[static_cast<std::size_t>(i)];
     p.x = ns.real("x");
     p.y = ns.real("y");
@@ -47,14 +48,16 @@ CellMesh read_tetgen_files(const std::string& path) {
   es.check_count_fits(ne, 10, "tets");
   for (long long i = 0; i < ne; ++i) {
     long long id = es.integer("tet number");
-    if (id != base + i) es.fail("tet number " + std::to_string(id) + " out of sequence (expected " + std::to_string(base + i) + ")");
+    if (id != base + i)
+      es.fail("tet number " + std::to_string(id) + " out of sequence (expected " + std::to_string(base + i) + ")");
     Index v[4];
     for (int k = 0; k < 4; ++k) v[k] = static_cast<Index>(es.integer_in("node number", base, base + n - 1) - base);
     int ref = 0;
     for (long long a = 0; a < eattr; ++a) {
       double x = es.real("attribute");
       if (a == 0) {
-        if (x != std::floor(x) || std::fabs(x) > 2147483647.0) es.fail("the tet attribute " + std::to_string(x) + " is not an integer region number");
+        if (x != std::floor(x) || std::fabs(x) > 2147483647.0)
+          es.fail("the tet attribute " + std::to_string(x) + " is not an integer region number");
         ref = static_cast<int>(x);
       }
     }

@@ -89,7 +89,8 @@ std::string_view TextScanner::peek() {
 std::string_view TextScanner::token(const char* what) {
   std::string_view t = peek();
   if (t.empty()) {
-    if (pos_ < text_.size() && text_[pos_] == '\0') fail(std::string("binary data (NUL byte) where ") + what + " was expected");
+    if (pos_ < text_.size() && text_[pos_] == '\0')
+      fail(std::string("binary data (NUL byte) where ") + what + " was expected");
     fail(std::string("unexpected end of file: expected ") + what);
   }
   pos_ += t.size();
@@ -99,21 +100,24 @@ std::string_view TextScanner::token(const char* what) {
 double TextScanner::real(const char* what) {
   std::string_view t = token(what);
   double v;
-  if (!parse_real(t, v)) fail(std::string("expected ") + what + " (a finite number), found '" + std::string(t.substr(0, 40)) + "'");
+  if (!parse_real(t, v))
+    fail(std::string("expected ") + what + " (a finite number), found '" + std::string(t.substr(0, 40)) + "'");
   return v;
 }
 
 long long TextScanner::integer(const char* what) {
   std::string_view t = token(what);
   long long v;
-  if (!parse_integer(t, v)) fail(std::string("expected ") + what + " (an integer), found '" + std::string(t.substr(0, 40)) + "'");
+  if (!parse_integer(t, v))
+    fail(std::string("expected ") + what + " (an integer), found '" + std::string(t.substr(0, 40)) + "'");
   return v;
 }
 
 long long TextScanner::integer_in(const char* what, long long min, long long max) {
   long long v = integer(what);
   if (v < min || v > max)
-    fail(std::string(what) + " " + std::to_string(v) + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    fail(std::string(what) + " " + std::to_string(v) + " is out of range [" + std::to_string(min) + ", " +
+         std::to_string(max) + "]");
   return v;
 }
 
@@ -160,7 +164,8 @@ void TextScanner::expect(std::string_view keyword) {
 void TextScanner::check_count_fits(long long count, std::size_t min_bytes_each, const char* what) const {
   if (count < 0) fail(std::string("negative number of ") + what);
   if (static_cast<unsigned long long>(count) > remaining_bytes() / min_bytes_each + 1)
-    fail("the header declares " + std::to_string(count) + " " + what + " but the file is too short to hold them (truncated?)");
+    fail("the header declares " + std::to_string(count) + " " + what +
+         " but the file is too short to hold them (truncated?)");
 }
 
 }  // namespace hexgap::io

@@ -19,22 +19,33 @@ namespace {
 
 int vtk_node_count(int type) {
   switch (type) {
-    case 1: return 1;
-    case 3: return 2;
-    case 5: return 3;
-    case 9: return 4;
-    case 10: return 4;
-    case 12: return 8;
-    case 13: return 6;
-    case 14: return 5;
-    default: return -1;
+    case 1:
+      return 1;
+    case 3:
+      return 2;
+    case 5:
+      return 3;
+    case 9:
+      return 4;
+    case 10:
+      return 4;
+    case 12:
+      return 8;
+    case 13:
+      return 6;
+    case 14:
+      return 5;
+    default:
+      return -1;
   }
 }
 
 // A CellEntityIds value: an integer that fits a ref (int).
 bool is_entity_id(double v) { return v == std::floor(v) && std::fabs(v) <= 2147483647.0; }
 
-int vtk_type_of(CellType t) { return t == CellType::Tet ? 10 : t == CellType::Pyramid ? 14 : t == CellType::Prism ? 13 : 12; }
+int vtk_type_of(CellType t) {
+  return t == CellType::Tet ? 10 : t == CellType::Pyramid ? 14 : t == CellType::Prism ? 13 : 12;
+}
 
 // Builds the CellMesh from flat cell arrays; `fail` names the element at fault.
 template <class Fail>
@@ -49,22 +60,39 @@ CellMesh assemble(std::vector<Vec3> points, const std::vector<long long>& conn, 
     if (nn < 0) fail("cell " + std::to_string(c) + " has unsupported VTK cell type " + std::to_string(type));
     long long begin = offsets[c], end = offsets[c + 1];
     if (end - begin != nn)
-      fail("cell " + std::to_string(c) + " of VTK type " + std::to_string(type) + " has " + std::to_string(end - begin) +
-           " nodes, expected " + std::to_string(nn));
+      fail("cell " + std::to_string(c) + " of VTK type " + std::to_string(type) + " has " +
+           std::to_string(end - begin) + " nodes, expected " + std::to_string(nn));
     long long v[8];
     for (int k = 0; k < nn; ++k) {
       v[k] = conn[static_cast<std::size_t>(begin + k)];
-      if (v[k] < 0 || v[k] >= np) fail("cell " + std::to_string(c) + " refers to point " + std::to_string(v[k]) + ", out of range (" + std::to_string(np) + " points)");
+      if (v[k] < 0 || v[k] >= np)
+        fail("cell " + std::to_string(c) + " refers to point " + std::to_string(v[k]) + ", out of range (" +
+             std::to_string(np) + " points)");
     }
     int ref = refs.empty() ? 0 : static_cast<int>(refs[c]);
     auto I = [&](int k) { return static_cast<Index>(v[k]); };
     switch (type) {
-      case 1: m.corners.push_back(I(0)); m.corner_refs.push_back(ref); break;
-      case 3: m.edges.push_back({I(0), I(1)}); m.edge_refs.push_back(ref); break;
-      case 5: m.triangles.push_back({I(0), I(1), I(2)}); m.triangle_refs.push_back(ref); break;
-      case 9: m.quads.push_back({I(0), I(1), I(2), I(3)}); m.quad_refs.push_back(ref); break;
+      case 1:
+        m.corners.push_back(I(0));
+        m.corner_refs.push_back(ref);
+        break;
+      case 3:
+        m.edges.push_back({I(0), I(1)});
+        m.edge_refs.push_back(ref);
+        break;
+      case 5:
+        m.triangles.push_back({I(0), I(1), I(2)});
+        m.triangle_refs.push_back(ref);
+        break;
+      case 9:
+        m.quads.push_back({I(0), I(1), I(2), I(3)});
+        m.quad_refs.push_back(ref);
+        break;
       default: {
-        CellType t = type == 10 ? CellType::Tet : type == 12 ? CellType::Hex : type == 13 ? CellType::Prism : CellType::Pyramid;
+        CellType t = type == 10   ? CellType::Tet
+                     : type == 12 ? CellType::Hex
+                     : type == 13 ? CellType::Prism
+                                  : CellType::Pyramid;
         long long internal[8];
         permute_nodes(Format::Vtk, t, v, internal);
         Index ids[8];
@@ -150,19 +178,28 @@ class BinaryVtk {
   }
   long long count(const std::string& t, const char* what) const {
     long long v;
-    if (!parse_integer(t, v) || v < 0 || v > 4000000000LL) fail(std::string("invalid ") + what + " '" + t.substr(0, 40) + "'");
+    if (!parse_integer(t, v) || v < 0 || v > 4000000000LL)
+      fail(std::string("invalid ") + what + " '" + t.substr(0, 40) + "'");
     return v;
   }
   // n values of a VTK type name, as doubles (integers are exact below 2^53).
   std::vector<double> values(long long n, const std::string& type) {
     int size = 0;
-    if (type == "float") size = -4;
-    else if (type == "double") size = -8;
-    else if (type == "char" || type == "unsigned_char") size = 1;
-    else if (type == "short" || type == "unsigned_short") size = 2;
-    else if (type == "int" || type == "unsigned_int" || type == "vtktypeint32" || type == "vtktypeuint32") size = 4;
-    else if (type == "long" || type == "unsigned_long" || type == "vtktypeint64" || type == "vtktypeuint64" || type == "vtkIdType") size = 8;
-    else fail("unsupported data type '" + type.substr(0, 40) + "'");
+    if (type == "float")
+      size = -4;
+    else if (type == "double")
+      size = -8;
+    else if (type == "char" || type == "unsigned_char")
+      size = 1;
+    else if (type == "short" || type == "unsigned_short")
+      size = 2;
+    else if (type == "int" || type == "unsigned_int" || type == "vtktypeint32" || type == "vtktypeuint32")
+      size = 4;
+    else if (type == "long" || type == "unsigned_long" || type == "vtktypeint64" || type == "vtktypeuint64" ||
+             type == "vtkIdType")
+      size = 8;
+    else
+      fail("unsupported data type '" + type.substr(0, 40) + "'");
     const std::size_t bytes = static_cast<std::size_t>(std::abs(size));
     if (static_cast<unsigned long long>(n) > (data_.size() - pos_) / bytes)
       fail(std::to_string(n) + " values of type " + type + " do not fit in the rest of the file (truncated?)");
@@ -171,12 +208,24 @@ class BinaryVtk {
     const bool is_signed = type.find("unsigned") == std::string::npos && type.find("uint") == std::string::npos;
     for (auto& v : out) {
       switch (size) {
-        case -4: v = c.read<float>("float"); break;
-        case -8: v = c.read<double>("double"); break;
-        case 1: v = is_signed ? c.read<std::int8_t>("char") : c.read<std::uint8_t>("uchar"); break;
-        case 2: v = is_signed ? c.read<std::int16_t>("short") : c.read<std::uint16_t>("ushort"); break;
-        case 4: v = is_signed ? c.read<std::int32_t>("int") : c.read<std::uint32_t>("uint"); break;
-        default: v = is_signed ? static_cast<double>(c.read<std::int64_t>("long")) : static_cast<double>(c.read<std::uint64_t>("ulong"));
+        case -4:
+          v = c.read<float>("float");
+          break;
+        case -8:
+          v = c.read<double>("double");
+          break;
+        case 1:
+          v = is_signed ? c.read<std::int8_t>("char") : c.read<std::uint8_t>("uchar");
+          break;
+        case 2:
+          v = is_signed ? c.read<std::int16_t>("short") : c.read<std::uint16_t>("ushort");
+          break;
+        case 4:
+          v = is_signed ? c.read<std::int32_t>("int") : c.read<std::uint32_t>("uint");
+          break;
+        default:
+          v = is_signed ? static_cast<double>(c.read<std::int64_t>("long"))
+                        : static_cast<double>(c.read<std::uint64_t>("ulong"));
       }
     }
     pos_ = c.offset();
@@ -186,7 +235,8 @@ class BinaryVtk {
     std::vector<long long> out;
     out.reserve(static_cast<std::size_t>(n));
     for (double v : values(n, type)) {
-      if (!(v == std::floor(v)) || std::fabs(v) > 4e18) fail(std::string(what) + " holds a value that is not an integer in range");
+      if (!(v == std::floor(v)) || std::fabs(v) > 4e18)
+        fail(std::string(what) + " holds a value that is not an integer in range");
       out.push_back(static_cast<long long>(v));
     }
     return out;
@@ -225,7 +275,8 @@ CellMesh read_vtk_legacy_binary(const std::string& path, const std::string& data
       points.resize(static_cast<std::size_t>(n));
       for (std::size_t i = 0; i < points.size(); ++i) {
         points[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
-        if (!is_finite(points[i])) b.fail("point " + std::to_string(i) + " has a coordinate that is not a finite number");
+        if (!is_finite(points[i]))
+          b.fail("point " + std::to_string(i) + " has a coordinate that is not a finite number");
       }
       have_points = true;
     } else if (kw == "CELLS" && tok.size() >= 3) {
@@ -237,7 +288,8 @@ CellMesh read_vtk_legacy_binary(const std::string& path, const std::string& data
         offsets = b.integers(n, sub[1], "OFFSETS");
         if (!b.header(sub) || sub[0] != "CONNECTIVITY" || sub.size() < 2) b.fail("expected CONNECTIVITY after OFFSETS");
         conn = b.integers(size, sub[1], "CONNECTIVITY");
-        if (offsets.empty() || offsets.front() != 0 || offsets.back() != size || !std::is_sorted(offsets.begin(), offsets.end()))
+        if (offsets.empty() || offsets.front() != 0 || offsets.back() != size ||
+            !std::is_sorted(offsets.begin(), offsets.end()))
           b.fail("OFFSETS are not a non-decreasing list from 0 to the connectivity size");
       } else {
         b.fail("binary CELLS without OFFSETS (VTK files before version 5) are not supported; save as ASCII");
@@ -247,8 +299,10 @@ CellMesh read_vtk_legacy_binary(const std::string& path, const std::string& data
       types = b.integers(b.count(tok[1], "cell type count"), "int", "CELL_TYPES");
     } else if ((kw == "CELL_DATA" || kw == "POINT_DATA") && tok.size() >= 2) {
       in_cell_data = kw == "CELL_DATA";
-      if (in_cell_data) cell_data = b.count(tok[1], "cell data count");
-      else b.count(tok[1], "point data count");  // point arrays are skipped below by size
+      if (in_cell_data)
+        cell_data = b.count(tok[1], "cell data count");
+      else
+        b.count(tok[1], "point data count");  // point arrays are skipped below by size
     } else if (kw == "SCALARS" && tok.size() >= 3) {
       const long long ncomp = tok.size() >= 4 ? b.count(tok[3], "component count") : 1;
       std::vector<std::string> lut;
@@ -274,10 +328,13 @@ CellMesh read_vtk_legacy_binary(const std::string& path, const std::string& data
   if (!have_points) throw ParseFailure(path + ": no POINTS section");
   if (!have_cells) throw ParseFailure(path + ": no CELLS section");
   if (types.size() + 1 != offsets.size())
-    throw ParseFailure(path + ": CELL_TYPES has " + std::to_string(types.size()) + " entries for " + std::to_string(offsets.size() - 1) + " cells");
+    throw ParseFailure(path + ": CELL_TYPES has " + std::to_string(types.size()) + " entries for " +
+                       std::to_string(offsets.size() - 1) + " cells");
   if (!refs.empty() && refs.size() != types.size())
-    throw ParseFailure(path + ": CellEntityIds has " + std::to_string(refs.size()) + " values for " + std::to_string(types.size()) + " cells");
-  return assemble(std::move(points), conn, offsets, types, refs, [&](const std::string& msg) { throw ParseFailure(path + ": " + msg); });
+    throw ParseFailure(path + ": CellEntityIds has " + std::to_string(refs.size()) + " values for " +
+                       std::to_string(types.size()) + " cells");
+  return assemble(std::move(points), conn, offsets, types, refs,
+                  [&](const std::string& msg) { throw ParseFailure(path + ": " + msg); });
 }
 
 }  // namespace
@@ -285,7 +342,8 @@ CellMesh read_vtk_legacy_binary(const std::string& path, const std::string& data
 CellMesh read_vtk_legacy(const std::string& path, const std::string& text) {
   TextScanner sc(path, text, 0);
   std::vector<std::string_view> tok;
-  if (!sc.next_line(tok) || tok.size() < 2 || tok[0] != "#" || tok[1] != "vtk") sc.fail("not a legacy VTK file (missing '# vtk DataFile Version' header)");
+  if (!sc.next_line(tok) || tok.size() < 2 || tok[0] != "#" || tok[1] != "vtk")
+    sc.fail("not a legacy VTK file (missing '# vtk DataFile Version' header)");
   sc.next_line(tok);  // title (may be anything)
   if (!sc.next_line(tok)) sc.fail("missing ASCII/BINARY line");
   if (tok[0] == "BINARY") return read_vtk_legacy_binary(path, text);
@@ -319,7 +377,8 @@ CellMesh read_vtk_legacy(const std::string& path, const std::string& text) {
         sc.check_count_fits(size, 2, "connectivity entries");
         conn.resize(static_cast<std::size_t>(size));
         for (auto& c : conn) c = sc.integer("point index");
-        if (offsets.empty() || offsets.front() != 0 || offsets.back() != size || !std::is_sorted(offsets.begin(), offsets.end()))
+        if (offsets.empty() || offsets.front() != 0 || offsets.back() != size ||
+            !std::is_sorted(offsets.begin(), offsets.end()))
           sc.fail("OFFSETS are not a non-decreasing list from 0 to the connectivity size");
         offsets.pop_back();  // n offsets describe n-1 cells
         n -= 1;
@@ -335,7 +394,8 @@ CellMesh read_vtk_legacy(const std::string& path, const std::string& text) {
           for (long long q = 0; q < k; ++q) conn.push_back(sc.integer("point index"));
           offsets.push_back(static_cast<long long>(conn.size()));
         }
-        if (used != size) sc.fail("the CELLS list size is " + std::to_string(used) + ", the header says " + std::to_string(size));
+        if (used != size)
+          sc.fail("the CELLS list size is " + std::to_string(used) + ", the header says " + std::to_string(size));
         offsets.pop_back();
       }
       offsets.push_back(static_cast<long long>(conn.size()));
@@ -394,8 +454,7 @@ CellMesh read_vtk_legacy(const std::string& path, const std::string& text) {
           sc.token("data type");
           for (long long i = 0; i < 3 * n; ++i) sc.real("data value");
         } else if (attr == "METADATA") {
-          while (sc.token("'INFORMATION' or the end of METADATA") != "INFORMATION") {
-          }
+          while (sc.token("'INFORMATION' or the end of METADATA") != "INFORMATION") {}
           sc.fail("METADATA blocks are not supported");
         } else {
           sc.fail("unsupported data attribute '" + attr.substr(0, 40) + "'");
@@ -408,9 +467,11 @@ CellMesh read_vtk_legacy(const std::string& path, const std::string& text) {
   if (!have_points) throw ParseFailure(path + ": no POINTS section");
   if (!have_cells) throw ParseFailure(path + ": no CELLS section");
   if (types.size() + 1 != offsets.size())
-    throw ParseFailure(path + ": CELL_TYPES has " + std::to_string(types.size()) + " entries for " + std::to_string(offsets.size() - 1) + " cells");
+    throw ParseFailure(path + ": CELL_TYPES has " + std::to_string(types.size()) + " entries for " +
+                       std::to_string(offsets.size() - 1) + " cells");
   if (!refs.empty() && (refs.size() != types.size() || ncell_data != static_cast<long long>(types.size())))
-    throw ParseFailure(path + ": CellEntityIds has " + std::to_string(refs.size()) + " values for " + std::to_string(types.size()) + " cells");
+    throw ParseFailure(path + ": CellEntityIds has " + std::to_string(refs.size()) + " values for " +
+                       std::to_string(types.size()) + " cells");
   return assemble(std::move(points), conn, offsets, types, refs,
                   [&](const std::string& msg) { throw ParseFailure(path + ": " + msg); });
 }
@@ -457,13 +518,15 @@ namespace {
 bool find_data_array(const std::string& xml, std::size_t from, std::size_t to, const std::string& name,
                      std::string_view& content, std::size_t& content_offset) {
   std::string key = "Name=\"" + name + "\"";
-  for (std::size_t pos = xml.find("<DataArray", from); pos != std::string::npos && pos < to; pos = xml.find("<DataArray", pos + 1)) {
+  for (std::size_t pos = xml.find("<DataArray", from); pos != std::string::npos && pos < to;
+       pos = xml.find("<DataArray", pos + 1)) {
     std::size_t close = xml.find('>', pos);
     if (close == std::string::npos) return false;
     std::string_view head(xml.data() + pos, close - pos);
     if (head.find(key) == std::string_view::npos) continue;
     if (head.find("format=\"ascii\"") == std::string_view::npos)
-      throw ParseFailure("DataArray '" + name + "' is not in ASCII format (binary and appended .vtu data are not supported)");
+      throw ParseFailure("DataArray '" + name +
+                         "' is not in ASCII format (binary and appended .vtu data are not supported)");
     std::size_t end = xml.find("</DataArray>", close);
     if (end == std::string::npos) throw ParseFailure("DataArray '" + name + "' is not closed");
     content = std::string_view(xml.data() + close + 1, end - close - 1);
@@ -482,12 +545,14 @@ long long xml_attribute(const std::string& xml, const std::string& tag, const st
   if (a == std::string::npos) throw ParseFailure("<" + tag + "> has no " + attr);
   long long v;
   std::size_t start = a + attr.size() + 2, end = head.find('"', start);
-  if (!parse_integer(std::string_view(head).substr(start, end - start), v) || v < 0) throw ParseFailure("<" + tag + "> has an invalid " + attr);
+  if (!parse_integer(std::string_view(head).substr(start, end - start), v) || v < 0)
+    throw ParseFailure("<" + tag + "> has an invalid " + attr);
   return v;
 }
 
 int line_of(const std::string& text, std::size_t offset) {
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(std::min(offset, text.size())), '\n'));
+  return 1 + static_cast<int>(
+                 std::count(text.begin(), text.begin() + static_cast<long>(std::min(offset, text.size())), '\n'));
 }
 
 }  // namespace
@@ -496,13 +561,17 @@ CellMesh read_vtu(const std::string& path, const std::string& xml) {
   try {
     if (xml.find("<VTKFile") == std::string::npos || xml.find("UnstructuredGrid") == std::string::npos)
       throw ParseFailure("not a VTK XML UnstructuredGrid file");
-    if (xml.find("<AppendedData") != std::string::npos) throw ParseFailure("appended .vtu data is not supported (write ASCII)");
-    if (xml.find("<Piece", xml.find("<Piece") + 1) != std::string::npos) throw ParseFailure("only one <Piece> is supported");
+    if (xml.find("<AppendedData") != std::string::npos)
+      throw ParseFailure("appended .vtu data is not supported (write ASCII)");
+    if (xml.find("<Piece", xml.find("<Piece") + 1) != std::string::npos)
+      throw ParseFailure("only one <Piece> is supported");
     long long np = xml_attribute(xml, "Piece", "NumberOfPoints");
     long long nc = xml_attribute(xml, "Piece", "NumberOfCells");
     std::size_t points_at = xml.find("<Points"), cells_at = xml.find("<Cells");
-    if (points_at == std::string::npos || cells_at == std::string::npos) throw ParseFailure("missing <Points> or <Cells>");
-    auto array = [&](std::size_t from, const std::string& name, bool required, std::string_view& content, std::size_t& off) {
+    if (points_at == std::string::npos || cells_at == std::string::npos)
+      throw ParseFailure("missing <Points> or <Cells>");
+    auto array = [&](std::size_t from, const std::string& name, bool required, std::string_view& content,
+                     std::size_t& off) {
       std::size_t to = xml.find("</", from);
       to = xml.size();
       bool found = find_data_array(xml, from, to, name, content, off);
@@ -516,16 +585,19 @@ CellMesh read_vtu(const std::string& path, const std::string& xml) {
       std::size_t pos = xml.find("<DataArray", points_at);
       std::size_t close = xml.find('>', pos);
       std::size_t end = xml.find("</DataArray>", close);
-      if (pos == std::string::npos || close == std::string::npos || end == std::string::npos) throw ParseFailure("malformed <Points>");
+      if (pos == std::string::npos || close == std::string::npos || end == std::string::npos)
+        throw ParseFailure("malformed <Points>");
       std::string_view head(xml.data() + pos, close - pos);
-      if (head.find("format=\"ascii\"") == std::string_view::npos) throw ParseFailure("Points are not in ASCII format (binary .vtu data is not supported)");
+      if (head.find("format=\"ascii\"") == std::string_view::npos)
+        throw ParseFailure("Points are not in ASCII format (binary .vtu data is not supported)");
       content = std::string_view(xml.data() + close + 1, end - close - 1);
       off = close + 1;
     }
     TextScanner ps(path, content);
     std::vector<Vec3> points(static_cast<std::size_t>(np));
     for (auto& p : points) p = Vec3{ps.real("x"), ps.real("y"), ps.real("z")};
-    if (!ps.at_end()) throw ParseFailure("more point coordinates than NumberOfPoints (line " + std::to_string(line_of(xml, off)) + ")");
+    if (!ps.at_end())
+      throw ParseFailure("more point coordinates than NumberOfPoints (line " + std::to_string(line_of(xml, off)) + ")");
     auto read_ints = [&](const std::string& name, long long count, std::vector<long long>& out, bool required) {
       std::size_t o = 0;
       std::string_view c;
@@ -541,7 +613,8 @@ CellMesh read_vtu(const std::string& path, const std::string& xml) {
         out.push_back(static_cast<long long>(v));
       }
       if (count >= 0 && static_cast<long long>(out.size()) != count)
-        throw ParseFailure("DataArray '" + name + "' has " + std::to_string(out.size()) + " values, expected " + std::to_string(count));
+        throw ParseFailure("DataArray '" + name + "' has " + std::to_string(out.size()) + " values, expected " +
+                           std::to_string(count));
     };
     std::vector<long long> conn, offsets, types, refs;
     read_ints("connectivity", -1, conn, true);
@@ -550,9 +623,12 @@ CellMesh read_vtu(const std::string& path, const std::string& xml) {
     read_ints("CellEntityIds", nc, refs, false);
     offsets.insert(offsets.begin(), 0);
     for (std::size_t i = 1; i < offsets.size(); ++i)
-      if (offsets[i] < offsets[i - 1] || offsets[i] > static_cast<long long>(conn.size())) throw ParseFailure("offsets are not increasing within the connectivity");
-    if (offsets.back() != static_cast<long long>(conn.size())) throw ParseFailure("the last offset does not match the connectivity size");
-    return assemble(std::move(points), conn, offsets, types, refs, [&](const std::string& msg) { throw ParseFailure(msg); });
+      if (offsets[i] < offsets[i - 1] || offsets[i] > static_cast<long long>(conn.size()))
+        throw ParseFailure("offsets are not increasing within the connectivity");
+    if (offsets.back() != static_cast<long long>(conn.size()))
+      throw ParseFailure("the last offset does not match the connectivity size");
+    return assemble(std::move(points), conn, offsets, types, refs,
+                    [&](const std::string& msg) { throw ParseFailure(msg); });
   } catch (const ParseFailure& e) {
     std::string what = e.what();
     if (what.compare(0, path.size(), path) == 0) throw;
@@ -567,7 +643,8 @@ std::string write_vtu(const CellMesh& m, const std::vector<CellField>& fields) {
   line(out, "<?xml version=\"1.0\"?>");
   line(out, "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">");
   line(out, "<UnstructuredGrid>");
-  out += "<Piece NumberOfPoints=\"" + std::to_string(m.points.size()) + "\" NumberOfCells=\"" + std::to_string(f.types.size()) + "\">\n";
+  out += "<Piece NumberOfPoints=\"" + std::to_string(m.points.size()) + "\" NumberOfCells=\"" +
+         std::to_string(f.types.size()) + "\">\n";
   line(out, "<Points>");
   line(out, "<DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">");
   for (const Vec3& p : m.points) line(out, p.x, p.y, p.z);
