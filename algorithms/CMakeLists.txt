@@ -27,6 +27,15 @@ add_library(hexgap_algorithms STATIC
   fill/recombine.cpp
   fill/absorb_recombined.cpp
   tetrahedralize/tetgen_contained.cpp
+  pipeline/mesh_options.cpp
+  pipeline/events.cpp
+  pipeline/stage_clock.cpp
+  pipeline/output_measures.cpp
+  pipeline/parameterization_sources.cpp
+  pipeline/void_fill_rounds.cpp
+  pipeline/hexes_and_fill.cpp
+  pipeline/hex_dominant.cpp
+  pipeline/auto_parameterization.cpp
   pipeline/mesh_pipeline.cpp
   pipeline/feature_alignment.cpp
 )

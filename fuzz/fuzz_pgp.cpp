@@ -55,7 +55,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Parameterization p = pgp_parameterization(mesh, field, h, po, &st);
   FUZZ_REQUIRE(p.size() == mesh.tets.size());
   FUZZ_REQUIRE(st.invalid_tets <= mesh.tets.size());
-  auto run = mesh_tet_mesh(mesh, "fuzz", MeshOptions{}, &p, nullptr);
+  MeshOptions options;
+  options.fill = MeshOptions::Fill::Tetgen;  // the plain §6 fill: the fuzzed stages are §3-§5
+  auto run = mesh_tet_mesh(mesh, "fuzz", options, &p, nullptr);
   FUZZ_REQUIRE(run.ok());
   ValidationOptions vo;
   vo.allow_hybrid = true;

@@ -89,7 +89,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // lattice points and recombined hexes; its next bit: --conforming (pyramids
   // on the hex faces of the void, recombined hexes' included).
   MeshOptions options;
-  if (size > 0 && (data[size - 1] & 1)) options.fill = MeshOptions::Fill::Recombine;
+  options.fill = size > 0 && (data[size - 1] & 1) ? MeshOptions::Fill::Recombine : MeshOptions::Fill::Tetgen;
   if (size > 0 && (data[size - 1] & 2)) options.conforming = true;
   auto run = mesh_tet_mesh(mesh, "fuzz", options, &p, nullptr);
   FUZZ_REQUIRE(run.ok());

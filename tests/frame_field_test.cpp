@@ -177,7 +177,7 @@ TEST(FrameField, BoundaryAlignedFrameFollowsTheBoxRotation) {
 
 TEST(FrameField, NonLinearSweepsNeverRaiseTheEnergy) {
   PolySurface part = make_block_with_hole();
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.param_source = MeshOptions::ParamSource::None;
   auto run = mesh_surface(part, "part", o, nullptr);
   ASSERT_TRUE(run.ok());
@@ -200,7 +200,7 @@ TEST(FrameAligned, BoxEndToEndIsAllHexes) {
       const Frame r = rotation(0.3, 0.5, -0.4);
       for (Vec3& p : m.points) p = apply(r, p);
     }
-    MeshOptions o;
+    MeshOptions o = test::plain_options();
     o.param_source = MeshOptions::ParamSource::FrameField;
     o.hex_size = 1;
     auto run = mesh_tet_mesh(m, "box", o, nullptr, nullptr);
@@ -222,7 +222,7 @@ TEST(FrameAligned, BoxEndToEndIsAllHexes) {
     EXPECT_NEAR(f.length_followed, 12.0 * n, 1e-9);
   }
   // Without hexes nothing is followed.
-  MeshOptions none;
+  MeshOptions none = test::plain_options();
   none.param_source = MeshOptions::ParamSource::None;
   auto tets_only = mesh_tet_mesh(box_tets(3), "box", none, nullptr, nullptr);
   ASSERT_TRUE(tets_only.ok());
@@ -240,7 +240,7 @@ TEST(FrameAligned, GlobalFrameMapMeshesARotatedBoxInHexesOnly) {
   TetMesh m = box_tets(n);
   const Frame r = rotation(0.3, 0.5, -0.4);
   for (Vec3& p : m.points) p = apply(r, p);
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.hex_size = 1;
   o.param_source = MeshOptions::ParamSource::Global;
   auto run = mesh_tet_mesh(m, "box", o, nullptr, nullptr);
@@ -286,7 +286,7 @@ TEST(FrameAligned, GlobalFrameMapMeshesARotatedBoxInHexesOnly) {
 TEST(FrameAligned, InsetPatchesKeepWholeCellsInsideTheBoundary) {
   const int n = 4;
   const TetMesh m = box_tets(n);
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.hex_size = 1;
   o.param_source = MeshOptions::ParamSource::Global;
   o.patch_inset = 0.25;
@@ -336,7 +336,7 @@ TEST(FrameAligned, InsetPatchesKeepWholeCellsInsideTheBoundary) {
 
 TEST(FrameAligned, CurvedPartEndToEndIsValid) {
   {
-    MeshOptions o;
+    MeshOptions o = test::plain_options();
     o.param_source = MeshOptions::ParamSource::FrameField;
     o.hex_size = test::coarse_hex_size(make_block_with_hole().points);
     auto run = mesh_surface(make_block_with_hole(), "part", o, nullptr);
@@ -444,7 +444,7 @@ PolySurface cylinder_surface(int segments, int layers, int rings) {
 }
 
 TEST(FrameField, CylinderSingularitiesFollowTheAxis) {
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.param_source = MeshOptions::ParamSource::None;
   o.tet_size = 0.15;
   auto tets_run = mesh_surface(cylinder_surface(48, 16, 8), "cylinder", o, nullptr);
@@ -486,7 +486,7 @@ TEST(FrameField, CylinderSingularitiesFollowTheAxis) {
 // map (a cube rotation and an integer shift, checked here by brute force over
 // the 24 rotations); cut, no seam is glued. Both mesh end to end validly.
 TEST(FrameAligned, GluedSeamsAreExactGridMaps) {
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.param_source = MeshOptions::ParamSource::None;
   o.tet_size = 0.25;
   auto tets_run = mesh_surface(test::icosphere(3), "sphere", o, nullptr);
@@ -528,7 +528,7 @@ TEST(FrameAligned, GluedSeamsAreExactGridMaps) {
       EXPECT_EQ(non_identity, 0u);
   }
   for (bool glue : {true, false}) {
-    MeshOptions e;
+    MeshOptions e = test::plain_options();
     e.param_source = MeshOptions::ParamSource::FrameField;
     e.glue_seams = glue;
     e.hex_size = 0.3;

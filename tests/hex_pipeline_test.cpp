@@ -48,7 +48,7 @@ TEST(HexPipeline, AxisAlignedBoxIsAllHexes) {
   const int n = 5;
   TetMesh m = box_tets(n);
   Parameterization p = identity(m);
-  auto r = mesh_tet_mesh(m, "box", MeshOptions{}, &p, nullptr);
+  auto r = mesh_tet_mesh(m, "box", test::plain_options(), &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
   const MeshRun& run = r.value();
   EXPECT_TRUE(run.boundary_stats.used) << run.boundary_stats.fallback;
@@ -78,7 +78,7 @@ TEST(HexPipeline, DihedralFilterDropsShearedHexesAtItsAnalyticAngle) {
   EXPECT_NEAR(range[1], 180 - acute, 1e-9);
   TetMesh m = box_tets(4);
   const Parameterization p = test::parameterization_of(m, [](Vec3 x) { return UVW{x.x + 0.5 * x.y, x.y, x.z}; });
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   auto plain = mesh_tet_mesh(m, "box", o, &p, nullptr);
   ASSERT_TRUE(plain.ok()) << plain.error_message();
   const std::size_t hexes = plain.value().mesh.block(CellType::Hex).size();
@@ -103,7 +103,7 @@ TEST(HexPipeline, InputBoundaryFallbackKeepsInteriorCells) {
   const int n = 4;
   TetMesh m = box_tets(n);
   Parameterization p = identity(m, 1.0, {0.25, 0.25, 0.25});
-  auto r = mesh_tet_mesh(m, "box", MeshOptions{}, &p, nullptr);
+  auto r = mesh_tet_mesh(m, "box", test::plain_options(), &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
   EXPECT_FALSE(r.value().boundary_stats.used);
   EXPECT_EQ(r.value().mesh.block(CellType::Hex).size(), 27u);
@@ -116,7 +116,7 @@ TEST(HexPipeline, ConformingPyramidsRemoveEveryHybridInterface) {
   const int n = 4;
   TetMesh m = box_tets(n);
   Parameterization p = identity(m, 1.0, {0.5, 0.5, 0.5});
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.conforming = true;
   auto r = mesh_tet_mesh(m, "box", o, &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
@@ -137,14 +137,15 @@ TEST(HexPipeline, FlippedInputKeepsItsParameterizationAndNotes) {
   TetMesh m = box_tets(n);
   for (auto& t : m.tets) std::swap(t[2], t[3]);
   Parameterization p = identity(m);
-  auto r = mesh_tet_mesh(m, "flipped", MeshOptions{}, &p, nullptr);
+  auto r = mesh_tet_mesh(m, "flipped", test::plain_options(), &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
   EXPECT_EQ(r.value().mesh.block(CellType::Hex).size(), 125u);
   expect_valid(r.value(), n * n * n);
   bool flipped = false, reordered = false;
-  for (const auto& note : r.value().notes) {
-    flipped = flipped || note.find("all were flipped") != std::string::npos;
-    reordered = reordered || note.find("re-ordered") != std::string::npos;
+  for (const Event& e : r.value().events) {
+    flipped = flipped || (e.kind == EventKind::InputWarning && e.texts.size() == 2 &&
+                          e.texts[1].find("all were flipped") != std::string::npos);
+    reordered = reordered || e.kind == EventKind::ParameterizationReordered;
   }
   EXPECT_TRUE(flipped);
   EXPECT_TRUE(reordered);
@@ -154,7 +155,7 @@ TEST(HexPipeline, HalfCellShiftGivesTheShiftedLattice) {
   const int n = 4;
   TetMesh m = box_tets(n);
   Parameterization p = identity(m, 1.0, {0.5, 0.5, 0.5});  // integer points at half-integers of the box
-  auto r = mesh_tet_mesh(m, "box", MeshOptions{}, &p, nullptr);
+  auto r = mesh_tet_mesh(m, "box", test::plain_options(), &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
   // Lattice points at 0.5 .. 3.5: 4 per axis, 3 cells per axis, none touching the boundary.
   EXPECT_EQ(r.value().mesh.block(CellType::Hex).size(), 27u);
@@ -166,7 +167,7 @@ TEST(HexPipeline, HalfCellShiftGivesTheShiftedLattice) {
 // (a quad-dominant boundary with triangles on three points of one isoline
 // gave a tet at -1.2e-17 in floating point; docs/decisions/004). Oracle: the validator's shape measure.
 TEST(HexPipeline, BuiltinPartHasNoCapFlatTets) {
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.param_source = MeshOptions::ParamSource::Axis;
   o.fill = MeshOptions::Fill::Recombine;
   auto r = mesh_surface(make_block_with_hole(), "part", o, nullptr);
@@ -192,23 +193,23 @@ TEST(HexPipeline, FillFailingAfterThePushRetriesWiderThenWithout) {
   const int n = 4;
   TetMesh m = box_tets(n);
   Parameterization p = identity(m, 1.0, {0.5, 0.5, 0.5});  // a half-cell layer for the push
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.limits.seconds = 1e-6;  // every TetGen child is stopped at once
   auto r = mesh_tet_mesh(m, "box", o, &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
   const MeshRun& run = r.value();
-  std::string notes;
-  for (const auto& s : run.notes) notes += s + "\n";
-  const auto pushed = notes.find("with the outer hexes pushed towards the boundary: ");
-  const auto wider = notes.find("; and a quarter cell from it: ", pushed);
-  const auto without = notes.find("; hexes extracted again without the push", wider);
-  EXPECT_NE(pushed, std::string::npos) << notes;
-  EXPECT_NE(wider, std::string::npos) << notes;
-  EXPECT_NE(without, std::string::npos) << notes;
+  // Both retries failed, each with its reason: the push, then the wider margin.
+  const Event* retracted = nullptr;
+  for (const Event& e : run.events)
+    if (e.kind == EventKind::PushRetracted) retracted = &e;
+  ASSERT_NE(retracted, nullptr);
+  EXPECT_EQ(retracted->texts.size(), 2u);
+  EXPECT_EQ(retracted->number("wider_kept"), 0.0);
+  EXPECT_TRUE(run.hex_stats.push_retracted);
   EXPECT_EQ(run.mesh.block(CellType::Hex).size(), 0u);  // nothing could be filled: the tetrahedral baseline
   expect_valid(run, n * n * n);
   // With enough memory the same run pushes, fills and needs no retry.
-  auto fine = mesh_tet_mesh(m, "box", MeshOptions{}, &p, nullptr);
+  auto fine = mesh_tet_mesh(m, "box", test::plain_options(), &p, nullptr);
   ASSERT_TRUE(fine.ok()) << fine.error_message();
   EXPECT_FALSE(fine.value().hex_stats.push_retracted);
   EXPECT_GT(fine.value().hex_stats.pushed_points, 0u);
@@ -222,7 +223,7 @@ TEST(HexPipeline, RotatedParameterizationGivesValidHexesInside) {
   Parameterization p = test::parameterization_of(m, [&](Vec3 x) {
     return UVW{c * x.x - s * x.y + 0.1, s * x.x + c * x.y + 0.2, x.z + 0.3};
   });
-  auto r = mesh_tet_mesh(m, "rotated", MeshOptions{}, &p, nullptr);
+  auto r = mesh_tet_mesh(m, "rotated", test::plain_options(), &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
   EXPECT_GT(r.value().mesh.block(CellType::Hex).size(), 20u);
   expect_valid(r.value(), n * n * n);
@@ -260,7 +261,7 @@ TEST(HexPipeline, PerturbedParameterizationsAlwaysGiveValidMeshes) {
           p.facet_valid[pick(rng)][k % 4] = 0;
       }
     }
-    auto r = mesh_tet_mesh(m, "perturbed", MeshOptions{}, &p, nullptr);
+    auto r = mesh_tet_mesh(m, "perturbed", test::plain_options(), &p, nullptr);
     ASSERT_TRUE(r.ok()) << r.error_message();
     expect_valid(r.value(), n * n * n);
     EXPECT_LE(r.value().hex_stats.rounds, r.value().hex_stats.round_bound);
@@ -290,7 +291,7 @@ TEST(HexPipeline, ConsistentVertexNoiseKeepsChartsAndStaysValid) {
       p.corners.push_back(c);
       p.facet_valid.push_back({1, 1, 1, 1});
     }
-    MeshOptions o;
+    MeshOptions o = test::plain_options();
     o.conforming = trial % 2 == 1;  // every other trial with pyramids
     auto r = mesh_tet_mesh(m, "noisy", o, &p, nullptr);
     ASSERT_TRUE(r.ok()) << r.error_message();
@@ -302,7 +303,7 @@ TEST(HexPipeline, ConsistentVertexNoiseKeepsChartsAndStaysValid) {
 
 // TetGen's mesh of a test solid (the pipeline's checked tetrahedralization).
 TetMesh tetrahedralized(const PolySurface& s, double tet_size) {
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.tet_size = tet_size;
   auto run = mesh_surface(s, "solid", o, nullptr);
   EXPECT_TRUE(run.ok()) << run.error_message();
@@ -323,7 +324,7 @@ TEST(HexPipeline, DefaultHexEdgeHoldsTwelveThousandCubes) {
   EXPECT_DOUBLE_EQ(default_hex_size(0, plate_diag), 0.005 * plate_diag);
   PolySurface box = test::unit_cube_quads();
   for (Vec3& p : box.points) p = side * p;
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.param_source = MeshOptions::ParamSource::None;  // the edge is chosen before any stage uses it
   auto s = mesh_surface(box, "box", o, nullptr);
   ASSERT_TRUE(s.ok()) << s.error_message();
@@ -333,8 +334,8 @@ TEST(HexPipeline, DefaultHexEdgeHoldsTwelveThousandCubes) {
   ASSERT_TRUE(t.ok()) << t.error_message();
   EXPECT_NEAR(t.value().hex_size_used, 3 / std::cbrt(12000.0), 1e-12);
   bool said = false;
-  for (const auto& n : t.value().notes)
-    said = said || n.find("the edge of 12000 cubes holding the volume") != std::string::npos;
+  for (const Event& e : t.value().events)
+    said = said || (e.kind == EventKind::DefaultHexSize && e.number("cubes") == 12000);
   EXPECT_TRUE(said);
 }
 
@@ -346,7 +347,7 @@ TEST(HexPipeline, DefaultTetEdgeFollowsAFinerHexEdge) {
   PolySurface box = test::unit_cube_quads();
   for (Vec3& p : box.points) p = side * p;
   auto used = [&](double hex, double tet) {
-    MeshOptions o;
+    MeshOptions o = test::plain_options();
     o.hex_size = hex;
     o.tet_size = tet;
     auto run = mesh_surface(box, "box", o, nullptr);
@@ -420,7 +421,7 @@ TEST(HexPipeline, CylinderWithASingularAxisStaysValid) {
         const double phi = a * 1.25 - sector * M_PI / 2;
         return UVW{1.25 * r * std::cos(phi), 1.25 * r * std::sin(phi), z};
       });
-  auto r = mesh_tet_mesh(m, "cylinder", MeshOptions{}, &p, nullptr);
+  auto r = mesh_tet_mesh(m, "cylinder", test::plain_options(), &p, nullptr);
   ASSERT_TRUE(r.ok()) << r.error_message();
   expect_valid(r.value(), r.value().input_volume);
   // The sectors glue across their quarter-turn transitions (the gluing walk
@@ -468,7 +469,7 @@ TEST(HexPipeline, ConcentricCurvedFeaturesGiveBoundaryQuadsAndHexes) {
       [](double, double a, double r, double z) {
         return UVW{2 * r, 2 * 2.5 * a, 2 * z};
       });
-  MeshOptions loose;
+  MeshOptions loose = test::plain_options();
   // A quad spanning 0.2 rad of the outer wall is about 0.015 off the input's
   // facets: the default bound (0.1% of the diagonal, 0.0087) refuses every
   // wall quad (measured: 360 quad charts, 0 quads, 2 hexes); 0.02 allows them.

@@ -38,7 +38,7 @@ TEST(Pgp, BoxWithWholeCellsIsAllHexes) {
       TetMesh m = box_tets(n);
       if (rotate)
         for (Vec3& p : m.points) p = rotated(p);
-      MeshOptions o;
+      MeshOptions o = test::plain_options();
       o.param_source = source;
       o.hex_size = 1;
       auto run = mesh_tet_mesh(m, "box", o, nullptr, nullptr);
@@ -58,7 +58,7 @@ TEST(Pgp, BoxFitsWholeCellsForAnOddSize) {
   for (Vec3& p : m.points) p = 0.5 * p;
   for (double h : {1.1, 0.9}) {
     SCOPED_TRACE(h);
-    MeshOptions o;
+    MeshOptions o = test::plain_options();
     o.param_source = MeshOptions::ParamSource::Pgp;
     o.hex_size = h;
     auto run = mesh_tet_mesh(m, "box", o, nullptr, nullptr);
@@ -71,7 +71,7 @@ TEST(Pgp, BoxFitsWholeCellsForAnOddSize) {
 }
 
 TetMesh part_tets() {
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.param_source = MeshOptions::ParamSource::None;
   auto run = mesh_surface(make_block_with_hole(), "part", o, nullptr);
   EXPECT_TRUE(run.ok());
@@ -127,7 +127,7 @@ TEST(Pgp, TransitionsAreExactGridMapsAndCurlGoesDown) {
 
 TEST(Pgp, CurvedPartEndToEndIsValid) {
   for (auto source : {MeshOptions::ParamSource::Pgp, MeshOptions::ParamSource::PgpNoCurl}) {
-    MeshOptions o;
+    MeshOptions o = test::plain_options();
     o.param_source = source;
     o.hex_size = test::coarse_hex_size(make_block_with_hole().points);
     auto run = mesh_surface(make_block_with_hole(), "part", o, nullptr);
@@ -161,7 +161,7 @@ TEST(Pgp, RandomFramesStillGiveValidMeshes) {
     PgpOptions po;
     po.curl_correction = trial != 1;
     const Parameterization p = pgp_parameterization(m, field, 0.2, po);
-    MeshOptions o;
+    MeshOptions o = test::plain_options();
     auto run = mesh_tet_mesh(m, "part", o, &p, nullptr);
     ASSERT_TRUE(run.ok()) << run.error_message();
     expect_valid_with_volume_kept(run.value());

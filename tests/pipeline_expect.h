@@ -8,6 +8,16 @@
 
 namespace hexgap::test {
 
+// The options of the tests that aim at one stage: TetGen's fill, and no
+// parameterization unless one is given (the CLI's defaults, MeshOptions{},
+// run --param auto and --fill recombine, which their own tests cover).
+inline MeshOptions plain_options() {
+  MeshOptions o;
+  o.fill = MeshOptions::Fill::Tetgen;
+  o.param_source = MeshOptions::ParamSource::None;
+  return o;
+}
+
 // Every exact check passes (hybrid interfaces allowed) and the cells fill the
 // output boundary's volume. Returns the validation, for further expectations.
 inline CellMeshValidation expect_valid_with_volume_kept(const MeshRun& run) {

@@ -249,7 +249,7 @@ struct PlainAndRecombined {
 
 PlainAndRecombined plain_and_recombined(bool conforming) {
   PlainAndRecombined out;
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.param_source = MeshOptions::ParamSource::FrameField;
   o.conforming = conforming;
   o.hex_size = test::coarse_hex_size(make_block_with_hole().points);

@@ -168,9 +168,7 @@ TEST(SharedParams, PgpParameterizationsMeshAtLeastAsTheReferenceDoes) {
     ASSERT_TRUE(tets.ok()) << tets.error_message();
     auto p = io::read_parameterization(tmp + "/m.uvw.txt", static_cast<long long>(tets.value().tets.size()));
     ASSERT_TRUE(p.ok()) << p.error_message();
-    MeshOptions o;
-    o.fill = MeshOptions::Fill::Recombine;
-    o.push_min_scaled_jacobian = 0.7;
+    const MeshOptions o;  // the command line's defaults
     auto run = mesh_tet_mesh(tets.value(), c.name, o, &p.value(), nullptr);
     ASSERT_TRUE(run.ok()) << run.error_message();
     const MeshRun& r = run.value();
@@ -209,7 +207,7 @@ TEST(SharedFrameField, TaggedHexMeNotchMeshesEndToEnd) {
   auto tets = io::read_tet_mesh(dir + "/hexme_s07c_notch.vtk");
   ASSERT_TRUE(tets.ok()) << tets.error_message();
   ASSERT_FALSE(tets.value().tags.edges.empty());
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.param_source = MeshOptions::ParamSource::FrameField;
   o.hex_size = test::coarse_hex_size(tets.value().points);
   auto run = mesh_tet_mesh(tets.value(), "notch", o, nullptr, nullptr);
@@ -233,7 +231,7 @@ TEST(SharedFrameField, FandiskMeshesEndToEndWithMostVolumeInHexes) {
   HEXGAP_SHARED_MODELS_OR_SKIP(dir);
   auto s = io::read_surface(dir + "/fandisk.off");
   ASSERT_TRUE(s.ok()) << s.error_message();
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.param_source = MeshOptions::ParamSource::FrameField;
   o.hex_size = test::coarse_hex_size(s.value().points);
   auto run = mesh_surface(s.value(), "fandisk", o, nullptr);
@@ -248,7 +246,7 @@ TEST(SharedFrameField, FandiskMeshesEndToEndWithMostVolumeInHexes) {
 // and the recombined hexes are those with ref 3.
 TEST(SharedRecombine, FandiskAndTheNotchGainHexesAndStayValid) {
   HEXGAP_SHARED_MODELS_OR_SKIP(dir);
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.param_source = MeshOptions::ParamSource::FrameField;
   o.fill = MeshOptions::Fill::Recombine;
   auto check = [&](const Result<MeshRun>& run, double at_least) {
@@ -289,7 +287,7 @@ TEST(SharedRecombine, FandiskAndTheNotchGainHexesAndStayValid) {
 // Jacobians >= 0.5 (kernel/quality.h's measure, the validator's).
 TEST(SharedGlobalFrame, FandiskFertilityAndBoneBeatTheFrameField) {
   HEXGAP_SHARED_MODELS_OR_SKIP(dir);
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.param_source = MeshOptions::ParamSource::Global;
   o.fill = MeshOptions::Fill::Recombine;
   // With the push (the default); measured: fandisk 84.4%, fertility 60.0%,
@@ -324,7 +322,7 @@ TEST(SharedGlobalFrame, FandiskFertilityAndBoneBeatTheFrameField) {
 // --param global with boundary patches within `angle` degrees of an axis,
 // `inset` cells beyond their integers.
 MeshOptions global_frame_options(double angle, double inset) {
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   o.param_source = MeshOptions::ParamSource::Global;
   o.patch_angle_degrees = angle;
   o.patch_inset = inset;

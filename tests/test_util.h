@@ -61,7 +61,7 @@ std::vector<std::pair<UVW, UVW>> face_value_pairs(const TetMesh& m, const Parame
 // bounding-box diagonal): same topology, usually many self-intersections.
 PolySurface perturbed(PolySurface s, unsigned seed, int moves, double amount);
 // 3% of the bounding-box diagonal of `points`: hexgap's default hex edge
-// before the volume rule (mesh_pipeline.h, default_hex_size), kept by the
+// before the volume rule (mesh_options.h, default_hex_size), kept by the
 // end-to-end tests written for its cell counts, so that they stay fast.
 double coarse_hex_size(const std::vector<Vec3>& points);
 // Drops the (f, f) "unsound facet" entries of a pair list.

@@ -16,6 +16,7 @@
 #include "kernel/grid_map.h"
 #include "kernel/predicates.h"
 #include "robust/cell_mesh_checks.h"
+#include "tests/pipeline_expect.h"
 #include "tests/test_util.h"
 
 namespace hexgap {
@@ -157,7 +158,7 @@ struct Figures {
 };
 
 Figures mesh_box(const TetMesh& m, const Parameterization& p, MeshRun* keep = nullptr) {
-  MeshOptions o;
+  MeshOptions o = test::plain_options();
   auto r = mesh_tet_mesh(m, "box", o, &p, nullptr);
   EXPECT_TRUE(r.ok()) << r.error_message();
   if (!r.ok()) return {};

@@ -1,7 +1,9 @@
 # tools/: the hexgap command line (file formats live in tools/io).
-# The arguments' pure step to the library's options, unit-tested on its own.
-add_library(hexgap_cli_options STATIC cli/mesh_args.cpp)
-target_link_libraries(hexgap_cli_options PUBLIC hexgap_algorithms hexgap_kernel PRIVATE hexgap_warnings)
+# The arguments' pure step to the library's options and the events' words,
+# unit-tested on their own.
+add_library(hexgap_cli_options STATIC cli/mesh_args.cpp cli/event_text.cpp)
+target_link_libraries(hexgap_cli_options PUBLIC hexgap_algorithms hexgap_kernel nlohmann_json::nlohmann_json
+  PRIVATE hexgap_warnings)
 add_executable(hexgap
   cli/main.cpp
   cli/cmd_mesh.cpp

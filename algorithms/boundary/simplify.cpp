@@ -49,6 +49,79 @@ bool nearly_flat(Vec3 a, Vec3 b, Vec3 c) {
   return norm(cross(b - a, c - a)) < kMinRelativeHeight * longest * longest;  // 2 area / longest = height
 }
 
+// The chords loop[i] - loop[j] that are not already edges of the surface
+// (the store would refuse them); a table n x n.
+std::vector<char> chords_not_in_surface(const MeshStore& s, const std::vector<VertexId>& loop) {
+  const int n = static_cast<int>(loop.size());
+  std::vector<char> chord_ok(static_cast<std::size_t>(n * n), 1);
+  // The existing neighbours of each loop vertex, gathered once.
+  std::vector<std::vector<VertexId>> adjacent(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    for (FacetId f : s.facets_around(loop[i])) {
+      const auto& c = s.facet(f).corners;
+      const int m = static_cast<int>(c.size());
+      for (int k = 0; k < m; ++k)
+        if (c[k] == loop[i]) {
+          adjacent[i].push_back(c[(k + 1) % m]);
+          adjacent[i].push_back(c[(k + m - 1) % m]);
+        }
+    }
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // a loop edge
+      chord_ok[static_cast<std::size_t>(i * n + j)] =
+          std::find(adjacent[i].begin(), adjacent[i].end(), loop[j]) == adjacent[i].end();
+    }
+  return chord_ok;
+}
+
+// Chords outside the loop, seen along the loop's mean normal (Newell), are
+// excluded too: a minimum-weight triangulation of a non-convex hole would
+// otherwise fold over its neighbours (measured: most of the removals the
+// exact check rejected). Floating point: it only chooses; the exact
+// intersection check decides.
+void exclude_outside_chords(const std::vector<Vec3>& P, const std::vector<VertexId>& loop,
+                            std::vector<char>& chord_ok) {
+  const int n = static_cast<int>(loop.size());
+  Vec3 normal{0, 0, 0};
+  for (int i = 0; i < n; ++i) {
+    const Vec3 a = P[loop[i]], b = P[loop[(i + 1) % n]];
+    normal = normal + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+  }
+  const double normal_length = norm(normal);
+  if (!(normal_length > 0)) return;
+  normal = (1 / normal_length) * normal;
+  const Vec3 helper = std::fabs(normal.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 e1 = (1 / norm(cross(normal, helper))) * cross(normal, helper), e2 = cross(normal, e1);
+  std::vector<std::array<double, 2>> q(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) q[i] = {dot(P[loop[i]], e1), dot(P[loop[i]], e2)};
+  auto cross2 = [](std::array<double, 2> o, std::array<double, 2> a, std::array<double, 2> b) {
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+  };
+  auto inside = [&](std::array<double, 2> m) {  // even-odd rule
+    bool in = false;
+    for (int k = 0; k < n; ++k) {
+      const auto a = q[k], b = q[(k + 1) % n];
+      if ((a[1] > m[1]) != (b[1] > m[1]) && m[0] < a[0] + (m[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1])) in = !in;
+    }
+    return in;
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 2; j < n; ++j) {
+      const std::size_t ij = static_cast<std::size_t>(i * n + j);
+      if ((i == 0 && j == n - 1) || !chord_ok[ij]) continue;
+      bool ok = inside({(q[i][0] + q[j][0]) / 2, (q[i][1] + q[j][1]) / 2});
+      for (int k = 0; k < n && ok; ++k) {
+        const int l = (k + 1) % n;
+        if (k == i || k == j || l == i || l == j) continue;
+        const double d1 = cross2(q[i], q[j], q[k]), d2 = cross2(q[i], q[j], q[l]);
+        const double d3 = cross2(q[k], q[l], q[i]), d4 = cross2(q[k], q[l], q[j]);
+        if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) ok = false;
+      }
+      chord_ok[ij] = ok;
+    }
+}
+
 // MWT of loop[i..j] (a sub-polygon, indices into loop), chords that already
 // exist as edges of the surface excluded (the store would refuse them).
 std::vector<std::array<VertexId, 3>> mwt(const MeshStore* s, const std::vector<Vec3>& P,
@@ -60,70 +133,9 @@ std::vector<std::array<VertexId, 3>> mwt(const MeshStore* s, const std::vector<V
   std::vector<int> split(static_cast<std::size_t>(n * n), -1);
   auto at = [n](int i, int j) { return static_cast<std::size_t>(i * n + j); };
   auto len = [&](int i, int j) { return norm(P[loop[j]] - P[loop[i]]); };
-  std::vector<char> chord_ok(static_cast<std::size_t>(n * n), 1);
-  if (s) {
-    // The existing neighbours of each loop vertex, gathered once.
-    std::vector<std::vector<VertexId>> adjacent(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i)
-      for (FacetId f : s->facets_around(loop[i])) {
-        const auto& c = s->facet(f).corners;
-        const int m = static_cast<int>(c.size());
-        for (int k = 0; k < m; ++k)
-          if (c[k] == loop[i]) {
-            adjacent[i].push_back(c[(k + 1) % m]);
-            adjacent[i].push_back(c[(k + m - 1) % m]);
-          }
-      }
-    for (int i = 0; i < n; ++i)
-      for (int j = i + 2; j < n; ++j) {
-        if (i == 0 && j == n - 1) continue;  // a loop edge
-        chord_ok[at(i, j)] = std::find(adjacent[i].begin(), adjacent[i].end(), loop[j]) == adjacent[i].end();
-      }
-  }
-  // Chords outside the loop, seen along the loop's mean normal (Newell), are
-  // excluded too: a minimum-weight triangulation of a non-convex hole would
-  // otherwise fold over its neighbours (measured: most of the removals the
-  // exact check rejected). Floating point: it only chooses; the exact
-  // intersection check decides.
-  {
-    Vec3 normal{0, 0, 0};
-    for (int i = 0; i < n; ++i) {
-      const Vec3 a = P[loop[i]], b = P[loop[(i + 1) % n]];
-      normal = normal + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
-    }
-    const double normal_length = norm(normal);
-    if (normal_length > 0) {
-      normal = (1 / normal_length) * normal;
-      const Vec3 helper = std::fabs(normal.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-      const Vec3 e1 = (1 / norm(cross(normal, helper))) * cross(normal, helper), e2 = cross(normal, e1);
-      std::vector<std::array<double, 2>> q(static_cast<std::size_t>(n));
-      for (int i = 0; i < n; ++i) q[i] = {dot(P[loop[i]], e1), dot(P[loop[i]], e2)};
-      auto cross2 = [](std::array<double, 2> o, std::array<double, 2> a, std::array<double, 2> b) {
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-      };
-      auto inside = [&](std::array<double, 2> m) {  // even-odd rule
-        bool in = false;
-        for (int k = 0; k < n; ++k) {
-          const auto a = q[k], b = q[(k + 1) % n];
-          if ((a[1] > m[1]) != (b[1] > m[1]) && m[0] < a[0] + (m[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1])) in = !in;
-        }
-        return in;
-      };
-      for (int i = 0; i < n; ++i)
-        for (int j = i + 2; j < n; ++j) {
-          if ((i == 0 && j == n - 1) || !chord_ok[at(i, j)]) continue;
-          bool ok = inside({(q[i][0] + q[j][0]) / 2, (q[i][1] + q[j][1]) / 2});
-          for (int k = 0; k < n && ok; ++k) {
-            const int l = (k + 1) % n;
-            if (k == i || k == j || l == i || l == j) continue;
-            const double d1 = cross2(q[i], q[j], q[k]), d2 = cross2(q[i], q[j], q[l]);
-            const double d3 = cross2(q[k], q[l], q[i]), d4 = cross2(q[k], q[l], q[j]);
-            if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) ok = false;
-          }
-          chord_ok[at(i, j)] = ok;
-        }
-    }
-  }
+  std::vector<char> chord_ok =
+      s ? chords_not_in_surface(*s, loop) : std::vector<char>(static_cast<std::size_t>(n * n), 1);
+  exclude_outside_chords(P, loop, chord_ok);
   for (int i = 0; i + 1 < n; ++i) W[at(i, i + 1)] = 0;
   for (int gap = 2; gap < n; ++gap)
     for (int i = 0; i + gap < n; ++i) {
@@ -192,144 +204,206 @@ bool completed_quads_stay_near(const RemovalScreen& screen, const ChartPainting&
 // Hausdorff bound). Measured on fandisk with the frame field: without this,
 // locks moved the crossings around for 24 rounds until every removal was
 // undone. `rejected` counts the removals rolled back here.
-std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector<Index>& chart_of,
-                          const InputProximity* input_near, double eps, std::size_t& rejected, std::size_t& screened) {
-  const std::vector<Vec3> P = positions(s);  // no vertex moves or is created here
-  std::size_t removed = 0;
-  // A mirror of the store's facets (ids = store facet ids; dead ones unindexed).
-  PolySurface mirror;
-  mirror.points = P;
-  for (const auto& f : s.facets()) {
-    const auto& c = f.corners;
-    mirror.facets.push_back(c.size() == 3 ? Facet::triangle(c[0], c[1], c[2]) : Facet::quad(c[0], c[1], c[2], c[3]));
-  }
-  IncrementalIntersectionIndex index(mirror);
-  {
+class SimplifyPass {
+ public:
+  SimplifyPass(MeshStore& s, const ChartPainting& charts, std::vector<Index>& chart_of,
+               const InputProximity* input_near, double eps)
+      : s_(s), charts_(charts), chart_of_(chart_of), P_(positions(s)), index_(mirror_of_store()) {
     std::vector<Index> dead;
     for (FacetId f = 0; f < static_cast<FacetId>(s.facets().size()); ++f)
       if (!s.facet(f).alive) dead.push_back(f);
-    index.update(mirror, dead, {});
+    index_.update(mirror_, dead, {});
+    quad_facets_.resize(charts.quads.size());
+    if (input_near) start_screen(*input_near, eps);
   }
-  const VertexId nv = static_cast<VertexId>(charts.quad_corner.size());
-  std::optional<RemovalScreen> screen;                                 // none when eps = 0
-  std::vector<std::vector<FacetId>> quad_facets(charts.quads.size());  // alive facets of each quad chart
-  if (input_near) {
-    for (FacetId f = 0; f < static_cast<FacetId>(s.facets().size()); ++f) {
-      const Index c = f < static_cast<FacetId>(chart_of.size()) ? chart_of[f] : kNone;
-      if (s.facet(f).alive && c != kNone && c < static_cast<Index>(quad_facets.size())) quad_facets[c].push_back(f);
-    }
-    std::vector<std::vector<VertexId>> alive_facets(s.facets().size());
-    for (FacetId f = 0; f < static_cast<FacetId>(s.facets().size()); ++f)
-      if (s.facet(f).alive) alive_facets[f] = s.facet(f).corners;
-    screen.emplace(*input_near, 0.9 * eps, alive_facets, P);
-  }
+
   // Sweeps: every vertex once, then the rejected ones again while the
   // previous sweep removed something (their holes have changed since).
-  std::vector<VertexId> todo(static_cast<std::size_t>(nv));
-  std::iota(todo.begin(), todo.end(), VertexId{0});
-  for (int sweep = 0; sweep < kSweeps && !todo.empty(); ++sweep) {
-    std::vector<VertexId> retry;
-    const std::size_t removed_before = removed;
-    for (VertexId v : todo) {
-      if (!s.vertices()[v].alive || charts.quad_corner[v] || s.is_locked(v)) continue;
-      const std::vector<FacetId> star = s.facets_around(v);
-      if (star.empty()) continue;
-      std::map<VertexId, Index> chart_after;  // loop vertex -> chart of the facet that follows it
-      bool triangles = true;
-      for (FacetId f : star) {
-        const auto& c = s.facet(f).corners;
-        if (c.size() != 3) triangles = false;
-        const int k = static_cast<int>(std::find(c.begin(), c.end(), v) - c.begin());
-        chart_after[c[(k + 1) % 3]] = f < static_cast<FacetId>(chart_of.size()) ? chart_of[f] : kNone;
-      }
-      if (!triangles) continue;
-      const std::vector<VertexId> loop = s.link_loop(v);
-      if (loop.size() != star.size()) continue;
-      std::vector<Index> ch;
-      for (VertexId a : loop) ch.push_back(chart_after.at(a));
-      if (std::find(ch.begin(), ch.end(), kNone) != ch.end()) continue;
-      const int n = static_cast<int>(loop.size());
-      std::vector<int> changes;
-      for (int i = 0; i < n; ++i)
-        if (ch[i] != ch[(i + n - 1) % n]) changes.push_back(i);
-      std::vector<std::array<VertexId, 3>> tris;
-      std::vector<Index> tri_chart;
-      // Flat triangles are avoided where they would stay: in triangle charts
-      // (inside a quad chart they are a step towards its quad, and refusing
-      // them there left PGP's boxes with triangles).
-      auto final_chart = [&](Index c) { return c >= static_cast<Index>(charts.quads.size()); };
-      if (changes.empty()) {
-        tris = mwt(&s, P, loop, final_chart(ch[0]));
-        tri_chart.assign(tris.size(), ch[0]);
-      } else if (changes.size() == 2) {
-        // Two charts: the chord loop[p] - loop[q] follows the chart boundary.
-        const int p = changes[0], q = changes[1];
-        std::vector<VertexId> side_a, side_b;
-        for (int i = p; i != q; i = (i + 1) % n) side_a.push_back(loop[i]);
-        side_a.push_back(loop[q]);
-        for (int i = q; i != p; i = (i + 1) % n) side_b.push_back(loop[i]);
-        side_b.push_back(loop[p]);
-        if (side_a.size() < 2 || side_b.size() < 2 ||
-            (side_a.size() > 2 && side_b.size() > 2 && has_edge(s, loop[p], loop[q])))
-          continue;
-        auto ta = side_a.size() > 2 ? mwt(&s, P, side_a, final_chart(ch[p])) : std::vector<std::array<VertexId, 3>>{};
-        auto tb = side_b.size() > 2 ? mwt(&s, P, side_b, final_chart(ch[q])) : std::vector<std::array<VertexId, 3>>{};
-        if ((side_a.size() > 2 && ta.empty()) || (side_b.size() > 2 && tb.empty())) continue;
-        tris = ta;
-        tri_chart.assign(ta.size(), ch[p]);
-        tris.insert(tris.end(), tb.begin(), tb.end());
-        tri_chart.resize(tris.size(), ch[q]);
-      } else {
-        continue;
-      }
-      if (tris.empty()) continue;
-      if (screen && !(screen->accepts(v, star, tris) &&
-                      completed_quads_stay_near(*screen, charts, quad_facets, star, tris, tri_chart))) {
-        ++screened;
-        retry.push_back(v);
-        continue;
-      }
-      const std::size_t before = s.facets().size();
-      const std::size_t mark = s.begin();
-      if (s.remove_vertex(v, tris) != OpRefusal::None) continue;
-      HEXGAP_CHECK(s.facets().size() == before + tris.size());
-      std::vector<Index> added;
-      for (std::size_t i = 0; i < tris.size(); ++i) {
-        added.push_back(static_cast<Index>(before + i));
-        mirror.facets.push_back(Facet::triangle(tris[i][0], tris[i][1], tris[i][2]));
-      }
-      const std::vector<Index> old_star(star.begin(), star.end());
-      index.update(mirror, old_star, added);
-      if (!index.intersections_of(mirror, added).empty()) {
-        index.update(mirror, added, old_star);
-        mirror.facets.resize(before);
-        s.rollback(mark);
-        ++rejected;
-        retry.push_back(v);
-        continue;
-      }
-      s.commit(mark);
-      chart_of.resize(s.facets().size(), kNone);
-      for (std::size_t i = 0; i < tris.size(); ++i) chart_of[before + i] = tri_chart[i];
-      if (screen) {
-        screen->commit(star, static_cast<FacetId>(before), tris.size());
-        for (FacetId f : star) {
-          const Index c = f < static_cast<FacetId>(chart_of.size()) ? chart_of[f] : kNone;
-          if (c != kNone && c < static_cast<Index>(quad_facets.size())) {
-            auto& list = quad_facets[c];
-            list.erase(std::remove(list.begin(), list.end(), f), list.end());
-          }
+  std::size_t run(std::size_t& rejected, std::size_t& screened) {
+    const auto nv = static_cast<VertexId>(charts_.quad_corner.size());
+    std::vector<VertexId> todo(static_cast<std::size_t>(nv));
+    std::iota(todo.begin(), todo.end(), VertexId{0});
+    std::size_t removed = 0;
+    for (int sweep = 0; sweep < kSweeps && !todo.empty(); ++sweep) {
+      std::vector<VertexId> retry;
+      const std::size_t removed_before = removed;
+      for (VertexId v : todo) {
+        switch (try_vertex(v)) {
+          case Outcome::Removed:
+            ++removed;
+            break;
+          case Outcome::Screened:
+            ++screened;
+            retry.push_back(v);
+            break;
+          case Outcome::Rejected:
+            ++rejected;
+            retry.push_back(v);
+            break;
+          case Outcome::Skipped:
+            break;
         }
-        for (std::size_t i = 0; i < tris.size(); ++i)
-          if (tri_chart[i] != kNone && tri_chart[i] < static_cast<Index>(quad_facets.size()))
-            quad_facets[tri_chart[i]].push_back(static_cast<FacetId>(before + i));
       }
-      ++removed;
+      if (removed == removed_before) break;
+      todo = std::move(retry);
     }
-    if (removed == removed_before) break;
-    todo = std::move(retry);
+    return removed;
   }
-  return removed;
+
+ private:
+  enum class Outcome { Removed, Screened, Rejected, Skipped };
+  using Triangles = std::vector<std::array<VertexId, 3>>;
+
+  // A mirror of the store's facets (ids = store facet ids; dead ones unindexed).
+  const PolySurface& mirror_of_store() {
+    mirror_.points = P_;
+    for (const auto& f : s_.facets()) {
+      const auto& c = f.corners;
+      mirror_.facets.push_back(c.size() == 3 ? Facet::triangle(c[0], c[1], c[2]) : Facet::quad(c[0], c[1], c[2], c[3]));
+    }
+    return mirror_;
+  }
+
+  void start_screen(const InputProximity& input_near, double eps) {
+    for (FacetId f = 0; f < static_cast<FacetId>(s_.facets().size()); ++f) {
+      const Index c = chart(f);
+      if (s_.facet(f).alive && c != kNone && c < static_cast<Index>(quad_facets_.size())) quad_facets_[c].push_back(f);
+    }
+    std::vector<std::vector<VertexId>> alive_facets(s_.facets().size());
+    for (FacetId f = 0; f < static_cast<FacetId>(s_.facets().size()); ++f)
+      if (s_.facet(f).alive) alive_facets[f] = s_.facet(f).corners;
+    screen_.emplace(input_near, 0.9 * eps, alive_facets, P_);
+  }
+
+  Index chart(FacetId f) const { return f < static_cast<FacetId>(chart_of_.size()) ? chart_of_[f] : kNone; }
+
+  // The triangles that fill v's hole, each with its chart; false when v
+  // cannot go (not a triangle star, a chart-less facet, more than two charts
+  // around it, or no triangulation). One chart: its MWT; two: the chord
+  // loop[p] - loop[q] follows the chart boundary.
+  bool hole_triangles(VertexId v, const std::vector<FacetId>& star, Triangles& tris, std::vector<Index>& tri_chart) {
+    std::map<VertexId, Index> chart_after;  // loop vertex -> chart of the facet that follows it
+    for (FacetId f : star) {
+      const auto& c = s_.facet(f).corners;
+      if (c.size() != 3) return false;
+      const int k = static_cast<int>(std::find(c.begin(), c.end(), v) - c.begin());
+      chart_after[c[(k + 1) % 3]] = chart(f);
+    }
+    const std::vector<VertexId> loop = s_.link_loop(v);
+    if (loop.size() != star.size()) return false;
+    std::vector<Index> ch;
+    for (VertexId a : loop) ch.push_back(chart_after.at(a));
+    if (std::find(ch.begin(), ch.end(), kNone) != ch.end()) return false;
+    const int n = static_cast<int>(loop.size());
+    std::vector<int> changes;
+    for (int i = 0; i < n; ++i)
+      if (ch[i] != ch[(i + n - 1) % n]) changes.push_back(i);
+    // Flat triangles are avoided where they would stay: in triangle charts
+    // (inside a quad chart they are a step towards its quad, and refusing
+    // them there left PGP's boxes with triangles).
+    auto final_chart = [&](Index c) { return c >= static_cast<Index>(charts_.quads.size()); };
+    if (changes.empty()) {
+      tris = mwt(&s_, P_, loop, final_chart(ch[0]));
+      tri_chart.assign(tris.size(), ch[0]);
+      return !tris.empty();
+    }
+    if (changes.size() != 2) return false;
+    const int p = changes[0], q = changes[1];
+    std::vector<VertexId> side_a, side_b;
+    for (int i = p; i != q; i = (i + 1) % n) side_a.push_back(loop[i]);
+    side_a.push_back(loop[q]);
+    for (int i = q; i != p; i = (i + 1) % n) side_b.push_back(loop[i]);
+    side_b.push_back(loop[p]);
+    if (side_a.size() < 2 || side_b.size() < 2 ||
+        (side_a.size() > 2 && side_b.size() > 2 && has_edge(s_, loop[p], loop[q])))
+      return false;
+    auto ta = side_a.size() > 2 ? mwt(&s_, P_, side_a, final_chart(ch[p])) : Triangles{};
+    auto tb = side_b.size() > 2 ? mwt(&s_, P_, side_b, final_chart(ch[q])) : Triangles{};
+    if ((side_a.size() > 2 && ta.empty()) || (side_b.size() > 2 && tb.empty())) return false;
+    tris = ta;
+    tri_chart.assign(ta.size(), ch[p]);
+    tris.insert(tris.end(), tb.begin(), tb.end());
+    tri_chart.resize(tris.size(), ch[q]);
+    return !tris.empty();
+  }
+
+  Outcome try_vertex(VertexId v) {
+    if (!s_.vertices()[v].alive || charts_.quad_corner[v] || s_.is_locked(v)) return Outcome::Skipped;
+    const std::vector<FacetId> star = s_.facets_around(v);
+    if (star.empty()) return Outcome::Skipped;
+    Triangles tris;
+    std::vector<Index> tri_chart;
+    if (!hole_triangles(v, star, tris, tri_chart)) return Outcome::Skipped;
+    if (screen_ && !(screen_->accepts(v, star, tris) &&
+                     completed_quads_stay_near(*screen_, charts_, quad_facets_, star, tris, tri_chart)))
+      return Outcome::Screened;
+    return remove(v, star, tris, tri_chart);
+  }
+
+  // The removal in the store, checked at once against the facets around it;
+  // rolled back when a new triangle crosses or touches the rest.
+  Outcome remove(VertexId v, const std::vector<FacetId>& star, const Triangles& tris,
+                 const std::vector<Index>& tri_chart) {
+    const std::size_t before = s_.facets().size();
+    const std::size_t mark = s_.begin();
+    if (s_.remove_vertex(v, tris) != OpRefusal::None) return Outcome::Skipped;
+    HEXGAP_CHECK(s_.facets().size() == before + tris.size());
+    std::vector<Index> added;
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+      added.push_back(static_cast<Index>(before + i));
+      mirror_.facets.push_back(Facet::triangle(tris[i][0], tris[i][1], tris[i][2]));
+    }
+    const std::vector<Index> old_star(star.begin(), star.end());
+    index_.update(mirror_, old_star, added);
+    if (!index_.intersections_of(mirror_, added).empty()) {
+      index_.update(mirror_, added, old_star);
+      mirror_.facets.resize(before);
+      s_.rollback(mark);
+      return Outcome::Rejected;
+    }
+    s_.commit(mark);
+    chart_of_.resize(s_.facets().size(), kNone);
+    for (std::size_t i = 0; i < tris.size(); ++i) chart_of_[before + i] = tri_chart[i];
+    if (screen_) update_screen(star, before, tris, tri_chart);
+    return Outcome::Removed;
+  }
+
+  void update_screen(const std::vector<FacetId>& star, std::size_t before, const Triangles& tris,
+                     const std::vector<Index>& tri_chart) {
+    screen_->commit(star, static_cast<FacetId>(before), tris.size());
+    for (FacetId f : star) {
+      const Index c = chart(f);
+      if (c != kNone && c < static_cast<Index>(quad_facets_.size())) {
+        auto& list = quad_facets_[c];
+        list.erase(std::remove(list.begin(), list.end(), f), list.end());
+      }
+    }
+    for (std::size_t i = 0; i < tris.size(); ++i)
+      if (tri_chart[i] != kNone && tri_chart[i] < static_cast<Index>(quad_facets_.size()))
+        quad_facets_[tri_chart[i]].push_back(static_cast<FacetId>(before + i));
+  }
+
+  MeshStore& s_;
+  const ChartPainting& charts_;
+  std::vector<Index>& chart_of_;
+  const std::vector<Vec3> P_;  // no vertex moves or is created here
+  PolySurface mirror_;
+  IncrementalIntersectionIndex index_;
+  std::optional<RemovalScreen> screen_;            // none when eps = 0
+  std::vector<std::vector<FacetId>> quad_facets_;  // alive facets of each quad chart
+};
+
+// One pass over the vertices; `chart_of` is extended with the new facets.
+// Each removal is checked at once against the facets around it (exact,
+// incremental index) and rolled back in the store when a new triangle would
+// cross or touch the rest of the surface: the global rounds are left with the
+// conflicts only the whole surface shows (a quad's other diagonal, the
+// Hausdorff bound). Measured on fandisk with the frame field: without this,
+// locks moved the crossings around for 24 rounds until every removal was
+// undone. `rejected` counts the removals rolled back here.
+std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector<Index>& chart_of,
+                          const InputProximity* input_near, double eps, std::size_t& rejected, std::size_t& screened) {
+  return SimplifyPass(s, charts, chart_of, input_near, eps).run(rejected, screened);
 }
 
 // The quad-dominant surface of the store's current state: quad charts that
@@ -489,138 +563,110 @@ class CachedHausdorff {
   std::vector<char> input_proven_;
 };
 
-}  // namespace
-
-std::vector<std::array<VertexId, 3>> min_weight_triangulation(const std::vector<Vec3>& points,
-                                                              const std::vector<VertexId>& loop) {
-  return mwt(nullptr, points, loop);
+// Below the imprint's rounding, no proof can succeed unless every imprinted
+// vertex lies exactly on its input triangle (decided exactly): the reason
+// when one does not, else "".
+std::string below_imprint_rounding(const MeshStore& store, const PolySurface& input, double hausdorff) {
+  BoundingBox box;
+  for (const Vec3& p : input.points) box.add(p);
+  if (!(hausdorff < kRoundingScale * box.diagonal())) return "";
+  const auto nv = static_cast<VertexId>(store.vertices().size());
+  for (VertexId v = static_cast<VertexId>(input.points.size()); v < nv; ++v) {
+    if (!store.vertices()[v].alive) continue;
+    const auto around = store.facets_around(v);
+    if (around.empty()) continue;
+    const Facet& F = input.facets.at(store.facet(around.front()).provenance.input_facet);
+    if (!point_on_triangle(store.vertices()[v].position, input.points[F.v[0]], input.points[F.v[1]],
+                           input.points[F.v[2]]))
+      return "the Hausdorff bound is below the rounding of the imprinted vertices (vertex " + std::to_string(v) +
+             " is not exactly on its input triangle)";
+  }
+  return "";
 }
 
-QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& charts, const PolySurface& input,
-                                     double hausdorff) {
-  QuadDominantBoundary out;
-  out.hausdorff = hausdorff;
-  const std::size_t nv = store.vertices().size(), nq = charts.quads.size();
-  // Below the imprint's rounding, no proof can succeed unless every imprinted
-  // vertex lies exactly on its input triangle (decided exactly): then say so
-  // at once instead of subdividing to the certifier's depth limit.
-  {
-    BoundingBox box;
-    for (const Vec3& p : input.points) box.add(p);
-    if (hausdorff < kRoundingScale * box.diagonal()) {
-      for (VertexId v = static_cast<VertexId>(input.points.size()); v < static_cast<VertexId>(nv); ++v) {
-        if (!store.vertices()[v].alive) continue;
-        const auto around = store.facets_around(v);
-        if (around.empty()) continue;
-        const Facet& F = input.facets.at(store.facet(around.front()).provenance.input_facet);
-        if (!point_on_triangle(store.vertices()[v].position, input.points[F.v[0]], input.points[F.v[1]],
-                               input.points[F.v[2]])) {
-          out.unresolved = true;
-          out.unresolved_reason = "the Hausdorff bound is below the rounding of the imprinted vertices (vertex " +
-                                  std::to_string(v) + " is not exactly on its input triangle)";
-          return out;
-        }
-      }
-    }
-  }
-  std::vector<char> demoted(nq, 0);
-  std::vector<Index> chart_of;
-  constexpr int kLocalRounds = 24;
-  CachedHausdorff cached_hausdorff(input, hausdorff);
-  const InputProximity input_near(input, 0.9 * hausdorff);
-  int conflict_rounds = 0;
-  RestartLoop loop;
-  loop.lockable_items = nv + nq;
-  loop.is_locked = [&](Index i) {
-    return static_cast<std::size_t>(i) < nv ? store.is_locked(i) : demoted[static_cast<std::size_t>(i) - nv] != 0;
-  };
-  loop.lock = [&](Index i) {
-    if (static_cast<std::size_t>(i) < nv)
-      store.lock_vertex(i);
-    else
-      demoted[static_cast<std::size_t>(i) - nv] = 1;
-  };
-  loop.step = [&](MeshStore& s) {
-    chart_of = charts.chart_of;
-    out.removed_vertices = simplify_pass(s, charts, chart_of, hausdorff > 0 ? &input_near : nullptr, hausdorff,
-                                         out.rejected_removals, out.screened_removals);
-  };
-  loop.blame = [&](const MeshStore& s) {
-    const Assembled a = assemble(s, charts, chart_of, demoted);
-    std::set<Index> items;
-    bool conflict = false;
+// What the restart loop locks after a pass: the removals (and quads) behind
+// each conflict of the assembled surface, a self-intersection first, else a
+// facet beyond the Hausdorff bound. Items: vertex ids below nv, then quad
+// charts (nv + chart: demoted).
+class ConflictBlame {
+ public:
+  ConflictBlame(const PolySurface& input, double hausdorff, std::size_t nv)
+      : input_(input), hausdorff_(hausdorff), nv_(nv), cached_hausdorff_(input, hausdorff) {}
+
+  // The items to lock; `conflict` says whether the surface had one.
+  std::set<Index> items(const MeshStore& s, const Assembled& a, bool& conflict) {
+    s_ = &s;
+    a_ = &a;
+    items_.clear();
+    conflict = false;
     // From the third conflicting round on, the blame widens to the facets
     // around each offending one (faster convergence where many removals
     // interact; still only items the conflict involves).
-    const bool widen = conflict_rounds >= 2;
-    std::vector<std::vector<Index>> facets_at;
-    if (widen) {
-      facets_at.resize(a.surface.points.size());
+    widen_ = conflict_rounds_ >= 2;
+    facets_at_.clear();
+    if (widen_) {
+      facets_at_.resize(a.surface.points.size());
       for (Index f = 0; f < static_cast<Index>(a.surface.facets.size()); ++f)
-        for (int k = 0; k < a.surface.facets[f].size(); ++k) facets_at[a.surface.facets[f].v[k]].push_back(f);
+        for (int k = 0; k < a.surface.facets[f].size(); ++k) facets_at_[a.surface.facets[f].v[k]].push_back(f);
     }
-    // A quad is demoted only when it is itself an offending facet (its other
-    // diagonal is what a quad adds); the widened blame locks removals only,
-    // else the 1-rings of a few conflicts demote every quad around them
-    // (measured: fandisk with the frame field lost all its quads that way).
-    auto blame_one = [&](Index f, bool with_quad) {
-      for (FacetId g : a.pieces[f]) {
-        const VertexId rv = s.facet(g).provenance.removed_vertex;
-        if (rv != kNone) items.insert(rv);
-      }
-      if (with_quad && a.quad_chart[f] != kNone) items.insert(static_cast<Index>(nv) + a.quad_chart[f]);
-    };
-    auto blame_facet = [&](Index f) {
-      conflict = true;
-      blame_one(f, true);
-      if (widen)
-        for (int k = 0; k < a.surface.facets[f].size(); ++k)
-          for (Index g : facets_at[a.surface.facets[f].v[k]]) blame_one(g, false);
-    };
     for (auto [f, g] : intersecting_facet_pairs(a.surface)) {
-      blame_facet(f);
-      blame_facet(g);
+      blame_facet(f, conflict);
+      blame_facet(g, conflict);
     }
-    if (!conflict) {
-      std::vector<Index> far_q, far_input;
-      cached_hausdorff.check(a.surface, far_q, far_input);
-      for (Index f : far_q) blame_facet(f);
-      for (Index f : far_input) {
-        conflict = true;
-        const Facet& F = input.facets[f];
-        for (int k = 0; k < F.size(); ++k) items.insert(F.v[k]);
-        const BoundingBox box = facet_box(input, F, hausdorff);
-        for (std::size_t g = 0; g < a.surface.facets.size(); ++g)
-          if (overlap(box, facet_box(a.surface, a.surface.facets[g], 0))) {
-            for (FacetId piece : a.pieces[g]) {
-              const VertexId rv = s.facet(piece).provenance.removed_vertex;
-              if (rv != kNone) items.insert(rv);
-            }
-          }
-      }
-    }
-    if (conflict && ++conflict_rounds > kLocalRounds) {
-      // Escalation bounds the work: after kLocalRounds local restarts, every
-      // removal of this pass is undone for good (the imprinted surface, whose
-      // quads are merged only where they already were two triangles).
-      for (VertexId v = 0; v < static_cast<VertexId>(charts.quad_corner.size()); ++v)
-        if (!s.vertices()[v].alive) items.insert(v);
-    }
-    std::vector<Index> fresh;
-    for (Index i : items)
-      if (!loop.is_locked(i)) fresh.push_back(i);
-    if (conflict && fresh.empty()) {
-      out.unresolved = true;
-      out.unresolved_reason =
-          "a conflict that no vertex lock can mend (the imprinted surface itself is not within the "
-          "Hausdorff bound, or crosses itself)";
-    }
-    return fresh;
-  };
-  out.restarts = run_restart_loop(store, loop);
+    if (!conflict) blame_hausdorff(conflict);
+    if (conflict) ++conflict_rounds_;
+    return std::move(items_);
+  }
+  int conflict_rounds() const { return conflict_rounds_; }
 
-  // The accepted state, compacted to the vertices used.
-  Assembled a = assemble(store, charts, chart_of, demoted);
+ private:
+  void blame_removals(Index f) {
+    for (FacetId g : a_->pieces[f]) {
+      const VertexId rv = s_->facet(g).provenance.removed_vertex;
+      if (rv != kNone) items_.insert(rv);
+    }
+  }
+  // A quad is demoted only when it is itself an offending facet (its other
+  // diagonal is what a quad adds); the widened blame locks removals only,
+  // else the 1-rings of a few conflicts demote every quad around them
+  // (measured: fandisk with the frame field lost all its quads that way).
+  void blame_facet(Index f, bool& conflict) {
+    conflict = true;
+    blame_removals(f);
+    if (a_->quad_chart[f] != kNone) items_.insert(static_cast<Index>(nv_) + a_->quad_chart[f]);
+    if (widen_)
+      for (int k = 0; k < a_->surface.facets[f].size(); ++k)
+        for (Index g : facets_at_[a_->surface.facets[f].v[k]]) blame_removals(g);
+  }
+  void blame_hausdorff(bool& conflict) {
+    std::vector<Index> far_q, far_input;
+    cached_hausdorff_.check(a_->surface, far_q, far_input);
+    for (Index f : far_q) blame_facet(f, conflict);
+    for (Index f : far_input) {
+      conflict = true;
+      const Facet& F = input_.facets[f];
+      for (int k = 0; k < F.size(); ++k) items_.insert(F.v[k]);
+      const BoundingBox box = facet_box(input_, F, hausdorff_);
+      for (std::size_t g = 0; g < a_->surface.facets.size(); ++g)
+        if (overlap(box, facet_box(a_->surface, a_->surface.facets[g], 0))) blame_removals(static_cast<Index>(g));
+    }
+  }
+
+  const PolySurface& input_;
+  double hausdorff_;
+  std::size_t nv_;
+  CachedHausdorff cached_hausdorff_;
+  int conflict_rounds_ = 0;
+  const MeshStore* s_ = nullptr;
+  const Assembled* a_ = nullptr;
+  std::set<Index> items_;
+  bool widen_ = false;
+  std::vector<std::vector<Index>> facets_at_;
+};
+
+// The accepted state, compacted to the vertices used, with the quads'
+// corners as anchors for §4.
+void compact_output(const Assembled& a, const ChartPainting& charts, QuadDominantBoundary& out) {
   std::vector<Index> remap(a.surface.points.size(), kNone);
   PolySurface& q = out.surface;
   for (Facet f : a.surface.facets) {
@@ -641,6 +687,69 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
     const QuadChart& chart = charts.quads[c];
     for (int k = 0; k < 4; ++k) out.anchors.push_back({remap[chart.corners[k]], chart.corner_tet[k], chart.grid[k]});
   }
+}
+
+}  // namespace
+
+std::vector<std::array<VertexId, 3>> min_weight_triangulation(const std::vector<Vec3>& points,
+                                                              const std::vector<VertexId>& loop) {
+  return mwt(nullptr, points, loop);
+}
+
+QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& charts, const PolySurface& input,
+                                     double hausdorff) {
+  QuadDominantBoundary out;
+  out.hausdorff = hausdorff;
+  const std::size_t nv = store.vertices().size(), nq = charts.quads.size();
+  out.unresolved_reason = below_imprint_rounding(store, input, hausdorff);
+  if (!out.unresolved_reason.empty()) {
+    out.unresolved = true;
+    return out;
+  }
+  std::vector<char> demoted(nq, 0);
+  std::vector<Index> chart_of;
+  constexpr int kLocalRounds = 24;
+  ConflictBlame blame(input, hausdorff, nv);
+  const InputProximity input_near(input, 0.9 * hausdorff);
+  RestartLoop loop;
+  loop.lockable_items = nv + nq;
+  loop.is_locked = [&](Index i) {
+    return static_cast<std::size_t>(i) < nv ? store.is_locked(i) : demoted[static_cast<std::size_t>(i) - nv] != 0;
+  };
+  loop.lock = [&](Index i) {
+    if (static_cast<std::size_t>(i) < nv)
+      store.lock_vertex(i);
+    else
+      demoted[static_cast<std::size_t>(i) - nv] = 1;
+  };
+  loop.step = [&](MeshStore& s) {
+    chart_of = charts.chart_of;
+    out.removed_vertices = simplify_pass(s, charts, chart_of, hausdorff > 0 ? &input_near : nullptr, hausdorff,
+                                         out.rejected_removals, out.screened_removals);
+  };
+  loop.blame = [&](const MeshStore& s) {
+    bool conflict = false;
+    std::set<Index> items = blame.items(s, assemble(s, charts, chart_of, demoted), conflict);
+    if (conflict && blame.conflict_rounds() > kLocalRounds) {
+      // Escalation bounds the work: after kLocalRounds local restarts, every
+      // removal of this pass is undone for good (the imprinted surface, whose
+      // quads are merged only where they already were two triangles).
+      for (VertexId v = 0; v < static_cast<VertexId>(charts.quad_corner.size()); ++v)
+        if (!s.vertices()[v].alive) items.insert(v);
+    }
+    std::vector<Index> fresh;
+    for (Index i : items)
+      if (!loop.is_locked(i)) fresh.push_back(i);
+    if (conflict && fresh.empty()) {
+      out.unresolved = true;
+      out.unresolved_reason =
+          "a conflict that no vertex lock can mend (the imprinted surface itself is not within the "
+          "Hausdorff bound, or crosses itself)";
+    }
+    return fresh;
+  };
+  out.restarts = run_restart_loop(store, loop);
+  compact_output(assemble(store, charts, chart_of, demoted), charts, out);
   out.demoted_quads = static_cast<std::size_t>(std::count(demoted.begin(), demoted.end(), 1));
   return out;
 }

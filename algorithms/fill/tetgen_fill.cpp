@@ -152,157 +152,195 @@ void add_recombined_hexes(const Recombination& rec, const PolySurface& surface, 
     }
 }
 
-}  // namespace
+// TetGen on the void's triangles: with §6.1's lattice points when asked,
+// else or when that fails without them, then (the next safer call) without
+// quality or size refinement (-pY only), which measured here survives void
+// boundaries that crash -q. `lattice` is emptied when it was not used.
+Result<TetgenResult> void_tetgen(const PolySurface& triangles, const TetgenOptions& options,
+                                 std::vector<Vec3>* boundary_steiner, const RecombineRequest* recombine,
+                                 std::vector<Vec3>& lattice, FilledMesh& out) {
+  TetgenOptions first = options;
+  if (recombine) {
+    // The lattice's cubes must not be split for size: tets of the 5-tet
+    // cube split reach h^3/3, the bound's volume (1.5 h)^3/(6 sqrt 2) ~ 0.4 h^3.
+    first.max_edge = std::max(first.max_edge, 1.5 * recombine->hex_edge);
+    if (recombine->tetgen_seconds > 0) first.limits.seconds = std::min(first.limits.seconds, recombine->tetgen_seconds);
+    if (first.radius_edge > 0) first.radius_edge = std::max(first.radius_edge, recombine->radius_edge);
+  }
+  auto tg = tetrahedralize_surface(triangles, first, boundary_steiner, lattice.empty() ? nullptr : &lattice);
+  if (!tg && !lattice.empty()) {
+    out.recombination.fallback =
+        "TetGen failed with the lattice points (" + tg.error().message + "): filled without them";
+    lattice.clear();
+    if (boundary_steiner) boundary_steiner->clear();
+    tg = tetrahedralize_surface(triangles, options, boundary_steiner);
+  }
+  if (tg) return tg;
+  TetgenOptions plain = options;
+  plain.radius_edge = 0;
+  plain.max_edge = 0;
+  auto retry = tetrahedralize_surface(triangles, plain, boundary_steiner);
+  if (!retry)
+    return Error{"filling the void failed: " + tg.error().message + "; without refinement: " + retry.error().message};
+  out.plain_retry = true;
+  return retry;
+}
 
-Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, const PolySurface& quad_boundary,
-                             const TetgenOptions& options, const std::vector<std::array<Index, 5>>* pyramids,
-                             std::vector<Vec3>* boundary_steiner, const RecombineRequest* recombine) {
-  FilledMesh out;
-  CellMesh& m = out.mesh;
-  // Void-surface points used by its facets keep their order (a monotone
-  // renumbering, so split_quad picks the same diagonal before and after).
-  std::vector<Index> renumber(v.surface.points.size(), kNone);
-  Recombination rec;
-  std::set<FaceKey> recombined_quads;  // void-surface quads (v.surface ids) that are recombined hex faces
-  if (!v.surface.facets.empty()) {
-    PolySurface surface = v.surface;
-    auto check = check_and_normalise_surface(surface, "void boundary");
-    if (!check) return Error{"the void boundary is not valid: " + check.error().message};
-    if (check.value().reoriented) return Error{"internal: the void boundary was oriented inwards"};
+// The void's tets as cells (those a recombined hex tiles count as its volume).
+void add_void_tets(const TetMesh& tets, const Recombination& rec, FilledMesh& out) {
+  for (std::size_t t = 0; t < tets.tets.size(); ++t) {
+    const auto& q = tets.tets[t];
+    const double vol = tet_volume(tets.points[q[0]], tets.points[q[1]], tets.points[q[2]], tets.points[q[3]]);
+    if (!rec.hex_of_tet.empty() && rec.hex_of_tet[t] != kNone) {
+      out.hex_volume += vol;  // the recombined hex, as the tets that tile it
+      continue;
+    }
+    out.mesh.add_cell(CellType::Tet, q.data(), 0);
+    out.void_volume += vol;
+    ++out.void_tets;
+  }
+}
+
+// The recombined hexes in v's ids (for --conforming's second fill): the
+// first points of the void's tets are v's used ones, in order (`renumber`).
+void recombined_in_void_ids(const Recombination& rec, const VoidBoundary& v, const TetMesh& tets,
+                            const std::vector<Index>& renumber, FilledMesh& out) {
+  std::vector<Index> surface_id(tets.points.size(), kNone);
+  for (std::size_t s = 0; s < renumber.size(); ++s)
+    if (renumber[s] != kNone) surface_id[renumber[s]] = static_cast<Index>(s);
+  std::unordered_map<Index, Index> interior_id;
+  for (const auto& h : rec.hexes) {
+    std::array<Index, 8> w{};
+    for (int k = 0; k < 8; ++k) {
+      if (surface_id[h[k]] != kNone) {
+        w[k] = surface_id[h[k]];
+        continue;
+      }
+      auto it = interior_id.find(h[k]);
+      if (it == interior_id.end()) {
+        it = interior_id.emplace(h[k], static_cast<Index>(out.recombined_points.size())).first;
+        out.recombined_points.push_back(tets.points[h[k]]);
+      }
+      w[k] = static_cast<Index>(v.surface.points.size()) + it->second;
+    }
+    out.recombined.push_back(w);
+  }
+}
+
+// The output's point ids of the void surface's points: those its facets use
+// keep their order (a monotone renumbering, so split_quad picks the same
+// diagonal before and after); the others (inside hexes, or boundary vertices
+// covered by hex quads only) are appended when first used.
+class PointIds {
+ public:
+  PointIds(const VoidBoundary& v, CellMesh& m) : v_(v), m_(m), renumber_(v.surface.points.size(), kNone) {
     std::vector<char> used(v.surface.points.size(), 0);
     for (const Facet& f : v.surface.facets)
       for (int k = 0; k < f.size(); ++k) used[f.v[k]] = 1;
     Index next = 0;
     for (std::size_t i = 0; i < used.size(); ++i)
-      if (used[i]) renumber[i] = next++;
-    // TetGen gets triangles, quads split by split_quad (both diagonals were
-    // proven intersection-free; a non-planar quad handed over as one polygon
-    // confuses TetGen's facet recovery, measured).
-    std::vector<Index> facet_of;
-    const auto split = triangulate(surface, &facet_of);
-    PolySurface triangles;
-    triangles.points = surface.points;
-    for (const auto& t : split) triangles.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
-    std::vector<Vec3> lattice;
-    TetgenOptions first = options;
-    if (recombine) {
-      lattice = void_lattice(surface, split, v, hexes, *recombine, out.recombination);
-      // The lattice's cubes must not be split for size: tets of the 5-tet
-      // cube split reach h^3/3, the bound's volume (1.5 h)^3/(6 sqrt 2) ~ 0.4 h^3.
-      first.max_edge = std::max(first.max_edge, 1.5 * recombine->hex_edge);
-      if (recombine->tetgen_seconds > 0)
-        first.limits.seconds = std::min(first.limits.seconds, recombine->tetgen_seconds);
-      if (first.radius_edge > 0) first.radius_edge = std::max(first.radius_edge, recombine->radius_edge);
-    }
-    auto tg = tetrahedralize_surface(triangles, first, boundary_steiner, lattice.empty() ? nullptr : &lattice);
-    if (!tg && !lattice.empty()) {
-      out.recombination.fallback =
-          "TetGen failed with the lattice points (" + tg.error().message + "): filled without them";
-      lattice.clear();
-      if (boundary_steiner) boundary_steiner->clear();
-      tg = tetrahedralize_surface(triangles, options, boundary_steiner);
-    }
-    if (!tg) {
-      // The next safer TetGen call: no quality or size refinement (-pY only),
-      // which measured here survives void boundaries that crash -q.
-      TetgenOptions plain = options;
-      plain.radius_edge = 0;
-      plain.max_edge = 0;
-      auto retry = tetrahedralize_surface(triangles, plain, boundary_steiner);
-      if (!retry)
-        return Error{"filling the void failed: " + tg.error().message +
-                     "; without refinement: " + retry.error().message};
-      tg = std::move(retry);
-      out.plain_retry = true;
-    }
-    const TetMesh& tets = tg.value().mesh;
-    if (!lattice.empty())
-      out.recombination.lattice_points_used = lattice_points_used(tets, surface.points.size(), lattice);
-    m.points = tets.points;  // void surface points first (renumbered), then the lattice's, then TetGen's Steiner points
-    if (recombine) {
-      rec = recombine_void(tets, surface, split, facet_of, *recombine, out.recombination);
-      for (Index f : rec.covered_facets) recombined_quads.insert(make_key(v.surface.facets[f].v, 4));
-    }
-    for (std::size_t t = 0; t < tets.tets.size(); ++t) {
-      const auto& q = tets.tets[t];
-      const double vol = tet_volume(tets.points[q[0]], tets.points[q[1]], tets.points[q[2]], tets.points[q[3]]);
-      if (!rec.hex_of_tet.empty() && rec.hex_of_tet[t] != kNone) {
-        out.hex_volume += vol;  // the recombined hex, as the tets that tile it
-        continue;
-      }
-      m.add_cell(CellType::Tet, q.data(), 0);
-      out.void_volume += vol;
-      ++out.void_tets;
-    }
-    add_recombined_hexes(rec, surface, out);
-    // The same hexes in v's ids: the first points are v's used ones, in order.
-    std::vector<Index> surface_id(tets.points.size(), kNone);
-    for (std::size_t s = 0; s < renumber.size(); ++s)
-      if (renumber[s] != kNone) surface_id[renumber[s]] = static_cast<Index>(s);
-    std::unordered_map<Index, Index> interior_id;
-    for (const auto& h : rec.hexes) {
-      std::array<Index, 8> w{};
-      for (int k = 0; k < 8; ++k) {
-        if (surface_id[h[k]] != kNone) {
-          w[k] = surface_id[h[k]];
-          continue;
-        }
-        auto it = interior_id.find(h[k]);
-        if (it == interior_id.end()) {
-          it = interior_id.emplace(h[k], static_cast<Index>(out.recombined_points.size())).first;
-          out.recombined_points.push_back(tets.points[h[k]]);
-        }
-        w[k] = static_cast<Index>(v.surface.points.size()) + it->second;
-      }
-      out.recombined.push_back(w);
-    }
+      if (used[i]) renumber_[i] = next++;
   }
-  // Points that are not on the void's boundary (inside hexes, or boundary
-  // vertices covered by hex quads only) are appended when first used.
-  auto id_of = [&](Index s) {
-    if (renumber[s] == kNone) {
-      renumber[s] = static_cast<Index>(m.points.size());
-      m.points.push_back(v.surface.points[s]);
+  const std::vector<Index>& renumber() const { return renumber_; }
+  Index on_surface(Index s) const { return renumber_[s]; }  // kNone when not on the void's surface
+  Index operator()(Index s) {
+    if (renumber_[s] == kNone) {
+      renumber_[s] = static_cast<Index>(m_.points.size());
+      m_.points.push_back(v_.surface.points[s]);
     }
-    return renumber[s];
-  };
-  if (pyramids) {
-    for (const auto& y : *pyramids) {
-      Index w[5];
-      for (int k = 0; k < 5; ++k) {
-        w[k] = renumber[y[k]];
-        if (w[k] == kNone) return Error{"internal: a pyramid corner is not on the void boundary"};
-      }
-      m.add_cell(CellType::Pyramid, w, 1);
-      // Its base is a hex face: the pyramid's split of it and the hex's
-      // bilinear face differ by at most the tet on the 4 base corners.
-      out.interface_warp_volume +=
-          std::fabs(tet_volume(m.points[w[0]], m.points[w[1]], m.points[w[2]], m.points[w[3]]));
-      double vol = 0;
-      for (const auto& t : split_quad(Facet::quad(w[0], w[1], w[2], w[3])))
-        vol += tet_volume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[w[4]]);
-      out.hex_volume += std::fabs(vol);
-    }
-    out.pyramids = pyramids->size();
+    return renumber_[s];
   }
+
+ private:
+  const VoidBoundary& v_;
+  CellMesh& m_;
+  std::vector<Index> renumber_;
+};
+
+// TetGen's tets of the void (and §6.1's recombined hexes when asked); the
+// recombined void-surface quads go to `recombined_quads` (v.surface ids).
+Status tetrahedralize_void(const VoidBoundary& v, const HexExtraction& hexes, const TetgenOptions& options,
+                           std::vector<Vec3>* boundary_steiner, const RecombineRequest* recombine, const PointIds& ids,
+                           std::set<FaceKey>& recombined_quads, FilledMesh& out) {
+  PolySurface surface = v.surface;
+  auto check = check_and_normalise_surface(surface, "void boundary");
+  if (!check) return Error{"the void boundary is not valid: " + check.error().message};
+  if (check.value().reoriented) return Error{"internal: the void boundary was oriented inwards"};
+  // TetGen gets triangles, quads split by split_quad (both diagonals were
+  // proven intersection-free; a non-planar quad handed over as one polygon
+  // confuses TetGen's facet recovery, measured).
+  std::vector<Index> facet_of;
+  const auto split = triangulate(surface, &facet_of);
+  PolySurface triangles;
+  triangles.points = surface.points;
+  for (const auto& t : split) triangles.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
+  std::vector<Vec3> lattice;
+  if (recombine) lattice = void_lattice(surface, split, v, hexes, *recombine, out.recombination);
+  auto tg = void_tetgen(triangles, options, boundary_steiner, recombine, lattice, out);
+  if (!tg) return tg.error();
+  const TetMesh& tets = tg.value().mesh;
+  if (!lattice.empty())
+    out.recombination.lattice_points_used = lattice_points_used(tets, surface.points.size(), lattice);
+  out.mesh.points =
+      tets.points;  // void surface points first (renumbered), then the lattice's, then TetGen's Steiner points
+  Recombination rec;
+  if (recombine) {
+    rec = recombine_void(tets, surface, split, facet_of, *recombine, out.recombination);
+    for (Index f : rec.covered_facets) recombined_quads.insert(make_key(v.surface.facets[f].v, 4));
+  }
+  add_void_tets(tets, rec, out);
+  add_recombined_hexes(rec, surface, out);
+  recombined_in_void_ids(rec, v, tets, ids.renumber(), out);
+  return ok_status();
+}
+
+// --conforming's pyramids on the void's hex faces.
+Status add_pyramid_cells(const std::vector<std::array<Index, 5>>& pyramids, const PointIds& ids, FilledMesh& out) {
+  CellMesh& m = out.mesh;
+  for (const auto& y : pyramids) {
+    Index w[5];
+    for (int k = 0; k < 5; ++k) {
+      w[k] = ids.on_surface(y[k]);
+      if (w[k] == kNone) return Error{"internal: a pyramid corner is not on the void boundary"};
+    }
+    m.add_cell(CellType::Pyramid, w, 1);
+    // Its base is a hex face: the pyramid's split of it and the hex's
+    // bilinear face differ by at most the tet on the 4 base corners.
+    out.interface_warp_volume += std::fabs(tet_volume(m.points[w[0]], m.points[w[1]], m.points[w[2]], m.points[w[3]]));
+    double vol = 0;
+    for (const auto& t : split_quad(Facet::quad(w[0], w[1], w[2], w[3])))
+      vol += tet_volume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[w[4]]);
+    out.hex_volume += std::fabs(vol);
+  }
+  out.pyramids = pyramids.size();
+  return ok_status();
+}
+
+// The extracted hexes, and their volume as polyhedra bounded by their
+// union's faces, split like the void's.
+void add_extracted_hexes(const HexExtraction& hexes, const VoidBoundary& v, PointIds& ids, FilledMesh& out) {
+  CellMesh& m = out.mesh;
   std::vector<std::array<Index, 8>> cells;
   for (std::size_t i = 0; i < hexes.hexes.size(); ++i) {
     const auto& h = hexes.hexes[i];
     std::array<Index, 8> w{};
-    for (int k = 0; k < 8; ++k) w[k] = id_of(v.hex_point_id[h[k]]);
+    for (int k = 0; k < 8; ++k) w[k] = ids(v.hex_point_id[h[k]]);
     m.add_cell(CellType::Hex, w.data(), i < hexes.hex_ref.size() ? hexes.hex_ref[i] : 1);
     cells.push_back(w);
   }
-  // The hexes as polyhedra bounded by their union's faces, split like the void's.
   out.hex_volume += enclosed_volume(m.points, triangulate(hex_union_boundary(m.points, cells)));
-  // The boundary: the quad-dominant boundary's triangles, its quads that are
-  // hex faces, and its other quads as the two triangles TetGen kept.
+}
+
+// The boundary: the quad-dominant boundary's triangles, its quads that are
+// hex faces, and its other quads as the two triangles TetGen kept.
+void add_output_boundary(const PolySurface& quad_boundary, const VoidBoundary& v,
+                         const std::set<FaceKey>& recombined_quads, PointIds& ids, FilledMesh& out) {
+  CellMesh& m = out.mesh;
   PolySurface outer;
-  outer.points = m.points;
   for (Index f = 0; f < static_cast<Index>(quad_boundary.facets.size()); ++f) {
     const Facet& F = quad_boundary.facets[f];
     Facet g = F;
-    for (int k = 0; k < F.size(); ++k) g.v[k] = id_of(F.v[k]);
+    for (int k = 0; k < F.size(); ++k) g.v[k] = ids(F.v[k]);
     if (F.size() == 3) {
       m.triangles.push_back({g.v[0], g.v[1], g.v[2]});
       m.triangle_refs.push_back(0);
@@ -319,26 +357,56 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
   }
   outer.points = m.points;
   out.boundary_volume = enclosed_volume(m.points, triangulate(outer));
-  // The hybrid interface is recorded as quads with ref kHybridInterfaceRef
-  // (oriented out of the hexes), so a solver or a later pass can find it.
+}
+
+// The hybrid interface is recorded as quads with ref kHybridInterfaceRef
+// (oriented out of the hexes), so a solver or a later pass can find it.
+void add_hybrid_interface(const VoidBoundary& v, const std::set<FaceKey>& recombined_quads, const PointIds& ids,
+                          FilledMesh& out) {
+  CellMesh& m = out.mesh;
   for (std::size_t f = 0; f < v.surface.facets.size(); ++f) {
     const Facet& F = v.surface.facets[f];
     if (F.size() != 4 || v.hex_owner[f] == kNone || recombined_quads.count(make_key(F.v, 4))) continue;
-    m.quads.push_back({renumber[F.v[3]], renumber[F.v[2]], renumber[F.v[1]], renumber[F.v[0]]});
+    const Index a = ids.on_surface(F.v[0]), b = ids.on_surface(F.v[1]), c = ids.on_surface(F.v[2]),
+                d = ids.on_surface(F.v[3]);
+    m.quads.push_back({d, c, b, a});
     m.quad_refs.push_back(kHybridInterfaceRef);
     ++out.hybrid_interfaces;
-    out.interface_warp_volume += std::fabs(tet_volume(m.points[renumber[F.v[0]]], m.points[renumber[F.v[1]]],
-                                                      m.points[renumber[F.v[2]]], m.points[renumber[F.v[3]]]));
+    out.interface_warp_volume += std::fabs(tet_volume(m.points[a], m.points[b], m.points[c], m.points[d]));
   }
-  // Hybrid quads whose two void tets close a pyramid on them become matching faces.
-  const TetPairPyramids paired = pyramids_from_tet_pairs(m, kHybridInterfaceRef);
+}
+
+// Hybrid quads whose two void tets close a pyramid on them become matching faces.
+void pair_pyramids(FilledMesh& out) {
+  const TetPairPyramids paired = pyramids_from_tet_pairs(out.mesh, kHybridInterfaceRef);
   out.paired_pyramids = paired.pyramids;
   out.pyramids += paired.pyramids;
   out.void_tets -= 2 * paired.pyramids;
   out.hybrid_interfaces -= paired.pyramids;
   out.void_volume -= paired.volume;
   out.hex_volume += paired.volume;
-  remove_unused_points(m);
+}
+
+}  // namespace
+
+Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, const PolySurface& quad_boundary,
+                             const TetgenOptions& options, const std::vector<std::array<Index, 5>>* pyramids,
+                             std::vector<Vec3>* boundary_steiner, const RecombineRequest* recombine) {
+  FilledMesh out;
+  PointIds ids(v, out.mesh);
+  std::set<FaceKey> recombined_quads;  // void-surface quads (v.surface ids) that are recombined hex faces
+  if (!v.surface.facets.empty()) {
+    Status tets = tetrahedralize_void(v, hexes, options, boundary_steiner, recombine, ids, recombined_quads, out);
+    if (!tets) return tets.error();
+  }
+  if (pyramids) {
+    if (Status st = add_pyramid_cells(*pyramids, ids, out); !st) return st.error();
+  }
+  add_extracted_hexes(hexes, v, ids, out);
+  add_output_boundary(quad_boundary, v, recombined_quads, ids, out);
+  add_hybrid_interface(v, recombined_quads, ids, out);
+  pair_pyramids(out);
+  remove_unused_points(out.mesh);
   return out;
 }
 

@@ -115,119 +115,41 @@ bool match_frames(const Frame& a, const Frame& b, std::array<int, 3>& perm, std:
   return true;
 }
 
-FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& options) {
-  FrameField out;
+namespace {
+
+// Tagged feature curves (e.g. the HexMe models' CAD curves): the mean
+// direction of the tagged edges at each vertex (sign-aligned).
+std::vector<Vec3> tagged_tangents(const TetMesh& mesh) {
   const std::size_t nv = mesh.points.size();
-  const double cos_feature = std::cos(options.feature_angle_degrees * M_PI / 180);
-  const auto groups = normal_groups(mesh, cos_feature);
-  // Tagged feature curves (e.g. the HexMe models' CAD curves): the mean
-  // direction of the tagged edges at each vertex (sign-aligned).
   std::vector<Vec3> tangent(nv, Vec3{0, 0, 0});
   for (const auto& e : mesh.tags.edges) {
     if (e[0] < 0 || e[1] < 0 || static_cast<std::size_t>(e[0]) >= nv || static_cast<std::size_t>(e[1]) >= nv) continue;
     const Vec3 d = unit(mesh.points[e[1]] - mesh.points[e[0]]);
     for (Index v : e) tangent[v] = tangent[v] + (dot(tangent[v], d) < 0 ? -1.0 : 1.0) * d;
   }
+  return tangent;
+}
 
-  // Each vertex's coefficients: f = base + B y, with y its unknowns (9 inside,
-  // 2 on a smooth boundary, none on a feature).
+// Each vertex's coefficients: f = base + B y, with y its unknowns (9 inside,
+// 2 on a smooth boundary, none on a feature).
+struct VertexConstraints {
   enum Kind { Inside, Smooth, Fixed };
-  std::vector<Kind> kind(nv, Inside);
-  std::vector<SH9> base(nv, SH9{});
-  std::vector<NormalFrameFamily> family(nv);
-  std::vector<Index> first(nv, -1);
+  std::vector<Kind> kind;
+  std::vector<SH9> base;
+  std::vector<NormalFrameFamily> family;
+  std::vector<Index> first;  // the vertex's first unknown
   Index unknowns = 0;
-  for (std::size_t v = 0; v < nv; ++v) {
-    const auto& g = groups[v];
-    if (g.empty()) {
-      kind[v] = Inside;
-      first[v] = unknowns;
-      unknowns += 9;
-      continue;
-    }
-    ++out.boundary_vertices;
-    if (g.size() >= 2) {
-      kind[v] = Fixed;
-      ++out.feature_vertices;
-      base[v] = sh_of_frame(frame_of_normals(g[0], g[1]));
-    } else if (norm(unit(tangent[v] - dot(tangent[v], g[0]) * g[0])) > 0) {
-      // On a tagged feature curve: one axis along the normal, one along the curve.
-      kind[v] = Fixed;
-      ++out.feature_vertices;
-      ++out.tagged_feature_vertices;
-      base[v] = sh_of_frame(frame_of_normals(g[0], tangent[v]));
-    } else {
-      kind[v] = Smooth;
-      family[v] = frames_around(g[0]);
-      base[v] = family[v].s0;
-      first[v] = unknowns;
-      unknowns += 2;
-    }
-  }
-  // Columns of B for vertex v (dense 9 x k).
-  auto column = [&](std::size_t v, int c, int k) -> double {
+
+  // Column c of B for vertex v, entry k (dense 9 x count).
+  double column(std::size_t v, int c, int k) const {
     if (kind[v] == Inside) return c == k ? 1.0 : 0.0;
     return c == 0 ? family[v].s1[k] : family[v].s2[k];
-  };
-  auto count = [&](std::size_t v) { return kind[v] == Inside ? 9 : (kind[v] == Smooth ? 2 : 0); };
-
-  std::vector<Eigen::Triplet<double>> trip;
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
-  const auto edges = tet_mesh_edges(mesh);
-  for (const auto& e : edges) {
-    // |base_i + B_i y_i - base_j - B_j y_j|^2
-    const std::size_t i = static_cast<std::size_t>(e[0]), j = static_cast<std::size_t>(e[1]);
-    SH9 d{};
-    for (int k = 0; k < 9; ++k) d[k] = base[i][k] - base[j][k];
-    const std::size_t ends[2] = {i, j};
-    const double sgn[2] = {1, -1};
-    for (int a = 0; a < 2; ++a)
-      for (int ca = 0; ca < count(ends[a]); ++ca) {
-        const Index ra = first[ends[a]] + ca;
-        double r = 0;
-        for (int k = 0; k < 9; ++k) r += sgn[a] * column(ends[a], ca, k) * d[k];
-        rhs[ra] -= r;
-        for (int b = 0; b < 2; ++b)
-          for (int cb = 0; cb < count(ends[b]); ++cb) {
-            // B_a^T B_b; an inside vertex's columns are unit vectors.
-            double v = 0;
-            if (kind[ends[a]] == Inside)
-              v = column(ends[b], cb, ca);
-            else if (kind[ends[b]] == Inside)
-              v = column(ends[a], ca, cb);
-            else
-              for (int k = 0; k < 9; ++k) v += column(ends[a], ca, k) * column(ends[b], cb, k);
-            if (v != 0) trip.emplace_back(ra, first[ends[b]] + cb, sgn[a] * sgn[b] * v);  // inside: 9 of 81
-          }
-      }
   }
-  for (Index r = 0; r < unknowns; ++r) trip.emplace_back(r, r, 1e-9);  // a tiny regularisation: SPD always
-  Eigen::SparseMatrix<double> K(unknowns, unknowns);
-  K.setFromTriplets(trip.begin(), trip.end());
-  Eigen::VectorXd y = Eigen::VectorXd::Zero(unknowns);
-  if (unknowns > 0) {
-    // Conjugate gradients with an incomplete Cholesky preconditioner: the
-    // 9-coefficient blocks make a direct factorisation fill in badly (measured
-    // on fandisk, 36k tets: SimplicialLDLT 18 s).
-    const ConjugateGradientResult cg = solve_conjugate_gradient(K, rhs, y, 1e-10, 2000);
-    y = cg.x;
-    out.solver_iterations = cg.iterations;
-    if (!y.allFinite()) y.setZero();
-  }
-  std::vector<SH9> relaxed(nv);
-  for (std::size_t v = 0; v < nv; ++v)
-    for (int k = 0; k < 9; ++k) {
-      double s = base[v][k];
-      for (int c = 0; c < count(v); ++c) s += column(v, c, k) * y[first[v] + c];
-      relaxed[v][k] = s;
-    }
-  out.relaxed_energy = frame_field_energy(mesh, relaxed);
+  int count(std::size_t v) const { return kind[v] == Inside ? 9 : (kind[v] == Smooth ? 2 : 0); }
 
   // Projection onto frames (smooth boundary vertices: onto their family).
-  // An inside vertex's frame is kept beside its coefficients: the sweeps
-  // start each search from it (nearest_frame's hint).
-  std::vector<Frame> inside_frame(nv);
-  auto project = [&](std::size_t v, const SH9& f, Frame* frame = nullptr) -> SH9 {
+  // `frame`, for an inside vertex, is the search's hint and receives the frame.
+  SH9 project(std::size_t v, const SH9& f, Frame* frame = nullptr) const {
     if (kind[v] == Fixed) return base[v];
     if (kind[v] == Smooth) {
       double a = 0, b = 0;
@@ -244,89 +166,210 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
     const Frame fr = nearest_frame(f, frame);
     if (frame) *frame = fr;
     return sh_of_frame(fr);
-  };
+  }
+};
+
+VertexConstraints vertex_constraints(const TetMesh& mesh, const std::vector<std::vector<Vec3>>& groups,
+                                     FrameField& out) {
+  const std::size_t nv = mesh.points.size();
+  const std::vector<Vec3> tangent = tagged_tangents(mesh);
+  VertexConstraints c;
+  c.kind.assign(nv, VertexConstraints::Inside);
+  c.base.assign(nv, SH9{});
+  c.family.resize(nv);
+  c.first.assign(nv, -1);
+  for (std::size_t v = 0; v < nv; ++v) {
+    const auto& g = groups[v];
+    if (g.empty()) {
+      c.first[v] = c.unknowns;
+      c.unknowns += 9;
+      continue;
+    }
+    ++out.boundary_vertices;
+    if (g.size() >= 2) {
+      c.kind[v] = VertexConstraints::Fixed;
+      ++out.feature_vertices;
+      c.base[v] = sh_of_frame(frame_of_normals(g[0], g[1]));
+    } else if (norm(unit(tangent[v] - dot(tangent[v], g[0]) * g[0])) > 0) {
+      // On a tagged feature curve: one axis along the normal, one along the curve.
+      c.kind[v] = VertexConstraints::Fixed;
+      ++out.feature_vertices;
+      ++out.tagged_feature_vertices;
+      c.base[v] = sh_of_frame(frame_of_normals(g[0], tangent[v]));
+    } else {
+      c.kind[v] = VertexConstraints::Smooth;
+      c.family[v] = frames_around(g[0]);
+      c.base[v] = c.family[v].s0;
+      c.first[v] = c.unknowns;
+      c.unknowns += 2;
+    }
+  }
+  return c;
+}
+
+// The normal equations of the sum over edges of |base_i + B_i y_i - base_j - B_j y_j|^2.
+void assemble_smoothness(const std::vector<std::array<Index, 2>>& edges, const VertexConstraints& c,
+                         std::vector<Eigen::Triplet<double>>& trip, Eigen::VectorXd& rhs) {
+  for (const auto& e : edges) {
+    const std::size_t i = static_cast<std::size_t>(e[0]), j = static_cast<std::size_t>(e[1]);
+    SH9 d{};
+    for (int k = 0; k < 9; ++k) d[k] = c.base[i][k] - c.base[j][k];
+    const std::size_t ends[2] = {i, j};
+    const double sgn[2] = {1, -1};
+    for (int a = 0; a < 2; ++a)
+      for (int ca = 0; ca < c.count(ends[a]); ++ca) {
+        const Index ra = c.first[ends[a]] + ca;
+        double r = 0;
+        for (int k = 0; k < 9; ++k) r += sgn[a] * c.column(ends[a], ca, k) * d[k];
+        rhs[ra] -= r;
+        for (int b = 0; b < 2; ++b)
+          for (int cb = 0; cb < c.count(ends[b]); ++cb) {
+            // B_a^T B_b; an inside vertex's columns are unit vectors.
+            double v = 0;
+            if (c.kind[ends[a]] == VertexConstraints::Inside)
+              v = c.column(ends[b], cb, ca);
+            else if (c.kind[ends[b]] == VertexConstraints::Inside)
+              v = c.column(ends[a], ca, cb);
+            else
+              for (int k = 0; k < 9; ++k) v += c.column(ends[a], ca, k) * c.column(ends[b], cb, k);
+            if (v != 0) trip.emplace_back(ra, c.first[ends[b]] + cb, sgn[a] * sgn[b] * v);  // inside: 9 of 81
+          }
+      }
+  }
+}
+
+// The least-squares field under the constraints: every vertex's coefficients.
+std::vector<SH9> relaxed_field(const std::vector<std::array<Index, 2>>& edges, const VertexConstraints& c,
+                               FrameField& out) {
+  std::vector<Eigen::Triplet<double>> trip;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(c.unknowns);
+  assemble_smoothness(edges, c, trip, rhs);
+  for (Index r = 0; r < c.unknowns; ++r) trip.emplace_back(r, r, 1e-9);  // a tiny regularisation: SPD always
+  Eigen::SparseMatrix<double> K(c.unknowns, c.unknowns);
+  K.setFromTriplets(trip.begin(), trip.end());
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(c.unknowns);
+  if (c.unknowns > 0) {
+    // Conjugate gradients with an incomplete Cholesky preconditioner: the
+    // 9-coefficient blocks make a direct factorisation fill in badly (measured
+    // on fandisk, 36k tets: SimplicialLDLT 18 s).
+    const ConjugateGradientResult cg = solve_conjugate_gradient(K, rhs, y, 1e-10, 2000);
+    y = cg.x;
+    out.solver_iterations = cg.iterations;
+    if (!y.allFinite()) y.setZero();
+  }
+  std::vector<SH9> relaxed(c.kind.size());
+  for (std::size_t v = 0; v < c.kind.size(); ++v)
+    for (int k = 0; k < 9; ++k) {
+      double s = c.base[v][k];
+      for (int col = 0; col < c.count(v); ++col) s += c.column(v, col, k) * y[c.first[v] + col];
+      relaxed[v][k] = s;
+    }
+  return relaxed;
+}
+
+// Projection onto frames. An inside vertex's frame is kept beside its
+// coefficients: the sweeps start each search from it (nearest_frame's hint).
+// Independent per vertex: parallel, same result.
+void project_field(const VertexConstraints& c, const std::vector<SH9>& relaxed, std::vector<Frame>& inside_frame,
+                   FrameField& out) {
+  const std::size_t nv = c.kind.size();
   out.vertex_sh.resize(nv);
-  // Independent per vertex (and per tet below): parallel, same result.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 256), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t v = r.begin(); v != r.end(); ++v) {
-      if (kind[v] == Inside) {
+      if (c.kind[v] == VertexConstraints::Inside) {
         inside_frame[v] = nearest_frame(relaxed[v]);
         out.vertex_sh[v] = sh_of_frame(inside_frame[v]);
       } else {
-        out.vertex_sh[v] = project(v, relaxed[v]);
+        out.vertex_sh[v] = c.project(v, relaxed[v]);
       }
     }
   });
+}
 
-  if (options.nonlinear) {
-    std::vector<std::vector<Index>> nbr(nv);
-    for (const auto& e : edges) {
-      nbr[e[0]].push_back(e[1]);
-      nbr[e[1]].push_back(e[0]);
+// Gauss-Seidel by colours: vertices of one colour share no edge, so each
+// colour's steps are independent and run in parallel with the same result on
+// any number of threads (a greedy colouring in vertex order; fixed vertices
+// have none).
+std::vector<std::vector<Index>> colour_classes(const std::vector<std::vector<Index>>& nbr, const VertexConstraints& c) {
+  const std::size_t nv = nbr.size();
+  std::vector<int> colour(nv, -1);
+  int colours = 0;
+  std::vector<char> taken;
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (c.kind[v] == VertexConstraints::Fixed || nbr[v].empty()) continue;
+    taken.assign(colours + 1, 0);
+    for (Index u : nbr[v])
+      if (colour[u] >= 0) taken[colour[u]] = 1;
+    int k = 0;
+    while (taken[k]) ++k;
+    colour[v] = k;
+    colours = std::max(colours, k + 1);
+  }
+  std::vector<std::vector<Index>> by_colour(colours);
+  for (std::size_t v = 0; v < nv; ++v)
+    if (colour[v] >= 0) by_colour[colour[v]].push_back(static_cast<Index>(v));
+  return by_colour;
+}
+
+// The non-linear improvement: each vertex moves to the projection of its
+// neighbours' mean when that lowers the energy around it. A vertex is looked
+// at again only when a neighbour changed since its last look (phases count
+// the colour steps; no neighbour changes in the vertex's own phase):
+// otherwise its candidate would be the same and again refused or equal to
+// its frame.
+void nonlinear_sweeps(const std::vector<std::array<Index, 2>>& edges, const VertexConstraints& c, int sweeps,
+                      std::vector<Frame>& inside_frame, FrameField& out) {
+  const std::size_t nv = c.kind.size();
+  std::vector<std::vector<Index>> nbr(nv);
+  for (const auto& e : edges) {
+    nbr[e[0]].push_back(e[1]);
+    nbr[e[1]].push_back(e[0]);
+  }
+  const std::vector<std::vector<Index>> by_colour = colour_classes(nbr, c);
+  std::vector<std::size_t> changed_at(nv, 0), looked_at(nv, 0);
+  std::size_t phase = 0;
+  auto step = [&](Index v) {
+    std::size_t latest = 0;
+    for (Index u : nbr[v]) latest = std::max(latest, changed_at[u]);
+    if (looked_at[v] != 0 && latest <= looked_at[v]) return;
+    looked_at[v] = phase;
+    SH9 mean{};
+    for (Index u : nbr[v])
+      for (int k = 0; k < 9; ++k) mean[k] += out.vertex_sh[u][k] / static_cast<double>(nbr[v].size());
+    Frame frame = inside_frame[v];
+    const SH9 candidate = c.project(v, mean, c.kind[v] == VertexConstraints::Inside ? &frame : nullptr);
+    double before = 0, after = 0;
+    for (Index u : nbr[v]) {
+      before += sq_dist(out.vertex_sh[v], out.vertex_sh[u]);
+      after += sq_dist(candidate, out.vertex_sh[u]);
     }
-    // Gauss-Seidel by colours: vertices of one colour share no edge, so
-    // each colour's steps are independent and run in parallel with the same
-    // result on any number of threads (a greedy colouring in vertex order).
-    std::vector<int> colour(nv, -1);
-    int colours = 0;
-    std::vector<char> taken;
-    for (std::size_t v = 0; v < nv; ++v) {
-      if (kind[v] == Fixed || nbr[v].empty()) continue;
-      taken.assign(colours + 1, 0);
-      for (Index u : nbr[v])
-        if (colour[u] >= 0) taken[colour[u]] = 1;
-      int c = 0;
-      while (taken[c]) ++c;
-      colour[v] = c;
-      colours = std::max(colours, c + 1);
+    if (after < before) {  // every accepted step lowers the energy
+      out.vertex_sh[v] = candidate;
+      inside_frame[v] = frame;
+      changed_at[v] = phase;
     }
-    std::vector<std::vector<Index>> by_colour(colours);
-    for (std::size_t v = 0; v < nv; ++v)
-      if (colour[v] >= 0) by_colour[colour[v]].push_back(static_cast<Index>(v));
-    // A vertex is looked at again only when a neighbour changed since its
-    // last look (phases count the colour steps; no neighbour changes in the
-    // vertex's own phase): otherwise its candidate would be the same and
-    // again refused or equal to its frame.
-    std::vector<std::size_t> changed_at(nv, 0), looked_at(nv, 0);
-    std::size_t phase = 0;
-    for (int sweep = 0; sweep < options.nonlinear_sweeps; ++sweep) {
-      ++out.nonlinear_sweeps_done;
-      for (const std::vector<Index>& group : by_colour) {
-        ++phase;
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, group.size(), 64),
-                          [&](const tbb::blocked_range<std::size_t>& r) {
-                            for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                              const Index v = group[i];
-                              std::size_t latest = 0;
-                              for (Index u : nbr[v]) latest = std::max(latest, changed_at[u]);
-                              if (looked_at[v] != 0 && latest <= looked_at[v]) continue;
-                              looked_at[v] = phase;
-                              SH9 mean{};
-                              for (Index u : nbr[v])
-                                for (int k = 0; k < 9; ++k)
-                                  mean[k] += out.vertex_sh[u][k] / static_cast<double>(nbr[v].size());
-                              Frame frame = inside_frame[v];
-                              const SH9 candidate = project(v, mean, kind[v] == Inside ? &frame : nullptr);
-                              double before = 0, after = 0;
-                              for (Index u : nbr[v]) {
-                                before += sq_dist(out.vertex_sh[v], out.vertex_sh[u]);
-                                after += sq_dist(candidate, out.vertex_sh[u]);
-                              }
-                              if (after < before) {  // every accepted step lowers the energy
-                                out.vertex_sh[v] = candidate;
-                                inside_frame[v] = frame;
-                                changed_at[v] = phase;
-                              }
-                            }
-                          });
-      }
+  };
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    ++out.nonlinear_sweeps_done;
+    for (const std::vector<Index>& group : by_colour) {
+      ++phase;
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, group.size(), 64),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t i = r.begin(); i != r.end(); ++i) step(group[i]);
+                        });
     }
   }
-  out.energy = frame_field_energy(mesh, out.vertex_sh);
+}
+
+// Every vertex's frame, and every tet's: the frame nearest the mean of its
+// corners' coefficients, searched from its first corner's.
+void vertex_and_tet_frames(const TetMesh& mesh, const VertexConstraints& c, const std::vector<Frame>& inside_frame,
+                           FrameField& out) {
+  const std::size_t nv = mesh.points.size();
   out.vertex_frames.resize(nv);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 256), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t v = r.begin(); v != r.end(); ++v)
-      out.vertex_frames[v] = kind[v] == Inside ? inside_frame[v] : nearest_frame(out.vertex_sh[v]);
+      out.vertex_frames[v] = c.kind[v] == VertexConstraints::Inside ? inside_frame[v] : nearest_frame(out.vertex_sh[v]);
   });
   out.tet_frames.resize(mesh.tets.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.tets.size(), 1024),
@@ -338,8 +381,51 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
                         out.tet_frames[t] = nearest_frame(mean, &out.vertex_frames[mesh.tets[t][0]]);
                       }
                     });
+}
 
-  // Singular edges: the matchings around an interior edge do not compose to the identity.
+// The tets around an edge in ring order (consecutive tets share a face
+// containing the edge); shorter than `tets` when they do not close a ring.
+std::vector<Index> ordered_ring(const TetMesh& mesh, const std::vector<Index>& tets) {
+  std::vector<Index> ring{tets[0]};
+  std::vector<char> used(tets.size(), 0);
+  used[0] = 1;
+  for (std::size_t step = 1; step < tets.size(); ++step) {
+    const auto& cur = mesh.tets[ring.back()];
+    bool found = false;
+    for (std::size_t k = 0; k < tets.size() && !found; ++k) {
+      if (used[k]) continue;
+      int shared = 0;
+      for (Index v : mesh.tets[tets[k]]) shared += std::count(cur.begin(), cur.end(), v) ? 1 : 0;
+      if (shared == 3) {
+        ring.push_back(tets[k]);
+        used[k] = 1;
+        found = true;
+      }
+    }
+    if (!found) break;
+  }
+  return ring;
+}
+
+// Whether the matchings of the tet frames around `ring` compose to the
+// identity (axis k of the first frame carried around the ring).
+bool ring_is_regular(const std::vector<Frame>& tet_frames, const std::vector<Index>& ring) {
+  std::array<int, 3> axis{0, 1, 2}, sign{1, 1, 1};
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    std::array<int, 3> p{}, s{};
+    if (!match_frames(tet_frames[ring[k]], tet_frames[ring[(k + 1) % ring.size()]], p, s)) return false;
+    for (int c = 0; c < 3; ++c) {
+      sign[c] *= s[axis[c]];
+      axis[c] = p[axis[c]];
+    }
+  }
+  return axis == std::array<int, 3>{0, 1, 2} && sign == std::array<int, 3>{1, 1, 1};
+}
+
+// Singular edges: the matchings around an interior edge do not compose to
+// the identity. Edges with both ends on the boundary are skipped (boundary
+// edges, and some interior chords).
+void find_singular_edges(const TetMesh& mesh, const std::vector<std::vector<Vec3>>& groups, FrameField& out) {
   // (edge, tet) pairs sorted by edge: each edge's tets are one run.
   struct EdgeTet {
     std::array<Index, 2> e;
@@ -356,50 +442,37 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
   // A total order (no two pairs are equal): the parallel sort gives the one result.
   tbb::parallel_sort(pairs.begin(), pairs.end(),
                      [](const EdgeTet& l, const EdgeTet& r) { return l.e != r.e ? l.e < r.e : l.t < r.t; });
-  std::vector<char> on_boundary(nv, 0);
-  for (std::size_t v = 0; v < nv; ++v) on_boundary[v] = !groups[v].empty();
   std::vector<Index> tets;
   for (std::size_t begin = 0, end = 0; begin < pairs.size(); begin = end) {
     const std::array<Index, 2> e = pairs[begin].e;
     tets.clear();
     for (end = begin; end < pairs.size() && pairs[end].e == e; ++end) tets.push_back(pairs[end].t);
-    if (on_boundary[e[0]] && on_boundary[e[1]]) continue;  // boundary edges (and some interior chords) skipped
-    // Order the ring: consecutive tets share a face containing the edge.
-    std::vector<Index> ring{tets[0]};
-    std::vector<char> used(tets.size(), 0);
-    used[0] = 1;
-    for (std::size_t step = 1; step < tets.size(); ++step) {
-      const auto& cur = mesh.tets[ring.back()];
-      bool found = false;
-      for (std::size_t k = 0; k < tets.size() && !found; ++k) {
-        if (used[k]) continue;
-        int shared = 0;
-        for (Index v : mesh.tets[tets[k]]) shared += std::count(cur.begin(), cur.end(), v) ? 1 : 0;
-        if (shared == 3) {
-          ring.push_back(tets[k]);
-          used[k] = 1;
-          found = true;
-        }
-      }
-      if (!found) break;
-    }
-    if (ring.size() != tets.size()) continue;
-    // Compose: carry axis k of the first frame around the ring.
-    std::array<int, 3> axis{0, 1, 2}, sign{1, 1, 1};
-    bool ok = true;
-    for (std::size_t k = 0; k < ring.size() && ok; ++k) {
-      std::array<int, 3> p{}, s{};
-      ok = match_frames(out.tet_frames[ring[k]], out.tet_frames[ring[(k + 1) % ring.size()]], p, s);
-      for (int c = 0; c < 3 && ok; ++c) {
-        sign[c] *= s[axis[c]];
-        axis[c] = p[axis[c]];
-      }
-    }
-    if (!ok || axis != std::array<int, 3>{0, 1, 2} || sign != std::array<int, 3>{1, 1, 1}) {
-      out.singular_edges.push_back(e);
-      out.singular_length += norm(mesh.points[e[1]] - mesh.points[e[0]]);
-    }
+    if (!groups[e[0]].empty() && !groups[e[1]].empty()) continue;
+    const std::vector<Index> ring = ordered_ring(mesh, tets);
+    if (ring.size() != tets.size() || ring_is_regular(out.tet_frames, ring)) continue;
+    out.singular_edges.push_back(e);
+    out.singular_length += norm(mesh.points[e[1]] - mesh.points[e[0]]);
   }
+}
+
+}  // namespace
+
+// §2 after Ray et al. 2016: the least-squares spherical-harmonic field under
+// the boundary's constraints, projected onto frames, improved by sweeps.
+FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& options) {
+  FrameField out;
+  const double cos_feature = std::cos(options.feature_angle_degrees * M_PI / 180);
+  const auto groups = normal_groups(mesh, cos_feature);
+  const VertexConstraints c = vertex_constraints(mesh, groups, out);
+  const auto edges = tet_mesh_edges(mesh);
+  const std::vector<SH9> relaxed = relaxed_field(edges, c, out);
+  out.relaxed_energy = frame_field_energy(mesh, relaxed);
+  std::vector<Frame> inside_frame(mesh.points.size());
+  project_field(c, relaxed, inside_frame, out);
+  if (options.nonlinear) nonlinear_sweeps(edges, c, options.nonlinear_sweeps, inside_frame, out);
+  out.energy = frame_field_energy(mesh, out.vertex_sh);
+  vertex_and_tet_frames(mesh, c, inside_frame, out);
+  find_singular_edges(mesh, groups, out);
   return out;
 }
 

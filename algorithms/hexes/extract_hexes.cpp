@@ -179,158 +179,174 @@ std::array<double, 2> hex_dihedral_range(const std::array<Vec3, 8>& P) {
   return range;
 }
 
-HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, const Parameterization& param,
-                            const HexExtractionOptions& options, const std::vector<BoundaryAnchor>& anchors,
-                            const Transitions* transitions) {
-  HexExtraction out;
-  const std::size_t nt = mesh.tets.size();
-  const Transitions own = transitions ? Transitions{} : compute_transitions(mesh, param);
-  const Transitions& tr = transitions ? *transitions : own;
-  const std::vector<char>& ok = tr.usable;
-  out.usable_tets = static_cast<std::size_t>(std::count(ok.begin(), ok.end(), 1));
+namespace {
 
-  // Charts: a breadth-first walk glues a neighbour across every face with a
-  // transition (parameterization/transitions.h). Each tet gets the map from
-  // its own (u,v,w) to its chart's frame, so grid points are identified by
-  // exact integer keys in that frame.
-  std::vector<Index> chart_of(nt, kNone);
-  std::vector<GridMap> to_chart(nt);
+// Charts: a breadth-first walk glues a neighbour across every face with a
+// transition (parameterization/transitions.h). Each tet gets the map from
+// its own (u,v,w) to its chart's frame, so grid points are identified by
+// exact integer keys in that frame.
+struct Charts {
+  std::vector<Index> chart_of;    // per tet: its chart (the seed tet's id), kNone when unusable
+  std::vector<GridMap> to_chart;  // per tet: its (u,v,w) -> its chart's
+};
+
+Charts glue_charts(const Transitions& tr, std::size_t nt) {
+  Charts c{std::vector<Index>(nt, kNone), std::vector<GridMap>(nt)};
   std::vector<Index> queue;
   for (std::size_t seed = 0; seed < nt; ++seed) {
-    if (!ok[seed] || chart_of[seed] != kNone) continue;
-    chart_of[seed] = static_cast<Index>(seed);
-    to_chart[seed] = GridMap{};
+    if (!tr.usable[seed] || c.chart_of[seed] != kNone) continue;
+    c.chart_of[seed] = static_cast<Index>(seed);
+    c.to_chart[seed] = GridMap{};
     queue.assign(1, static_cast<Index>(seed));
     for (std::size_t qi = 0; qi < queue.size(); ++qi) {
       const Index t = queue[qi];
       for (int f = 0; f < 4; ++f) {
         const Index n = tr.neighbor[t][f];
         GridMap local;  // n's values -> t's
-        if (n == kNone || chart_of[n] != kNone || !tr.across(t, f, local)) continue;
-        chart_of[n] = chart_of[t];
-        to_chart[n] = compose(to_chart[t], local);
+        if (n == kNone || c.chart_of[n] != kNone || !tr.across(t, f, local)) continue;
+        c.chart_of[n] = c.chart_of[t];
+        c.to_chart[n] = compose(c.to_chart[t], local);
         queue.push_back(n);
       }
     }
   }
+  return c;
+}
 
-  // Integer points per chart, located exactly in (u,v,w), mapped by
-  // barycentric coordinates. A chart may cover one (u,v,w) more than once
-  // (it wraps around singular edges): each key keeps every distinct 3D
-  // point it maps to, its sheets (measured on a 201k-tet fandisk: 90% of the
-  // keys met twice had a second sheet, 0.7 to 2.4 units away). Hits closer
-  // than `same` are one point found by neighbouring tets.
-  std::map<GridKey, std::vector<Index>> point_of;
-  std::vector<char> secondary;  // per point: not the first sheet of its key
-  double same = 0;
-  {
-    BoundingBox box;
-    for (const Vec3& p : mesh.points) box.add(p);
-    same = 1e-9 * box.diagonal();
+// Integer points per chart, located exactly in (u,v,w), mapped by
+// barycentric coordinates. A chart may cover one (u,v,w) more than once
+// (it wraps around singular edges): each key keeps every distinct 3D
+// point it maps to, its sheets (measured on a 201k-tet fandisk: 90% of the
+// keys met twice had a second sheet, 0.7 to 2.4 units away). Hits closer
+// than `same` are one point found by neighbouring tets.
+struct GridPoints {
+  std::map<GridKey, std::vector<Index>> point_of;  // per key: its sheets' points
+  std::vector<char> secondary;                     // per point: not the first sheet of its key
+};
+
+// The integer points of tet t, added to `g` (their positions to out.points);
+// false when its box holds none, or more than kMaxPointsPerTet.
+bool add_tet_grid_points(const TetMesh& mesh, const Parameterization& param, const Charts& charts, std::size_t t,
+                         double same, GridPoints& g, HexExtraction& out) {
+  const auto& c = param.corners[t];
+  const ParamTet ut{as_vec(c[0]), as_vec(c[1]), as_vec(c[2]), as_vec(c[3])};
+  long lo[3], hi[3], count = 1;
+  for (int a = 0; a < 3; ++a) {
+    double mn = std::min({c[0][a], c[1][a], c[2][a], c[3][a]}), mx = std::max({c[0][a], c[1][a], c[2][a], c[3][a]});
+    lo[a] = static_cast<long>(std::ceil(mn));
+    hi[a] = static_cast<long>(std::floor(mx));
+    count *= std::max(0L, hi[a] - lo[a] + 1);
   }
+  if (count == 0 || count > kMaxPointsPerTet) return false;
+  const Index chart = charts.chart_of[t];
+  // Barycentric coordinates from (u,v,w): solve [c1-c0 c2-c0 c3-c0] l = q - c0.
+  Eigen::Matrix3d A;
+  for (int a = 0; a < 3; ++a)
+    for (int k = 0; k < 3; ++k) A(a, k) = c[k + 1][a] - c[0][a];
+  const Eigen::Matrix3d Ainv = A.inverse();
+  const auto& T = mesh.tets[t];
+  for (long i = lo[0]; i <= hi[0]; ++i)
+    for (long j = lo[1]; j <= hi[1]; ++j)
+      for (long k = lo[2]; k <= hi[2]; ++k) {
+        const Vec3 q{double(i), double(j), double(k)};
+        if (!point_in_tet_closed(q, ut)) continue;
+        const std::array<long, 3> gk = charts.to_chart[t].apply(std::array<long, 3>{i, j, k});
+        const GridKey key{chart, gk[0], gk[1], gk[2]};
+        Eigen::Vector3d l = Ainv * Eigen::Vector3d(q.x - c[0][0], q.y - c[0][1], q.z - c[0][2]);
+        Vec3 x = (1 - l.sum()) * mesh.points[T[0]] + l[0] * mesh.points[T[1]] + l[1] * mesh.points[T[2]] +
+                 l[2] * mesh.points[T[3]];
+        if (!is_finite(x)) continue;
+        auto& sheets = g.point_of[key];
+        bool known = false;
+        for (Index id : sheets) known = known || norm(out.points[id] - x) <= same;
+        if (known) continue;
+        sheets.push_back(static_cast<Index>(out.points.size()));
+        g.secondary.push_back(sheets.size() > 1 ? 1 : 0);
+        out.later_sheet_points += sheets.size() > 1 ? 1 : 0;
+        out.points.push_back(x);
+      }
+  return true;
+}
+
+GridPoints grid_points(const TetMesh& mesh, const Parameterization& param, const Transitions& tr, const Charts& charts,
+                       HexExtraction& out) {
+  GridPoints g;
+  BoundingBox box;
+  for (const Vec3& p : mesh.points) box.add(p);
+  const double same = 1e-9 * box.diagonal();
   std::set<Index> chart_ids;
-  for (std::size_t t = 0; t < nt; ++t) {
-    if (!ok[t]) continue;
-    const auto& c = param.corners[t];
-    const ParamTet ut{as_vec(c[0]), as_vec(c[1]), as_vec(c[2]), as_vec(c[3])};
-    long lo[3], hi[3], count = 1;
-    for (int a = 0; a < 3; ++a) {
-      double mn = std::min({c[0][a], c[1][a], c[2][a], c[3][a]}), mx = std::max({c[0][a], c[1][a], c[2][a], c[3][a]});
-      lo[a] = static_cast<long>(std::ceil(mn));
-      hi[a] = static_cast<long>(std::floor(mx));
-      count *= std::max(0L, hi[a] - lo[a] + 1);
-    }
-    if (count == 0 || count > kMaxPointsPerTet) continue;
-    const Index chart = chart_of[t];
-    chart_ids.insert(chart);
-    // Barycentric coordinates from (u,v,w): solve [c1-c0 c2-c0 c3-c0] l = q - c0.
-    Eigen::Matrix3d A;
-    for (int a = 0; a < 3; ++a)
-      for (int k = 0; k < 3; ++k) A(a, k) = c[k + 1][a] - c[0][a];
-    const Eigen::Matrix3d Ainv = A.inverse();
-    for (long i = lo[0]; i <= hi[0]; ++i)
-      for (long j = lo[1]; j <= hi[1]; ++j)
-        for (long k = lo[2]; k <= hi[2]; ++k) {
-          const Vec3 q{double(i), double(j), double(k)};
-          if (!point_in_tet_closed(q, ut)) continue;
-          const std::array<long, 3> g = to_chart[t].apply(std::array<long, 3>{i, j, k});
-          GridKey key{chart, g[0], g[1], g[2]};
-          Eigen::Vector3d l = Ainv * Eigen::Vector3d(q.x - c[0][0], q.y - c[0][1], q.z - c[0][2]);
-          const auto& T = mesh.tets[t];
-          Vec3 x = (1 - l.sum()) * mesh.points[T[0]] + l[0] * mesh.points[T[1]] + l[1] * mesh.points[T[2]] +
-                   l[2] * mesh.points[T[3]];
-          if (!is_finite(x)) continue;
-          auto& sheets = point_of[key];
-          bool known = false;
-          for (Index id : sheets) known = known || norm(out.points[id] - x) <= same;
-          if (known) continue;
-          sheets.push_back(static_cast<Index>(out.points.size()));
-          secondary.push_back(sheets.size() > 1 ? 1 : 0);
-          out.later_sheet_points += sheets.size() > 1 ? 1 : 0;
-          out.points.push_back(x);
-        }
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    if (!tr.usable[t]) continue;
+    if (add_tet_grid_points(mesh, param, charts, t, same, g, out)) chart_ids.insert(charts.chart_of[t]);
   }
   out.charts = chart_ids.size();
+  return g;
+}
 
-  // Anchors: boundary vertices that are grid points of a chart.
+// Anchors: boundary vertices that are grid points of a chart. An anchor
+// that disagrees with another (one key, two vertices; one vertex, two keys)
+// is refused.
+void place_anchors(const std::vector<BoundaryAnchor>& anchors, const PolySurface& boundary, const Transitions& tr,
+                   const Charts& charts, const GridPoints& g, HexExtraction& out) {
+  const auto nt = static_cast<Index>(charts.chart_of.size());
   out.boundary_vertex.assign(out.points.size(), kNone);
-  {
-    std::map<GridKey, Index> vertex_of_key;
-    std::map<Index, GridKey> key_of_vertex;
-    std::set<GridKey> bad_keys;
-    std::set<Index> bad_vertices;
-    for (const BoundaryAnchor& a : anchors) {
-      if (a.tet < 0 || a.tet >= static_cast<Index>(nt) || !ok[a.tet] || chart_of[a.tet] == kNone || a.vertex < 0 ||
-          a.vertex >= static_cast<Index>(boundary.points.size()))
-        continue;
-      const std::array<long, 3> g = to_chart[a.tet].apply(a.grid);
-      const GridKey key{chart_of[a.tet], g[0], g[1], g[2]};
-      auto [kit, knew] = vertex_of_key.emplace(key, a.vertex);
-      if (!knew && kit->second != a.vertex) bad_keys.insert(key);
-      auto [vit, vnew] = key_of_vertex.emplace(a.vertex, key);
-      if (!vnew && (vit->second < key || key < vit->second)) bad_vertices.insert(a.vertex);
-    }
-    for (const auto& [key, v] : vertex_of_key) {
-      auto it = point_of.find(key);
-      if (bad_keys.count(key) || bad_vertices.count(v) || it == point_of.end()) {
-        ++out.anchors_refused;
-        continue;
-      }
-      const Index id = nearest_sheet(out.points, it->second, boundary.points[v]);  // the sheet at the anchor
-      out.points[id] = boundary.points[v];
-      out.boundary_vertex[id] = v;
-      ++out.anchored_points;
-    }
+  std::map<GridKey, Index> vertex_of_key;
+  std::map<Index, GridKey> key_of_vertex;
+  std::set<GridKey> bad_keys;
+  std::set<Index> bad_vertices;
+  for (const BoundaryAnchor& a : anchors) {
+    if (a.tet < 0 || a.tet >= nt || !tr.usable[a.tet] || charts.chart_of[a.tet] == kNone || a.vertex < 0 ||
+        a.vertex >= static_cast<Index>(boundary.points.size()))
+      continue;
+    const std::array<long, 3> gk = charts.to_chart[a.tet].apply(a.grid);
+    const GridKey key{charts.chart_of[a.tet], gk[0], gk[1], gk[2]};
+    auto [kit, knew] = vertex_of_key.emplace(key, a.vertex);
+    if (!knew && kit->second != a.vertex) bad_keys.insert(key);
+    auto [vit, vnew] = key_of_vertex.emplace(a.vertex, key);
+    if (!vnew && (vit->second < key || key < vit->second)) bad_vertices.insert(a.vertex);
   }
-  const std::vector<Index> alias = merge_near_points(out, boundary);
-  std::vector<Index> id_of(out.points.size());
-  for (std::size_t i = 0; i < out.points.size(); ++i)
-    id_of[i] =
-        out.boundary_vertex[i] != kNone ? out.boundary_vertex[i] : static_cast<Index>(boundary.points.size() + i);
+  for (const auto& [key, v] : vertex_of_key) {
+    auto it = g.point_of.find(key);
+    if (bad_keys.count(key) || bad_vertices.count(v) || it == g.point_of.end()) {
+      ++out.anchors_refused;
+      continue;
+    }
+    const Index id = nearest_sheet(out.points, it->second, boundary.points[v]);  // the sheet at the anchor
+    out.points[id] = boundary.points[v];
+    out.boundary_vertex[id] = v;
+    ++out.anchored_points;
+  }
+}
 
-  // Candidate hexes: unit cells with all 8 corners in the same chart.
+// Candidate hexes: unit cells with all 8 corners in the same chart. With
+// several sheets, each corner takes the sheet nearest corner 0's point (a
+// wrong choice only makes a cell the filters drop).
+std::vector<std::array<Index, 8>> candidate_cells(const GridPoints& g, const std::vector<Index>& alias,
+                                                  const std::vector<Vec3>& points) {
   std::vector<std::array<Index, 8>> cand;
   const long d[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-  // With several sheets, each corner takes the sheet nearest corner 0's
-  // point (a wrong choice only makes a cell the filters below drop).
-  for (const auto& [key, sheets] : point_of)
+  for (const auto& [key, sheets] : g.point_of)
     for (Index origin : sheets) {
       std::array<Index, 8> h{};
       h[0] = alias[origin];
       bool all = true;
       for (int c = 1; c < 8 && all; ++c) {
-        auto it = point_of.find(GridKey{key.chart, key.i + d[c][0], key.j + d[c][1], key.k + d[c][2]});
-        all = it != point_of.end();
-        if (all) h[c] = alias[nearest_sheet(out.points, it->second, out.points[origin])];
+        auto it = g.point_of.find(GridKey{key.chart, key.i + d[c][0], key.j + d[c][1], key.k + d[c][2]});
+        all = it != g.point_of.end();
+        if (all) h[c] = alias[nearest_sheet(points, it->second, points[origin])];
       }
       if (all) cand.push_back(h);
     }
-  out.candidates = cand.size();
+  return cand;
+}
 
+// The cells that are positive (an orientation-reversing parameterization
+// gives mirrored cells: the mirrored corner order (0,3,2,1,4,7,6,5) is then
+// the positive one), well shaped and within the dihedral filter.
+std::vector<std::array<Index, 8>> shape_filter(const std::vector<std::array<Index, 8>>& cand,
+                                               const HexExtractionOptions& options, HexExtraction& out) {
   std::vector<std::array<Index, 8>> kept;
   for (auto h : cand) {
-    // An orientation-reversing parameterization gives mirrored cells: the
-    // mirrored corner order (0,3,2,1,4,7,6,5) is then the positive one.
     if (!positive_hex(out.points, h)) {
       const std::array<Index, 8> mirrored{h[0], h[3], h[2], h[1], h[4], h[7], h[6], h[5]};
       if (positive_hex(out.points, mirrored)) h = mirrored;
@@ -345,39 +361,38 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
       kept.push_back(h);
     }
   }
-  {
-    std::vector<char> touch = touching_boundary(out.points, kept, boundary, id_of);
-    std::vector<std::array<Index, 8>> inside;
-    for (std::size_t h = 0; h < kept.size(); ++h) {
-      if (touch[h])
-        ++out.dropped_boundary;
-      else
-        inside.push_back(kept[h]);
-    }
-    kept.swap(inside);
+  return kept;
+}
+
+void drop_touching_boundary(std::vector<std::array<Index, 8>>& kept, const PolySurface& boundary,
+                            const std::vector<Index>& id_of, HexExtraction& out) {
+  const std::vector<char> touch = touching_boundary(out.points, kept, boundary, id_of);
+  std::vector<std::array<Index, 8>> inside;
+  for (std::size_t h = 0; h < kept.size(); ++h) {
+    if (touch[h])
+      ++out.dropped_boundary;
+    else
+      inside.push_back(kept[h]);
   }
+  kept.swap(inside);
+}
 
-  // The outer hexes stretched towards the boundary (push_to_boundary.h);
-  // the conflict rounds below check the union again.
-  if (options.push_to_boundary) {
-    std::vector<char> anchored(out.points.size(), 0);
-    for (std::size_t i = 0; i < out.points.size(); ++i) anchored[i] = out.boundary_vertex[i] != kNone;
-    PushOptions po = options.push;
-    po.max_condition = options.max_condition;
-    const PushStats ps = push_hexes_to_boundary(out.points, kept, anchored, boundary, id_of, po);
-    out.pushed_points = ps.moved;
-    out.push_undone = ps.undone;
-    out.push_left_band = ps.left_band;
-    out.push_volume = ps.volume_gained;
-  }
+// The outer hexes stretched towards the boundary (push_to_boundary.h).
+void push_outer_hexes(std::vector<std::array<Index, 8>>& kept, const PolySurface& boundary,
+                      const std::vector<Index>& id_of, const HexExtractionOptions& options, HexExtraction& out) {
+  std::vector<char> anchored(out.points.size(), 0);
+  for (std::size_t i = 0; i < out.points.size(); ++i) anchored[i] = out.boundary_vertex[i] != kNone;
+  PushOptions po = options.push;
+  po.max_condition = options.max_condition;
+  const PushStats ps = push_hexes_to_boundary(out.points, kept, anchored, boundary, id_of, po);
+  out.pushed_points = ps.moved;
+  out.push_undone = ps.undone;
+  out.push_left_band = ps.left_band;
+  out.push_volume = ps.volume_gained;
+}
 
-  // Conflicts on the void's boundary (void_conflicts.h).
-  const ConflictStats cs = drop_conflicting_hexes(boundary, out.points, out.boundary_vertex, secondary, kept);
-  out.dropped_conflict = cs.dropped;
-  out.rounds = cs.rounds;
-  out.round_bound = cs.round_bound;
-
-  // Compact the points to those used.
+// The points compacted to those the kept hexes use.
+void keep_used_points(std::vector<std::array<Index, 8>> kept, HexExtraction& out) {
   std::vector<Index> remap(out.points.size(), kNone);
   std::vector<Vec3> used;
   std::vector<Index> used_anchor;
@@ -393,6 +408,37 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
   out.points = std::move(used);
   out.boundary_vertex = std::move(used_anchor);
   out.hexes = std::move(kept);
+}
+
+}  // namespace
+
+HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, const Parameterization& param,
+                            const HexExtractionOptions& options, const std::vector<BoundaryAnchor>& anchors,
+                            const Transitions* transitions) {
+  HexExtraction out;
+  const Transitions own = transitions ? Transitions{} : compute_transitions(mesh, param);
+  const Transitions& tr = transitions ? *transitions : own;
+  out.usable_tets = static_cast<std::size_t>(std::count(tr.usable.begin(), tr.usable.end(), 1));
+  const Charts charts = glue_charts(tr, mesh.tets.size());
+  const GridPoints g = grid_points(mesh, param, tr, charts, out);
+  place_anchors(anchors, boundary, tr, charts, g, out);
+  const std::vector<Index> alias = merge_near_points(out, boundary);
+  std::vector<Index> id_of(out.points.size());
+  for (std::size_t i = 0; i < out.points.size(); ++i)
+    id_of[i] =
+        out.boundary_vertex[i] != kNone ? out.boundary_vertex[i] : static_cast<Index>(boundary.points.size() + i);
+  const std::vector<std::array<Index, 8>> cand = candidate_cells(g, alias, out.points);
+  out.candidates = cand.size();
+  std::vector<std::array<Index, 8>> kept = shape_filter(cand, options, out);
+  drop_touching_boundary(kept, boundary, id_of, out);
+  // The conflict rounds below check the union again after the push.
+  if (options.push_to_boundary) push_outer_hexes(kept, boundary, id_of, options, out);
+  // Conflicts on the void's boundary (void_conflicts.h).
+  const ConflictStats cs = drop_conflicting_hexes(boundary, out.points, out.boundary_vertex, g.secondary, kept);
+  out.dropped_conflict = cs.dropped;
+  out.rounds = cs.rounds;
+  out.round_bound = cs.round_bound;
+  keep_used_points(std::move(kept), out);
   return out;
 }
 

@@ -86,6 +86,123 @@ std::vector<Vec3> proposed_moves(const std::vector<Vec3>& points, const std::vec
 
 bool moves(Vec3 m) { return m.x != 0 || m.y != 0 || m.z != 0; }
 
+// Each hex's floor (the header's two cases): `in_band` hexes may leave the
+// band, down to min_scaled_jacobian, while the budget lasts; `left` marks
+// those below it in the current positions. A floor above the band makes
+// the band start there (no hex may leave it: the rule before the budget).
+class ShapeFloors {
+ public:
+  ShapeFloors(const std::vector<Vec3>& points, const std::vector<std::array<Index, 8>>& hexes,
+              const PushOptions& options)
+      : high_(std::max(options.high_scaled_jacobian, options.min_scaled_jacobian)),
+        floor_(hexes.size()),
+        in_band_(hexes.size(), 0),
+        left_(hexes.size(), 0) {
+    std::size_t band = 0;
+    for (std::size_t h = 0; h < hexes.size(); ++h) {
+      const double own = min_corner_scaled_jacobian(points, hexes[h]);
+      in_band_[h] = own >= high_;
+      band += in_band_[h];
+      floor_[h] =
+          std::max(kMinHexScaledJacobian, in_band_[h] ? options.min_scaled_jacobian : own - options.below_floor_slack);
+    }
+    const double keep = std::ceil(options.keep_high_share * static_cast<double>(hexes.size()));
+    budget_ = static_cast<double>(band) > keep ? band - static_cast<std::size_t>(keep) : 0;
+  }
+  // Whether hex h, now at scaled Jacobian sj, may stay so; updates the budget.
+  bool within(Index h, double sj) {
+    if (!(sj >= floor_[h])) return false;
+    if (!in_band_[h]) return true;
+    const bool below = sj < high_;
+    if (below == static_cast<bool>(left_[h])) return true;
+    if (below && spent_ >= budget_) return false;
+    left_[h] = below;
+    below ? ++spent_ : --spent_;
+    return true;
+  }
+  std::size_t spent() const { return spent_; }
+  struct Snapshot {
+    std::vector<char> left;
+    std::size_t spent;
+  };
+  Snapshot snapshot() const { return {left_, spent_}; }
+  void restore(const Snapshot& s) {
+    left_ = s.left;
+    spent_ = s.spent;
+  }
+
+ private:
+  double high_;
+  std::vector<double> floor_;
+  std::vector<char> in_band_, left_;
+  std::size_t budget_ = 0, spent_ = 0;
+};
+
+// One pass's moves settled: every hex they affect is checked (no contact
+// with the boundary, positive, well shaped, within its floor); the corners of
+// a failing hex have their moves halved, at most 3 times, then undone.
+// Returns each mover's level (0: the full move, 1-3: halved that often, 4: undone).
+std::vector<int> settle_moves(std::vector<Vec3>& points, const std::vector<std::array<Index, 8>>& hexes,
+                              const std::vector<std::vector<Index>>& hexes_at, const std::vector<Vec3>& move,
+                              const std::vector<Index>& movers, const BoundaryContacts& contacts,
+                              const std::vector<Index>& id_of, const PushOptions& options, ShapeFloors& floors,
+                              PushStats& st) {
+  std::set<Index> affected;
+  for (Index v : movers)
+    for (Index h : hexes_at[v]) affected.insert(h);
+  const std::vector<Vec3> origin = points;
+  const ShapeFloors::Snapshot at_origin = floors.snapshot();
+  std::vector<int> level(points.size(), 0);
+  auto scale = [](int l) { return l >= 4 ? 0.0 : std::ldexp(1.0, -l); };
+  std::vector<Index> pending(affected.begin(), affected.end());
+  // Each round that does not end the pass raises some vertex's level, at
+  // most 4 times each: a checked bound.
+  const std::size_t round_bound = 4 * movers.size() + 1;
+  std::size_t rounds = 0;
+  while (!pending.empty()) {
+    ++st.rounds;
+    HEXGAP_CHECK_MSG(++rounds <= round_bound, "push rounds exceeded their bound");
+    for (Index v : movers) points[v] = origin[v] + scale(level[v]) * move[v];
+    std::vector<std::array<Index, 8>> subset;
+    for (Index h : pending) subset.push_back(hexes[h]);
+    const std::vector<char> touch = contacts.touching(points, subset, id_of);
+    std::set<Index> next, lower;  // each vertex lowered once per round
+    bool failed = false;
+    for (std::size_t i = 0; i < pending.size(); ++i) {
+      const auto& h = hexes[pending[i]];
+      const bool ok = !touch[i] && positive_hex(points, h) && well_shaped(points, h, options.max_condition) &&
+                      floors.within(pending[i], min_corner_scaled_jacobian(points, h));
+      if (ok) continue;
+      failed = true;
+      for (Index v : h)
+        if (moves(move[v]) && level[v] < 4) lower.insert(v);
+    }
+    for (Index v : lower) {
+      ++level[v];
+      for (Index g : hexes_at[v]) next.insert(g);
+    }
+    if (!failed) break;
+    // Nothing left to lower: the failing hexes' corners are all back where
+    // they were, where they passed (cannot fail then; a guard).
+    if (lower.empty()) {
+      for (Index v : movers) {
+        points[v] = origin[v];
+        level[v] = 4;
+      }
+      floors.restore(at_origin);
+      break;
+    }
+    pending.assign(next.begin(), next.end());
+  }
+  return level;
+}
+
+double total_volume(const std::vector<Vec3>& points, const std::vector<std::array<Index, 8>>& hexes) {
+  double v = 0;
+  for (const auto& h : hexes) v += hex_volume(points, h);
+  return v;
+}
+
 }  // namespace
 
 PushStats push_hexes_to_boundary(std::vector<Vec3>& points, const std::vector<std::array<Index, 8>>& hexes,
@@ -104,38 +221,8 @@ PushStats push_hexes_to_boundary(std::vector<Vec3>& points, const std::vector<st
   std::vector<std::vector<Index>> hexes_at(np);
   for (Index h = 0; h < static_cast<Index>(hexes.size()); ++h)
     for (Index v : hexes[h]) hexes_at[v].push_back(h);
-  // Each hex's floor (the header's two cases): `in_band` hexes may leave the
-  // band, down to min_scaled_jacobian, while `budget` lasts; `left` marks
-  // those below it in the current positions. A floor above the band makes
-  // the band start there (no hex may leave it: the rule before the budget).
-  const double high = std::max(options.high_scaled_jacobian, options.min_scaled_jacobian);
-  std::vector<double> floor_sj(hexes.size());
-  std::vector<char> in_band(hexes.size(), 0);
-  double before = 0;
-  std::size_t band = 0;
-  for (std::size_t h = 0; h < hexes.size(); ++h) {
-    const double own = min_corner_scaled_jacobian(points, hexes[h]);
-    in_band[h] = own >= high;
-    band += in_band[h];
-    floor_sj[h] =
-        std::max(kMinHexScaledJacobian, in_band[h] ? options.min_scaled_jacobian : own - options.below_floor_slack);
-    before += hex_volume(points, hexes[h]);
-  }
-  const double keep = std::ceil(options.keep_high_share * static_cast<double>(hexes.size()));
-  const std::size_t budget = static_cast<double>(band) > keep ? band - static_cast<std::size_t>(keep) : 0;
-  std::vector<char> left(hexes.size(), 0);
-  std::size_t spent = 0;
-  // Whether hex h, now at scaled Jacobian sj, may stay so; updates the budget.
-  auto within_floor = [&](Index h, double sj) {
-    if (!(sj >= floor_sj[h])) return false;
-    if (!in_band[h]) return true;
-    const bool below = sj < high;
-    if (below == static_cast<bool>(left[h])) return true;
-    if (below && spent >= budget) return false;
-    left[h] = below;
-    below ? ++spent : --spent;
-    return true;
-  };
+  ShapeFloors floors(points, hexes, options);
+  const double before = total_volume(points, hexes);
   std::vector<char> ever_moved(np, 0);
   // Active: may still move. A vertex at the margin or whose whole move was
   // undone leaves the set (its neighbours' later moves could make room
@@ -148,59 +235,11 @@ PushStats push_hexes_to_boundary(std::vector<Vec3>& points, const std::vector<st
   for (int pass = 0; pass < options.passes; ++pass) {
     const std::vector<Vec3> move = proposed_moves(points, hexes, skin, active, tree, options);
     std::vector<Index> movers;
-    std::set<Index> affected;
     for (Index v = 0; v < static_cast<Index>(np); ++v)
-      if (moves(move[v])) {
-        movers.push_back(v);
-        for (Index h : hexes_at[v]) affected.insert(h);
-      }
+      if (moves(move[v])) movers.push_back(v);
     if (movers.empty()) break;
-    const std::vector<Vec3> origin = points;
-    const std::vector<char> left_at_origin = left;
-    const std::size_t spent_at_origin = spent;
-    std::vector<int> level(np, 0);  // 0: the full move, 1-3: halved that often, 4: undone
-    auto scale = [](int l) { return l >= 4 ? 0.0 : std::ldexp(1.0, -l); };
-    std::vector<Index> pending(affected.begin(), affected.end());
-    // Each round that does not end the pass raises some vertex's level, at
-    // most 4 times each: a checked bound.
-    const std::size_t round_bound = 4 * movers.size() + 1;
-    std::size_t rounds = 0;
-    while (!pending.empty()) {
-      ++st.rounds;
-      HEXGAP_CHECK_MSG(++rounds <= round_bound, "push rounds exceeded their bound");
-      for (Index v : movers) points[v] = origin[v] + scale(level[v]) * move[v];
-      std::vector<std::array<Index, 8>> subset;
-      for (Index h : pending) subset.push_back(hexes[h]);
-      const std::vector<char> touch = contacts.touching(points, subset, id_of);
-      std::set<Index> next, lower;  // each vertex lowered once per round
-      bool failed = false;
-      for (std::size_t i = 0; i < pending.size(); ++i) {
-        const auto& h = hexes[pending[i]];
-        const bool ok = !touch[i] && positive_hex(points, h) && well_shaped(points, h, options.max_condition) &&
-                        within_floor(pending[i], min_corner_scaled_jacobian(points, h));
-        if (ok) continue;
-        failed = true;
-        for (Index v : h)
-          if (moves(move[v]) && level[v] < 4) lower.insert(v);
-      }
-      for (Index v : lower) {
-        ++level[v];
-        for (Index g : hexes_at[v]) next.insert(g);
-      }
-      if (!failed) break;
-      // Nothing left to lower: the failing hexes' corners are all back where
-      // they were, where they passed (cannot fail then; a guard).
-      if (lower.empty()) {
-        for (Index v : movers) {
-          points[v] = origin[v];
-          level[v] = 4;
-        }
-        left = left_at_origin;
-        spent = spent_at_origin;
-        break;
-      }
-      pending.assign(next.begin(), next.end());
-    }
+    const std::vector<int> level =
+        settle_moves(points, hexes, hexes_at, move, movers, contacts, id_of, options, floors, st);
     for (Index v : movers) {
       if (level[v] >= 4) {
         ++st.undone;
@@ -210,11 +249,9 @@ PushStats push_hexes_to_boundary(std::vector<Vec3>& points, const std::vector<st
       }
     }
   }
-  st.left_band = spent;
+  st.left_band = floors.spent();
   st.moved = static_cast<std::size_t>(std::count(ever_moved.begin(), ever_moved.end(), 1));
-  double after = 0;
-  for (const auto& h : hexes) after += hex_volume(points, h);
-  st.volume_gained = after - before;
+  st.volume_gained = total_volume(points, hexes) - before;
   return st;
 }
 

@@ -180,193 +180,240 @@ struct InteriorFace {
   std::array<int, 3> perm, sign;  // sign[k] * axes[n][perm[k]] ~ axes[t][k]
 };
 
-}  // namespace
+// The integer shift of a seam face from the aligned fit.
+struct SeamShift {
+  const InteriorFace* face;
+  std::array<double, 3> shift;
+  double residual;
+};
 
-Parameterization frame_aligned_parameterization(const TetMesh& mesh, const FrameField& field, double hex_edge,
-                                                const FrameAlignedOptions& options, FrameAlignedStats* stats) {
-  FrameAlignedStats st;
-  const std::size_t nt = mesh.tets.size();
-  const auto nb = tet_face_neighbors(mesh);
-  const std::vector<Frame> axes = matched_axes(mesh, field, nb, st.matching_failures);
-  const GradientFit fit(mesh, axes, hex_edge);
-  RelationUnionFind uf(12 * nt);
-  std::vector<std::array<unsigned char, 4>> glued(nt, {1, 1, 1, 1});  // boundary faces stay valid
+// The map's construction, step by step: the relations between corner
+// scalars (union-find with sign and offset), the fixed values of the
+// boundary patches, the faces glued so far.
+class IntegerGridMap {
+ public:
+  IntegerGridMap(const TetMesh& mesh, const FrameField& field, double hex_edge, FrameAlignedStats& st)
+      : mesh_(mesh),
+        nt_(mesh.tets.size()),
+        nb_(tet_face_neighbors(mesh)),
+        axes_(matched_axes(mesh, field, nb_, st.matching_failures)),
+        fit_(mesh, axes_, hex_edge),
+        uf_(12 * nt_),
+        glued_(nt_, {1, 1, 1, 1}),  // boundary faces stay valid
+        fixed_(12 * nt_, std::nan("")),
+        st_(st) {}
+
+  const GradientFit& fit() const { return fit_; }
+  const std::vector<std::array<unsigned char, 4>>& glued() const { return glued_; }
 
   // Interior faces and the matching of their two sides.
-  std::vector<InteriorFace> faces;
-  for (Index t = 0; t < static_cast<Index>(nt); ++t)
-    for (int f = 0; f < 4; ++f) {
-      const Index n = nb[t][f];
-      if (n == kNone) continue;
-      glued[t][f] = 0;
-      if (n < t) continue;
-      InteriorFace F{t, n, f, 0, false, false, {}, {}};
-      for (; F.g < 4; ++F.g)
-        if (local_index(mesh, t, mesh.tets[n][F.g]) == 4) break;
-      if (F.g == 4) continue;
-      F.matched = match_frames(axes[t], axes[n], F.perm, F.sign);
-      F.identity = F.matched && F.perm == std::array<int, 3>{0, 1, 2} && F.sign == std::array<int, 3>{1, 1, 1};
-      faces.push_back(F);
+  void find_interior_faces() {
+    for (Index t = 0; t < static_cast<Index>(nt_); ++t)
+      for (int f = 0; f < 4; ++f) {
+        const Index n = nb_[t][f];
+        if (n == kNone) continue;
+        glued_[t][f] = 0;
+        if (n < t) continue;
+        InteriorFace F{t, n, f, 0, false, false, {}, {}};
+        for (; F.g < 4; ++F.g)
+          if (local_index(mesh_, t, mesh_.tets[n][F.g]) == 4) break;
+        if (F.g == 4) continue;
+        F.matched = match_frames(axes_[t], axes_[n], F.perm, F.sign);
+        F.identity = F.matched && F.perm == std::array<int, 3>{0, 1, 2} && F.sign == std::array<int, 3>{1, 1, 1};
+        faces_.push_back(F);
+      }
+  }
+
+  // Faces whose axes agree: one value per coordinate on both sides (these
+  // relations alone never contradict each other).
+  void glue_identity_faces() {
+    for (const InteriorFace& F : faces_) {
+      if (!F.identity) continue;
+      for (int m = 0; m < 3; ++m) {
+        int a, b;
+        shared_corners(F, m, a, b);
+        for (int k = 0; k < 3; ++k) uf_.relate(scalar_id(F.t, a, k), scalar_id(F.n, b, k), 1, 0);
+      }
+      mark_glued(F);
     }
-  auto shared_corners = [&](const InteriorFace& F, int m, int& a, int& b) {
+  }
+
+  // Boundary patches: a boundary triangle whose normal is within
+  // options.patch_angle_degrees of matched axis k keeps one value of
+  // coordinate k.
+  void relate_boundary_patches(const FrameAlignedOptions& options) {
+    const auto& topo = topology(CellType::Tet);
+    const double cos_patch = std::cos(options.patch_angle_degrees * M_PI / 180);
+    for (Index t = 0; t < static_cast<Index>(nt_); ++t)
+      for (int f = 0; f < 4; ++f) {
+        if (nb_[t][f] != kNone) continue;
+        const auto& fv = topo.faces[f].v;
+        const Vec3 p0 = mesh_.points[mesh_.tets[t][fv[0]]];
+        const Vec3 nrm = cross(mesh_.points[mesh_.tets[t][fv[1]]] - p0, mesh_.points[mesh_.tets[t][fv[2]]] - p0);
+        const double len = norm(nrm);
+        for (int k = 0; k < 3 && len > 0; ++k) {
+          if (!(std::fabs(dot(axes_[t][k], nrm)) >= cos_patch * len)) continue;
+          // An inset patch lies `patch_inset` cells beyond an integer on the
+          // outward side (+k when the outward normal follows +k), so the last
+          // whole cell below it stays inside, that far from the boundary.
+          const double offset = (dot(axes_[t][k], nrm) > 0 ? 1.0 : -1.0) * options.patch_inset;
+          for (int i = 0; i < 3; ++i) {
+            patch_scalars_.push_back(scalar_id(t, fv[i], k));
+            patch_offset_.push_back(offset);
+          }
+          if (!uf_.relate(scalar_id(t, fv[0], k), scalar_id(t, fv[1], k), 1, 0)) ++st_.relations_refused;
+          if (!uf_.relate(scalar_id(t, fv[1], k), scalar_id(t, fv[2], k), 1, 0)) ++st_.relations_refused;
+        }
+      }
+  }
+
+  // First fit with the seams cut: the coordinates are independent here, so
+  // each may be shifted by a constant; the shift that puts the patch values
+  // nearest to their targets (integers, or integers plus their offsets) is
+  // applied.
+  std::vector<double> shifted_cut_fit() {
+    std::vector<double> cut = fit_.solve(uf_, {}, nullptr, false);
+    for (int k = 0; k < 3; ++k) {
+      double best_c = 0, best_err = HUGE_VAL;
+      for (int step = 0; step < 100; ++step) {
+        const double c = step / 100.0;
+        double err = 0;
+        for (std::size_t i = 0; i < patch_scalars_.size(); ++i)
+          if (const Index s = patch_scalars_[i]; s % 3 == k) {
+            const double y = cut[s] + c - patch_offset_[i];
+            err += (y - std::round(y)) * (y - std::round(y));
+          }
+        if (err < best_err) {
+          best_err = err;
+          best_c = c;
+        }
+      }
+      for (std::size_t s = k; s < cut.size(); s += 3) cut[s] += best_c;
+    }
+    return cut;
+  }
+
+  // Every patch at the target nearest its value in the shifted first fit
+  // (the first scalar of a set decides its offset), then the fit again with
+  // the seams still cut: the boundary lies on its isovalues before any seam
+  // is glued. With a dyadic inset (0.25) every fixed value is exact.
+  std::vector<double> aligned_fit(const std::vector<double>& cut) {
+    for (std::size_t i = 0; i < patch_scalars_.size(); ++i) {
+      const Index s = patch_scalars_[i];
+      const auto e = uf_.find(s);
+      if (!std::isnan(fixed_[e.root])) continue;
+      const double root_value = e.sign * (cut[s] - e.offset);
+      fixed_[e.root] = e.sign * (std::round(cut[s] - patch_offset_[i]) + patch_offset_[i] - e.offset);
+      st_.max_rounding = std::max(st_.max_rounding, std::fabs(fixed_[e.root] - root_value));
+      ++st_.patches;
+    }
+    return fit_.solve(uf_, fixed_, &cut, false);
+  }
+
+  // The integer shift of each matched seam face in the aligned fit.
+  std::vector<SeamShift> seam_shifts(const std::vector<double>& aligned) {
+    std::vector<SeamShift> seams;
+    for (const InteriorFace& F : faces_) {
+      if (F.identity || !F.matched) continue;
+      ++st_.seam_faces;
+      SeamShift s{&F, {0, 0, 0}, 0};
+      bool finite = true;
+      for (int k = 0; k < 3; ++k) {
+        double sum = 0;
+        for (int m = 0; m < 3; ++m) {
+          int a, b;
+          shared_corners(F, m, a, b);
+          sum += aligned[scalar_id(F.t, a, k)] - F.sign[k] * aligned[scalar_id(F.n, b, F.perm[k])];
+        }
+        const double mean = sum / 3;
+        finite = finite && std::fabs(mean) < kMaxShift;
+        s.shift[k] = std::round(mean);
+        s.residual = std::max(s.residual, std::fabs(mean - s.shift[k]));
+      }
+      if (finite) seams.push_back(s);
+    }
+    return seams;
+  }
+
+  // Glue the seams whose shift is clearest first; a seam face contradicting
+  // the relations made so far stays cut.
+  void glue_seams(std::vector<SeamShift> seams) {
+    std::sort(seams.begin(), seams.end(),
+              [](const SeamShift& a, const SeamShift& b) { return a.residual < b.residual; });
+    for (const SeamShift& s : seams) {
+      const InteriorFace& F = *s.face;
+      bool all = true;
+      for (int m = 0; m < 3; ++m) {
+        int a, b;
+        shared_corners(F, m, a, b);
+        for (int k = 0; k < 3; ++k)
+          if (!relate_keeping_fixed(scalar_id(F.t, a, k), scalar_id(F.n, b, F.perm[k]), F.sign[k], s.shift[k])) {
+            all = false;
+            ++st_.relations_refused;
+          }
+      }
+      if (all) {
+        mark_glued(F);
+        ++st_.seams_glued;
+      }
+    }
+  }
+
+  std::vector<double> final_fit(const std::vector<double>& aligned) { return fit_.solve(uf_, fixed_, &aligned, true); }
+
+ private:
+  // Corner m (0..2) of the face shared by F's two tets: local index a in t, b in n.
+  void shared_corners(const InteriorFace& F, int m, int& a, int& b) const {
     int seen = 0;
     for (a = 0; a < 4; ++a) {
       if (a == F.f) continue;
       if (seen++ == m) break;
     }
-    b = local_index(mesh, F.n, mesh.tets[F.t][a]);
-  };
-  auto mark_glued = [&](const InteriorFace& F) {
-    glued[F.t][F.f] = 1;
-    glued[F.n][F.g] = 1;
-  };
-  // Faces whose axes agree: one value per coordinate on both sides (these
-  // relations alone never contradict each other).
-  for (const InteriorFace& F : faces) {
-    if (!F.identity) continue;
-    for (int m = 0; m < 3; ++m) {
-      int a, b;
-      shared_corners(F, m, a, b);
-      for (int k = 0; k < 3; ++k) uf.relate(scalar_id(F.t, a, k), scalar_id(F.n, b, k), 1, 0);
-    }
-    mark_glued(F);
+    b = local_index(mesh_, F.n, mesh_.tets[F.t][a]);
   }
-  // Boundary patches: a boundary triangle whose normal is within
-  // options.patch_angle_degrees of matched axis k keeps one value of
-  // coordinate k.
-  const auto& topo = topology(CellType::Tet);
-  const double cos_patch = std::cos(options.patch_angle_degrees * M_PI / 180);
-  std::vector<Index> patch_scalars;
-  std::vector<double> patch_offset;  // per patch scalar: its target's offset from the integers (options.patch_inset)
-  for (Index t = 0; t < static_cast<Index>(nt); ++t)
-    for (int f = 0; f < 4; ++f) {
-      if (nb[t][f] != kNone) continue;
-      const auto& fv = topo.faces[f].v;
-      const Vec3 p0 = mesh.points[mesh.tets[t][fv[0]]];
-      const Vec3 nrm = cross(mesh.points[mesh.tets[t][fv[1]]] - p0, mesh.points[mesh.tets[t][fv[2]]] - p0);
-      const double len = norm(nrm);
-      for (int k = 0; k < 3 && len > 0; ++k) {
-        if (!(std::fabs(dot(axes[t][k], nrm)) >= cos_patch * len)) continue;
-        // An inset patch lies `patch_inset` cells beyond an integer on the
-        // outward side (+k when the outward normal follows +k), so the last
-        // whole cell below it stays inside, that far from the boundary.
-        const double offset = (dot(axes[t][k], nrm) > 0 ? 1.0 : -1.0) * options.patch_inset;
-        for (int i = 0; i < 3; ++i) {
-          patch_scalars.push_back(scalar_id(t, fv[i], k));
-          patch_offset.push_back(offset);
-        }
-        if (!uf.relate(scalar_id(t, fv[0], k), scalar_id(t, fv[1], k), 1, 0)) ++st.relations_refused;
-        if (!uf.relate(scalar_id(t, fv[1], k), scalar_id(t, fv[2], k), 1, 0)) ++st.relations_refused;
-      }
-    }
-  // First fit with the seams cut: the coordinates are independent here, so
-  // each may be shifted by a constant; the shift that puts the patch values
-  // nearest to their targets (integers, or integers plus their offsets) is
-  // applied.
-  const std::vector<double> none;
-  std::vector<double> cut = fit.solve(uf, none, nullptr, false);
-  for (int k = 0; k < 3; ++k) {
-    double best_c = 0, best_err = HUGE_VAL;
-    for (int step = 0; step < 100; ++step) {
-      const double c = step / 100.0;
-      double err = 0;
-      for (std::size_t i = 0; i < patch_scalars.size(); ++i)
-        if (const Index s = patch_scalars[i]; s % 3 == k) {
-          const double y = cut[s] + c - patch_offset[i];
-          err += (y - std::round(y)) * (y - std::round(y));
-        }
-      if (err < best_err) {
-        best_err = err;
-        best_c = c;
-      }
-    }
-    for (std::size_t s = k; s < cut.size(); s += 3) cut[s] += best_c;
-  }
-  // Every patch at the target nearest its value in the shifted first fit
-  // (the first scalar of a set decides its offset), then the fit again with
-  // the seams still cut: the boundary lies on its isovalues before any seam
-  // is glued. With a dyadic inset (0.25) every fixed value is exact.
-  std::vector<double> fixed(12 * nt, std::nan(""));
-  for (std::size_t i = 0; i < patch_scalars.size(); ++i) {
-    const Index s = patch_scalars[i];
-    const auto e = uf.find(s);
-    if (!std::isnan(fixed[e.root])) continue;
-    const double root_value = e.sign * (cut[s] - e.offset);
-    fixed[e.root] = e.sign * (std::round(cut[s] - patch_offset[i]) + patch_offset[i] - e.offset);
-    st.max_rounding = std::max(st.max_rounding, std::fabs(fixed[e.root] - root_value));
-    ++st.patches;
-  }
-  const std::vector<double> aligned = fit.solve(uf, fixed, &cut, false);
-  // The integer shift of each seam face from that fit.
-  struct SeamShift {
-    const InteriorFace* face;
-    std::array<double, 3> shift;
-    double residual;
-  };
-  std::vector<SeamShift> seams;
-  for (const InteriorFace& F : faces) {
-    if (F.identity || !F.matched) continue;
-    ++st.seam_faces;
-    SeamShift s{&F, {0, 0, 0}, 0};
-    bool finite = true;
-    for (int k = 0; k < 3; ++k) {
-      double sum = 0;
-      for (int m = 0; m < 3; ++m) {
-        int a, b;
-        shared_corners(F, m, a, b);
-        sum += aligned[scalar_id(F.t, a, k)] - F.sign[k] * aligned[scalar_id(F.n, b, F.perm[k])];
-      }
-      const double mean = sum / 3;
-      finite = finite && std::fabs(mean) < kMaxShift;
-      s.shift[k] = std::round(mean);
-      s.residual = std::max(s.residual, std::fabs(mean - s.shift[k]));
-    }
-    if (finite) seams.push_back(s);
+  void mark_glued(const InteriorFace& F) {
+    glued_[F.t][F.f] = 1;
+    glued_[F.n][F.g] = 1;
   }
   // x_a = s * x_b + o, refused when it contradicts the relations made so far
   // or the integers the patches were fixed at (a glued seam never moves the
   // boundary off its isovalues). The merged set keeps its fixed value.
-  auto relate_keeping_fixed = [&](Index a, Index b, int s, double o) {
-    const auto ea = uf.find(a), eb = uf.find(b);
-    if (ea.root != eb.root && !std::isnan(fixed[ea.root]) && !std::isnan(fixed[eb.root]) &&
-        ea.sign * fixed[ea.root] + ea.offset != s * (eb.sign * fixed[eb.root] + eb.offset) + o)
+  bool relate_keeping_fixed(Index a, Index b, int s, double o) {
+    const auto ea = uf_.find(a), eb = uf_.find(b);
+    if (ea.root != eb.root && !std::isnan(fixed_[ea.root]) && !std::isnan(fixed_[eb.root]) &&
+        ea.sign * fixed_[ea.root] + ea.offset != s * (eb.sign * fixed_[eb.root] + eb.offset) + o)
       return false;
-    const double fa = fixed[ea.root], fb = fixed[eb.root];
-    if (!uf.relate(a, b, s, o)) return false;
+    const double fa = fixed_[ea.root], fb = fixed_[eb.root];
+    if (!uf_.relate(a, b, s, o)) return false;
     if (ea.root != eb.root && std::isnan(fb) && !std::isnan(fa)) {
       // The old root is now ra = k * rb + c, so rb = k * (ra - c).
-      const auto r = uf.find(ea.root);
-      fixed[r.root] = r.sign * (fa - r.offset);
+      const auto r = uf_.find(ea.root);
+      fixed_[r.root] = r.sign * (fa - r.offset);
     }
     return true;
-  };
-  // Glue the seams whose shift is clearest first; a seam face contradicting
-  // the relations made so far stays cut.
-  std::sort(seams.begin(), seams.end(), [](const SeamShift& a, const SeamShift& b) { return a.residual < b.residual; });
-  for (const SeamShift& s : seams) {
-    if (!options.glue_seams) break;
-    const InteriorFace& F = *s.face;
-    bool all = true;
-    for (int m = 0; m < 3; ++m) {
-      int a, b;
-      shared_corners(F, m, a, b);
-      for (int k = 0; k < 3; ++k)
-        if (!relate_keeping_fixed(scalar_id(F.t, a, k), scalar_id(F.n, b, F.perm[k]), F.sign[k], s.shift[k])) {
-          all = false;
-          ++st.relations_refused;
-        }
-    }
-    if (all) {
-      mark_glued(F);
-      ++st.seams_glued;
-    }
   }
-  const std::vector<double> value = fit.solve(uf, fixed, &aligned, true);
 
-  // Per tet corner values; invalid: a tet inverted or flat in (u,v,w), a
-  // facet left cut, or a facet on a singular edge (the tet's other facets
-  // stay valid: measured better than flagging every tet with two singular
-  // corners, docs/decisions/007-integer-grid-map.md).
+  const TetMesh& mesh_;
+  std::size_t nt_;
+  std::vector<std::array<Index, 4>> nb_;
+  std::vector<Frame> axes_;
+  GradientFit fit_;
+  RelationUnionFind uf_;
+  std::vector<std::array<unsigned char, 4>> glued_;
+  std::vector<InteriorFace> faces_;
+  std::vector<Index> patch_scalars_;
+  std::vector<double> patch_offset_;  // per patch scalar: its target's offset from the integers (options.patch_inset)
+  std::vector<double> fixed_;         // per root: its fixed value, NaN when free
+  FrameAlignedStats& st_;
+};
+
+// Per tet corner values; invalid: a tet inverted or flat in (u,v,w), a
+// facet left cut, or a facet on a singular edge (the tet's other facets
+// stay valid: measured better than flagging every tet with two singular
+// corners, docs/decisions/007-integer-grid-map.md).
+Parameterization corner_values(const TetMesh& mesh, const FrameField& field, const IntegerGridMap& map,
+                               const std::vector<double>& value, FrameAlignedStats& st) {
+  const std::size_t nt = mesh.tets.size();
   Parameterization out;
   out.corners.assign(nt, {});
   out.facet_valid.assign(nt, {1, 1, 1, 1});
@@ -378,13 +425,13 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
       out.corners[t][c] = {value[scalar_id(t, c, 0)], value[scalar_id(t, c, 1)], value[scalar_id(t, c, 2)]};
     auto as_vec = [&](int c) { return Vec3{out.corners[t][c][0], out.corners[t][c][1], out.corners[t][c][2]}; };
     const bool bad = orient3d(as_vec(0), as_vec(1), as_vec(2), as_vec(3)) != Sign::Positive;
-    if (fit.good(t)) distortion.push_back(map_condition_number(fit.gradients(t), out.corners[t]));
+    if (map.fit().good(t)) distortion.push_back(map_condition_number(map.fit().gradients(t), out.corners[t]));
     if (bad) {
       out.facet_valid[t] = {0, 0, 0, 0};
       ++st.invalid_tets;
     }
     for (int f = 0; f < 4; ++f)
-      if (!glued[t][f]) out.facet_valid[t][f] = 0;
+      if (!map.glued()[t][f]) out.facet_valid[t][f] = 0;
     for (int f = 0; f < 4; ++f)
       for (int a = 0; a < 4; ++a)
         for (int b = a + 1; b < 4; ++b) {
@@ -398,8 +445,25 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
     st.distortion_median = distortion[distortion.size() / 2];
     st.distortion_max = distortion.back();
   }
-  st.solver_iterations = fit.iterations();
-  st.unconverged_fits = fit.unconverged();
+  return out;
+}
+
+}  // namespace
+
+Parameterization frame_aligned_parameterization(const TetMesh& mesh, const FrameField& field, double hex_edge,
+                                                const FrameAlignedOptions& options, FrameAlignedStats* stats) {
+  FrameAlignedStats st;
+  IntegerGridMap map(mesh, field, hex_edge, st);
+  map.find_interior_faces();
+  map.glue_identity_faces();
+  map.relate_boundary_patches(options);
+  const std::vector<double> aligned = map.aligned_fit(map.shifted_cut_fit());
+  std::vector<SeamShift> seams = map.seam_shifts(aligned);
+  if (options.glue_seams) map.glue_seams(std::move(seams));
+  const std::vector<double> value = map.final_fit(aligned);
+  Parameterization out = corner_values(mesh, field, map, value, st);
+  st.solver_iterations = map.fit().iterations();
+  st.unconverged_fits = map.fit().unconverged();
   if (stats) *stats = st;
   return out;
 }

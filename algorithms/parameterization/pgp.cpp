@@ -429,6 +429,182 @@ void relabel_frames(const std::vector<std::array<Index, 2>>& edges, const Incide
   }
 }
 
+// Per tet: the matchings from corner 0's frame to each corner's, and
+// whether they compose.
+struct TetMatchings {
+  std::vector<std::array<Matching, 4>> match;
+  std::vector<char> consistent;
+};
+
+TetMatchings tet_matchings(const TetMesh& mesh, const EdgeField& ef) {
+  const std::size_t nt = mesh.tets.size();
+  TetMatchings tm{std::vector<std::array<Matching, 4>>(nt), std::vector<char>(nt, 1)};
+  for (Index t = 0; t < static_cast<Index>(nt); ++t) {
+    const auto& T = mesh.tets[t];
+    auto& m = tm.match[t];
+    bool ok = true;
+    for (int c = 1; c < 4 && ok; ++c) ok = ef.matching(T[0], T[c], m[c]);
+    for (int b = 1; b < 4 && ok; ++b)
+      for (int c = b + 1; c < 4 && ok; ++c) {
+        Matching bc;
+        ok = ef.matching(T[b], T[c], bc) && compose(m[b], bc) == m[c];
+      }
+    tm.consistent[t] = ok ? 1 : 0;
+  }
+  return tm;
+}
+
+// Corner values by a breadth-first walk over the faces: the corners shared
+// with the tet the walk came from take its values (read in this tet's
+// frame), the other one is unwrapped from them by the predicted turn. So
+// the transitions are the identity across the walk's faces wherever the
+// frames agree, and a signed permutation plus an integer shift elsewhere.
+class CornerWalk {
+ public:
+  CornerWalk(const TetMesh& mesh, const EdgeField& ef, const TetMatchings& tm, const std::vector<double>& phase,
+             const std::vector<std::array<Index, 4>>& nb, Parameterization& out)
+      : mesh_(mesh), ef_(ef), tm_(tm), phase_(phase), nb_(nb), out_(out) {}
+
+  void run() {
+    const auto nt = static_cast<Index>(mesh_.tets.size());
+    std::vector<char> done(nt, 0);
+    std::vector<Index> queue;
+    for (Index seed = 0; seed < nt; ++seed) {
+      if (done[seed]) continue;
+      done[seed] = 1;
+      for (int k = 0; k < 3; ++k) out_.corners[seed][0][k] = theta(seed, 0, k);
+      fill_from(seed, 0, {1, 0, 0, 0});
+      if (!tm_.consistent[seed]) continue;
+      queue.assign(1, seed);
+      for (std::size_t q = 0; q < queue.size(); ++q) {
+        const Index t = queue[q];
+        for (int f = 0; f < 4; ++f) {
+          const Index n = nb_[t][f];
+          if (n == kNone || done[n] || !tm_.consistent[n]) continue;
+          done[n] = 1;
+          step(t, n);
+          queue.push_back(n);
+        }
+      }
+    }
+  }
+
+ private:
+  double theta(Index t, int c, int k) const {
+    return tm_.match[t][c].sign[k] * phase_[3 * mesh_.tets[t][c] + tm_.match[t][c].perm[k]];
+  }
+  static double unwrap(double value, double target) { return value + std::round(target - value); }
+  // Sets the corners of t not in `known` from the anchor corner a.
+  void fill_from(Index t, int a, const std::array<char, 4>& known) {
+    for (int c = 0; c < 4; ++c) {
+      if (known[c]) continue;
+      for (int k = 0; k < 3; ++k)
+        out_.corners[t][c][k] =
+            unwrap(theta(t, c, k),
+                   out_.corners[t][a][k] +
+                       (c == a ? 0.0 : ef_.turn_from_frame(mesh_.tets[t][a], mesh_.tets[t][c], k, tm_.match[t][a])));
+    }
+  }
+  // n's corners from t's, across their shared face.
+  void step(Index t, Index n) {
+    std::array<char, 4> known{0, 0, 0, 0};
+    int anchor = -1;
+    for (int c = 0; c < 4; ++c) {
+      const auto it = std::find(mesh_.tets[t].begin(), mesh_.tets[t].end(), mesh_.tets[n][c]);
+      if (it == mesh_.tets[t].end()) continue;
+      const int ct = static_cast<int>(it - mesh_.tets[t].begin());
+      // From t's frame to n's through the shared vertex.
+      const Matching tn = compose(tm_.match[t][ct], inverse(tm_.match[n][c]));
+      for (int k = 0; k < 3; ++k)
+        out_.corners[n][c][tn.perm[k]] = unwrap(theta(n, c, tn.perm[k]), tn.sign[k] * out_.corners[t][ct][k]);
+      known[c] = 1;
+      anchor = c;
+    }
+    fill_from(n, anchor, known);
+  }
+
+  const TetMesh& mesh_;
+  const EdgeField& ef_;
+  const TetMatchings& tm_;
+  const std::vector<double>& phase_;
+  const std::vector<std::array<Index, 4>>& nb_;
+  Parameterization& out_;
+};
+
+// Faces whose sides are not related by the grid map their matchings name:
+// cut (both facets invalid).
+void cut_non_grid_faces(const TetMesh& mesh, const TetMatchings& tm, const std::vector<std::array<Index, 4>>& nb,
+                        Parameterization& out, PgpStats& st) {
+  for (Index t = 0; t < static_cast<Index>(mesh.tets.size()); ++t)
+    for (int f = 0; f < 4; ++f) {
+      const Index n = nb[t][f];
+      if (n == kNone || n < t) continue;
+      bool grid = tm.consistent[t] && tm.consistent[n];
+      int g = -1;
+      std::array<double, 3> shift{};
+      bool first = true;
+      for (int c = 0; c < 4; ++c) {
+        const auto it = std::find(mesh.tets[t].begin(), mesh.tets[t].end(), mesh.tets[n][c]);
+        if (it == mesh.tets[t].end()) {
+          g = c;
+          continue;
+        }
+        if (!grid) continue;
+        const int ct = static_cast<int>(it - mesh.tets[t].begin());
+        const Matching tn = compose(tm.match[t][ct], inverse(tm.match[n][c]));
+        for (int k = 0; k < 3; ++k) {
+          const double d = out.corners[n][c][tn.perm[k]] - tn.sign[k] * out.corners[t][ct][k];
+          if (first) shift[k] = d;
+          grid = grid && d == shift[k] && d == std::round(d);
+        }
+        first = false;
+      }
+      if (grid || g < 0) continue;
+      out.facet_valid[t][f] = 0;
+      out.facet_valid[n][g] = 0;
+      ++st.cut_faces;
+    }
+}
+
+// Tets flagged invalid: inconsistent matchings, non-finite or inverted
+// values, or a free phase node the neighbours disagree on (weak); the
+// distortion of the others.
+void flag_invalid_tets(const TetMesh& mesh, const TetMatchings& tm, const std::vector<char>& fixed,
+                       const std::vector<double>& agree, Parameterization& out, PgpStats& st) {
+  std::vector<double> distortion;
+  for (Index t = 0; t < static_cast<Index>(mesh.tets.size()); ++t) {
+    const auto& T = mesh.tets[t];
+    bool is_weak = false;
+    for (int c = 0; c < 4; ++c)
+      for (int k = 0; k < 3; ++k) {
+        const Index node = 3 * T[c] + tm.match[t][c].perm[k];
+        is_weak = is_weak || (!fixed[node] && !(agree[node] >= kWeakCoherence));
+      }
+    auto as_vec = [&](int c) { return Vec3{out.corners[t][c][0], out.corners[t][c][1], out.corners[t][c][2]}; };
+    bool finite = true;
+    for (const UVW& c : out.corners[t])
+      finite = finite && std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]);
+    // orient3d needs finite values (a field with NaN axes gives NaN phases).
+    const bool inverted =
+        !tm.consistent[t] || !finite || orient3d(as_vec(0), as_vec(1), as_vec(2), as_vec(3)) != Sign::Positive;
+    std::array<Vec3, 4> g;
+    double vol;
+    if (tm.consistent[t] && tet_gradients(mesh, t, g, vol))
+      distortion.push_back(map_condition_number(g, out.corners[t]));
+    st.inconsistent_tets += tm.consistent[t] ? 0 : 1;
+    st.weak_tets += tm.consistent[t] && is_weak ? 1 : 0;
+    if (inverted || is_weak) {
+      out.facet_valid[t] = {0, 0, 0, 0};
+      ++st.invalid_tets;
+    }
+  }
+  if (!distortion.empty()) {
+    std::sort(distortion.begin(), distortion.end());
+    st.distortion_median = distortion[distortion.size() / 2];
+    st.distortion_max = distortion.back();
+  }
+}
+
 }  // namespace
 
 Parameterization pgp_parameterization(const TetMesh& mesh, const FrameField& field, double hex_edge,
@@ -455,140 +631,14 @@ Parameterization pgp_parameterization(const TetMesh& mesh, const FrameField& fie
   const std::vector<double> agree = coherence(mesh, pred, z);
   std::vector<double> phase(3 * nv);
   for (std::size_t i = 0; i < 3 * nv; ++i) phase[i] = quantized_phase(z[2 * i], z[2 * i + 1]);
-
-  // Per tet: the matchings from corner 0's frame to each corner's, and
-  // whether they compose.
-  std::vector<std::array<Matching, 4>> match(nt);
-  std::vector<char> consistent(nt, 1);
-  for (Index t = 0; t < static_cast<Index>(nt); ++t) {
-    const auto& T = mesh.tets[t];
-    auto& m = match[t];
-    bool ok = true;
-    for (int c = 1; c < 4 && ok; ++c) ok = ef.matching(T[0], T[c], m[c]);
-    for (int b = 1; b < 4 && ok; ++b)
-      for (int c = b + 1; c < 4 && ok; ++c) {
-        Matching bc;
-        ok = ef.matching(T[b], T[c], bc) && compose(m[b], bc) == m[c];
-      }
-    consistent[t] = ok ? 1 : 0;
-  }
-  // Corner values by a breadth-first walk over the faces: the corners shared
-  // with the tet the walk came from take its values (read in this tet's
-  // frame), the other one is unwrapped from them by the predicted turn. So
-  // the transitions are the identity across the walk's faces wherever the
-  // frames agree, and a signed permutation plus an integer shift elsewhere.
+  const TetMatchings tm = tet_matchings(mesh, ef);
   Parameterization out;
   out.corners.assign(nt, {});
   out.facet_valid.assign(nt, {1, 1, 1, 1});
   const auto nb = tet_face_neighbors(mesh);
-  auto theta = [&](Index t, int c, int k) {
-    return match[t][c].sign[k] * phase[3 * mesh.tets[t][c] + match[t][c].perm[k]];
-  };
-  auto unwrap = [](double value, double target) { return value + std::round(target - value); };
-  // Sets the corners of t not in `known` from the anchor corner a.
-  auto fill_from = [&](Index t, int a, const std::array<char, 4>& known) {
-    for (int c = 0; c < 4; ++c) {
-      if (known[c]) continue;
-      for (int k = 0; k < 3; ++k)
-        out.corners[t][c][k] = unwrap(
-            theta(t, c, k), out.corners[t][a][k] +
-                                (c == a ? 0.0 : ef.turn_from_frame(mesh.tets[t][a], mesh.tets[t][c], k, match[t][a])));
-    }
-  };
-  std::vector<char> done(nt, 0);
-  std::vector<Index> queue;
-  for (Index seed = 0; seed < static_cast<Index>(nt); ++seed) {
-    if (done[seed]) continue;
-    done[seed] = 1;
-    for (int k = 0; k < 3; ++k) out.corners[seed][0][k] = theta(seed, 0, k);
-    fill_from(seed, 0, {1, 0, 0, 0});
-    if (!consistent[seed]) continue;
-    queue.assign(1, seed);
-    for (std::size_t q = 0; q < queue.size(); ++q) {
-      const Index t = queue[q];
-      for (int f = 0; f < 4; ++f) {
-        const Index n = nb[t][f];
-        if (n == kNone || done[n] || !consistent[n]) continue;
-        done[n] = 1;
-        std::array<char, 4> known{0, 0, 0, 0};
-        int anchor = -1;
-        for (int c = 0; c < 4; ++c) {
-          const auto it = std::find(mesh.tets[t].begin(), mesh.tets[t].end(), mesh.tets[n][c]);
-          if (it == mesh.tets[t].end()) continue;
-          const int ct = static_cast<int>(it - mesh.tets[t].begin());
-          // From t's frame to n's through the shared vertex.
-          const Matching tn = compose(match[t][ct], inverse(match[n][c]));
-          for (int k = 0; k < 3; ++k)
-            out.corners[n][c][tn.perm[k]] = unwrap(theta(n, c, tn.perm[k]), tn.sign[k] * out.corners[t][ct][k]);
-          known[c] = 1;
-          anchor = c;
-        }
-        fill_from(n, anchor, known);
-        queue.push_back(n);
-      }
-    }
-  }
-  // Faces whose sides are not related by the grid map their matchings name.
-  for (Index t = 0; t < static_cast<Index>(nt); ++t)
-    for (int f = 0; f < 4; ++f) {
-      const Index n = nb[t][f];
-      if (n == kNone || n < t) continue;
-      bool grid = consistent[t] && consistent[n];
-      int g = -1;
-      std::array<double, 3> shift{};
-      bool first = true;
-      for (int c = 0; c < 4; ++c) {
-        const auto it = std::find(mesh.tets[t].begin(), mesh.tets[t].end(), mesh.tets[n][c]);
-        if (it == mesh.tets[t].end()) {
-          g = c;
-          continue;
-        }
-        if (!grid) continue;
-        const int ct = static_cast<int>(it - mesh.tets[t].begin());
-        const Matching tn = compose(match[t][ct], inverse(match[n][c]));
-        for (int k = 0; k < 3; ++k) {
-          const double d = out.corners[n][c][tn.perm[k]] - tn.sign[k] * out.corners[t][ct][k];
-          if (first) shift[k] = d;
-          grid = grid && d == shift[k] && d == std::round(d);
-        }
-        first = false;
-      }
-      if (grid || g < 0) continue;
-      out.facet_valid[t][f] = 0;
-      out.facet_valid[n][g] = 0;
-      ++st.cut_faces;
-    }
-  std::vector<double> distortion;
-  for (Index t = 0; t < static_cast<Index>(nt); ++t) {
-    const auto& T = mesh.tets[t];
-    bool is_weak = false;
-    for (int c = 0; c < 4; ++c)
-      for (int k = 0; k < 3; ++k) {
-        const Index node = 3 * T[c] + match[t][c].perm[k];
-        is_weak = is_weak || (!fixed[node] && !(agree[node] >= kWeakCoherence));
-      }
-    auto as_vec = [&](int c) { return Vec3{out.corners[t][c][0], out.corners[t][c][1], out.corners[t][c][2]}; };
-    bool finite = true;
-    for (const UVW& c : out.corners[t])
-      finite = finite && std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]);
-    // orient3d needs finite values (a field with NaN axes gives NaN phases).
-    const bool inverted =
-        !consistent[t] || !finite || orient3d(as_vec(0), as_vec(1), as_vec(2), as_vec(3)) != Sign::Positive;
-    std::array<Vec3, 4> g;
-    double vol;
-    if (consistent[t] && tet_gradients(mesh, t, g, vol)) distortion.push_back(map_condition_number(g, out.corners[t]));
-    st.inconsistent_tets += consistent[t] ? 0 : 1;
-    st.weak_tets += consistent[t] && is_weak ? 1 : 0;
-    if (inverted || is_weak) {
-      out.facet_valid[t] = {0, 0, 0, 0};
-      ++st.invalid_tets;
-    }
-  }
-  if (!distortion.empty()) {
-    std::sort(distortion.begin(), distortion.end());
-    st.distortion_median = distortion[distortion.size() / 2];
-    st.distortion_max = distortion.back();
-  }
+  CornerWalk(mesh, ef, tm, phase, nb, out).run();
+  cut_non_grid_faces(mesh, tm, nb, out, st);
+  flag_invalid_tets(mesh, tm, fixed, agree, out, st);
   if (stats) *stats = st;
   return out;
 }

@@ -12,6 +12,7 @@
 #include "kernel/quality.h"
 #include "robust/cell_mesh_checks.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/event_text.h"
 #include "tools/cli/mesh_args.h"
 #include "tools/cli/mesh_report.h"
 #include "tools/cli/report.h"
@@ -33,6 +34,150 @@ std::vector<io::CellField> quality_fields(const CellMesh& m) {
   return {sj, type};
 }
 
+// The output files: the ones asked for, else STEM.hexgap.mesh beside the
+// working folder (builtin_part.hexgap.mesh for the built-in part).
+std::vector<std::string> output_paths(const MeshArgs& a) {
+  if (!a.outputs.empty()) return a.outputs;
+  std::string stem = a.input.empty() ? "builtin_part" : a.input.substr(a.input.find_last_of('/') + 1);
+  if (!a.input.empty()) stem = stem.substr(0, stem.find_last_of('.'));
+  return {stem + ".hexgap.mesh"};
+}
+
+std::string folder_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+}
+
+// Fails before any work when an output cannot be written (nothing half-done).
+Status check_outputs(const MeshArgs& a, const std::vector<std::string>& outputs) {
+  for (const auto& o : outputs) {
+    const std::string e = io::extension_of(o);
+    if (e != ".mesh" && e != ".msh" && e != ".vtu" && e != ".vtk")
+      return Error{o + ": unknown output format '" + e + "' (expected .mesh, .msh, .vtu or .vtk)"};
+  }
+  std::vector<std::string> targets = outputs;
+  if (!a.report.empty()) targets.push_back(a.report);
+  for (const auto& o : targets)
+    if (::access(folder_of(o).c_str(), W_OK) != 0)
+      return Error{o + ": cannot write there (folder '" + folder_of(o) + "' is missing or read-only)"};
+  if (!a.save_param.empty() && ::access(folder_of(a.save_param).c_str(), W_OK) != 0)
+    return Error{a.save_param + ": cannot write there"};
+  return ok_status();
+}
+
+Result<MeshRun> mesh_surface_input(const MeshArgs& a, MeshOptions opt, const std::string& source,
+                                   const ProgressFn& progress, nlohmann::json& info) {
+  PolySurface surface;
+  if (a.input.empty()) {
+    surface = make_block_with_hole();
+  } else {
+    auto s = io::read_surface(a.input);
+    if (!s) return s.error();
+    surface = std::move(s).value();
+  }
+  if (a.input.empty() && a.param.empty()) {
+    opt.param_source = MeshOptions::ParamSource::Axis;  // the built-in part is axis-aligned: its default
+  } else if (!named_param_source(a.param, opt.param_source)) {
+    return Error{
+        "--param FILE needs a tet mesh input (the parameterization refers to its tets); for a surface use "
+        "--param auto, ff (cubecover), pgp, pgp-nocurl, global, axis or none"};
+  }
+  BoundingBox box;
+  for (const Vec3& p : surface.points) box.add(p);
+  if (!parse_size(a.tet_size, box.diagonal(), opt.tet_size))
+    return Error{"--tet-size '" + a.tet_size + "' is not a positive length or percentage"};
+  if (!parse_size(a.size, box.diagonal(), opt.hex_size))
+    return Error{"--size '" + a.size + "' is not a positive length or percentage"};
+  info = {{"kind", "surface"}, {"facets", surface.facets.size()}, {"vertices", surface.points.size()}};
+  return mesh_surface(std::move(surface), source, opt, progress);
+}
+
+Result<MeshRun> mesh_volume_input(const MeshArgs& a, MeshOptions opt, const std::string& source,
+                                  const ProgressFn& progress, nlohmann::json& info) {
+  auto t = io::read_tet_mesh(a.input);
+  if (!t) return t.error();
+  TetMesh tets = std::move(t).value();
+  BoundingBox box;
+  for (const Vec3& p : tets.points) box.add(p);
+  if (!parse_size(a.size, box.diagonal(), opt.hex_size))
+    return Error{"--size '" + a.size + "' is not a positive length or percentage"};
+  info = {{"kind", "tet mesh"}, {"tets", tets.tets.size()}, {"vertices", tets.points.size()}};
+  if (named_param_source(a.param, opt.param_source))
+    return mesh_tet_mesh(std::move(tets), source, opt, nullptr, progress);
+  auto p = io::read_parameterization(a.param, static_cast<long long>(tets.tets.size()));
+  if (!p) return p.error();
+  return mesh_tet_mesh(std::move(tets), source, opt, &p.value(), progress);
+}
+
+// The input read and meshed; `info` describes it for the report.
+Result<MeshRun> read_and_mesh(const MeshArgs& a, const MeshOptions& opt, const std::string& source,
+                              const ProgressFn& progress, nlohmann::json& info) {
+  if (a.input.empty() || io::is_surface_format(a.input)) return mesh_surface_input(a, opt, source, progress, info);
+  if (io::is_volume_format(a.input)) return mesh_volume_input(a, opt, source, progress, info);
+  return Error{a.input + ": unknown input format '" + io::extension_of(a.input) +
+               "' (surfaces: .obj .off .stl .ply; tet meshes: .mesh .msh .vtk .vtu .node .ele)"};
+}
+
+// The parameterization (--save-param) and the meshes, each file atomically.
+Status write_outputs(const MeshArgs& a, MeshRun& r, const std::vector<std::string>& outputs, bool quiet,
+                     const ProgressFn& progress) {
+  if (!a.save_param.empty()) {
+    if (r.parameterization.size() == 0) return Error{"--save-param: no parameterization was used (--param none)"};
+    if (Status st = io::write_parameterization(r.parameterization, a.save_param); !st) return st;
+    if (!quiet) std::fprintf(stderr, "[hexgap] wrote %s\n", a.save_param.c_str());
+  }
+  const auto tw = std::chrono::steady_clock::now();
+  const std::vector<io::CellField> fields = quality_fields(r.mesh);
+  for (const auto& o : outputs)
+    if (Status st = io::write_cell_mesh(r.mesh, o, fields); !st) return st;
+  StageRecord wr{"write output", std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count(),
+                 peak_rss_kib(), 0};
+  r.stages.push_back(wr);
+  progress(wr);
+  return ok_status();
+}
+
+// Cells by type and the two shares the output is judged by, the boundary's
+// measured as `hexgap validate` does.
+nlohmann::json output_summary(const CellMesh& mesh) {
+  nlohmann::json summary = cell_summary(mesh);
+  ValidationOptions vo;
+  vo.allow_hybrid = true;
+  vo.check_self_intersection = false;
+  const CellMeshValidation bv = validate_cell_mesh(mesh, vo);
+  summary["boundary_quad_area_share"] = bv.boundary_quad_area_share();
+  summary["hexes_on_boundary"] = bv.hexes_on_boundary;
+  return summary;
+}
+
+// The notes, the cells and shares, and the shape quality per type, so that
+// poor cells (the thin layer's flat tets among them) are stated, not only counted.
+void print_summary(const MeshRun& r, const std::string& source, const nlohmann::json& summary,
+                   const nlohmann::json& quality) {
+  for (const auto& n : event_sentences(r.events)) std::fprintf(stderr, "[hexgap] note: %s\n", n.c_str());
+  std::fprintf(stderr,
+               "[hexgap] %s: %zu tets, %zu pyramids, %zu prisms, %zu hexes; %.1f%% of the volume in hexes, %.1f%% of "
+               "the boundary's area in quads, %zu hexes on the boundary\n",
+               source.c_str(), r.mesh.block(CellType::Tet).size(), r.mesh.block(CellType::Pyramid).size(),
+               r.mesh.block(CellType::Prism).size(), r.mesh.block(CellType::Hex).size(),
+               100.0 * summary["hex_volume_share"].get<double>(),
+               100.0 * summary["boundary_quad_area_share"].get<double>(),
+               summary["hexes_on_boundary"].get<std::size_t>());
+  std::string shapes;
+  const char* types[4][2] = {{"hex", "hexes"}, {"prism", "prisms"}, {"pyramid", "pyramids"}, {"tet", "tets"}};
+  for (const auto& [type, plural] : types) {
+    if (!quality.contains(type)) continue;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s%s min %.3g / 1st percentile %.3g / median %.3g", shapes.empty() ? "" : "; ",
+                  plural, quality[type]["scaled_jacobian_min"].get<double>(),
+                  quality[type]["scaled_jacobian_p01"].get<double>(),
+                  quality[type]["scaled_jacobian_median"].get<double>());
+    shapes += buf;
+  }
+  if (!shapes.empty()) std::fprintf(stderr, "[hexgap] scaled Jacobian: %s\n", shapes.c_str());
+}
+
+// parse (CLI11, mesh_args.h) -> options -> run -> write -> report.
 int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   const auto t0 = std::chrono::steady_clock::now();
   ProgressFn progress = [&](const StageRecord& r) {
@@ -40,149 +185,29 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
       std::fprintf(stderr, "[hexgap] %-28s %8.3f s  (peak %ld MiB)\n", r.name.c_str(), r.seconds,
                    r.peak_rss_kib / 1024);
   };
-  std::vector<std::string> outputs = a.outputs;
-  const std::string source = a.input.empty() ? std::string("builtin:block_with_hole") : a.input;
-  if (outputs.empty()) {
-    std::string stem = a.input.empty() ? "builtin_part" : a.input.substr(a.input.find_last_of('/') + 1);
-    if (!a.input.empty()) stem = stem.substr(0, stem.find_last_of('.'));
-    outputs.push_back(stem + ".hexgap.mesh");
-  }
-  for (const auto& o : outputs) {
-    std::string e = io::extension_of(o);
-    if (e != ".mesh" && e != ".msh" && e != ".vtu" && e != ".vtk")
-      return bad_input(o + ": unknown output format '" + e + "' (expected .mesh, .msh, .vtu or .vtk)");
-  }
-
-  // Fail before any work when an output cannot be written (nothing half-done).
-  std::vector<std::string> targets = outputs;
-  if (!a.report.empty()) targets.push_back(a.report);
-  for (const auto& o : targets) {
-    auto slash = o.find_last_of('/');
-    std::string folder = slash == std::string::npos ? "." : (slash == 0 ? "/" : o.substr(0, slash));
-    if (::access(folder.c_str(), W_OK) != 0)
-      return bad_input(o + ": cannot write there (folder '" + folder + "' is missing or read-only)");
-  }
-
-  if (!a.save_param.empty()) {
-    auto slash = a.save_param.find_last_of('/');
-    std::string folder = slash == std::string::npos ? "." : (slash == 0 ? "/" : a.save_param.substr(0, slash));
-    if (::access(folder.c_str(), W_OK) != 0) return bad_input(a.save_param + ": cannot write there");
-  }
+  const std::vector<std::string> outputs = output_paths(a);
+  if (Status st = check_outputs(a, outputs); !st) return bad_input(st.error().message);
   Result<MeshOptions> options = mesh_options(a);
   if (!options) return bad_input(options.error().message);
-  MeshOptions opt = std::move(options).value();
-  Result<MeshRun> run = Error{""};
+  const std::string source = a.input.empty() ? std::string("builtin:block_with_hole") : a.input;
   nlohmann::json input_info;
-  if (a.input.empty() || io::is_surface_format(a.input)) {
-    PolySurface surface;
-    if (a.input.empty()) {
-      surface = make_block_with_hole();
-    } else {
-      auto s = io::read_surface(a.input);
-      if (!s) return bad_input(s.error().message);
-      surface = std::move(s).value();
-    }
-    if (a.input.empty() && a.param.empty()) {
-      opt.param_source = MeshOptions::ParamSource::Axis;  // the built-in part is axis-aligned: its default
-    } else if (!named_param_source(a.param, opt.param_source)) {
-      return bad_input(
-          "--param FILE needs a tet mesh input (the parameterization refers to its tets); for a surface use "
-          "--param auto, ff (cubecover), pgp, pgp-nocurl, global, axis or none");
-    }
-    BoundingBox box;
-    for (const Vec3& p : surface.points) box.add(p);
-    if (!parse_size(a.tet_size, box.diagonal(), opt.tet_size))
-      return bad_input("--tet-size '" + a.tet_size + "' is not a positive length or percentage");
-    if (!parse_size(a.size, box.diagonal(), opt.hex_size))
-      return bad_input("--size '" + a.size + "' is not a positive length or percentage");
-    input_info = {{"kind", "surface"}, {"facets", surface.facets.size()}, {"vertices", surface.points.size()}};
-    run = mesh_surface(std::move(surface), source, opt, progress);
-  } else if (io::is_volume_format(a.input)) {
-    auto t = io::read_tet_mesh(a.input);
-    if (!t) return bad_input(t.error().message);
-    TetMesh tets = std::move(t).value();
-    BoundingBox box;
-    for (const Vec3& p : tets.points) box.add(p);
-    if (!parse_size(a.size, box.diagonal(), opt.hex_size))
-      return bad_input("--size '" + a.size + "' is not a positive length or percentage");
-    input_info = {{"kind", "tet mesh"}, {"tets", tets.tets.size()}, {"vertices", tets.points.size()}};
-    Parameterization param;
-    bool from_file = false;
-    if (!named_param_source(a.param, opt.param_source)) {
-      auto p = io::read_parameterization(a.param, static_cast<long long>(tets.tets.size()));
-      if (!p) return bad_input(p.error().message);
-      param = std::move(p).value();
-      from_file = true;
-    }
-    run = mesh_tet_mesh(std::move(tets), source, opt, from_file ? &param : nullptr, progress);
-  } else {
-    return bad_input(a.input + ": unknown input format '" + io::extension_of(a.input) +
-                     "' (surfaces: .obj .off .stl .ply; tet meshes: .mesh .msh .vtk .vtu .node .ele)");
-  }
+  Result<MeshRun> run = read_and_mesh(a, options.value(), source, progress, input_info);
   if (!run) return failed(run.error());
   MeshRun& r = run.value();
-  if (!a.save_param.empty()) {
-    if (r.parameterization.size() == 0) return bad_input("--save-param: no parameterization was used (--param none)");
-    Status st = io::write_parameterization(r.parameterization, a.save_param);
-    if (!st) return bad_input(st.error().message);
-    if (!g.quiet) std::fprintf(stderr, "[hexgap] wrote %s\n", a.save_param.c_str());
-  }
-
-  const auto tw = std::chrono::steady_clock::now();
-  std::vector<io::CellField> fields = quality_fields(r.mesh);
-  for (const auto& o : outputs) {
-    Status st = io::write_cell_mesh(r.mesh, o, fields);
-    if (!st) return bad_input(st.error().message);
-  }
-  StageRecord wr{"write output", std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count(),
-                 peak_rss_kib(), 0};
-  r.stages.push_back(wr);
-  progress(wr);
-
-  nlohmann::json summary = cell_summary(r.mesh);
-  {
-    // The boundary's share in hex faces, measured as `hexgap validate` does.
-    ValidationOptions vo;
-    vo.allow_hybrid = true;
-    vo.check_self_intersection = false;
-    const CellMeshValidation bv = validate_cell_mesh(r.mesh, vo);
-    summary["boundary_quad_area_share"] = bv.boundary_quad_area_share();
-    summary["hexes_on_boundary"] = bv.hexes_on_boundary;
-  }
+  if (Status st = write_outputs(a, r, outputs, g.quiet, progress); !st) return failed(st.error());
+  const nlohmann::json summary = output_summary(r.mesh);
   const nlohmann::json quality = a.report.empty() && g.quiet ? nlohmann::json::object() : quality_summary(r.mesh);
   if (!a.report.empty()) {
     const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const nlohmann::json j = mesh_report(a, r, source, input_info, outputs, summary, quality, total_seconds);
-    Status st = write_json(j, a.report);
-    if (!st) return bad_input(st.error().message);
+    if (Status st =
+            write_json(mesh_report(a, r, source, input_info, outputs, summary, quality, total_seconds), a.report);
+        !st)
+      return bad_input(st.error().message);
   }
-  if (!g.quiet) {
-    for (const auto& n : r.notes) std::fprintf(stderr, "[hexgap] note: %s\n", n.c_str());
-    std::fprintf(
-        stderr,
-        "[hexgap] %s: %zu tets, %zu pyramids, %zu prisms, %zu hexes; %.1f%% of the volume in hexes, %.1f%% of the "
-        "boundary's area in quads, %zu hexes on the boundary\n",
-        source.c_str(), r.mesh.block(CellType::Tet).size(), r.mesh.block(CellType::Pyramid).size(),
-        r.mesh.block(CellType::Prism).size(), r.mesh.block(CellType::Hex).size(),
-        100.0 * summary["hex_volume_share"].get<double>(), 100.0 * summary["boundary_quad_area_share"].get<double>(),
-        summary["hexes_on_boundary"].get<std::size_t>());
-    // Shape quality per type, so that poor cells (the thin layer's flat tets
-    // among them) are stated, not only counted.
-    std::string shapes;
-    const char* types[4][2] = {{"hex", "hexes"}, {"prism", "prisms"}, {"pyramid", "pyramids"}, {"tet", "tets"}};
-    for (const auto& [type, plural] : types) {
-      if (!quality.contains(type)) continue;
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%s%s min %.3g / 1st percentile %.3g / median %.3g", shapes.empty() ? "" : "; ",
-                    plural, quality[type]["scaled_jacobian_min"].get<double>(),
-                    quality[type]["scaled_jacobian_p01"].get<double>(),
-                    quality[type]["scaled_jacobian_median"].get<double>());
-      shapes += buf;
-    }
-    if (!shapes.empty()) std::fprintf(stderr, "[hexgap] scaled Jacobian: %s\n", shapes.c_str());
-    for (const auto& o : outputs) std::fprintf(stderr, "[hexgap] wrote %s\n", o.c_str());
-    if (!a.report.empty()) std::fprintf(stderr, "[hexgap] wrote %s\n", a.report.c_str());
-  }
+  if (g.quiet) return kOk;
+  print_summary(r, source, summary, quality);
+  for (const auto& o : outputs) std::fprintf(stderr, "[hexgap] wrote %s\n", o.c_str());
+  if (!a.report.empty()) std::fprintf(stderr, "[hexgap] wrote %s\n", a.report.c_str());
   return kOk;
 }
 

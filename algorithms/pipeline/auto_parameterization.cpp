@@ -1,0 +1,97 @@
+#include "algorithms/pipeline/auto_parameterization.h"
+
+#include <string>
+#include <vector>
+
+#include "algorithms/pipeline/hex_dominant.h"
+#include "algorithms/pipeline/output_measures.h"
+#include "algorithms/pipeline/parameterization_sources.h"
+
+namespace hexgap {
+namespace {
+
+struct Candidate {
+  MeshOptions::ParamSource source;
+  double patch_angle, patch_inset;  // as in MeshOptions (0, -1: the map's defaults)
+  const char* name;
+};
+
+// The frame field's map, the axes and the global frame; the global frame
+// with and without inset patches unless the patches are set (measured:
+// neither wins on every shared model, frame_aligned.h), inset at 35 and at
+// 40 degrees (40 wins at 3% on most shared models, 35 at the finer sizes:
+// bunny 84.4 against 80.9% at 161k tets).
+std::vector<Candidate> auto_candidates(const MeshOptions& options) {
+  const double angle = options.patch_angle_degrees, inset = options.patch_inset;
+  using Source = MeshOptions::ParamSource;
+  std::vector<Candidate> candidates = {{Source::FrameField, angle, inset, "frame-field"},
+                                       {Source::Axis, 0, -1, "axis-aligned"},
+                                       {Source::Global, angle, inset, "global-frame"}};
+  if (angle <= 0 && inset < 0) {
+    candidates.back().name = "global-frame (30 degrees)";
+    candidates.push_back({Source::Global, 35, 0.25, "global-frame (35 degrees, inset 0.25)"});
+    candidates.push_back({Source::Global, 40, 0.25, "global-frame (40 degrees, inset 0.25)"});
+  }
+  return candidates;
+}
+
+// One candidate from `start` (the baseline run): its own run, clocked.
+MeshRun run_candidate(const MeshRun& start, const TetMesh& tets, const MeshOptions& options, const Candidate& c,
+                      const ProgressFn& progress) {
+  MeshOptions o = options;
+  o.param_source = c.source;
+  o.patch_angle_degrees = c.patch_angle;
+  o.patch_inset = c.patch_inset;
+  MeshRun current = start;
+  StageClock clock(current, progress);
+  clock.start();
+  current.parameterization = computed_parameterization(current, tets, o, clock);
+  hex_dominant(current, tets, current.parameterization, o, clock);
+  return current;
+}
+
+void auto_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions& options, const ProgressFn& progress) {
+  const std::vector<Candidate> candidates = auto_candidates(options);
+  // Only the best run so far is kept (memory: one candidate's mesh besides
+  // the one being made).
+  std::vector<MeshRun::AutoCandidate> measured;
+  std::size_t keep = 0;
+  MeshRun best;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    MeshRun current = run_candidate(run, tets, options, candidates[k], progress);
+    measured.push_back({candidates[k].name, hex_volume_share(current.mesh), boundary_quad_area_share(current.mesh)});
+    const auto score = [&](std::size_t i) {
+      return output_score(measured[i].hex_volume_share, measured[i].boundary_quad_area_share);
+    };
+    if (k == 0 || score(k) > score(keep)) {  // ties: the earlier
+      keep = k;
+      best = std::move(current);
+    }
+  }
+  run = std::move(best);
+  run.auto_candidates = measured;
+  run.auto_kept = candidates[keep].name;
+  Event choice{EventKind::AutoChoice};
+  for (const auto& m : measured) {
+    choice.texts.push_back(m.name);
+    choice.numbers.push_back({"hex_volume_share", m.hex_volume_share});
+    choice.numbers.push_back({"boundary_quad_area_share", m.boundary_quad_area_share});
+  }
+  choice.texts.push_back(run.auto_kept);
+  run.events.push_back(std::move(choice));
+}
+
+}  // namespace
+
+void computed_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions& options, const ProgressFn& progress,
+                           StageClock& clock) {
+  if (options.param_source != MeshOptions::ParamSource::Auto) {
+    run.parameterization = computed_parameterization(run, tets, options, clock);
+    hex_dominant(run, tets, run.parameterization, options, clock);
+    return;
+  }
+  auto_hex_dominant(run, tets, options, progress);
+  clock.start();
+}
+
+}  // namespace hexgap
