@@ -24,7 +24,7 @@ TEST(MeshOptionsFromArguments, DefaultsAreTheDocumentedOnes) {
   EXPECT_TRUE(m.ff_nonlinear);
   EXPECT_TRUE(m.glue_seams);
   EXPECT_EQ(m.feature_angle_degrees, 60);
-  EXPECT_EQ(m.hausdorff, -1);  // the pipeline's default: 0.1% of the diagonal
+  EXPECT_EQ(m.hausdorff, -1);  // the pipeline's default: default_hausdorff (a quarter of the hex edge)
   EXPECT_FALSE(m.conforming);
   EXPECT_EQ(m.limits.seconds, 600);
   EXPECT_EQ(m.limits.memory_bytes, std::size_t{8} << 30);
@@ -47,6 +47,7 @@ TEST(MeshOptionsFromArguments, TheLibrarysDefaultsAreTheCommandLines) {
   EXPECT_EQ(cli.ff_nonlinear, lib.ff_nonlinear);
   EXPECT_EQ(cli.glue_seams, lib.glue_seams);
   EXPECT_EQ(cli.feature_angle_degrees, lib.feature_angle_degrees);
+  EXPECT_EQ(cli.ff_free_spread_degrees, lib.ff_free_spread_degrees);
   EXPECT_EQ(cli.patch_angle_degrees, lib.patch_angle_degrees);
   EXPECT_EQ(cli.patch_inset, lib.patch_inset);
   EXPECT_EQ(cli.quad_filter.max_fold_degrees, lib.quad_filter.max_fold_degrees);
@@ -116,6 +117,7 @@ TEST(MeshOptionsFromArguments, BadValuesNameTheirArgument) {
       {[](MeshArgs& a) { a.fill = "pyramids"; }, "--fill"},
       {[](MeshArgs& a) { a.feature_angle = 180; }, "--feature-angle"},
       {[](MeshArgs& a) { a.patch_angle = 90; }, "--patch-angle"},
+      {[](MeshArgs& a) { a.ff_free_spread = -1; }, "--ff-free-spread"},
       {[](MeshArgs& a) { a.patch_inset = 0.5; }, "--patch-inset"},
       {[](MeshArgs& a) { a.quad_max_fold = 0; }, "--quad-max-fold"},
       {[](MeshArgs& a) { a.quad_min_angle = 90; }, "--quad-min-angle"},

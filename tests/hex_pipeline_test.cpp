@@ -471,7 +471,7 @@ TEST(HexPipeline, ConcentricCurvedFeaturesGiveBoundaryQuadsAndHexes) {
       });
   MeshOptions loose = test::plain_options();
   // A quad spanning 0.2 rad of the outer wall is about 0.015 off the input's
-  // facets: the default bound (0.1% of the diagonal, 0.0087) refuses every
+  // facets: the default bound of a given map (0.1% of the diagonal, 0.0087) refuses every
   // wall quad (measured: 360 quad charts, 0 quads, 2 hexes); 0.02 allows them.
   loose.hausdorff = 0.02;
   auto r = mesh_tet_mesh(m, "tube", loose, &p, nullptr);

@@ -44,6 +44,22 @@ std::vector<std::vector<Vec3>> normal_groups(const TetMesh& m, double cos_featur
   return groups;
 }
 
+// Per boundary vertex with one normal group: the largest angle (degrees)
+// between an incident boundary triangle's normal and the group's mean; 0
+// elsewhere.
+std::vector<double> normal_spread(const TetMesh& m, const std::vector<std::vector<Vec3>>& groups) {
+  std::vector<double> cos_min(m.points.size(), 1.0);
+  for (const auto& t : tet_boundary_triangles(m)) {
+    const Vec3 u = unit(cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]]));
+    if (norm(u) == 0) continue;
+    for (Index v : t)
+      if (groups[v].size() == 1) cos_min[v] = std::min(cos_min[v], dot(u, groups[v][0]));
+  }
+  std::vector<double> spread(m.points.size(), 0);
+  for (std::size_t v = 0; v < spread.size(); ++v) spread[v] = std::acos(std::clamp(cos_min[v], -1.0, 1.0)) * 180 / M_PI;
+  return spread;
+}
+
 Frame frame_of_normals(Vec3 n1, Vec3 n2) {
   const Vec3 a1 = unit(n1);
   Vec3 a2 = unit(n2 - dot(n2, a1) * a1);
@@ -170,9 +186,11 @@ struct VertexConstraints {
 };
 
 VertexConstraints vertex_constraints(const TetMesh& mesh, const std::vector<std::vector<Vec3>>& groups,
-                                     FrameField& out) {
+                                     const FrameFieldOptions& options, FrameField& out) {
   const std::size_t nv = mesh.points.size();
   const std::vector<Vec3> tangent = tagged_tangents(mesh);
+  const std::vector<double> spread =
+      options.free_spread_degrees > 0 ? normal_spread(mesh, groups) : std::vector<double>(nv, 0);
   VertexConstraints c;
   c.kind.assign(nv, VertexConstraints::Inside);
   c.base.assign(nv, SH9{});
@@ -196,6 +214,10 @@ VertexConstraints vertex_constraints(const TetMesh& mesh, const std::vector<std:
       ++out.feature_vertices;
       ++out.tagged_feature_vertices;
       c.base[v] = sh_of_frame(frame_of_normals(g[0], tangent[v]));
+    } else if (options.free_spread_degrees > 0 && spread[v] > options.free_spread_degrees) {
+      ++out.free_boundary_vertices;  // inside's 9 unknowns: no normal constraint
+      c.first[v] = c.unknowns;
+      c.unknowns += 9;
     } else {
       c.kind[v] = VertexConstraints::Smooth;
       c.family[v] = frames_around(g[0]);
@@ -463,7 +485,7 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
   FrameField out;
   const double cos_feature = std::cos(options.feature_angle_degrees * M_PI / 180);
   const auto groups = normal_groups(mesh, cos_feature);
-  const VertexConstraints c = vertex_constraints(mesh, groups, out);
+  const VertexConstraints c = vertex_constraints(mesh, groups, options, out);
   const auto edges = tet_mesh_edges(mesh);
   const std::vector<SH9> relaxed = relaxed_field(edges, c, out);
   out.relaxed_energy = frame_field_energy(mesh, relaxed);

@@ -35,6 +35,14 @@ struct FrameFieldOptions {
   // hundreds of false features at 35 (630 of the bunny's 3,485 boundary
   // vertices; with --ff nonlinear its share of volume in hexes 32.7% at 60).
   double feature_angle_degrees = 60;
+  // A smooth boundary vertex whose incident triangles' normals spread more
+  // than this many degrees from their mean is left free (no normal
+  // constraint): on a coarsely faceted surface its "normal" is noise, and
+  // constraining it pins singular edges to the boundary. 0: every boundary
+  // vertex is constrained. Measured (docs/decisions/009-frame-field.md):
+  // bunny at the default size, 753 singular edges (455 touching the
+  // boundary) at 0, 232 (40) at 10.
+  double free_spread_degrees = 10;
 };
 
 struct FrameField {
@@ -45,6 +53,7 @@ struct FrameField {
   double energy = 0;              // of the projected (and optimised) field
   std::size_t boundary_vertices = 0, feature_vertices = 0;
   std::size_t tagged_feature_vertices = 0;  // on a feature curve tagged in the input (smooth normals)
+  std::size_t free_boundary_vertices = 0;   // left free by FrameFieldOptions::free_spread_degrees
   std::vector<std::array<Index, 2>> singular_edges;
   double singular_length = 0;
   std::size_t nonlinear_sweeps_done = 0;

@@ -117,7 +117,7 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
   const PolySurface boundary = boundary_of(tets);
   BoundingBox box;
   for (const Vec3& p : boundary.points) box.add(p);
-  const double eps = options.hausdorff >= 0 ? options.hausdorff : kDefaultHausdorff * box.diagonal();
+  const double eps = options.hausdorff >= 0 ? options.hausdorff : default_hausdorff(options.hex_size, box.diagonal());
   // One decision of every face's transition serves §3 and every extraction below.
   const Transitions transitions = compute_transitions(tets, param);
   run.transitions = transitions.counts;

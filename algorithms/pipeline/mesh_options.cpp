@@ -10,6 +10,10 @@ double default_hex_size(double volume, double diagonal) {
   return std::isfinite(h) ? std::max(h, kMinDefaultHexSize * diagonal) : kMinDefaultHexSize * diagonal;
 }
 
+double default_hausdorff(double hex_size, double diagonal) {
+  return std::max(kDefaultHausdorff * diagonal, kDefaultHausdorffCells * std::max(hex_size, 0.0));
+}
+
 // Measured, bunny at --size 1.2%: 85.1% of the volume in hexes with 4% tets,
 // 91.1% with 1.6%, 91.2% with 1.2%.
 TetgenOptions tetgen_options(const MeshOptions& options, const std::vector<Vec3>& points) {

@@ -15,7 +15,7 @@ namespace hexgap {
 struct MeshOptions {
   double tet_size = 0;  // TetGen target edge; 0 = default (diagonal / 25, or 4/3 of hex_size when smaller)
   double hex_size = 0;  // target hex edge (used by the hex stages; recorded); 0 = default_hex_size
-  // Certified bound on the boundary's Hausdorff distance; < 0: kDefaultHausdorff of the diagonal.
+  // Certified bound on the boundary's Hausdorff distance; < 0: default_hausdorff.
   double hausdorff = -1;
   double radius_edge = 1.5;  // TetGen quality bound
   bool conforming = false;   // pyramids on the void's hex faces (no hybrid interface where safe)
@@ -34,6 +34,9 @@ struct MeshOptions {
   // bunny 8.7% -> 27.1% of the volume in hexes at 80 degrees).
   bool ff_nonlinear = true;
   bool glue_seams = true;  // FrameAlignedOptions::glue_seams
+  // FrameFieldOptions::free_spread_degrees: smooth boundary vertices whose
+  // triangles' normals spread more than this are not constrained (0: all are).
+  double ff_free_spread_degrees = 10;
   // FrameAlignedOptions::patch_angle_degrees and patch_inset for ff and
   // global; when neither is set (angle 0, inset < 0) the maps' defaults (30,
   // 0) hold and --param auto runs global both so and inset by 0.25 at 35 and
@@ -75,8 +78,18 @@ constexpr double kDefaultCells = 12000;
 constexpr double kMinDefaultHexSize = 0.005;
 // Floating point: a size, not a decision. `volume` may be signed.
 double default_hex_size(double volume, double diagonal);
-// The default Hausdorff bound, as a fraction of the bounding-box diagonal.
+// The default Hausdorff bound: kDefaultHausdorffCells of the hex edge, at
+// least kDefaultHausdorff of the bounding-box diagonal. A quad of edge h on a
+// surface of curvature radius R stands about h^2 / (4 R) off it across its
+// diagonal, so a bound tied to the diagonal alone refuses the quads of a
+// curved model at the default size (measured, bunny --param ff: 1e-3 of
+// the diagonal, a sixteenth of the hex edge, kept 327 of its 1,210 quad
+// charts, 8% of the boundary's area in quads; a quarter of the hex edge
+// kept 39%, and the volume in hexes rose from 64.7% to 74.7%).
 constexpr double kDefaultHausdorff = 1e-3;
+constexpr double kDefaultHausdorffCells = 0.25;
+// Floating point: a size. `hex_size` 0 (unknown: a given map) gives the diagonal's bound.
+double default_hausdorff(double hex_size, double diagonal);
 
 // TetGen's settings for a run. The default target edge is 4% of the
 // bounding-box diagonal of `points`, or 4/3 of the hex edge when that is

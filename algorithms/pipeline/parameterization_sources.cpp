@@ -16,6 +16,7 @@ FrameFieldOptions frame_field_options(const MeshOptions& options) {
   FrameFieldOptions fo;
   fo.nonlinear = options.ff_nonlinear;
   fo.feature_angle_degrees = options.feature_angle_degrees;
+  fo.free_spread_degrees = options.ff_free_spread_degrees;
   return fo;
 }
 

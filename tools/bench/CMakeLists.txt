@@ -5,3 +5,6 @@ if(benchmark_FOUND)
 endif()
 add_executable(hexgap_bench_frame_field frame_field_bench.cpp)
 target_link_libraries(hexgap_bench_frame_field PRIVATE hexgap_algorithms hexgap_warnings)
+# The frame field's and the map's quality on one model (#19's figures).
+add_executable(hexgap_bench_field_quality field_quality_bench.cpp)
+target_link_libraries(hexgap_bench_field_quality PRIVATE hexgap_algorithms hexgap_io hexgap_robust hexgap_warnings)

@@ -229,8 +229,9 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
                 "Target tet edge length for surface inputs (default: 4/3 of the hex edge, at most 4% of the "
                 "bounding-box diagonal)");
   c->add_option("--hausdorff", a->hausdorff,
-                "Certified bound on the distance between the output's boundary and the input's (default 0.1% of the "
-                "bounding-box diagonal; 0 keeps the input boundary wherever it would move)");
+                "Certified bound on the distance between the output's boundary and the input's (default a quarter of "
+                "the hex edge, at least 0.1% of the bounding-box diagonal; with --param FILE, 0.1% of the diagonal; 0 "
+                "keeps the input boundary wherever it would move)");
   c->add_option(
       "--param", a->param,
       "Parameterization: 'auto' (default: runs 'ff', 'axis' and 'global', keeps the output with the most volume in "
@@ -259,6 +260,9 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
   c->add_option("--feature-angle", a->feature_angle,
                 "Frame field: boundary normals more than this many degrees apart at a vertex make it a sharp feature "
                 "(default 60)");
+  c->add_option("--ff-free-spread", a->ff_free_spread,
+                "Frame field: a smooth boundary vertex whose triangles' normals spread more than DEG from their mean "
+                "is left free instead of aligned to its normal (default 10; 0 aligns every one)");
   c->add_option("--patch-angle", a->patch_angle,
                 "Integer-grid maps (ff, global): boundary triangles whose normal is within DEG of a grid axis lie on "
                 "one isovalue (default 30)");

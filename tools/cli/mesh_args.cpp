@@ -14,6 +14,8 @@ Result<MeshOptions> mesh_options(const MeshArgs& a) {
   if (!(a.feature_angle > 0 && a.feature_angle < 180))
     return Error{"--feature-angle " + std::to_string(a.feature_angle) +
                  ": expected degrees strictly between 0 and 180"};
+  if (!(a.ff_free_spread >= 0 && a.ff_free_spread < 90))
+    return Error{"--ff-free-spread " + std::to_string(a.ff_free_spread) + ": expected degrees in [0, 90) (0: off)"};
   if (!(a.patch_angle >= 0 && a.patch_angle < 90))
     return Error{"--patch-angle " + std::to_string(a.patch_angle) + ": expected degrees in [0, 90) (0: the default)"};
   if (a.patch_inset != -1 && !(a.patch_inset >= 0 && a.patch_inset < 0.5))
@@ -35,6 +37,7 @@ Result<MeshOptions> mesh_options(const MeshArgs& a) {
   opt.ff_nonlinear = a.ff == "nonlinear";
   opt.glue_seams = a.seams == "glue";
   opt.feature_angle_degrees = a.feature_angle;
+  opt.ff_free_spread_degrees = a.ff_free_spread;
   opt.patch_angle_degrees = a.patch_angle;
   opt.patch_inset = a.patch_inset;
   opt.quad_filter.max_fold_degrees = a.quad_max_fold;
