@@ -273,6 +273,11 @@ TEST(FrameAligned, GlobalFrameMapMeshesARotatedBoxInHexesOnly) {
       EXPECT_NEAR(c.boundary_quad_area_share, 1.0, 1e-9);  // the box's faces are the cells'
     }
   EXPECT_NEAR(largest, 1.5, 1e-9);
+  // The inset candidates cannot reach a score of 1.5 (their layer of tets
+  // leaves the boundary without quads): not run, and said so.
+  EXPECT_FALSE(tried[2].skipped);
+  EXPECT_TRUE(tried[3].skipped);
+  EXPECT_TRUE(tried[4].skipped);
 }
 
 // Inset patches on a box: each face's isovalue lies a quarter cell beyond

@@ -14,7 +14,17 @@ struct Candidate {
   MeshOptions::ParamSource source;
   double patch_angle, patch_inset;  // as in MeshOptions (0, -1: the map's defaults)
   const char* name;
+  bool inset = false;  // an inset candidate (kInsetReach)
 };
+
+// The inset candidates keep a layer of tets between their whole cells and
+// the boundary: measured 0.0% of the boundary's area in quads on every
+// shared model, so their score is their share of the volume in hexes, at
+// most 1. They run only while no earlier candidate has scored kInsetReach
+// (the report names them skipped; measured on the shared models with the
+// default Hausdorff bound: they never won, and skipping them saves two of
+// the five pipelines).
+constexpr double kInsetReach = 1.0;
 
 // The frame field's map, the axes and the global frame; the global frame
 // with and without inset patches unless the patches are set (measured:
@@ -29,8 +39,8 @@ std::vector<Candidate> auto_candidates(const MeshOptions& options) {
                                        {Source::Global, angle, inset, "global-frame"}};
   if (angle <= 0 && inset < 0) {
     candidates.back().name = "global-frame (30 degrees)";
-    candidates.push_back({Source::Global, 35, 0.25, "global-frame (35 degrees, inset 0.25)"});
-    candidates.push_back({Source::Global, 40, 0.25, "global-frame (40 degrees, inset 0.25)"});
+    candidates.push_back({Source::Global, 35, 0.25, "global-frame (35 degrees, inset 0.25)", true});
+    candidates.push_back({Source::Global, 40, 0.25, "global-frame (40 degrees, inset 0.25)", true});
   }
   return candidates;
 }
@@ -57,12 +67,16 @@ void auto_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions& opt
   std::vector<MeshRun::AutoCandidate> measured;
   std::size_t keep = 0;
   MeshRun best;
+  const auto score = [&](std::size_t i) {
+    return output_score(measured[i].hex_volume_share, measured[i].boundary_quad_area_share);
+  };
   for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (candidates[k].inset && k > 0 && score(keep) >= kInsetReach) {
+      measured.push_back({candidates[k].name, 0, 0, true});
+      continue;
+    }
     MeshRun current = run_candidate(run, tets, options, candidates[k], progress);
     measured.push_back({candidates[k].name, hex_volume_share(current.mesh), boundary_quad_area_share(current.mesh)});
-    const auto score = [&](std::size_t i) {
-      return output_score(measured[i].hex_volume_share, measured[i].boundary_quad_area_share);
-    };
     if (k == 0 || score(k) > score(keep)) {  // ties: the earlier
       keep = k;
       best = std::move(current);
@@ -76,6 +90,7 @@ void auto_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions& opt
     choice.texts.push_back(m.name);
     choice.numbers.push_back({"hex_volume_share", m.hex_volume_share});
     choice.numbers.push_back({"boundary_quad_area_share", m.boundary_quad_area_share});
+    choice.numbers.push_back({"skipped", m.skipped ? 1.0 : 0.0});
   }
   choice.texts.push_back(run.auto_kept);
   run.events.push_back(std::move(choice));
