@@ -49,8 +49,33 @@ bool opposite(const OrientedFace& a, const OrientedFace& b) {
 
 }  // namespace
 
+namespace {
+// Every vertex coordinate finite; the failing check names the first ones.
+// The exact predicates are defined on finite values only, so a mesh that
+// fails it is judged by this check alone.
+CheckResult finite_vertices(const CellMesh& mesh, std::size_t max_examples) {
+  CheckResult finite("vertices.finite", "every vertex coordinate is a finite number");
+  for (std::size_t i = 0; i < mesh.points.size(); ++i) {
+    const Vec3& p = mesh.points[i];
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) continue;
+    ++finite.count;
+    finite.passed = false;
+    if (finite.examples.size() < max_examples)
+      finite.examples.push_back("vertex " + std::to_string(i) + " (" + std::to_string(p.x) + ", " +
+                                std::to_string(p.y) + ", " + std::to_string(p.z) + ")");
+  }
+  return finite;
+}
+}  // namespace
+
 CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOptions& opt) {
   CellMeshValidation out;
+  out.checks.push_back(finite_vertices(mesh, opt.max_examples));
+  if (!out.checks.back().passed) {
+    out.finite_vertices = false;
+    for (int ti = 0; ti < kCellTypeCount; ++ti) out.cells_by_type[ti] = mesh.block(static_cast<CellType>(ti)).size();
+    return out;
+  }
   auto add_example = [&](CheckResult& c, std::string what) {
     ++c.count;
     c.passed = false;
@@ -246,8 +271,9 @@ CellMeshValidation validate_cell_mesh(const CellMesh& mesh, const ValidationOpti
       }
     }
   }
-  out.checks = {indices,  degenerate, duplicated, positive, jacobian, dup_vertices,
-                matching, hybrid,     hanging,    manifold, selfx};
+  for (CheckResult* c : {&indices, &degenerate, &duplicated, &positive, &jacobian, &dup_vertices, &matching, &hybrid,
+                         &hanging, &manifold, &selfx})
+    out.checks.push_back(std::move(*c));
   out.boundary = std::move(surf);
   return out;
 }

@@ -33,7 +33,8 @@ struct CellMeshValidation {
   std::size_t components = 0;
   long boundary_euler_characteristic = 0;
   std::size_t unreferenced_vertices = 0;
-  PolySurface boundary;  // the boundary faces (hybrid interfaces excluded)
+  PolySurface boundary;         // the boundary faces (hybrid interfaces excluded)
+  bool finite_vertices = true;  // false: vertices.finite failed and no other check ran
   bool valid() const;
   const CheckResult* find(const std::string& id) const;
 };
@@ -45,6 +46,8 @@ struct ValidationOptions {
 };
 
 // Checks, each reported with its id:
+//  vertices.finite    every vertex coordinate finite (first: when it fails, no
+//                     other check runs, since the exact predicates need finite input)
 //  cells.indices      every vertex index in range (structural)
 //  cells.degenerate   no cell with a repeated vertex
 //  cells.duplicated   no two cells of a type on the same vertex set

@@ -22,11 +22,16 @@ printf 'OFF\n8 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0.2 0.2 0.2\n1.2 0.2 0.2\n0.2 1.
 printf 'OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n' > "$dir/trunc.off"
 printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\nTetrahedra\n2\n1 2 3 4 0\n1 3 2 4 0\nEnd\n' > "$dir/mixed.mesh"
 printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 0 0\nTetrahedra\n1\n1 2 3 4 0\nEnd\n' > "$dir/flat.mesh"
+printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 nan 0 0\n0 0 1 0\nTetrahedra\n1\n1 2 3 4 0\nEnd\n' > "$dir/nan.mesh"
 printf 'junk' > "$dir/junk.stl"
 printf 'x' > "$dir/model.xyz"
 
 expect 2 "nan.obj:2:" -- mesh "$dir/nan.obj" -o "$dir/out_1.mesh"
 expect 2 "open.obj: edge" -- mesh "$dir/open.obj" -o "$dir/out_2.mesh"
+# The mesher refuses a non-finite vertex as input (exit 2, naming the line);
+# the validator reads it and calls the mesh invalid (exit 3, vertices.finite).
+expect 2 "nan.mesh:7:" -- mesh "$dir/nan.mesh" -o "$dir/out_nan.mesh"
+expect 3 "" -- validate "$dir/nan.mesh"
 expect 2 "overlap.off: the surface intersects itself" -- mesh "$dir/overlap.off" -o "$dir/out_3.mesh"
 expect 2 "trunc.off" -- mesh "$dir/trunc.off" -o "$dir/out_4.mesh"
 expect 2 "mixed.mesh: " -- mesh "$dir/mixed.mesh" -o "$dir/out_5.mesh"

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "robust/cell_mesh_checks.h"
 #include "tests/test_util.h"
 #include "tools/io/mesh_io.h"
 #include "tools/io/param_io.h"
@@ -199,6 +200,45 @@ TEST(TetgenFiles, NodeAndEleWithOneBasedNumbering) {
   ASSERT_TRUE(m.ok()) << m.error_message();
   EXPECT_EQ(m.value().tets[0], (std::array<Index, 4>{0, 1, 2, 3}));
   EXPECT_EQ(m.value().tet_refs[0], 5);
+}
+
+// A non-finite vertex: refused by default (the mesher's input), read on
+// request (the validator's), in every cell-mesh format with coordinates in
+// text; the validator then fails vertices.finite, naming the vertex, and
+// runs no check that would need finite coordinates.
+TEST(NonFiniteVertices, RefusedByDefaultReadForTheValidator) {
+  const std::string d = test::temp_dir();
+  const std::string files[][2] = {
+      {"t.mesh",
+       "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 nan 0 0\n0 0 1 0\n"
+       "Tetrahedra\n1\n1 2 3 4 0\nEnd\n"},
+      {"t.msh",
+       "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 inf 0\n4 0 0 1\n"
+       "$EndNodes\n$Elements\n1\n1 4 0 1 2 3 4\n$EndElements\n"},
+      {"t.vtk",
+       "# vtk DataFile Version 2.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0\n1 0 0\n"
+       "0 -nan 0\n0 0 1\nCELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\n"}};
+  for (const auto& [name, text] : files) {
+    SCOPED_TRACE(name);
+    test::write_text(d + "/" + name, text);
+    auto refused = io::read_cell_mesh(d + "/" + name);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error_message().find(name), std::string::npos) << refused.error_message();
+    io::CellMeshReadOptions options;
+    options.allow_non_finite_points = true;
+    auto read = io::read_cell_mesh(d + "/" + name, options);
+    ASSERT_TRUE(read.ok()) << read.error_message();
+    const CellMeshValidation v = validate_cell_mesh(read.value());
+    EXPECT_FALSE(v.valid());
+    ASSERT_EQ(v.checks.size(), 1u);
+    EXPECT_EQ(v.checks[0].id, "vertices.finite");
+    ASSERT_EQ(v.checks[0].examples.size(), 1u);
+    EXPECT_EQ(v.checks[0].examples[0].rfind("vertex 2 ", 0), 0u) << v.checks[0].examples[0];
+    // Finite again: every check runs.
+    CellMesh fixed = read.value();
+    fixed.points[2] = {0, 1, 0};
+    EXPECT_GT(validate_cell_mesh(fixed).checks.size(), 1u);
+  }
 }
 
 TEST(Gmsh, Version22IsRead) {

@@ -24,7 +24,11 @@ struct ValidateArgs {
 
 int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
   if (a.hausdorff >= 0 && a.surface.empty()) return bad_input("--hausdorff needs --surface (the reference surface)");
-  auto m = io::read_cell_mesh(a.mesh);
+  // A syntactically fine file with a non-finite vertex is an invalid mesh
+  // (vertices.finite, exit 3), not an unreadable one.
+  io::CellMeshReadOptions read;
+  read.allow_non_finite_points = true;
+  auto m = io::read_cell_mesh(a.mesh, read);
   if (!m) return bad_input(m.error().message);
   const CellMesh& mesh = m.value();
   ValidationOptions opt;
@@ -38,7 +42,8 @@ int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
   double reference_volume = 0;
   std::string hausdorff_verdict =
       a.surface.empty() || a.hausdorff < 0 ? "not checked (needs --surface and --hausdorff)" : "";
-  if (!a.surface.empty()) {
+  if (!a.surface.empty() && !v.finite_vertices) hausdorff_verdict = "not checked (a vertex is not finite)";
+  if (!a.surface.empty() && v.finite_vertices) {
     auto s = io::read_surface(a.surface);
     if (!s) return bad_input(s.error().message);
     SurfaceTopology topo = analyse_surface_topology(s.value(), 1);
@@ -104,7 +109,7 @@ int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
                         {"valid", valid},
                         {"checks", checks},
                         {"summary", cell_summary(mesh)},
-                        {"quality", quality_summary(mesh)},
+                        {"quality", v.finite_vertices ? quality_summary(mesh) : nlohmann::json::object()},
                         {"boundary",
                          {{"triangles", v.boundary_triangles},
                           {"quads", v.boundary_quads},

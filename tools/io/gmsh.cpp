@@ -127,7 +127,7 @@ void read_nodes_22(TextScanner& sc, CellMesh& m, NodeTable& nodes) {
   m.points.reserve(static_cast<std::size_t>(n));
   for (long long i = 0; i < n; ++i) {
     long long tag = sc.integer("node tag");
-    Vec3 p{sc.real("x"), sc.real("y"), sc.real("z")};
+    Vec3 p{sc.coordinate("x"), sc.coordinate("y"), sc.coordinate("z")};
     if (!nodes.index_of.emplace(tag, static_cast<Index>(m.points.size())).second)
       sc.fail("node " + std::to_string(tag) + " is defined twice");
     m.points.push_back(p);
@@ -197,7 +197,7 @@ void read_nodes_41(TextScanner& sc, CellMesh& m, NodeTable& nodes) {
     tags.resize(static_cast<std::size_t>(k));
     for (auto& t : tags) t = sc.integer("node tag");
     for (long long t : tags) {
-      Vec3 p{sc.real("x"), sc.real("y"), sc.real("z")};
+      Vec3 p{sc.coordinate("x"), sc.coordinate("y"), sc.coordinate("z")};
       if (parametric) sc.fail("parametric node coordinates are not supported");
       if (!nodes.index_of.emplace(t, static_cast<Index>(m.points.size())).second)
         sc.fail("node " + std::to_string(t) + " is defined twice");

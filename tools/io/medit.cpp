@@ -61,9 +61,9 @@ CellMesh read_medit(const std::string& path, const std::string& text) {
       m.points.resize(static_cast<std::size_t>(nv));
       for (long long i = 0; i < nv; ++i) {
         Vec3& p = m.points[static_cast<std::size_t>(i)];
-        p.x = sc.real("x");
-        p.y = sc.real("y");
-        p.z = sc.real("z");
+        p.x = sc.coordinate("x");
+        p.y = sc.coordinate("y");
+        p.z = sc.coordinate("z");
         sc.integer("vertex reference");
       }
       have_vertices = true;

@@ -1,5 +1,7 @@
 #include "tools/io/mesh_io.h"
 
+#include "tools/io/text_scanner.h"
+
 #include "tools/io/formats.h"
 #include "tools/io/parse_failure.h"
 #include "tools/io/text_writer.h"
@@ -20,7 +22,8 @@ namespace {
 Result<CellMesh> finish_cell_mesh(CellMesh m, const std::string& path);
 }  // namespace
 
-Result<CellMesh> read_cell_mesh(const std::string& path) {
+Result<CellMesh> read_cell_mesh(const std::string& path, const CellMeshReadOptions& options) {
+  const NonFiniteCoordinates scope(options.allow_non_finite_points);
   try {
     std::string ext = extension_of(path);
     if (ext == ".node" || ext == ".ele") return finish_cell_mesh(read_tetgen_files(path), path);

@@ -26,7 +26,12 @@ bool is_surface_format(const std::string& path);
 // Volume meshes: .mesh (MEDIT), .msh (Gmsh 2.2 / 4.1 ASCII), .vtk (legacy
 // ASCII unstructured grid), .vtu (VTK XML, ASCII data), .node/.ele (TetGen,
 // either name). Cell references / CellEntityIds / physical tags become refs.
-Result<CellMesh> read_cell_mesh(const std::string& path);
+// With allow_non_finite_points, vertex coordinates may be nan or inf (the
+// validator's reading: such a mesh is invalid, not unreadable).
+struct CellMeshReadOptions {
+  bool allow_non_finite_points = false;
+};
+Result<CellMesh> read_cell_mesh(const std::string& path, const CellMeshReadOptions& options = {});
 // The same from bytes in memory (.mesh .msh .vtk .vtu; not the two-file TetGen format).
 Result<CellMesh> parse_cell_mesh(const std::string& name, const std::string& bytes);
 bool is_volume_format(const std::string& path);

@@ -32,9 +32,9 @@ CellMesh read_tetgen_files(const std::string& path) {
     if (id != base + i)
       ns.fail("node number " + std::to_string(id) + " out of sequence (expected " + std::to_string(base + i) + ")");
     Vec3& p = m.points[static_cast<std::size_t>(i)];
-    p.x = ns.real("x");
-    p.y = ns.real("y");
-    p.z = ns.real("z");
+    p.x = ns.coordinate("x");
+    p.y = ns.coordinate("y");
+    p.z = ns.coordinate("z");
     for (long long a = 0; a < nattr; ++a) ns.real("attribute");
     if (nbnd) ns.integer("boundary marker");
   }

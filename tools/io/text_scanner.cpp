@@ -97,6 +97,28 @@ std::string_view TextScanner::token(const char* what) {
   return t;
 }
 
+namespace {
+thread_local bool non_finite_coordinates = false;
+}  // namespace
+
+NonFiniteCoordinates::NonFiniteCoordinates(bool allow) : previous_(non_finite_coordinates) {
+  non_finite_coordinates = allow;
+}
+NonFiniteCoordinates::~NonFiniteCoordinates() { non_finite_coordinates = previous_; }
+
+double TextScanner::coordinate(const char* what) {
+  if (!non_finite_coordinates) return real(what);
+  std::string_view t = token(what);
+  double v;
+  if (parse_real(t, v)) return v;
+  // A complete token that strtod reads as nan or inf.
+  std::string buf(t.substr(0, 64));
+  char* end = nullptr;
+  const double w = std::strtod(buf.c_str(), &end);
+  if (t.size() <= 64 && end == buf.c_str() + buf.size() && !std::isfinite(w)) return w;
+  fail(std::string("expected ") + what + " (a number), found '" + std::string(t.substr(0, 40)) + "'");
+}
+
 double TextScanner::real(const char* what) {
   std::string_view t = token(what);
   double v;

@@ -23,6 +23,9 @@ class TextScanner {
   // Next token without consuming it ("" at end).
   std::string_view peek();
   double real(const char* what);
+  // A vertex coordinate: real(), or any number strtod reads (nan, inf) while
+  // a NonFiniteCoordinates scope allows it (the validator judges them).
+  double coordinate(const char* what);
   long long integer(const char* what);
   // An integer in [min, max], else a clear error naming `what`.
   long long integer_in(const char* what, long long min, long long max);
@@ -47,6 +50,20 @@ class TextScanner {
   std::size_t pos_ = 0;
   int line_ = 1;
   char comment_;
+};
+
+// While one lives (on this thread), TextScanner::coordinate accepts
+// non-finite values: a validator reads a mesh with a NaN vertex and calls it
+// invalid, where a mesher refuses it as unreadable input.
+class NonFiniteCoordinates {
+ public:
+  explicit NonFiniteCoordinates(bool allow);
+  ~NonFiniteCoordinates();
+  NonFiniteCoordinates(const NonFiniteCoordinates&) = delete;
+  NonFiniteCoordinates& operator=(const NonFiniteCoordinates&) = delete;
+
+ private:
+  bool previous_;
 };
 
 // Parses a complete token as a finite double / integer; false when it is not one.

@@ -361,7 +361,7 @@ CellMesh read_vtk_legacy(const std::string& path, const std::string& text) {
       sc.token("point data type");
       sc.check_count_fits(n, 6, "points");
       points.resize(static_cast<std::size_t>(n));
-      for (auto& p : points) p = Vec3{sc.real("x"), sc.real("y"), sc.real("z")};
+      for (auto& p : points) p = Vec3{sc.coordinate("x"), sc.coordinate("y"), sc.coordinate("z")};
       have_points = true;
     } else if (kw == "CELLS") {
       long long n = sc.integer_in("cell count", 0, 2000000000);
@@ -595,7 +595,7 @@ CellMesh read_vtu(const std::string& path, const std::string& xml) {
     }
     TextScanner ps(path, content);
     std::vector<Vec3> points(static_cast<std::size_t>(np));
-    for (auto& p : points) p = Vec3{ps.real("x"), ps.real("y"), ps.real("z")};
+    for (auto& p : points) p = Vec3{ps.coordinate("x"), ps.coordinate("y"), ps.coordinate("z")};
     if (!ps.at_end())
       throw ParseFailure("more point coordinates than NumberOfPoints (line " + std::to_string(line_of(xml, off)) + ")");
     auto read_ints = [&](const std::string& name, long long count, std::vector<long long>& out, bool required) {
