@@ -68,13 +68,17 @@ foreach(model bone.obj bunny.off cube_twist.obj decimated_knight.off defect_hexm
   add_test(NAME shared_end_to_end_${model} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/every_model.sh $<TARGET_FILE:hexgap> ${HEXGAP_SHARED_MODELS} ${model})
   set_tests_properties(shared_end_to_end_${model} PROPERTIES LABELS shared SKIP_RETURN_CODE 77)
 endforeach()
-# The issue's models with every default (the hex edge too): at least the
-# paper's share of the volume in hexes (fandisk 75.5%, bone 70.0%,
-# fertility 79.9%, bunny 89.8%; docs/results.md has the current figures).
-foreach(case "fandisk.off 0.755" "bone.obj 0.70" "fertility.off 0.799" "bunny.off 0.898")
+# The paper's models with every default (the hex edge too), judged by both
+# shares: the volume in hexes at least the paper's (fandisk 75.5%, bone
+# 70.0%, fertility 79.9%; the bunny 87%, the paper's 89.8% less the 3 points
+# a boundary in quads may cost, decision 017), and the boundary's area in
+# quads at least a floor below today's figures (the bunny's: the reference
+# implementation's 22%). docs/results.md has the current figures.
+foreach(case "fandisk.off 0.755 0.75" "bone.obj 0.70 0.45" "fertility.off 0.799 0.33" "bunny.off 0.87 0.22")
   separate_arguments(case)
   list(GET case 0 model)
   list(GET case 1 share)
-  add_test(NAME shared_default_${model} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/default_figures.sh $<TARGET_FILE:hexgap> ${HEXGAP_SHARED_MODELS} ${model} ${share})
+  list(GET case 2 quad_share)
+  add_test(NAME shared_default_${model} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/default_figures.sh $<TARGET_FILE:hexgap> ${HEXGAP_SHARED_MODELS} ${model} ${share} ${quad_share})
   set_tests_properties(shared_default_${model} PROPERTIES LABELS shared SKIP_RETURN_CODE 77)
 endforeach()

@@ -371,17 +371,22 @@ TEST(SharedGlobalFrame, HexMeI14cFillsAfterThePush) {
 }
 
 // HexMe s11c (a cube with a cylinder) at the default hex edge, with its kept
-// map (global frame, 30 degrees): the fill's tets flat to rounding against
-// extracted hexes send those hexes back to the void (measured: 16 tets with
-// a scaled Jacobian below 1e-6 without it, 4 with it, each of those 4 with
-// no hex corner: boundary slivers, left open). Oracle: the validator's
-// shape measure on the output.
+// map (global frame, 30 degrees) and the Hausdorff bound at 0.1% of the
+// diagonal (the default's floor; the default, a quarter of the hex edge,
+// gives a boundary with no such tet here): the fill's tets flat to rounding
+// against extracted hexes send those hexes back to the void (measured: 16
+// tets with a scaled Jacobian below 1e-6 without it, 4 with it, each of those
+// 4 with no hex corner: boundary slivers, left open). Oracle: the
+// validator's shape measure on the output.
 TEST(SharedFill, FlatTetsAtHexCornersGiveTheirHexesBack) {
   HEXGAP_SHARED_MODELS_OR_SKIP(dir);
   auto tets = io::read_tet_mesh(dir + "/hexme_s11c_cube_cyl.vtk");
   ASSERT_TRUE(tets.ok()) << tets.error_message();
   MeshOptions o = global_frame_options(30, 0);
   o.fill = MeshOptions::Fill::Recombine;
+  BoundingBox box;
+  for (const Vec3& p : tets.value().points) box.add(p);
+  o.hausdorff = kDefaultHausdorff * box.diagonal();
   auto run = mesh_tet_mesh(tets.value(), "s11c", o, nullptr, nullptr);
   ASSERT_TRUE(run.ok()) << run.error_message();
   EXPECT_GT(run.value().hex_stats.dropped_for_flat_tets, 0u);

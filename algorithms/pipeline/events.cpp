@@ -50,6 +50,8 @@ const char* event_kind_name(EventKind kind) {
       return "quad_dominant_boundary_used";
     case EventKind::InputBoundaryKept:
       return "input_boundary_kept";
+    case EventKind::InputBoundarySkipped:
+      return "input_boundary_skipped";
     case EventKind::QuadDominantBoundaryFailed:
       return "quad_dominant_boundary_failed";
     case EventKind::BaselineKept:

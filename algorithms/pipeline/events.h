@@ -33,6 +33,7 @@ enum class EventKind {
   PushRetracted,                // wider_kept (1: a quarter cell from it; 0: without); texts: the failures
   QuadDominantBoundaryUsed,     // quads, triangles, hausdorff
   InputBoundaryKept,            // quad_hex_share, quad_boundary_share, input_hex_share, input_boundary_share
+  InputBoundarySkipped,         // score: the quad-dominant output's, out of the input boundary's reach
   QuadDominantBoundaryFailed,   // texts: why
   BaselineKept,                 // texts: why
   AutoChoice,                   // texts: each candidate's name, then the kept one's; numbers: each one's two shares

@@ -70,6 +70,15 @@ QuadDominantBoundary quad_dominant_boundary(MeshRun& run, const HexStageInput& i
 // is kept. `before` is the run as it was before §3.
 void keep_the_better_boundary(MeshRun& run, MeshRun inside, const HexStageInput& in, const PolySurface& boundary,
                               StageClock& clock) {
+  // The input boundary's output has the input's triangles for its boundary,
+  // so no boundary quad: its score is its hex share, at most 1. A quad-dominant
+  // output scoring at least that cannot lose, and the second extraction is
+  // not run (the same cells either way; an event says so).
+  const double with_q = hex_volume_share(run.mesh), quads_q = boundary_quad_area_share(run.mesh);
+  if (output_score(with_q, quads_q) >= 1.0) {
+    run.events.push_back({EventKind::InputBoundarySkipped, {{"score", output_score(with_q, quads_q)}}});
+    return;
+  }
   inside.boundary_stats = run.boundary_stats;
   Status w = Error{"not run"};
   try {
@@ -78,8 +87,7 @@ void keep_the_better_boundary(MeshRun& run, MeshRun inside, const HexStageInput&
     w = Error{e.what(), Error::Kind::Internal};
   }
   if (!w) return;
-  const double with_q = hex_volume_share(run.mesh), without = hex_volume_share(inside.mesh);
-  const double quads_q = boundary_quad_area_share(run.mesh), quads_in = boundary_quad_area_share(inside.mesh);
+  const double without = hex_volume_share(inside.mesh), quads_in = boundary_quad_area_share(inside.mesh);
   if (!(output_score(without, quads_in) > output_score(with_q, quads_q))) return;
   inside.stages = run.stages;
   inside.boundary_stats.used = false;

@@ -144,6 +144,11 @@ std::string run_sentence(const Event& e) {
           "the input boundary %.1f%% and %.1f%%: kept the latter (boundary = input)",
           100 * e.number("quad_hex_share"), 100 * e.number("quad_boundary_share"), 100 * e.number("input_hex_share"),
           100 * e.number("input_boundary_share"));
+    case EventKind::InputBoundarySkipped:
+      return format(
+          "the quad-dominant boundary's output scored %.3f (hexes plus half the boundary's quads): hexes inside the "
+          "input boundary, whose score is at most 1, were not extracted to compare",
+          e.number("score"));
     case EventKind::QuadDominantBoundaryFailed:
       return text(e, 0) + "; hexes are extracted inside the input boundary instead (hexes touching it are dropped)";
     case EventKind::BaselineKept:
