@@ -2,8 +2,13 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <set>
+
 #include "algorithms/fill/tetgen_fill.h"
 #include "algorithms/pipeline/mesh_pipeline.h"
+#include "kernel/cells.h"
 #include "robust/cell_mesh_checks.h"
 
 namespace hexgap::test {
@@ -16,6 +21,35 @@ inline MeshOptions plain_options() {
   o.fill = MeshOptions::Fill::Tetgen;
   o.param_source = MeshOptions::ParamSource::None;
   return o;
+}
+
+// The tets whose four vertices are the corners of a hex face or a pyramid's
+// base: flat slivers filling the warp between the quad's two diagonals
+// (combinatorial, by sorted vertex ids).
+inline std::size_t tets_on_hex_quads(const CellMesh& m) {
+  std::set<std::array<Index, 4>> quads;
+  auto add = [&](std::array<Index, 4> q) {
+    std::sort(q.begin(), q.end());
+    quads.insert(q);
+  };
+  const CellTopology& ht = topology(CellType::Hex);
+  for (std::size_t h = 0; h < m.block(CellType::Hex).size(); ++h) {
+    const Index* c = m.cell(CellType::Hex, h);
+    for (int f = 0; f < 6; ++f)
+      add({c[ht.faces[f].v[0]], c[ht.faces[f].v[1]], c[ht.faces[f].v[2]], c[ht.faces[f].v[3]]});
+  }
+  for (std::size_t p = 0; p < m.block(CellType::Pyramid).size(); ++p) {
+    const Index* c = m.cell(CellType::Pyramid, p);
+    add({c[0], c[1], c[2], c[3]});
+  }
+  std::size_t n = 0;
+  for (std::size_t t = 0; t < m.block(CellType::Tet).size(); ++t) {
+    const Index* c = m.cell(CellType::Tet, t);
+    std::array<Index, 4> k{c[0], c[1], c[2], c[3]};
+    std::sort(k.begin(), k.end());
+    n += quads.count(k);
+  }
+  return n;
 }
 
 // Every exact check passes (hybrid interfaces allowed) and the cells fill the

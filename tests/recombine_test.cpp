@@ -279,6 +279,27 @@ TEST(Recombine, CurvedPartWithTheFrameFieldGainsHexesAndStaysValid) {
   EXPECT_EQ(test::recombined_hex_count(rec.value().mesh), rec.value().recombination.hexes);
 }
 
+// The void's warp slivers (a tet on the four corners of a hex quad) are
+// removed where their other two faces meet void tets: on the built-in part
+// with the frame field, both fills. Oracle: an independent count of the
+// output's tets on a hex face's or pyramid base's corners (measured: 86
+// removed with the recombination, 1 left, next to the void's boundary).
+TEST(WarpTets, AlmostEveryTetOnAHexQuadIsRemoved) {
+  for (const bool recombine : {false, true}) {
+    SCOPED_TRACE(recombine ? "recombine" : "tetgen");
+    MeshOptions o = test::plain_options();
+    o.param_source = MeshOptions::ParamSource::FrameField;
+    o.hex_size = test::coarse_hex_size(make_block_with_hole().points);
+    if (recombine) o.fill = MeshOptions::Fill::Recombine;
+    auto run = mesh_surface(make_block_with_hole(), "part", o, nullptr);
+    ASSERT_TRUE(run.ok()) << run.error_message();
+    test::expect_valid_with_volume_kept(run.value());
+    const std::size_t left = test::tets_on_hex_quads(run.value().mesh);
+    EXPECT_GT(run.value().warp_tets_removed, 20u);
+    EXPECT_LE(20 * left, run.value().warp_tets_removed) << left << " left";
+  }
+}
+
 TEST(AbsorbRecombined, AWholeGridOfRecombinedHexesIsKept) {
   // Every cell recombined: the void left is empty, nothing is given back.
   const int n = 3;

@@ -294,6 +294,59 @@ Status tetrahedralize_void(const VoidBoundary& v, const HexExtraction& hexes, co
   return ok_status();
 }
 
+// A void tet on the four corners of a hex quad of the void's surface: two of
+// its faces are the quad's triangles, so it only fills the warp between the
+// quad's two diagonals (flat, a scaled Jacobian near zero). It is removed:
+// the quad is then met from the void by its other diagonal's two triangles
+// (the validator's hybrid interface accepts either), and its volume moves
+// from the void to the hexes, whose face is now split as the void's.
+// Combinatorial (sorted vertex ids); the volume bookkeeping is floating.
+void drop_warp_tets(const VoidBoundary& v, const std::set<FaceKey>& recombined_quads, const PointIds& ids,
+                    FilledMesh& out) {
+  std::set<FaceKey> hex_quads;
+  for (std::size_t f = 0; f < v.surface.facets.size(); ++f) {
+    const Facet& F = v.surface.facets[f];
+    if (F.size() != 4 || v.hex_owner[f] == kNone || recombined_quads.count(make_key(F.v, 4))) continue;
+    hex_quads.insert(make_key(std::array<Index, 4>{ids.on_surface(F.v[0]), ids.on_surface(F.v[1]),
+                                                   ids.on_surface(F.v[2]), ids.on_surface(F.v[3])}));
+  }
+  if (hex_quads.empty()) return;
+  CellMesh& m = out.mesh;
+  CellBlock& tets = m.block(CellType::Tet);
+  // Faces of the void's tets (those a recombined hex tiles are not here): a
+  // warp tet goes only when its other diagonal's two triangles are shared
+  // with void tets, so that they meet the hex quad once it is gone (not a
+  // recombined hex's face, nor the void's boundary: a sliver between a hex
+  // quad and the output boundary stays, counted by the report's quality).
+  std::unordered_map<FaceKey, int, FaceKeyHash> face_uses;
+  auto face = [&](const Index* q, int k) {
+    return make_key(std::array<Index, 3>{q[(k + 1) % 4], q[(k + 2) % 4], q[(k + 3) % 4]});
+  };
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    for (int k = 0; k < 4; ++k) ++face_uses[face(m.cell(CellType::Tet, t), k)];
+  auto removable = [&](const Index* q) {
+    if (!hex_quads.count(make_key(std::array<Index, 4>{q[0], q[1], q[2], q[3]}))) return false;
+    int shared = 0;
+    for (int k = 0; k < 4; ++k) shared += face_uses[face(q, k)] == 2;
+    return shared == 2;
+  };
+  CellBlock kept;
+  for (std::size_t t = 0; t < tets.size(); ++t) {
+    const Index* q = m.cell(CellType::Tet, t);
+    if (removable(q)) {
+      const double vol = tet_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]);
+      out.void_volume -= vol;
+      out.hex_volume += vol;
+      --out.void_tets;
+      ++out.warp_tets_removed;
+      continue;
+    }
+    kept.vertices.insert(kept.vertices.end(), q, q + 4);
+    kept.refs.push_back(tets.refs[t]);
+  }
+  tets = std::move(kept);
+}
+
 // --conforming's pyramids on the void's hex faces.
 Status add_pyramid_cells(const std::vector<std::array<Index, 5>>& pyramids, const PointIds& ids, FilledMesh& out) {
   CellMesh& m = out.mesh;
@@ -398,6 +451,7 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
   if (!v.surface.facets.empty()) {
     Status tets = tetrahedralize_void(v, hexes, options, boundary_steiner, recombine, ids, recombined_quads, out);
     if (!tets) return tets.error();
+    drop_warp_tets(v, recombined_quads, ids, out);
   }
   if (pyramids) {
     if (Status st = add_pyramid_cells(*pyramids, ids, out); !st) return st.error();

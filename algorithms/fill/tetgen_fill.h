@@ -49,6 +49,7 @@ struct FilledMesh {
   CellMesh mesh;                            // tets of the void + hexes; boundary facets of the quad-dominant boundary
   std::size_t void_tets = 0, pyramids = 0;  // pyramids: --conforming's and paired_pyramids
   std::size_t paired_pyramids = 0;          // two void tets on a hybrid quad closing a pyramid on it (pyramids.h)
+  std::size_t warp_tets_removed = 0;        // void tets on a hex quad's four corners, removed (tetgen_fill.cpp)
   bool plain_retry = false;                 // TetGen with refinement failed; the void was filled without (-pY)
   std::size_t hybrid_interfaces = 0;
   double void_volume = 0;      // floating sums, for the volume invariant:

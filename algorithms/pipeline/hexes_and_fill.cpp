@@ -167,6 +167,7 @@ void record_fill(MeshRun& run, const FilledMesh& f, bool recombined, const MeshO
          {{"pyramids", double(f.pyramids - f.paired_pyramids)}, {"hybrid_quads", double(f.hybrid_interfaces)}}});
   if (f.paired_pyramids > 0) run.events.push_back({EventKind::PairedPyramids, {{"pairs", double(f.paired_pyramids)}}});
   run.paired_pyramids = f.paired_pyramids;
+  run.warp_tets_removed = f.warp_tets_removed;
   run.events.push_back({EventKind::HybridInterfaces,
                         {{"quads", double(f.hybrid_interfaces)}, {"warp_volume", run.interface_warp_volume}}});
 }

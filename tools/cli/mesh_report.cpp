@@ -207,6 +207,7 @@ nlohmann::json mesh_report(const MeshArgs& a, const MeshRun& r, const std::strin
           {"recombination", recombination_report(r)},
           {"hybrid_interfaces", r.hybrid_interfaces},
           {"paired_pyramids", r.paired_pyramids},
+          {"warp_tets_removed", r.warp_tets_removed},
           {"interface_warp_volume", r.interface_warp_volume},
           {"auto", auto_report(r)},
           {"notes", event_sentences(r.events)},
