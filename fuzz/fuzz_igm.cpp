@@ -12,6 +12,7 @@
 #include "algorithms/parameterization/frame_aligned.h"
 #include "algorithms/pipeline/mesh_pipeline.h"
 #include "fuzz/cube_tets.h"
+#include "fuzz/frame_damage.h"
 #include "fuzz/fuzz_target.h"
 #include "robust/cell_mesh_checks.h"
 
@@ -28,33 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fo.patch_angle_degrees = 1 + next() % 89;
   fo.patch_inset = mode & 2 ? (next() % 8) / 16.0 : (next() % 50) / 100.0;  // dyadic, or not
   fo.glue_seams = (mode & 4) == 0;
-  auto damage = [&](Frame& f) {
-    const int axis = static_cast<int>(next() % 3);
-    switch (next() % 6) {
-      case 0: {  // a rotation about a random axis
-        const double angle = (static_cast<int>(next()) - 128) / 128.0 * M_PI;
-        const Vec3 about = f[next() % 3];
-        const double c = std::cos(angle), s = std::sin(angle);
-        for (Vec3& a : f) a = c * a + s * cross(about, a) + (1 - c) * dot(about, a) * about;
-        break;
-      }
-      case 1:
-        std::swap(f[axis], f[(axis + 1) % 3]);
-        break;
-      case 2:
-        f[axis] = -1.0 * f[axis];
-        break;
-      case 3:
-        f[axis] = (1 + next() / 16.0) * f[axis];
-        break;
-      case 4:
-        f[axis] = Vec3{0, 0, 0};
-        break;
-      default:
-        f[axis] = Vec3{std::numeric_limits<double>::quiet_NaN(), 0, 0};
-        break;
-    }
-  };
+  auto damage = [&](Frame& f) { fuzz::damage_frame(f, next); };
   FrameAlignedStats st;
   Parameterization p;
   if (mode & 1) {

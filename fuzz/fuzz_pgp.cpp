@@ -10,6 +10,7 @@
 #include "algorithms/parameterization/pgp.h"
 #include "algorithms/pipeline/mesh_pipeline.h"
 #include "fuzz/cube_tets.h"
+#include "fuzz/frame_damage.h"
 #include "fuzz/fuzz_target.h"
 #include "robust/cell_mesh_checks.h"
 
@@ -23,34 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   PgpOptions po;
   po.curl_correction = next() % 2 == 0;
   const double h = 0.5 + (next() % 64) / 32.0;  // 0.5 to 2.5 cells of the cube's unit
-  while (pos < size) {
-    Frame& f = field.vertex_frames[next() % field.vertex_frames.size()];
-    const int axis = static_cast<int>(next() % 3);
-    switch (next() % 6) {
-      case 0: {  // a rotation about a random axis
-        const double angle = (static_cast<int>(next()) - 128) / 128.0 * M_PI;
-        const Vec3 about = f[next() % 3];
-        const double c = std::cos(angle), s = std::sin(angle);
-        for (Vec3& a : f) a = c * a + s * cross(about, a) + (1 - c) * dot(about, a) * about;
-        break;
-      }
-      case 1:
-        std::swap(f[axis], f[(axis + 1) % 3]);
-        break;
-      case 2:
-        f[axis] = -1.0 * f[axis];
-        break;
-      case 3:
-        f[axis] = (1 + next() / 16.0) * f[axis];
-        break;
-      case 4:
-        f[axis] = Vec3{0, 0, 0};
-        break;
-      default:
-        f[axis] = Vec3{std::numeric_limits<double>::quiet_NaN(), 0, 0};
-        break;
-    }
-  }
+  while (pos < size) fuzz::damage_frame(field.vertex_frames[next() % field.vertex_frames.size()], next);
   PgpStats st;
   const Parameterization p = pgp_parameterization(mesh, field, h, po, &st);
   FUZZ_REQUIRE(p.size() == mesh.tets.size());
