@@ -76,7 +76,7 @@ void auto_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions& opt
       continue;
     }
     MeshRun current = run_candidate(run, tets, options, candidates[k], progress);
-    measured.push_back({candidates[k].name, hex_volume_share(current.mesh), boundary_quad_area_share(current.mesh)});
+    measured.push_back({candidates[k].name, current.shares.hex_volume, current.shares.boundary_quad_area});
     if (k == 0 || score(k) > score(keep)) {  // ties: the earlier
       keep = k;
       best = std::move(current);

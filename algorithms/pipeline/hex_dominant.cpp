@@ -74,9 +74,9 @@ void keep_the_better_boundary(MeshRun& run, MeshRun inside, const HexStageInput&
   // so no boundary quad: its score is its hex share, at most 1. A quad-dominant
   // output scoring at least that cannot lose, and the second extraction is
   // not run (the same cells either way; an event says so).
-  const double with_q = hex_volume_share(run.mesh), quads_q = boundary_quad_area_share(run.mesh);
-  if (output_score(with_q, quads_q) >= 1.0) {
-    run.events.push_back({EventKind::InputBoundarySkipped, {{"score", output_score(with_q, quads_q)}}});
+  const double with_q = run.shares.hex_volume, quads_q = run.shares.boundary_quad_area;
+  if (output_score(run.shares) >= 1.0) {
+    run.events.push_back({EventKind::InputBoundarySkipped, {{"score", output_score(run.shares)}}});
     return;
   }
   inside.boundary_stats = run.boundary_stats;
@@ -87,7 +87,7 @@ void keep_the_better_boundary(MeshRun& run, MeshRun inside, const HexStageInput&
     w = Error{e.what(), Error::Kind::Internal};
   }
   if (!w) return;
-  const double without = hex_volume_share(inside.mesh), quads_in = boundary_quad_area_share(inside.mesh);
+  const double without = inside.shares.hex_volume, quads_in = inside.shares.boundary_quad_area;
   if (!(output_score(without, quads_in) > output_score(with_q, quads_q))) return;
   inside.stages = run.stages;
   inside.boundary_stats.used = false;

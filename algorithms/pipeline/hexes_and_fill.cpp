@@ -85,13 +85,15 @@ struct Fill {
   FilledMesh filled;
   std::size_t extracted_hexes = 0;  // of §4's, the ones in the output
   bool recombined = false;          // §6.1 made it (else TetGen's tets alone)
+  OutputShares shares;              // measured by its validation
 };
 
 Result<Fill> fill_and_check(HexExtraction& hexes, const VoidFillRequest& request, MeshRun& run, StageClock& clock) {
   Result<FilledMesh> filled = fill_void_in_rounds(hexes, request, run, clock);
   if (!filled) return filled.error();
-  if (Status valid = check_filled_mesh(filled.value()); !valid) return valid.error();
-  return Fill{std::move(filled).value(), hexes.hexes.size(), request.recombine != nullptr};
+  Result<OutputShares> shares = check_filled_mesh(filled.value());
+  if (!shares) return shares.error();
+  return Fill{std::move(filled).value(), hexes.hexes.size(), request.recombine != nullptr, shares.value()};
 }
 
 // --conforming with §6.1: the recombination runs on the first void without
@@ -192,6 +194,7 @@ Status hexes_and_fill_once(MeshRun& run, const HexStageInput& in, const PolySurf
   run.hex_stats.kept = fill ? fill.value().extracted_hexes : ex.hexes.size();
   if (!fill) return fill.error();
   record_fill(run, fill.value().filled, fill.value().recombined, in.options);
+  run.shares = fill.value().shares;
   run.mesh = std::move(fill.value().filled.mesh);
   clock.finish("validate");
   return ok_status();

@@ -21,6 +21,7 @@ void finish_baseline(MeshRun& run, const TetMesh& tets) {
   run.output_volume = tet_mesh_volume(tets);
   run.boundary_volume = run.output_volume;
   run.hausdorff_used = 0;
+  run.shares = {};  // no hex, and a boundary of triangles
 }
 
 // The report's feature-curve measure, within the output boundary's certified

@@ -10,6 +10,7 @@
 #include "algorithms/parameterization/transitions.h"
 #include "algorithms/pipeline/events.h"
 #include "algorithms/pipeline/feature_alignment.h"
+#include "algorithms/pipeline/output_measures.h"
 #include "kernel/cell_mesh.h"
 #include "kernel/parameterization.h"
 
@@ -24,6 +25,7 @@ struct StageRecord {
 
 struct MeshRun {
   CellMesh mesh;
+  OutputShares shares;                 // of `mesh`, from the validation it passed (0, 0 for the tet baseline)
   FeatureAlignment feature_alignment;  // of the output's hex edges along the input's feature curves
   std::vector<StageRecord> stages;
   std::vector<Event> events;  // warnings and decisions, in order (events.h)

@@ -182,13 +182,13 @@ Result<FilledMesh> fill_void_in_rounds(HexExtraction& hexes, const VoidFillReque
   return filled;
 }
 
-Status check_filled_mesh(const FilledMesh& f) {
+Result<OutputShares> check_filled_mesh(const FilledMesh& f) {
   ValidationOptions vo;
   vo.allow_hybrid = f.hybrid_interfaces > 0;  // the documented interface, and only if present
   const CellMeshValidation check = validate_cell_mesh(f.mesh, vo);
   const double total = f.void_volume + f.hex_volume;
   const double rel = std::fabs(total - f.boundary_volume) / std::max(std::fabs(f.boundary_volume), 1e-300);
-  if (check.valid() && rel <= 1e-9) return ok_status();
+  if (check.valid() && rel <= 1e-9) return output_shares(check);
   std::string failed;
   for (const auto& c : check.checks)
     if (!c.passed) failed += " " + c.id;

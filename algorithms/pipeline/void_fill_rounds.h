@@ -10,6 +10,7 @@
 #include "algorithms/fill/tetgen_fill.h"
 #include "algorithms/hexes/extract_hexes.h"
 #include "algorithms/pipeline/mesh_run.h"
+#include "algorithms/pipeline/output_measures.h"
 #include "algorithms/pipeline/stage_clock.h"
 #include "kernel/result.h"
 #include "kernel/surface.h"
@@ -33,8 +34,9 @@ Result<FilledMesh> fill_void_in_rounds(HexExtraction& hexes, const VoidFillReque
 
 // The validator on the filled mesh (hybrid interfaces allowed only when it
 // has them) and the volume invariant: void + hexes = the volume inside the
-// output's boundary, to 1e-9. An Error of kind Internal names the failed checks.
-Status check_filled_mesh(const FilledMesh& filled);
+// output's boundary, to 1e-9; the output's two shares from that validation.
+// An Error of kind Internal names the failed checks.
+Result<OutputShares> check_filled_mesh(const FilledMesh& filled);
 
 // The mean edge of the extracted hexes (the lattice's step), 0 without hexes.
 double mean_hex_edge(const HexExtraction& ex);
