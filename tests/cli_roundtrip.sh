@@ -24,7 +24,7 @@ for in in "${inputs[@]}"; do
   # The shared models at 3% of the diagonal (the former default): this test
   # is about the formats, and default_figures.sh runs the default size.
   args=(mesh -q); [ -n "$in" ] && args+=("$in" --size 3%)
-  "$HEXGAP" "${args[@]}" -o "$out.mesh" -o "$out.msh" -o "$out.vtu" -o "$out.vtk" --report "$out.json" || { echo "FAIL: mesh $name"; fail=1; continue; }
+  "$HEXGAP" "${args[@]}" -o "$out.mesh" -o "$out.msh" -o "$out.vtu" -o "$out.vtk" -o "$out.inp" --report "$out.json" || { echo "FAIL: mesh $name"; fail=1; continue; }
   for ext in mesh msh vtu vtk; do
     "$HEXGAP" validate -q --allow-hybrid "$out.$ext" || { echo "FAIL: $name.$ext is not valid"; fail=1; }
   done
@@ -47,6 +47,23 @@ for ext in ["mesh", "msh", "vtu", "vtk"]:
     if len(m.points) != report["summary"]["vertices"]:
         print(f"FAIL: meshio reads {len(m.points)} points from {ext}")
         sys.exit(1)
+# Abaqus: pyramids are C3D8 collapsed onto the apex (meshio reads them as
+# hexahedra whose last four nodes are one), every cell in E_ALL's sets, and the
+# boundary surface and node sets present.
+m = meshio.read(base + ".inp")
+got = {"tet": 0, "hex": 0, "prism": 0, "pyramid": 0}
+for block in m.cells:
+    for c in block.data.tolist():
+        kind = names[block.type]
+        if kind == "hex" and len(set(c[4:])) == 1:
+            kind = "pyramid"
+        got[kind] += 1
+if got != want or len(m.points) != report["summary"]["vertices"]:
+    print(f"FAIL: meshio reads {got} and {len(m.points)} points from inp, the report says {want}")
+    sys.exit(1)
+if "N_BOUNDARY" not in m.point_sets or not {"E_ALL", "E_HEX"} <= set(m.cell_sets):
+    print(f"FAIL: inp sets {sorted(m.point_sets)} {sorted(m.cell_sets)}")
+    sys.exit(1)
 # Another program's binary legacy VTK (meshio, version 5.1) must read back in hexgap.
 m = meshio.read(base + ".mesh")
 meshio.write(base + ".bin.vtk", m, binary=True)

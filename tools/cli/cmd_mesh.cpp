@@ -52,8 +52,8 @@ std::string folder_of(const std::string& path) {
 Status check_outputs(const MeshArgs& a, const std::vector<std::string>& outputs) {
   for (const auto& o : outputs) {
     const std::string e = io::extension_of(o);
-    if (e != ".mesh" && e != ".msh" && e != ".vtu" && e != ".vtk")
-      return Error{o + ": unknown output format '" + e + "' (expected .mesh, .msh, .vtu or .vtk)"};
+    if (e != ".mesh" && e != ".msh" && e != ".vtu" && e != ".vtk" && e != ".inp")
+      return Error{o + ": unknown output format '" + e + "' (expected .mesh, .msh, .vtu, .vtk or .inp)"};
   }
   std::vector<std::string> targets = outputs;
   if (!a.report.empty()) targets.push_back(a.report);
@@ -219,8 +219,9 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
   c->add_option(
       "input", a->input,
       "Surface (.obj .off .stl .ply) or tet mesh (.mesh .msh .vtk .vtu .node/.ele); omit for the built-in part");
-  c->add_option("-o,--output", a->outputs,
-                "Output file(s); format from the extension: .mesh .msh .vtu .vtk (repeatable)");
+  c->add_option(
+      "-o,--output", a->outputs,
+      "Output file(s); format from the extension: .mesh .msh .vtu .vtk .inp (Abaqus / CalculiX) (repeatable)");
   c->add_option(
       "--size", a->size,
       "Target hex edge length, in model units or as a percentage of the bounding-box diagonal (e.g. 2%; default: the "

@@ -6,6 +6,7 @@ add_library(hexgap_io STATIC
   medit.cpp
   gmsh.cpp
   vtk.cpp
+  abaqus.cpp
   tetgen_files.cpp
   param_file.cpp
   mesh_io.cpp

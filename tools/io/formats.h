@@ -20,6 +20,9 @@ std::string write_vtk_legacy(const CellMesh& mesh, const std::vector<CellField>&
 CellMesh read_vtu(const std::string& path, const std::string& text);
 std::string write_vtu(const CellMesh& mesh, const std::vector<CellField>& fields);
 
+// Abaqus / CalculiX .inp (written only).
+std::string write_abaqus(const CellMesh& mesh);
+
 // TetGen .node + .ele (either path given; the other is found beside it).
 CellMesh read_tetgen_files(const std::string& path);
 

@@ -104,8 +104,10 @@ Status write_cell_mesh(const CellMesh& mesh, const std::string& path, const std:
     content = write_vtu(mesh, fields);
   else if (ext == ".vtk")
     content = write_vtk_legacy(mesh, fields);
+  else if (ext == ".inp")
+    content = write_abaqus(mesh);
   else
-    return Error{path + ": unknown output format '" + ext + "' (expected .mesh, .msh, .vtu or .vtk)"};
+    return Error{path + ": unknown output format '" + ext + "' (expected .mesh, .msh, .vtu, .vtk or .inp)"};
   return write_file_atomically(path, content);
 }
 

@@ -46,7 +46,7 @@ struct CellField {
   std::vector<double> values;
 };
 
-// Writers by extension: .mesh .msh .vtu .vtk.
+// Writers by extension: .mesh .msh .vtu .vtk .inp (Abaqus / CalculiX; no reader).
 Status write_cell_mesh(const CellMesh& mesh, const std::string& path, const std::vector<CellField>& fields = {});
 // Surfaces: .obj .off .mesh (Triangles/Quadrilaterals only).
 Status write_surface(const PolySurface& s, const std::string& path);
