@@ -83,3 +83,7 @@ foreach(case "fandisk.off 0.755 0.75" "bone.obj 0.70 0.45" "fertility.off 0.799 
   add_test(NAME shared_default_${model} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/default_figures.sh $<TARGET_FILE:hexgap> ${HEXGAP_SHARED_MODELS} ${model} ${share} ${quad_share})
   set_tests_properties(shared_default_${model} PROPERTIES LABELS shared SKIP_RETURN_CODE 77)
 endforeach()
+# A CalculiX solve on hexgap's output against tets and a finer quadratic
+# reference (scripts/fem_check.py), on a coarse built-in part.
+add_test(NAME fem_check_builtin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fem_check.sh $<TARGET_FILE:hexgap> ${PROJECT_SOURCE_DIR}/scripts)
+set_tests_properties(fem_check_builtin PROPERTIES LABELS basic SKIP_RETURN_CODE 77)
