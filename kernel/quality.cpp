@@ -1,6 +1,7 @@
 #include "kernel/quality.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace hexgap {
@@ -55,6 +56,35 @@ double condition_number(const CellMesh& mesh, CellType t, std::size_t i) {
     }
     worst = std::max(worst, frobenius_condition(e1, e2, e3) / 3.0);
   });
+  return worst;
+}
+
+double min_dihedral_degrees(const CellMesh& mesh, CellType t, std::size_t i) {
+  const Index* v = mesh.cell(t, i);
+  const CellTopology& topo = topology(t);
+  // Per directed face edge (a, b): the face's outward normal near it.
+  struct EdgeNormal {
+    int a, b;
+    Vec3 n;
+  };
+  std::array<EdgeNormal, 24> edges{};
+  int count = 0;
+  for (int f = 0; f < topo.face_count; ++f) {
+    const LocalFace& face = topo.faces[f];
+    for (int k = 0; k < face.size; ++k) {
+      const int a = face.v[k], b = face.v[(k + 1) % face.size], c = face.v[(k + 2) % face.size];
+      const Vec3 pa = mesh.points[v[a]];
+      edges[count++] = {a, b, cross(mesh.points[v[b]] - pa, mesh.points[v[c]] - pa)};
+    }
+  }
+  double worst = 180;
+  for (int e = 0; e < count; ++e)
+    for (int g = 0; g < count; ++g) {
+      if (edges[g].a != edges[e].b || edges[g].b != edges[e].a || g < e) continue;
+      double between = 0;
+      const bool defined = angle_degrees(edges[e].n, edges[g].n, between);
+      worst = std::min(worst, defined ? 180 - between : 0.0);
+    }
   return worst;
 }
 

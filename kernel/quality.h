@@ -15,6 +15,12 @@ double scaled_jacobian(const CellMesh& mesh, CellType t, std::size_t i);
 // infinity for a flat corner). For tets, A is first mapped from the regular tet.
 double condition_number(const CellMesh& mesh, CellType t, std::size_t i);
 
+// The smallest interior dihedral angle of the cell, in degrees: over every
+// edge, 180 minus the angle between the outward normals of its two faces
+// (a quad face's normal taken on the triangle of the edge and the next
+// corner). 70.5 for a regular tet, 90 for a cube, near 0 for a flat cell.
+double min_dihedral_degrees(const CellMesh& mesh, CellType t, std::size_t i);
+
 // The angle between a and b in degrees, in [0, 180]; false (and 0) when
 // either is the zero vector (or not finite), for the caller to rate.
 bool angle_degrees(Vec3 a, Vec3 b, double& degrees);

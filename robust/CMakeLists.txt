@@ -6,6 +6,7 @@ add_library(hexgap_robust STATIC
   self_intersection.cpp
   tet_mesh_checks.cpp
   cell_mesh_checks.cpp
+  quality_checks.cpp
   contained_process.cpp
   mesh_store.cpp
   restart_loop.cpp

@@ -142,6 +142,27 @@ TEST_P(CellTables, VolumeIsAnalytic) {
   EXPECT_NEAR(cell_volume(m, t, 0), expected[static_cast<int>(t)], 1e-15);
 }
 
+TEST_P(CellTables, MinimumDihedralIsAnalytic) {
+  CellType t = GetParam();
+  CellMesh m = reference_cell(t);
+  // Tet: the slanted face against an axis face, acos(1/sqrt 3); pyramid: a
+  // side against the base, atan(1 / 0.5); prism: the hypotenuse's side
+  // against a leg's; hex: right angles.
+  const double expected[] = {std::acos(1 / std::sqrt(3.0)) * 180 / M_PI, std::atan(2.0) * 180 / M_PI, 45, 90};
+  EXPECT_NEAR(min_dihedral_degrees(m, t, 0), expected[static_cast<int>(t)], 1e-9);
+}
+
+TEST(Quality, MinimumDihedralOfRegularAndFlatTets) {
+  CellMesh m;
+  m.points = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.5, 0.5, 1e-6}};
+  const Index regular[4] = {0, 2, 1, 3}, flat[4] = {4, 5, 6, 7};  // both positive
+  ASSERT_EQ(orient3d(m.points[0], m.points[2], m.points[1], m.points[3]), Sign::Positive);
+  m.add_cell(CellType::Tet, regular);
+  m.add_cell(CellType::Tet, flat);
+  EXPECT_NEAR(min_dihedral_degrees(m, CellType::Tet, 0), std::acos(1.0 / 3) * 180 / M_PI, 1e-9);  // 70.53
+  EXPECT_LT(min_dihedral_degrees(m, CellType::Tet, 1), 1e-3);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllTypes, CellTables,
                          ::testing::Values(CellType::Tet, CellType::Pyramid, CellType::Prism, CellType::Hex),
                          [](const auto& p) { return std::string(cell_type_name(p.param)); });

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # hexgap validate on the hand-built corpus tests/data/broken/<defect>/: each
 # folder's expect.txt holds "EXIT_CODE CHECK_ID" (CHECK_ID must be among the
-# failed checks of the JSON report; "-" for none) and the extra arguments.
+# failed checks of the JSON report, quality checks included; "-" for none)
+# and the extra arguments.
 set -u
 HEXGAP="$1"; DATA="$2"; VALIDATOR="$3"
 fail=0; n=0
@@ -19,7 +20,7 @@ for d in "$DATA"/broken/*/; do
     /usr/bin/python3 -c "
 import json, sys
 r = json.load(open(sys.argv[1]))
-failed = [c['id'] for c in r['checks'] if c['verdict'] != 'pass']
+failed = [c['id'] for c in r['checks'] + r.get('quality_checks', []) if c['verdict'] != 'pass']
 sys.exit(0 if sys.argv[2] in failed else 1)" "$tmp/$name.json" "$check" || { echo "FAIL: $name: check $check did not fail"; fail=1; }
   fi
 done

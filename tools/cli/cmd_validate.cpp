@@ -1,5 +1,6 @@
 // hexgap validate MESH: exact checks of any hex-dominant mesh (basic set; see
 // robust/cell_mesh_checks.h). Links kernel, robust and io only.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -7,6 +8,7 @@
 #include "kernel/exact_volume.h"
 #include "robust/cell_mesh_checks.h"
 #include "robust/hausdorff.h"
+#include "robust/quality_checks.h"
 #include "robust/surface_topology.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/report.h"
@@ -19,8 +21,14 @@ struct ValidateArgs {
   std::string mesh, surface, report;
   double hausdorff = -1;
   bool allow_hybrid = false;
+  bool strict = false;  // the quality checks fail the mesh too
   double volume_tolerance = 1e-6;
 };
+
+bool verdict(const ValidateArgs& a, const CellMeshValidation& v, const std::vector<CheckResult>& quality) {
+  return v.valid() &&
+         (!a.strict || std::all_of(quality.begin(), quality.end(), [](const CheckResult& c) { return c.passed; }));
+}
 
 // The certified Hausdorff check against the reference surface: pass only
 // when proven, fail only when a violation is proven.
@@ -69,7 +77,14 @@ Status reference_checks(const ValidateArgs& a, CellMeshValidation& v, double& re
   return ok_status();
 }
 
-void print_validation(const ValidateArgs& a, const CellMesh& mesh, const CellMeshValidation& v) {
+void print_check(const CheckResult& c, const char* failed) {
+  std::printf("  %-28s %s", c.id.c_str(), c.passed ? "pass" : failed);
+  if (!c.passed) std::printf(" (%zu): %s", c.count, c.examples.empty() ? "" : c.examples[0].c_str());
+  std::printf("\n");
+}
+
+void print_validation(const ValidateArgs& a, const CellMesh& mesh, const CellMeshValidation& v,
+                      const std::vector<CheckResult>& quality) {
   std::printf("%s: %zu tets, %zu pyramids, %zu prisms, %zu hexes, %zu vertices; volume %.9g\n", a.mesh.c_str(),
               v.cells_by_type[0], v.cells_by_type[1], v.cells_by_type[2], v.cells_by_type[3], mesh.points.size(),
               v.total_volume);
@@ -79,27 +94,32 @@ void print_validation(const ValidateArgs& a, const CellMesh& mesh, const CellMes
   std::printf("boundary area in quads: %.1f%%; hexes with a face on the boundary: %zu\n",
               100.0 * v.boundary_quad_area_share(), v.hexes_on_boundary);
   if (v.unreferenced_vertices) std::printf("warning: %zu unreferenced vertices\n", v.unreferenced_vertices);
-  for (const auto& c : v.checks) {
-    std::printf("  %-28s %s", c.id.c_str(), c.passed ? "pass" : "FAIL");
-    if (!c.passed) std::printf(" (%zu): %s", c.count, c.examples.empty() ? "" : c.examples[0].c_str());
-    std::printf("\n");
-  }
-  std::printf("verdict: %s\n", v.valid() ? "VALID" : "INVALID");
+  for (const auto& c : v.checks) print_check(c, "FAIL");
+  for (const auto& c : quality) print_check(c, a.strict ? "FAIL" : "warn");
+  std::printf("verdict: %s\n", verdict(a, v, quality) ? "VALID" : "INVALID");
+}
+
+nlohmann::json check_list(const std::vector<CheckResult>& list, const char* failed) {
+  nlohmann::json checks = nlohmann::json::array();
+  for (const auto& c : list)
+    checks.push_back({{"id", c.id},
+                      {"description", c.description},
+                      {"verdict", c.passed ? "pass" : failed},
+                      {"count", c.count},
+                      {"examples", c.examples}});
+  return checks;
 }
 
 nlohmann::json validation_report(const ValidateArgs& a, const CellMesh& mesh, const CellMeshValidation& v,
-                                 double reference_volume, const std::string& hausdorff_verdict) {
-  nlohmann::json checks = nlohmann::json::array();
-  for (const auto& c : v.checks)
-    checks.push_back({{"id", c.id},
-                      {"description", c.description},
-                      {"verdict", c.passed ? "pass" : "fail"},
-                      {"count", c.count},
-                      {"examples", c.examples}});
+                                 const std::vector<CheckResult>& quality, double reference_volume,
+                                 const std::string& hausdorff_verdict) {
+  const nlohmann::json checks = check_list(v.checks, "fail");
   nlohmann::json j = {{"command", "validate"},
                       {"mesh", a.mesh},
-                      {"valid", v.valid()},
+                      {"valid", verdict(a, v, quality)},
+                      {"strict", a.strict},
                       {"checks", checks},
+                      {"quality_checks", check_list(quality, a.strict ? "fail" : "warn")},
                       {"summary", cell_summary(mesh)},
                       {"quality", v.finite_vertices ? quality_summary(mesh) : nlohmann::json::object()},
                       {"boundary",
@@ -139,12 +159,13 @@ int run_validate(const ValidateArgs& a, const GlobalOptions& g) {
     if (Status st = reference_checks(a, v, reference_volume, hausdorff_verdict); !st)
       return bad_input(st.error().message);
   }
-  if (!g.quiet) print_validation(a, mesh, v);
+  const std::vector<CheckResult> quality = v.finite_vertices ? quality_checks(mesh) : std::vector<CheckResult>{};
+  if (!g.quiet) print_validation(a, mesh, v, quality);
   if (!a.report.empty()) {
-    Status st = write_json(validation_report(a, mesh, v, reference_volume, hausdorff_verdict), a.report);
+    Status st = write_json(validation_report(a, mesh, v, quality, reference_volume, hausdorff_verdict), a.report);
     if (!st) return bad_input(st.error().message);
   }
-  return v.valid() ? kOk : kInvalid;
+  return verdict(a, v, quality) ? kOk : kInvalid;
 }
 
 }  // namespace
@@ -162,6 +183,8 @@ void add_validate_command(CLI::App& app, GlobalOptions& g, std::function<int()>&
                 "Relative tolerance of the volume comparison (default 1e-6)");
   c->add_option("--report", a->report, "Write a JSON report");
   c->add_flag("--allow-hybrid", a->allow_hybrid, "Accept hex quads matched by two tet triangles");
+  c->add_flag("--strict", a->strict,
+              "The quality checks (quality.*: what a solver would reject in a valid mesh) fail the mesh too");
   c->add_flag("-q,--quiet", g.quiet, "Print nothing; the exit code is the verdict");
   c->callback([a, &g, &run] { run = [a, &g] { return run_validate(*a, g); }; });
 }
