@@ -52,6 +52,7 @@ add_subdirectory(robust)
 add_subdirectory(tools/io)
 add_subdirectory(algorithms)
 add_subdirectory(tools)
+include(cmake/install.cmake)
 
 if(HEXGAP_TESTS)
   enable_testing()

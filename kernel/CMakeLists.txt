@@ -16,6 +16,6 @@ add_library(hexgap_kernel STATIC
   cell_mesh.cpp
   quality.cpp
 )
-target_include_directories(hexgap_kernel PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(hexgap_kernel PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hexgap_kernel PUBLIC CGAL::CGAL PRIVATE hexgap_warnings)
 target_compile_options(hexgap_kernel PRIVATE -fno-fast-math)

@@ -87,3 +87,6 @@ endforeach()
 # reference (scripts/fem_check.py), on a coarse built-in part.
 add_test(NAME fem_check_builtin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fem_check.sh $<TARGET_FILE:hexgap> ${PROJECT_SOURCE_DIR}/scripts)
 set_tests_properties(fem_check_builtin PROPERTIES LABELS basic SKIP_RETURN_CODE 77)
+# The CMake package: install, then an outside project with find_package(hexgap).
+add_test(NAME cmake_package_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cmake_package_consumer PROPERTIES LABELS basic)
