@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdint>
@@ -110,8 +111,11 @@ Result<std::string> run_contained(const ContainedJob& job, const ContainmentLimi
     return Error{what + ": cannot fork: " + std::strerror(errno)};
   }
   if (pid == 0) {
-    ::close(fds[0]);
-    ::close(msg[0]);
+    // Only the child's own pipe ends stay open: another thread's pipes,
+    // inherited here, would keep that thread's child from reaching EOF.
+    const long open_max = std::min(::sysconf(_SC_OPEN_MAX), 65536L);
+    for (int fd = 3; fd < open_max; ++fd)
+      if (fd != fds[1] && fd != msg[1]) ::close(fd);
     child_main(fds[1], msg[1], job, limits);
   }
   ::close(fds[1]);

@@ -181,6 +181,32 @@ TEST(HexPipeline, BuiltinPartHasNoCapFlatTets) {
   EXPECT_GT(test::hex_volume_share(test::expect_valid_with_volume_kept(r.value())), 0.95);
 }
 
+// --param auto's candidates two at a time give the same mesh, bit for bit,
+// and the same choice as one after another (every default, a coarse part).
+TEST(HexPipeline, AutoCandidatesInParallelGiveTheSerialMesh) {
+  MeshOptions o;
+  o.hex_size = 0.4;
+  o.parallel_candidates = false;
+  auto serial = mesh_surface(make_block_with_hole(), "part", o, nullptr);
+  o.parallel_candidates = true;
+  std::size_t progress_calls = 0;
+  auto parallel = mesh_surface(make_block_with_hole(), "part", o, [&](const StageRecord&) { ++progress_calls; });
+  ASSERT_TRUE(serial.ok() && parallel.ok());
+  const CellMesh &a = serial.value().mesh, &b = parallel.value().mesh;
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    EXPECT_EQ(a.points[i].x, b.points[i].x);
+    EXPECT_EQ(a.points[i].y, b.points[i].y);
+    EXPECT_EQ(a.points[i].z, b.points[i].z);
+  }
+  for (int t = 0; t < kCellTypeCount; ++t) EXPECT_EQ(a.cells[t].vertices, b.cells[t].vertices) << t;
+  EXPECT_EQ(serial.value().auto_kept, parallel.value().auto_kept);
+  ASSERT_EQ(serial.value().auto_candidates.size(), parallel.value().auto_candidates.size());
+  for (std::size_t k = 0; k < serial.value().auto_candidates.size(); ++k)
+    EXPECT_EQ(serial.value().auto_candidates[k].hex_volume_share, parallel.value().auto_candidates[k].hex_volume_share);
+  EXPECT_GT(progress_calls, 0u);
+}
+
 // The push's retry, every step of it: with TetGen given no time to fill any
 // void (the deadline has passed before the parent first looks: a memory
 // limit is no sure failure, since the child may run in the heap it

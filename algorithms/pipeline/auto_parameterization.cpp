@@ -1,6 +1,10 @@
 #include "algorithms/pipeline/auto_parameterization.h"
 
+#include <atomic>
+#include <exception>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "algorithms/pipeline/hex_dominant.h"
@@ -60,10 +64,51 @@ MeshRun run_candidate(const MeshRun& start, const TetMesh& tets, const MeshOptio
   return current;
 }
 
+// The candidates before the first inset one, two at a time when the machine
+// has two cores: they are independent (each from its own copy of `start`),
+// so the runs, and the choice made from them in order, are the same as one
+// after another. The progress calls are serialised.
+std::vector<MeshRun> run_leading_candidates(const MeshRun& start, const TetMesh& tets, const MeshOptions& options,
+                                            const std::vector<Candidate>& candidates, std::size_t count,
+                                            const ProgressFn& progress) {
+  std::vector<MeshRun> runs(count);
+  std::mutex progress_mutex;
+  ProgressFn serialised;
+  if (progress)
+    serialised = [&](const StageRecord& r) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(r);
+    };
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> failures(count);
+  auto worker = [&] {
+    for (std::size_t k; (k = next++) < count;) {
+      try {
+        runs[k] = run_candidate(start, tets, options, candidates[k], serialised);
+      } catch (...) {
+        failures[k] = std::current_exception();
+      }
+    }
+  };
+  if (options.parallel_candidates && std::thread::hardware_concurrency() >= 2 && count >= 2) {
+    std::thread other(worker);
+    worker();
+    other.join();
+  } else {
+    worker();
+  }
+  for (const std::exception_ptr& e : failures)
+    if (e) std::rethrow_exception(e);
+  return runs;
+}
+
 void auto_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions& options, const ProgressFn& progress) {
   const std::vector<Candidate> candidates = auto_candidates(options);
-  // Only the best run so far is kept (memory: one candidate's mesh besides
-  // the one being made).
+  std::size_t leading = 0;
+  while (leading < candidates.size() && !candidates[leading].inset) ++leading;
+  std::vector<MeshRun> leading_runs = run_leading_candidates(run, tets, options, candidates, leading, progress);
+  // The leading runs are all held until scored (memory: three candidates'
+  // meshes); after them only the best run so far is kept.
   std::vector<MeshRun::AutoCandidate> measured;
   std::size_t keep = 0;
   MeshRun best;
@@ -75,7 +120,8 @@ void auto_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions& opt
       measured.push_back({candidates[k].name, 0, 0, true});
       continue;
     }
-    MeshRun current = run_candidate(run, tets, options, candidates[k], progress);
+    MeshRun current =
+        k < leading ? std::move(leading_runs[k]) : run_candidate(run, tets, options, candidates[k], progress);
     measured.push_back({candidates[k].name, current.shares.hex_volume, current.shares.boundary_quad_area});
     if (k == 0 || score(k) > score(keep)) {  // ties: the earlier
       keep = k;

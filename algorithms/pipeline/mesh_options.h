@@ -30,6 +30,10 @@ struct MeshOptions {
   // Axis and Global (with and without inset patches), keeping the output with
   // the highest output_score (auto_parameterization.h). None: the baseline.
   enum class ParamSource { None, Axis, FrameField, Pgp, PgpNoCurl, Global, Auto } param_source = ParamSource::Auto;
+  // Auto: the candidates before the inset ones run two at a time on a
+  // machine with two cores or more (the same output as one after another,
+  // tested; auto_parameterization.h).
+  bool parallel_candidates = true;
   // FrameField: the non-linear improvement of the projected field (measured:
   // bunny 8.7% -> 27.1% of the volume in hexes at 80 degrees).
   bool ff_nonlinear = true;
