@@ -17,6 +17,9 @@ it (CalculiX *DSLOAD, P = -1). Solved by CalculiX (`ccx`) on:
     by default) with quadratic tets (C3D10, mid-edge nodes added here),
     about 25 times the nodes of the tets above.
 
+The hex-dominant meshes' boundary lies within hexgap's certified Hausdorff
+bound of the input, not on it: their volume against the reference's is shown
+too, since a thinner or thicker part is softer or stiffer whatever its cells.
 Measures, each against the reference: the strain energy (sum of ELSE), the
 largest displacement magnitude at a node, and the volume-weighted mean von
 Mises stress over the elements whose centroid lies in the middle tenth of
@@ -236,6 +239,7 @@ def solve(work, name, nodes, elements, boundary, axis, lo, hi, override=None, so
         "clamped_nodes": len(fixed),
         "loaded_faces": len(loaded),
         "energy": sum(energy.values()),
+        "volume": sum(volume.values()),
         "max_displacement": max(np.linalg.norm(d) for d in u.values()),
         "mid_von_mises": weighted / total if total > 0 else float("nan"),
         "ccx_seconds": seconds,
@@ -293,14 +297,16 @@ def main():
     for r in rows.values():
         for key in ["energy", "max_displacement", "mid_von_mises"]:
             r[key + "_error"] = abs(r[key] - reference[key]) / abs(reference[key])
+        r["volume_difference"] = (r["volume"] - reference["volume"]) / reference["volume"]
     name = os.path.basename(a.model)
-    print(f"| {name} | nodes | cells | energy error | max displacement error | mid von Mises error | ccx s |")
-    print("|---|---|---|---|---|---|---|")
+    print(f"| {name} | nodes | cells | energy error | max displacement error | mid von Mises error | "
+          "volume against the reference | ccx s |")
+    print("|---|---|---|---|---|---|---|---|")
     for label, r in rows.items():
         print(f"| {label} | {r['nodes']:,} | {r['cells']:,} | {100 * r['energy_error']:.2f}% | "
               f"{100 * r['max_displacement_error']:.2f}% | {100 * r['mid_von_mises_error']:.2f}% | "
-              f"{r['ccx_seconds']:.1f} |")
-    print(f"| reference C3D10 | {reference['nodes']:,} | {reference['cells']:,} | — | — | — | "
+              f"{100 * r['volume_difference']:+.2f}% | {r['ccx_seconds']:.1f} |")
+    print(f"| reference C3D10 | {reference['nodes']:,} | {reference['cells']:,} | — | — | — | — | "
           f"{reference['ccx_seconds']:.1f} |")
     if a.json:
         with open(a.json, "w") as f:
