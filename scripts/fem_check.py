@@ -223,7 +223,14 @@ def solve(work, name, nodes, elements, boundary, axis, lo, hi, override=None, so
     run = subprocess.run(["ccx", "-i", name], cwd=work, capture_output=True, text=True)
     seconds = time.monotonic() - t0
     if run.returncode != 0 or "*ERROR" in run.stdout:
-        raise SystemExit(f"fem_check: CalculiX failed on {name}:\n{run.stdout[-2000:]}")
+        # A mesh CalculiX refuses is a result too (e.g. tets too flat for its
+        # floating-point Jacobian): the row says so.
+        errors = [line.strip() for line in run.stdout.splitlines() if "*ERROR" in line]
+        bad = sum("nonpositive jacobian" in line for line in errors)
+        return {"failed": f"CalculiX refused it: {bad} elements with a nonpositive Jacobian" if bad else
+                          f"CalculiX failed: {errors[0] if errors else run.returncode}",
+                "nodes": len({n for _, v in elements.values() for n in v}), "cells": len(elements),
+                "ccx_seconds": seconds}
     u, stress, energy, volume = read_dat(os.path.join(work, name + ".dat"))
     middle = lo + 0.45 * (hi - lo), lo + 0.55 * (hi - lo)
     weighted, total = 0.0, 0.0
@@ -294,7 +301,11 @@ def main():
         "conforming C3D8I": solve(work, "hdci", *hdc, axis, lo, hi, {"C3D8": "C3D8I"}),
         "tets C3D4": solve(work, "tets", *tets, axis, lo, hi),
     }
+    if "failed" in reference:
+        raise SystemExit(f"fem_check: the reference failed: {reference['failed']}")
     for r in rows.values():
+        if "failed" in r:
+            continue
         for key in ["energy", "max_displacement", "mid_von_mises"]:
             r[key + "_error"] = abs(r[key] - reference[key]) / abs(reference[key])
         r["volume_difference"] = (r["volume"] - reference["volume"]) / reference["volume"]
@@ -303,6 +314,9 @@ def main():
           "volume against the reference | ccx s |")
     print("|---|---|---|---|---|---|---|---|")
     for label, r in rows.items():
+        if "failed" in r:
+            print(f"| {label} | {r['nodes']:,} | {r['cells']:,} | {r['failed']} | | | | {r['ccx_seconds']:.1f} |")
+            continue
         print(f"| {label} | {r['nodes']:,} | {r['cells']:,} | {100 * r['energy_error']:.2f}% | "
               f"{100 * r['max_displacement_error']:.2f}% | {100 * r['mid_von_mises_error']:.2f}% | "
               f"{100 * r['volume_difference']:+.2f}% | {r['ccx_seconds']:.1f} |")

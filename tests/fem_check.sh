@@ -18,6 +18,10 @@ r = json.load(open(sys.argv[1]))
 ref = r["reference"]
 fail = False
 for name, m in r["meshes"].items():
+    if "failed" in m:
+        print(f"FAIL: {name}: {m['failed']}")
+        fail = True
+        continue
     limit = 0.20 if name.startswith("tets") else 0.10
     if not m["max_displacement_error"] < limit or not m["nodes"] < ref["nodes"]:
         print(f"FAIL: {name}: displacement error {m['max_displacement_error']:.3f} (limit {limit}), "
