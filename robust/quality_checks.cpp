@@ -1,8 +1,11 @@
 #include "robust/quality_checks.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <set>
 #include <string>
+
+#include "kernel/quality.h"
 
 namespace hexgap {
 
@@ -34,8 +37,28 @@ CheckResult quad_corner_tets(const CellMesh& mesh, std::size_t max_examples) {
   return c;
 }
 
+CheckResult flat_tets(const CellMesh& mesh, std::size_t max_examples) {
+  CheckResult c("quality.flat_tets",
+                "no tet has a scaled Jacobian below 1e-6 (too flat for a solver's floating point)");
+  const Index np = static_cast<Index>(mesh.points.size());
+  for (std::size_t i = 0; i < mesh.block(CellType::Tet).size(); ++i) {
+    const Index* v = mesh.cell(CellType::Tet, i);
+    if (std::any_of(v, v + 4, [&](Index x) { return x < 0 || x >= np; })) continue;
+    const double sj = scaled_jacobian(mesh, CellType::Tet, i);
+    if (!(sj < kFlatTetJacobian)) continue;
+    c.passed = false;
+    if (c.examples.size() < max_examples) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%.3g", sj);
+      c.examples.push_back("tet " + std::to_string(i) + " has a scaled Jacobian of " + value);
+    }
+    ++c.count;
+  }
+  return c;
+}
+
 std::vector<CheckResult> quality_checks(const CellMesh& mesh, std::size_t max_examples) {
-  return {quad_corner_tets(mesh, max_examples)};
+  return {quad_corner_tets(mesh, max_examples), flat_tets(mesh, max_examples)};
 }
 
 }  // namespace hexgap
