@@ -37,6 +37,14 @@ prefix 3 "$tmp/b.ply" "$c/read_surface/tet_binary.ply"
 "$HEXGAP" mesh -q "$tmp/q.obj" --tet-size 0.6 -o "$tmp/m.mesh" -o "$tmp/m.msh" -o "$tmp/m.vtk" -o "$tmp/m.vtu"
 prefix 0 "$tmp/m.mesh" "$c/read_mesh/tets.mesh"; prefix 1 "$tmp/m.msh" "$c/read_mesh/tets.msh"
 prefix 2 "$tmp/m.vtk" "$c/read_mesh/tets.vtk"; prefix 3 "$tmp/m.vtu" "$c/read_mesh/tets.vtu"
+# The same as meshio writes binary VTU: inline base64, zlib-compressed and not.
+/usr/bin/python3 -c "
+import sys, meshio
+m = meshio.read(sys.argv[1])
+meshio.write(sys.argv[2], m, binary=True, compression='zlib')
+meshio.write(sys.argv[3], m, binary=True, compression=None)
+" "$tmp/m.vtu" "$tmp/z.vtu" "$tmp/r.vtu"
+prefix 3 "$tmp/z.vtu" "$c/read_mesh/meshio_zlib.vtu"; prefix 3 "$tmp/r.vtu" "$c/read_mesh/meshio_binary.vtu"
 for d in hybrid_interface inverted_hex_positive_corners hanging_vertex; do
   prefix 0 "$here/../tests/data/broken/$d/mesh.mesh" "$c/read_mesh/$d.mesh"
 done

@@ -9,7 +9,7 @@ PACKAGES=(
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev
   libtet1.5-dev libtbb-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libopenblas0-pthread
+  libopenblas0-pthread zlib1g-dev
   python3-meshio python3-numpy gmsh calculix-ccx xz-utils clang-format-14 universal-ctags
 )
 

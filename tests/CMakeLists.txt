@@ -90,3 +90,7 @@ set_tests_properties(fem_check_builtin PROPERTIES LABELS basic SKIP_RETURN_CODE 
 # The CMake package: install, then an outside project with find_package(hexgap).
 add_test(NAME cmake_package_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cmake_package_consumer PROPERTIES LABELS basic)
+# Binary VTU (inline base64, zlib or not; appended raw and base64; UInt32 and
+# UInt64 headers; big-endian) read back equal to the ASCII original.
+add_test(NAME vtu_binary_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vtu_binary.sh $<TARGET_FILE:hexgap>)
+set_tests_properties(vtu_binary_inputs PROPERTIES LABELS basic)

@@ -100,11 +100,11 @@ std::vector<Broken> broken_files() {
       {"inf.vtk", "# vtk DataFile Version 2.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 1 double\n0 inf 0\n",
        ":6: expected y"},
       // VTU
-      {"binary.vtu",
+      {"binary.vtu",  // "AAAA" is three bytes: not even the four of the header
        "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"1\" NumberOfCells=\"0\"><Points>"
        "<DataArray type=\"Float64\" "
        "format=\"binary\">AAAA</DataArray></Points><Cells></Cells></Piece></UnstructuredGrid></VTKFile>",
-       "not in ASCII format"},
+       "its binary data is truncated"},
       {"notvtu.vtu", "<xml/>", "not a VTK XML UnstructuredGrid"},
       // TetGen
       {"seq.node", "2 3 0 0\n1 0 0 0\n3 1 0 0\n", "node number 3 out of sequence"},

@@ -6,10 +6,12 @@ add_library(hexgap_io STATIC
   medit.cpp
   gmsh.cpp
   vtk.cpp
+  vtu_binary.cpp
   abaqus.cpp
   tetgen_files.cpp
   param_file.cpp
   mesh_io.cpp
   atomic_file.cpp
 )
-target_link_libraries(hexgap_io PUBLIC hexgap_kernel PRIVATE hexgap_warnings)
+find_package(ZLIB REQUIRED)
+target_link_libraries(hexgap_io PUBLIC hexgap_kernel PRIVATE ZLIB::ZLIB hexgap_warnings)

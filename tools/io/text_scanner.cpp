@@ -105,6 +105,7 @@ NonFiniteCoordinates::NonFiniteCoordinates(bool allow) : previous_(non_finite_co
   non_finite_coordinates = allow;
 }
 NonFiniteCoordinates::~NonFiniteCoordinates() { non_finite_coordinates = previous_; }
+bool non_finite_coordinates_allowed() { return non_finite_coordinates; }
 
 double TextScanner::coordinate(const char* what) {
   if (!non_finite_coordinates) return real(what);

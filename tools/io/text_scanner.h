@@ -66,6 +66,10 @@ class NonFiniteCoordinates {
   bool previous_;
 };
 
+// Whether a NonFiniteCoordinates scope allows them on this thread (for the
+// binary readers).
+bool non_finite_coordinates_allowed();
+
 // Parses a complete token as a finite double / integer; false when it is not one.
 bool parse_real(std::string_view token, double& out);
 bool parse_integer(std::string_view token, long long& out);

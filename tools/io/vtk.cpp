@@ -13,6 +13,7 @@
 #include "tools/io/node_order.h"
 #include "tools/io/text_scanner.h"
 #include "tools/io/text_writer.h"
+#include "tools/io/vtu_binary.h"
 
 namespace hexgap::io {
 namespace {
@@ -516,17 +517,20 @@ namespace {
 // Finds the DataArray with attribute Name="name" inside [from, to); returns its
 // text content and format attribute.
 bool find_data_array(const std::string& xml, std::size_t from, std::size_t to, const std::string& name,
-                     std::string_view& content, std::size_t& content_offset) {
+                     std::string_view& head, std::string_view& content, std::size_t& content_offset) {
   std::string key = "Name=\"" + name + "\"";
   for (std::size_t pos = xml.find("<DataArray", from); pos != std::string::npos && pos < to;
        pos = xml.find("<DataArray", pos + 1)) {
     std::size_t close = xml.find('>', pos);
     if (close == std::string::npos) return false;
-    std::string_view head(xml.data() + pos, close - pos);
+    head = std::string_view(xml.data() + pos, close - pos);
     if (head.find(key) == std::string_view::npos) continue;
-    if (head.find("format=\"ascii\"") == std::string_view::npos)
-      throw ParseFailure("DataArray '" + name +
-                         "' is not in ASCII format (binary and appended .vtu data are not supported)");
+    // An appended array may be an empty element (<DataArray .../>).
+    if (close > pos && xml[close - 1] == '/') {
+      content = std::string_view();
+      content_offset = close + 1;
+      return true;
+    }
     std::size_t end = xml.find("</DataArray>", close);
     if (end == std::string::npos) throw ParseFailure("DataArray '" + name + "' is not closed");
     content = std::string_view(xml.data() + close + 1, end - close - 1);
@@ -535,6 +539,8 @@ bool find_data_array(const std::string& xml, std::size_t from, std::size_t to, c
   }
   return false;
 }
+
+bool is_ascii(std::string_view head) { return head.find("format=\"ascii\"") != std::string_view::npos; }
 
 long long xml_attribute(const std::string& xml, const std::string& tag, const std::string& attr) {
   std::size_t pos = xml.find("<" + tag);
@@ -561,51 +567,66 @@ CellMesh read_vtu(const std::string& path, const std::string& xml) {
   try {
     if (xml.find("<VTKFile") == std::string::npos || xml.find("UnstructuredGrid") == std::string::npos)
       throw ParseFailure("not a VTK XML UnstructuredGrid file");
-    if (xml.find("<AppendedData") != std::string::npos)
-      throw ParseFailure("appended .vtu data is not supported (write ASCII)");
     if (xml.find("<Piece", xml.find("<Piece") + 1) != std::string::npos)
       throw ParseFailure("only one <Piece> is supported");
-    long long np = xml_attribute(xml, "Piece", "NumberOfPoints");
-    long long nc = xml_attribute(xml, "Piece", "NumberOfCells");
-    std::size_t points_at = xml.find("<Points"), cells_at = xml.find("<Cells");
+    const VtuLayout layout = vtu_layout(xml);
+    // Before <AppendedData> (its raw bytes may hold anything, tags included).
+    const std::string_view tags(xml.data(), layout.has_appended ? xml.find("<AppendedData") : xml.size());
+    const std::string& markup = layout.has_appended ? std::string(tags) : xml;
+    long long np = xml_attribute(markup, "Piece", "NumberOfPoints");
+    long long nc = xml_attribute(markup, "Piece", "NumberOfCells");
+    std::size_t points_at = markup.find("<Points"), cells_at = markup.find("<Cells");
     if (points_at == std::string::npos || cells_at == std::string::npos)
       throw ParseFailure("missing <Points> or <Cells>");
-    auto array = [&](std::size_t from, const std::string& name, bool required, std::string_view& content,
-                     std::size_t& off) {
-      std::size_t to = xml.find("</", from);
-      to = xml.size();
-      bool found = find_data_array(xml, from, to, name, content, off);
-      if (!found && required) throw ParseFailure("no DataArray named '" + name + "'");
-      return found;
-    };
-    std::string_view content;
-    std::size_t off = 0;
     // Points: the first DataArray inside <Points>, whatever its name.
-    {
-      std::size_t pos = xml.find("<DataArray", points_at);
-      std::size_t close = xml.find('>', pos);
-      std::size_t end = xml.find("</DataArray>", close);
-      if (pos == std::string::npos || close == std::string::npos || end == std::string::npos)
-        throw ParseFailure("malformed <Points>");
-      std::string_view head(xml.data() + pos, close - pos);
-      if (head.find("format=\"ascii\"") == std::string_view::npos)
-        throw ParseFailure("Points are not in ASCII format (binary .vtu data is not supported)");
-      content = std::string_view(xml.data() + close + 1, end - close - 1);
-      off = close + 1;
-    }
-    TextScanner ps(path, content);
     std::vector<Vec3> points(static_cast<std::size_t>(np));
-    for (auto& p : points) p = Vec3{ps.coordinate("x"), ps.coordinate("y"), ps.coordinate("z")};
-    if (!ps.at_end())
-      throw ParseFailure("more point coordinates than NumberOfPoints (line " + std::to_string(line_of(xml, off)) + ")");
+    {
+      std::size_t pos = markup.find("<DataArray", points_at);
+      std::size_t close = markup.find('>', pos);
+      if (pos == std::string::npos || close == std::string::npos) throw ParseFailure("malformed <Points>");
+      std::string_view head(markup.data() + pos, close - pos), content;
+      std::size_t off = close + 1;
+      if (markup[close - 1] != '/') {
+        const std::size_t end = markup.find("</DataArray>", close);
+        if (end == std::string::npos) throw ParseFailure("the DataArray of <Points> is not closed");
+        content = std::string_view(markup.data() + close + 1, end - close - 1);
+      }
+      const std::string name = "Points";
+      if (is_ascii(head)) {
+        TextScanner ps(path, content);
+        for (auto& p : points) p = Vec3{ps.coordinate("x"), ps.coordinate("y"), ps.coordinate("z")};
+        if (!ps.at_end())
+          throw ParseFailure("more point coordinates than NumberOfPoints (line " + std::to_string(line_of(xml, off)) +
+                             ")");
+      } else {
+        const std::vector<double> v = vtu_binary_values(xml, layout, head, content, name);
+        if (v.size() != 3 * points.size())
+          throw ParseFailure("Points hold " + std::to_string(v.size()) + " values, expected " +
+                             std::to_string(3 * points.size()));
+        for (std::size_t i = 0; i < points.size(); ++i) {
+          points[i] = Vec3{v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+          if (!non_finite_coordinates_allowed() &&
+              !(std::isfinite(points[i].x) && std::isfinite(points[i].y) && std::isfinite(points[i].z)))
+            throw ParseFailure("point " + std::to_string(i) + " has a coordinate that is not a finite number");
+        }
+      }
+    }
     auto read_ints = [&](const std::string& name, long long count, std::vector<long long>& out, bool required) {
       std::size_t o = 0;
-      std::string_view c;
-      if (!array(name == "CellEntityIds" ? 0 : cells_at, name, required, c, o)) return;
-      TextScanner s(path, c);
+      std::string_view head, c;
+      if (!find_data_array(markup, name == "CellEntityIds" ? 0 : cells_at, markup.size(), name, head, c, o)) {
+        if (required) throw ParseFailure("no DataArray named '" + name + "'");
+        return;
+      }
+      std::vector<double> values;
+      if (is_ascii(head)) {
+        TextScanner s(path, c);
+        while (!s.at_end()) values.push_back(s.real(name.c_str()));
+      } else {
+        values = vtu_binary_values(xml, layout, head, c, name);
+      }
       out.clear();
-      while (!s.at_end()) {
-        double v = s.real(name.c_str());
+      for (double v : values) {
         // A finite integer in the range every index and id lives in (fuzz finding:
         // casting 4e60 to long long was undefined behaviour).
         if (v != std::floor(v) || std::fabs(v) > 4e18)
