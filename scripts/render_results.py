@@ -53,6 +53,24 @@ def main():
                         f"{pct(c['hex_volume_share'])} ({pct(c.get('boundary_quad_area_share'))})")
                 cells.append(f"**{text}**" if c["name"] == r["auto"]["kept"] else text)
             out.append(f"| {r['name']} | " + " | ".join(cells) + " |")
+    out += ["", "## Cell quality", "",
+            "Minimum dihedral angle per cell (kernel/quality.h): the count of tets in the bins [0,5) [5,10) [10,20) "
+            "[20,30) ... [80,90) [90,180] degrees; the median per type; tets with a vertex inside the void (which an "
+            "optimiser could move) apart from those with all four on the void's boundary, each with how many fall "
+            "below 10 degrees; tets on a hex quad's four corners (`quality.quad_corner_tets`).", "",
+            "| case | tet minimum dihedral histogram | median: tet / pyramid / hex | inner-vertex tets (below 10°) "
+            "| forced tets (below 10°) | on a quad's corners |", "|---|---|---|---|---|---|"]
+    for r in runs:
+        q = r.get("quality") or {}
+        tet = q.get("tet")
+        if not tet:
+            continue
+        med = " / ".join(f"{q[k]['min_dihedral_median']:.1f}°" if k in q else "-" for k in ["tet", "pyramid", "hex"])
+        void = tet.get("void", {})
+        out.append(f"| {r['name']} | {' '.join(str(n) for n in tet['min_dihedral_histogram'])} | {med} "
+                   f"| {void.get('with_inner_vertex', 0):,} ({void.get('with_inner_vertex_below_10', 0):,}) "
+                   f"| {void.get('all_on_void_boundary', 0):,} ({void.get('all_on_void_boundary_below_10', 0):,}) "
+                   f"| {tet.get('on_hex_quad_corners', 0):,} |")
     out += ["", "## Transitions of the given maps", "",
             "Interior faces by the grid map between their two tets (parameterization/transitions.h).", "",
             "| case | identity | translation | rotation | singular | decided exactly | within the tolerance |",

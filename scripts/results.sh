@@ -70,6 +70,7 @@ print(json.dumps({
         (("hexgap's PGP, from a file" if "own_pgp" in name else "the reference's PGP") if ".uvw.txt" in command else (r["options"]["param"] or ("axis" if name == "builtin_part" else "auto"))),
     "auto": r["auto"], "transitions": r["transitions"], "tets": r["input_info"].get("tets"),
     "stages": [{"name": x["name"], "seconds": x["seconds"]} for x in r["stages"]],
+    "quality": r["quality"],
 }))
 PY
   echo "$name done" >&2
