@@ -113,9 +113,11 @@ Result<std::string> run_contained(const ContainedJob& job, const ContainmentLimi
   if (pid == 0) {
     // Only the child's own pipe ends stay open: another thread's pipes,
     // inherited here, would keep that thread's child from reaching EOF.
-    const long open_max = std::min(::sysconf(_SC_OPEN_MAX), 65536L);
-    for (int fd = 3; fd < open_max; ++fd)
-      if (fd != fds[1] && fd != msg[1]) ::close(fd);
+    const unsigned a = static_cast<unsigned>(std::min(fds[1], msg[1]));
+    const unsigned b = static_cast<unsigned>(std::max(fds[1], msg[1]));
+    if (a > 3) ::close_range(3, a - 1, 0);
+    if (b > a + 1) ::close_range(a + 1, b - 1, 0);
+    ::close_range(b + 1, ~0U, 0);
     child_main(fds[1], msg[1], job, limits);
   }
   ::close(fds[1]);

@@ -42,14 +42,13 @@ int dihedral_bin(double degrees) {
   while (bin + 1 < 11 && degrees >= kDihedralEdges[bin + 1]) ++bin;
   return bin;
 }
-}  // namespace
 
-namespace {
 // The tets split by where their vertices are: with a vertex inside the
 // void (neither on a hex, pyramid or prism nor on the mesh's boundary), which
 // a void optimiser may move, and with all four on the void's boundary, whose
-// shape the void's boundary forces. Counts and how many are below 10 degrees.
-nlohmann::json void_tet_split(const CellMesh& mesh) {
+// shape the void's boundary forces. Counts and how many are below 10 degrees
+// (`dihedral`: each tet's minimum dihedral angle, in the mesh's order).
+nlohmann::json void_tet_split(const CellMesh& mesh, const std::vector<double>& dihedral) {
   std::vector<char> on_void_boundary(mesh.points.size(), 0);
   for (CellType t : {CellType::Pyramid, CellType::Prism, CellType::Hex})
     for (Index v : mesh.block(t).vertices) on_void_boundary[v] = 1;
@@ -73,7 +72,7 @@ nlohmann::json void_tet_split(const CellMesh& mesh) {
   double inner_min = 180;
   for (std::size_t i = 0; i < mesh.block(CellType::Tet).size(); ++i) {
     const Index* v = mesh.cell(CellType::Tet, i);
-    const double d = min_dihedral_degrees(mesh, CellType::Tet, i);
+    const double d = dihedral[i];
     if (std::all_of(v, v + 4, [&](Index x) { return on_void_boundary[x] != 0; })) {
       ++forced;
       forced_below += d < 10;
@@ -93,6 +92,7 @@ nlohmann::json void_tet_split(const CellMesh& mesh) {
 
 nlohmann::json quality_summary(const CellMesh& mesh) {
   nlohmann::json quality = nlohmann::json::object();
+  std::vector<double> tet_dihedral;  // per tet, unsorted, for void_tet_split
   for (int ti = 0; ti < kCellTypeCount; ++ti) {
     CellType t = static_cast<CellType>(ti);
     const std::size_t n = mesh.block(t).size();
@@ -109,6 +109,7 @@ nlohmann::json quality_summary(const CellMesh& mesh) {
       ++dihedral_histogram[dihedral_bin(dihedral[i])];
       below_10 += dihedral[i] < 10;
     }
+    if (t == CellType::Tet) tet_dihedral = dihedral;
     std::sort(sj.begin(), sj.end());
     std::sort(cn.begin(), cn.end());
     std::sort(dihedral.begin(), dihedral.end());
@@ -128,7 +129,7 @@ nlohmann::json quality_summary(const CellMesh& mesh) {
   }
   if (mesh.block(CellType::Tet).size() > 0) {
     quality["tet"]["on_hex_quad_corners"] = quad_corner_tets(mesh, 0).count;
-    quality["tet"]["void"] = void_tet_split(mesh);
+    quality["tet"]["void"] = void_tet_split(mesh, tet_dihedral);
   }
   return quality;
 }

@@ -25,42 +25,35 @@ struct AbaqusElement {
   int face_count;
 };
 
-const AbaqusElement& element_of(CellType t) {
-  // The face lists are the Abaqus manual's S1..S6 for C3D4, C3D6 and C3D8.
-  static const AbaqusElement kTet{
-      "C3D4", "E_TET", 4, {0, 1, 2, 3, -1, -1, -1, -1}, {{{0, 1, 2, -1}, {0, 3, 1, -1}, {1, 3, 2, -1}, {2, 3, 0, -1}}},
-      4};
-  static const AbaqusElement kPyramid{
-      "C3D8",
-      "E_PYRAMID",
-      8,
-      {0, 1, 2, 3, 4, 4, 4, 4},
-      {{{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}},
-      6};
-  static const AbaqusElement kPrism{"C3D6",
-                                    "E_PRISM",
-                                    6,
-                                    {0, 1, 2, 3, 4, 5, -1, -1},
-                                    {{{0, 1, 2, -1}, {3, 4, 5, -1}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}},
-                                    5};
-  static const AbaqusElement kHex{
-      "C3D8",
-      "E_HEX",
-      8,
-      {0, 1, 2, 3, 4, 5, 6, 7},
-      {{{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}},
-      6};
-  switch (t) {
-    case CellType::Tet:
-      return kTet;
-    case CellType::Pyramid:
-      return kPyramid;
-    case CellType::Prism:
-      return kPrism;
-    default:
-      return kHex;
-  }
-}
+// Indexed by CellType. The face lists are the Abaqus manual's S1..S6 for
+// C3D4, C3D6 and C3D8.
+const AbaqusElement kElements[kCellTypeCount] = {
+    {"C3D4",
+     "E_TET",
+     4,
+     {0, 1, 2, 3, -1, -1, -1, -1},
+     {{{0, 1, 2, -1}, {0, 3, 1, -1}, {1, 3, 2, -1}, {2, 3, 0, -1}}},
+     4},
+    {"C3D8",
+     "E_PYRAMID",
+     8,
+     {0, 1, 2, 3, 4, 4, 4, 4},
+     {{{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}},
+     6},
+    {"C3D6",
+     "E_PRISM",
+     6,
+     {0, 1, 2, 3, 4, 5, -1, -1},
+     {{{0, 1, 2, -1}, {3, 4, 5, -1}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}},
+     5},
+    {"C3D8",
+     "E_HEX",
+     8,
+     {0, 1, 2, 3, 4, 5, 6, 7},
+     {{{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}},
+     6}};
+
+const AbaqusElement& element_of(CellType t) { return kElements[static_cast<int>(t)]; }
 
 using FaceKey = std::vector<Index>;  // sorted distinct vertices
 

@@ -516,25 +516,33 @@ namespace {
 
 // Finds the DataArray with attribute Name="name" inside [from, to); returns its
 // text content and format attribute.
+// The DataArray whose start tag begins at `pos`: its start tag and its
+// content (empty for an empty element, <DataArray .../>, as appended arrays
+// may be written).
+enum class DataArrayAt { Found, TagNotClosed, ElementNotClosed };
+DataArrayAt data_array_at(const std::string& xml, std::size_t pos, std::string_view& head, std::string_view& content,
+                          std::size_t& content_offset) {
+  const std::size_t close = xml.find('>', pos);
+  if (close == std::string::npos) return DataArrayAt::TagNotClosed;
+  head = std::string_view(xml.data() + pos, close - pos);
+  content = std::string_view();
+  content_offset = close + 1;
+  if (xml[close - 1] == '/') return DataArrayAt::Found;
+  const std::size_t end = xml.find("</DataArray>", close);
+  if (end == std::string::npos) return DataArrayAt::ElementNotClosed;
+  content = std::string_view(xml.data() + close + 1, end - close - 1);
+  return DataArrayAt::Found;
+}
+
 bool find_data_array(const std::string& xml, std::size_t from, std::size_t to, const std::string& name,
                      std::string_view& head, std::string_view& content, std::size_t& content_offset) {
   std::string key = "Name=\"" + name + "\"";
   for (std::size_t pos = xml.find("<DataArray", from); pos != std::string::npos && pos < to;
        pos = xml.find("<DataArray", pos + 1)) {
-    std::size_t close = xml.find('>', pos);
-    if (close == std::string::npos) return false;
-    head = std::string_view(xml.data() + pos, close - pos);
+    const DataArrayAt at = data_array_at(xml, pos, head, content, content_offset);
+    if (at == DataArrayAt::TagNotClosed) return false;
     if (head.find(key) == std::string_view::npos) continue;
-    // An appended array may be an empty element (<DataArray .../>).
-    if (close > pos && xml[close - 1] == '/') {
-      content = std::string_view();
-      content_offset = close + 1;
-      return true;
-    }
-    std::size_t end = xml.find("</DataArray>", close);
-    if (end == std::string::npos) throw ParseFailure("DataArray '" + name + "' is not closed");
-    content = std::string_view(xml.data() + close + 1, end - close - 1);
-    content_offset = close + 1;
+    if (at == DataArrayAt::ElementNotClosed) throw ParseFailure("DataArray '" + name + "' is not closed");
     return true;
   }
   return false;
@@ -571,8 +579,8 @@ CellMesh read_vtu(const std::string& path, const std::string& xml) {
       throw ParseFailure("only one <Piece> is supported");
     const VtuLayout layout = vtu_layout(xml);
     // Before <AppendedData> (its raw bytes may hold anything, tags included).
-    const std::string_view tags(xml.data(), layout.has_appended ? xml.find("<AppendedData") : xml.size());
-    const std::string& markup = layout.has_appended ? std::string(tags) : xml;
+    const std::string prefix = layout.has_appended ? xml.substr(0, xml.find("<AppendedData")) : std::string();
+    const std::string& markup = layout.has_appended ? prefix : xml;
     long long np = xml_attribute(markup, "Piece", "NumberOfPoints");
     long long nc = xml_attribute(markup, "Piece", "NumberOfCells");
     std::size_t points_at = markup.find("<Points"), cells_at = markup.find("<Cells");
@@ -581,17 +589,11 @@ CellMesh read_vtu(const std::string& path, const std::string& xml) {
     // Points: the first DataArray inside <Points>, whatever its name.
     std::vector<Vec3> points(static_cast<std::size_t>(np));
     {
-      std::size_t pos = markup.find("<DataArray", points_at);
-      std::size_t close = markup.find('>', pos);
-      if (pos == std::string::npos || close == std::string::npos) throw ParseFailure("malformed <Points>");
-      std::string_view head(markup.data() + pos, close - pos), content;
-      std::size_t off = close + 1;
-      if (markup[close - 1] != '/') {
-        const std::size_t end = markup.find("</DataArray>", close);
-        if (end == std::string::npos) throw ParseFailure("the DataArray of <Points> is not closed");
-        content = std::string_view(markup.data() + close + 1, end - close - 1);
-      }
-      const std::string name = "Points";
+      const std::size_t pos = markup.find("<DataArray", points_at);
+      std::string_view head, content;
+      std::size_t off = 0;
+      if (pos == std::string::npos || data_array_at(markup, pos, head, content, off) != DataArrayAt::Found)
+        throw ParseFailure("malformed <Points>");
       if (is_ascii(head)) {
         TextScanner ps(path, content);
         for (auto& p : points) p = Vec3{ps.coordinate("x"), ps.coordinate("y"), ps.coordinate("z")};
@@ -599,7 +601,7 @@ CellMesh read_vtu(const std::string& path, const std::string& xml) {
           throw ParseFailure("more point coordinates than NumberOfPoints (line " + std::to_string(line_of(xml, off)) +
                              ")");
       } else {
-        const std::vector<double> v = vtu_binary_values(xml, layout, head, content, name);
+        const std::vector<double> v = vtu_binary_values(xml, layout, head, content, "Points");
         if (v.size() != 3 * points.size())
           throw ParseFailure("Points hold " + std::to_string(v.size()) + " values, expected " +
                              std::to_string(3 * points.size()));
