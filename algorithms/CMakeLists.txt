@@ -26,6 +26,7 @@ add_library(hexgap_algorithms STATIC
   fill/lattice_points.cpp
   fill/recombine.cpp
   fill/absorb_recombined.cpp
+  fill/void_optimise.cpp
   tetrahedralize/tetgen_contained.cpp
   pipeline/mesh_options.cpp
   pipeline/events.cpp

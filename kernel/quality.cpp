@@ -88,6 +88,27 @@ double min_dihedral_degrees(const CellMesh& mesh, CellType t, std::size_t i) {
   return worst;
 }
 
+double tet_min_dihedral_degrees(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+  // Face k is opposite corner k; every two faces meet at the edge of the
+  // other two corners, where the dihedral is 180 minus the angle between
+  // their outward normals (the orientation cancels).
+  const std::array<Vec3, 4> p{a, b, c, d};
+  std::array<Vec3, 4> n{};
+  for (int k = 0; k < 4; ++k) {
+    const Vec3 q0 = p[(k + 1) % 4], q1 = p[(k + 2) % 4], q2 = p[(k + 3) % 4];
+    n[k] = cross(q1 - q0, q2 - q0);
+    if (k % 2 == 1) n[k] = -1.0 * n[k];  // odd faces of the cyclic pattern turn the other way
+  }
+  double worst = 180;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      double between = 0;
+      if (!angle_degrees(n[i], n[j], between)) return 0;
+      worst = std::min(worst, 180 - between);
+    }
+  return worst;
+}
+
 bool angle_degrees(Vec3 a, Vec3 b, double& degrees) {
   const double na = norm(a), nb = norm(b);
   degrees = 0;

@@ -21,6 +21,10 @@ double condition_number(const CellMesh& mesh, CellType t, std::size_t i);
 // corner). 70.5 for a regular tet, 90 for a cube, near 0 for a flat cell.
 double min_dihedral_degrees(const CellMesh& mesh, CellType t, std::size_t i);
 
+// The same for the tet (a, b, c, d) given by its corners (either orientation);
+// 0 when a face is degenerate. Floating point, for optimisers to rate moves.
+double tet_min_dihedral_degrees(Vec3 a, Vec3 b, Vec3 c, Vec3 d);
+
 // The angle between a and b in degrees, in [0, 180]; false (and 0) when
 // either is the zero vector (or not finite), for the caller to rate.
 bool angle_degrees(Vec3 a, Vec3 b, double& degrees);

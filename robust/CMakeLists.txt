@@ -9,6 +9,7 @@ add_library(hexgap_robust STATIC
   quality_checks.cpp
   contained_process.cpp
   mesh_store.cpp
+  tet_store.cpp
   restart_loop.cpp
   hausdorff.cpp
 )

@@ -29,6 +29,7 @@ hexgap_test(contact_test basic contact_test.cpp)
 hexgap_test(void_conflicts_test basic void_conflicts_test.cpp)
 hexgap_test(self_intersection_test basic self_intersection_test.cpp)
 hexgap_test(mesh_store_test basic mesh_store_test.cpp)
+hexgap_test(void_optimise_test basic void_optimise_test.cpp)
 hexgap_test(hausdorff_test basic hausdorff_test.cpp)
 hexgap_test(param_predicates_test basic param_predicates_test.cpp)
 hexgap_test(hex_pipeline_test basic hex_pipeline_test.cpp)
@@ -84,9 +85,20 @@ foreach(case "fandisk.off 0.755 0.75" "bone.obj 0.70 0.45" "fertility.off 0.799 
   set_tests_properties(shared_default_${model} PROPERTIES LABELS shared SKIP_RETURN_CODE 77)
 endforeach()
 # A CalculiX solve on hexgap's output against tets and a finer quadratic
-# reference (scripts/fem_check.py), on a coarse built-in part.
-add_test(NAME fem_check_builtin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fem_check.sh $<TARGET_FILE:hexgap> ${PROJECT_SOURCE_DIR}/scripts)
+# reference (scripts/fem_check.py): a coarse built-in part (basic), and a
+# coarse shared CAD part and organic model (shared), each with the stated
+# limits on the largest displacement's error (hex-dominant, tets).
+add_test(NAME fem_check_builtin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fem_check.sh $<TARGET_FILE:hexgap> ${PROJECT_SOURCE_DIR}/scripts builtin 12% 0.10 0.20)
 set_tests_properties(fem_check_builtin PROPERTIES LABELS basic SKIP_RETURN_CODE 77)
+foreach(case "fandisk.off 8% FANDISK_HD FANDISK_TET" "bunny.off 8% BUNNY_HD BUNNY_TET")
+  separate_arguments(case)
+  list(GET case 0 model)
+  list(GET case 1 size)
+  list(GET case 2 hd_limit)
+  list(GET case 3 tet_limit)
+  add_test(NAME shared_fem_check_${model} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fem_check.sh $<TARGET_FILE:hexgap> ${PROJECT_SOURCE_DIR}/scripts ${model} ${size} ${hd_limit} ${tet_limit} ${HEXGAP_SHARED_MODELS})
+  set_tests_properties(shared_fem_check_${model} PROPERTIES LABELS shared SKIP_RETURN_CODE 77)
+endforeach()
 # The CMake package: install, then an outside project with find_package(hexgap).
 add_test(NAME cmake_package_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cmake_package_consumer PROPERTIES LABELS basic)

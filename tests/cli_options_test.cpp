@@ -44,6 +44,7 @@ TEST(MeshOptionsFromArguments, TheLibrarysDefaultsAreTheCommandLines) {
   EXPECT_EQ(cli.push_margin, lib.push_margin);
   EXPECT_EQ(cli.hausdorff, lib.hausdorff);
   EXPECT_EQ(cli.conforming, lib.conforming);
+  EXPECT_EQ(cli.optimise_void, lib.optimise_void);
   EXPECT_EQ(cli.ff_nonlinear, lib.ff_nonlinear);
   EXPECT_EQ(cli.glue_seams, lib.glue_seams);
   EXPECT_EQ(cli.feature_angle_degrees, lib.feature_angle_degrees);

@@ -2,6 +2,8 @@
 // re-derivation of every table entry with orient3d.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 #include <set>
 
@@ -161,6 +163,23 @@ TEST(Quality, MinimumDihedralOfRegularAndFlatTets) {
   m.add_cell(CellType::Tet, flat);
   EXPECT_NEAR(min_dihedral_degrees(m, CellType::Tet, 0), std::acos(1.0 / 3) * 180 / M_PI, 1e-9);  // 70.53
   EXPECT_LT(min_dihedral_degrees(m, CellType::Tet, 1), 1e-3);
+}
+
+// The corner-based tet version against the cell-table one, on random tets
+// of both orientations.
+TEST(Quality, TetMinimumDihedralFromCornersMatchesTheCellTables) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0; k < 200; ++k) {
+    CellMesh m;
+    for (int i = 0; i < 4; ++i) m.points.push_back({u(rng), u(rng), u(rng)});
+    Index t[4] = {0, 1, 2, 3};
+    if (orient3d(m.points[0], m.points[1], m.points[2], m.points[3]) != Sign::Positive) std::swap(t[2], t[3]);
+    m.add_cell(CellType::Tet, t);
+    const double expected = min_dihedral_degrees(m, CellType::Tet, 0);
+    EXPECT_NEAR(tet_min_dihedral_degrees(m.points[0], m.points[1], m.points[2], m.points[3]), expected, 1e-9);
+    EXPECT_NEAR(tet_min_dihedral_degrees(m.points[1], m.points[0], m.points[2], m.points[3]), expected, 1e-9);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTypes, CellTables,

@@ -4,6 +4,7 @@
 // triangles are hexgap's documented hybrid interface (DESIGN.md guarantee 2).
 #pragma once
 #include "algorithms/fill/lattice_points.h"
+#include "algorithms/fill/void_optimise.h"
 #include "algorithms/hexes/extract_hexes.h"
 #include "algorithms/tetrahedralize/tetgen_contained.h"
 #include "algorithms/void/void_boundary.h"
@@ -50,6 +51,7 @@ struct FilledMesh {
   std::size_t void_tets = 0, pyramids = 0;  // pyramids: --conforming's and paired_pyramids
   std::size_t paired_pyramids = 0;          // two void tets on a hybrid quad closing a pyramid on it (pyramids.h)
   std::size_t warp_tets_removed = 0;        // void tets on a hex quad's four corners, removed (tetgen_fill.cpp)
+  VoidOptimiseStats void_optimisation;      // filled by the caller that optimises (void_fill_rounds.cpp)
   bool plain_retry = false;                 // TetGen with refinement failed; the void was filled without (-pY)
   std::size_t hybrid_interfaces = 0;
   double void_volume = 0;      // floating sums, for the volume invariant:

@@ -17,8 +17,9 @@ struct MeshOptions {
   double hex_size = 0;  // target hex edge (used by the hex stages; recorded); 0 = default_hex_size
   // Certified bound on the boundary's Hausdorff distance; < 0: default_hausdorff.
   double hausdorff = -1;
-  double radius_edge = 1.5;  // TetGen quality bound
-  bool conforming = false;   // pyramids on the void's hex faces (no hybrid interface where safe)
+  double radius_edge = 1.5;   // TetGen quality bound
+  bool optimise_void = true;  // flips and smoothing of the void's tets after the fill (void_optimise.h)
+  bool conforming = false;    // pyramids on the void's hex faces (no hybrid interface where safe)
   // How the void is filled (§6): TetGen's tets, or (§6.1) frame-aligned
   // points in the void, TetGen, and hexes recombined from its tets.
   enum class Fill { Tetgen, Recombine } fill = Fill::Recombine;

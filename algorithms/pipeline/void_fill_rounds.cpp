@@ -9,6 +9,7 @@
 #include "algorithms/fill/pyramids.h"
 #include "algorithms/hexes/void_conflicts.h"
 #include "algorithms/void/void_boundary.h"
+#include "kernel/exact_volume.h"
 #include "kernel/quality.h"
 #include "robust/cell_mesh_checks.h"
 
@@ -117,6 +118,18 @@ Result<FilledMesh> fill_once(const HexExtraction& hexes, const VoidFillRequest& 
                      request.recombine);
   clock.finish(request.recombine ? "fill the void (lattice, TetGen, recombination: section 6.1)"
                                  : "fill the void (TetGen, section 6)");
+  if (r && request.optimise_void) {
+    FilledMesh& f = r.value();
+    f.void_optimisation = optimise_void_tets(f.mesh);
+    // The tets tile the same region; their floating sum is taken again.
+    f.void_volume = 0;
+    const CellBlock& tets = f.mesh.block(CellType::Tet);
+    for (std::size_t t = 0; t < tets.size(); ++t) {
+      const Index* c = f.mesh.cell(CellType::Tet, t);
+      f.void_volume += tet_volume(f.mesh.points[c[0]], f.mesh.points[c[1]], f.mesh.points[c[2]], f.mesh.points[c[3]]);
+    }
+    clock.finish("optimise the void's tets (flips, smoothing)");
+  }
   return r;
 }
 

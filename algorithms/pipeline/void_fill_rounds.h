@@ -24,6 +24,7 @@ struct VoidFillRequest {
   TetgenOptions tetgen;                         // for the void's calls
   const RecombineRequest* recombine = nullptr;  // §6.1; null: §6's tets only
   bool conforming = false;                      // pyramids on the void's hex faces
+  bool optimise_void = false;                   // flips and smoothing of the void's tets (void_optimise.h)
 };
 
 // Fills the void left by `hexes`, dropping hexes in the rounds above (their

@@ -284,6 +284,9 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
                 "void, TetGen, then hexes recombined from its tets; with --conforming they get pyramids like the "
                 "extracted hexes) or 'tetgen' (TetGen's tets only)");
   c->add_flag("--conforming", a->conforming, "Pyramids on the hex faces of the void, so that every face matches");
+  c->add_flag("--no-void-optimise", a->no_void_optimise,
+              "Keep TetGen's tets of the void as they are (default: flips and smoothing raise their smallest "
+              "dihedral angles; the void's boundary stays)");
   c->add_option("--tetgen-timeout", a->tetgen_seconds,
                 "Wall-clock limit of each TetGen call, seconds (default 600; the void's fills: 30 s + 0.1 ms per tet, "
                 "at most 600)")

@@ -21,6 +21,7 @@ struct MeshArgs {
   double quad_max_fold = 180, quad_min_angle = 0, hex_min_dihedral = 0;
   std::string push = "0.7";  // the outer hexes' scaled-Jacobian floor, or "off"
   bool conforming = false;
+  bool no_void_optimise = false;
   double tetgen_seconds = 600;
   bool tetgen_seconds_given = false;
   double tetgen_memory_gib = 8;

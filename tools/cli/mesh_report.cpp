@@ -38,6 +38,7 @@ nlohmann::json options_report(const MeshArgs& a, const MeshRun& r) {
           {"patch_inset", a.patch_inset},
           {"push", a.push},
           {"conforming", a.conforming},
+          {"void_optimise", !a.no_void_optimise},
           {"fill", a.fill.empty() ? std::string("recombine") : a.fill},
           {"hex_size_used", r.hex_size_used},
           {"tetgen_switches", r.tetgen_switches},
@@ -163,6 +164,27 @@ nlohmann::json recombination_report(const MeshRun& r) {
           {"fallback", r.recombination.fallback}};
 }
 
+nlohmann::json void_optimisation_report(const MeshRun& r) {
+  const VoidOptimiseStats& s = r.void_optimisation;
+  return {{"tets_before", s.tets_before},
+          {"tets_after", s.tets_after},
+          {"below_10_before", s.below_target_before},
+          {"below_10_after", s.below_target_after},
+          {"min_dihedral_before", s.min_dihedral_before},
+          {"min_dihedral_after", s.min_dihedral_after},
+          {"edge_removals", s.edge_removals},
+          {"flips_23", s.flips_23},
+          {"smoothing_moves", s.smoothing_moves},
+          {"contractions", s.contractions},
+          {"refused_exact", s.refused_exact},
+          {"passes", s.passes},
+          {"below_10_left",
+           {{"with_inner_vertex", s.below_with_inner_vertex},
+            {"at_a_sharp_boundary_edge", s.below_boundary_angle},
+            {"two_faces_on_the_boundary", s.below_boundary_faces},
+            {"no_move_improves", s.below_no_move}}}};
+}
+
 nlohmann::json events_report(const MeshRun& r) {
   nlohmann::json list = nlohmann::json::array();
   for (const Event& e : r.events) list.push_back(event_json(e));
@@ -208,6 +230,7 @@ nlohmann::json mesh_report(const MeshArgs& a, const MeshRun& r, const std::strin
           {"hybrid_interfaces", r.hybrid_interfaces},
           {"paired_pyramids", r.paired_pyramids},
           {"warp_tets_removed", r.warp_tets_removed},
+          {"void_optimisation", void_optimisation_report(r)},
           {"interface_warp_volume", r.interface_warp_volume},
           {"auto", auto_report(r)},
           {"notes", event_sentences(r.events)},

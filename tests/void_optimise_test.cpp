@@ -1,0 +1,213 @@
+// The tet store's exact refusals and exact rollback, and the void optimiser
+// judged against independent facts: the exact orientation of every tet, the
+// region's oriented boundary, its volume, and ratings computed here.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "algorithms/fill/void_optimise.h"
+#include "kernel/cells.h"
+#include "kernel/exact_volume.h"
+#include "kernel/predicates.h"
+#include "kernel/quality.h"
+#include "robust/cell_mesh_checks.h"
+#include "robust/tet_store.h"
+#include "test_util.h"
+
+namespace hexgap {
+namespace {
+
+std::vector<Tet> tets_of(const CellMesh& m) {
+  std::vector<Tet> out;
+  for (std::size_t t = 0; t < m.block(CellType::Tet).size(); ++t) {
+    const Index* q = m.cell(CellType::Tet, t);
+    out.push_back({q[0], q[1], q[2], q[3]});
+  }
+  return out;
+}
+
+double worst_dihedral(const CellMesh& m) {
+  double w = 180;
+  for (const Tet& t : tets_of(m))
+    w = std::min(w, tet_min_dihedral_degrees(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]));
+  return w;
+}
+
+std::size_t below(const CellMesh& m, double degrees) {
+  std::size_t n = 0;
+  for (const Tet& t : tets_of(m))
+    n += tet_min_dihedral_degrees(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) < degrees;
+  return n;
+}
+
+double volume(const CellMesh& m) {
+  double v = 0;
+  for (const Tet& t : tets_of(m)) v += tet_volume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]);
+  return v;
+}
+
+// Two tets on the face (0, 1, 2), apexes 3 (below) and 4 (above).
+TetStore two_tets() {
+  std::vector<Vec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, -1}, {0.3, 0.3, 1}};
+  return TetStore(p, {{0, 2, 1, 3}, {0, 1, 2, 4}});
+}
+
+TEST(TetStore, TwoThreeFlipKeepsTheBoundaryAndRollsBackExactly) {
+  TetStore store = two_tets();
+  const TetStore before = store;
+  ASSERT_EQ(orient3d(store.points()[0], store.points()[2], store.points()[1], store.points()[3]), Sign::Positive);
+  const std::size_t mark = store.begin();
+  const std::vector<Tet> fresh{{3, 4, 0, 1}, {3, 4, 1, 2}, {3, 4, 2, 0}};
+  ASSERT_EQ(store.replace({0, 1}, fresh), TetRefusal::None);
+  EXPECT_EQ(store.alive_tets().size(), 3u);
+  EXPECT_EQ(oriented_boundary(store.alive_tets()), oriented_boundary({{0, 2, 1, 3}, {0, 1, 2, 4}}));
+  EXPECT_EQ(store.tets_around(3, 4).size(), 3u);
+  store.rollback(mark);
+  EXPECT_TRUE(store.same_state(before));
+  EXPECT_EQ(store.rollbacks(), 1u);
+}
+
+TEST(TetStore, RefusesWhatWouldNotTileTheCavity) {
+  TetStore store = two_tets();
+  const TetStore before = store;
+  // Reversed orientation: not positive.
+  EXPECT_EQ(store.replace({0, 1}, {{4, 3, 0, 1}, {4, 3, 1, 2}, {4, 3, 2, 0}}), TetRefusal::NotPositive);
+  // Two of the three: positive, but a hole in the cavity.
+  EXPECT_EQ(store.replace({0, 1}, {{3, 4, 0, 1}, {3, 4, 1, 2}}), TetRefusal::BoundaryChanged);
+  EXPECT_EQ(store.replace({0, 0}, {}), TetRefusal::DeadTet);
+  EXPECT_EQ(store.replace({0}, {{0, 2, 1, 9}}), TetRefusal::BadVertex);
+  // A vertex on the region's boundary cannot move, even to a positive place.
+  EXPECT_EQ(store.move(3, {0.3, 0.3, -2}), TetRefusal::BoundaryChanged);
+  store.lock_vertex(4);
+  EXPECT_EQ(store.move(4, {0.3, 0.3, 2}), TetRefusal::LockedVertex);
+  EXPECT_TRUE(store.same_state(before));
+  EXPECT_EQ(store.log_size(), 0u);
+}
+
+TEST(TetStore, MovesAnInnerVertexOnlyWhereItsStarStaysPositive) {
+  // The octahedron around its centre 6: eight tets.
+  std::vector<Vec3> p{{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, 0, 0}};
+  std::vector<Tet> tets;
+  for (int k = 0; k < 4; ++k) {
+    tets.push_back({(k + 1) % 4, k, 4, 6});
+    tets.push_back({k, (k + 1) % 4, 5, 6});
+  }
+  for (const Tet& t : tets) ASSERT_EQ(orient3d(p[t[0]], p[t[1]], p[t[2]], p[t[3]]), Sign::Positive);
+  TetStore store(p, tets);
+  const TetStore before = store;
+  EXPECT_EQ(store.move(6, {2, 0, 0}), TetRefusal::NotPositive);      // outside the octahedron
+  EXPECT_EQ(store.move(6, {0.5, 0.5, 0}), TetRefusal::NotPositive);  // on the face (0, 1, ...) plane: flat
+  EXPECT_EQ(store.move(6, {0, 0, NAN}), TetRefusal::NotFinite);
+  const std::size_t mark = store.begin();
+  ASSERT_EQ(store.move(6, {0.2, -0.1, 0.3}), TetRefusal::None);
+  store.rollback(mark);
+  EXPECT_TRUE(store.same_state(before));
+}
+
+// Three tets around a long edge whose ring is a fat triangle: the two tets
+// on the triangle rate far better (checked here), so edge removal makes them.
+TEST(VoidOptimise, ThreeTwoFlipWhereTheTwoTetsRateBetter) {
+  CellMesh m;
+  m.points = {{0, 0, 0.8}, {0, 0, -0.8}, {1, 0, 0}, {-0.5, 0.866, 0}, {-0.5, -0.866, 0}};
+  const Index a = 0, b = 1;
+  for (int i = 0; i < 3; ++i) {
+    Index t[4] = {a, b, static_cast<Index>(2 + i), static_cast<Index>(2 + (i + 1) % 3)};
+    if (orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) != Sign::Positive)
+      std::swap(t[2], t[3]);
+    m.add_cell(CellType::Tet, t, 0);
+  }
+  const double old_worst = worst_dihedral(m);
+  const double two = std::min(tet_min_dihedral_degrees(m.points[2], m.points[3], m.points[4], m.points[a]),
+                              tet_min_dihedral_degrees(m.points[2], m.points[3], m.points[4], m.points[b]));
+  ASSERT_GT(two, old_worst);
+  const double v = volume(m);
+  VoidOptimiseOptions o;
+  o.target_degrees = 90;  // work on every tet
+  const VoidOptimiseStats s = optimise_void_tets(m, o);
+  EXPECT_EQ(m.block(CellType::Tet).size(), 2u);
+  EXPECT_EQ(s.edge_removals, 1u);
+  EXPECT_NEAR(worst_dihedral(m), two, 1e-12);
+  EXPECT_NEAR(volume(m), v, 1e-15);
+}
+
+// A tet grid whose inner vertices were moved at random (each move checked
+// by the store, so the mesh stays valid) to make bad tets; the optimiser
+// must raise the worst angle, lower the count below the target, keep every
+// tet strictly positive, the boundary and the boundary's points as they were
+// and the volume; the validator agrees.
+TEST(VoidOptimise, ImprovesAShakenGridAndKeepsItsBoundary) {
+  CellMesh m = test::tet_grid(4);
+  {
+    TetStore shaker(m.points, tets_of(m));
+    std::mt19937 rng(7);
+    std::normal_distribution<double> step(0, 0.12);
+    for (int k = 0; k < 4000; ++k) {
+      const Index v = static_cast<Index>(rng() % m.points.size());
+      const Vec3 p = shaker.points()[v] + Vec3{step(rng), step(rng), step(rng)};
+      shaker.move(v, p);  // refused on the boundary and where a tet would not stay positive
+    }
+    m.points = shaker.points();
+  }
+  const std::vector<Vec3> start_points = m.points;
+  const auto boundary = oriented_boundary(tets_of(m));
+  const double v = volume(m), worst = worst_dihedral(m);
+  const std::size_t bad = below(m, 10);
+  ASSERT_GT(bad, 20u);
+  const VoidOptimiseStats s = optimise_void_tets(m);
+  EXPECT_EQ(s.below_target_before, bad);
+  EXPECT_EQ(s.below_target_after, below(m, 10));
+  EXPECT_LT(2 * s.below_target_after, bad) << s.below_target_after << " of " << bad << " left; " << s.edge_removals
+                                           << " edge removals, " << s.smoothing_moves << " moves";
+  EXPECT_GT(worst_dihedral(m), worst);
+  EXPECT_GT(s.edge_removals + s.flips_23 + s.smoothing_moves, 0u);
+  for (const Tet& t : tets_of(m))
+    ASSERT_EQ(orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]), Sign::Positive);
+  EXPECT_EQ(oriented_boundary(tets_of(m)), boundary);
+  for (const auto& f : boundary)
+    for (Index p : f) EXPECT_TRUE(same_coordinates(m.points[p], start_points[p]));
+  EXPECT_NEAR(volume(m), v, 1e-12);
+  EXPECT_TRUE(validate_cell_mesh(m).valid());
+}
+
+// The other cells and their vertices stay; no new tet stands on a quad's corners.
+TEST(VoidOptimise, LeavesHexesAndTheirVerticesAlone) {
+  CellMesh m = test::tet_grid(3);
+  CellMesh hexes = test::hex_grid(3);
+  // The first hex of the grid replaces its six tets.
+  const Index* h = hexes.cell(CellType::Hex, 0);
+  CellBlock& tets = m.block(CellType::Tet);
+  tets.vertices.erase(tets.vertices.begin(), tets.vertices.begin() + 24);
+  tets.refs.erase(tets.refs.begin(), tets.refs.begin() + 6);
+  m.add_cell(CellType::Hex, h, 1);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> step(0, 0.1);
+  {
+    TetStore shaker(m.points, tets_of(m));
+    for (Index v : m.block(CellType::Hex).vertices) shaker.lock_vertex(v);
+    for (int k = 0; k < 2000; ++k) {
+      const Index v = static_cast<Index>(rng() % m.points.size());
+      shaker.move(v, shaker.points()[v] + Vec3{step(rng), step(rng), step(rng)});
+    }
+    m.points = shaker.points();
+  }
+  const std::vector<Vec3> start = m.points;
+  optimise_void_tets(m);
+  for (Index v : m.block(CellType::Hex).vertices) EXPECT_TRUE(same_coordinates(m.points[v], start[v]));
+  const CellTopology& ht = topology(CellType::Hex);
+  for (int f = 0; f < 6; ++f) {
+    std::array<Index, 4> q{};
+    for (int k = 0; k < 4; ++k) q[k] = h[ht.faces[f].v[k]];
+    std::sort(q.begin(), q.end());
+    for (Tet t : tets_of(m)) {
+      std::sort(t.begin(), t.end());
+      EXPECT_NE(t, q);
+    }
+  }
+  ValidationOptions vo;
+  vo.allow_hybrid = true;
+  EXPECT_TRUE(validate_cell_mesh(m, vo).valid());
+}
+
+}  // namespace
+}  // namespace hexgap
