@@ -27,6 +27,7 @@ add_library(hexgap_algorithms STATIC
   fill/recombine.cpp
   fill/absorb_recombined.cpp
   fill/void_optimise.cpp
+  fill/boundary_peel.cpp
   tetrahedralize/tetgen_contained.cpp
   pipeline/mesh_options.cpp
   pipeline/events.cpp

@@ -28,6 +28,13 @@ std::array<std::array<Index, 3>, 2> split_quad(const Facet& q) {
   return {{{a, b, c}, {a, c, d}}};
 }
 
+std::array<std::array<Index, 3>, 2> split_quad_other_diagonal(const Facet& q) {
+  const auto [first, second] = split_quad(q);
+  // split_quad gives (a, b, c), (a, c, d): the other diagonal is b-d.
+  const Index a = first[0], b = first[1], c = first[2], d = second[2];
+  return {{{b, c, d}, {b, d, a}}};
+}
+
 std::vector<std::array<Index, 3>> triangulate(const PolySurface& s, std::vector<Index>* facet_of) {
   std::vector<std::array<Index, 3>> out;
   out.reserve(s.facets.size() * 2);

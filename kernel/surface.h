@@ -33,6 +33,8 @@ struct PolySurface {
 // vertex id, so every copy of one quad (any starting corner, either
 // orientation) is split the same way (volumes of adjacent cells then agree).
 std::array<std::array<Index, 3>, 2> split_quad(const Facet& quad);
+// The split along the other diagonal, same orientation.
+std::array<std::array<Index, 3>, 2> split_quad_other_diagonal(const Facet& quad);
 
 // Triangles of the surface: triangles as they are, quads by split_quad.
 // `facet_of` (optional) receives the facet of each triangle.

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <random>
+#include <set>
 
+#include "algorithms/fill/boundary_peel.h"
 #include "algorithms/fill/void_optimise.h"
 #include "kernel/cells.h"
 #include "kernel/exact_volume.h"
@@ -207,6 +209,64 @@ TEST(VoidOptimise, LeavesHexesAndTheirVerticesAlone) {
   ValidationOptions vo;
   vo.allow_hybrid = true;
   EXPECT_TRUE(validate_cell_mesh(m, vo).valid());
+}
+
+// A tet on a tet's bottom face whose apex lies 1e-12 under it: a flat cap
+// with three faces on the boundary. Peeled within a slack larger than its
+// height, kept within a smaller one; the result is the upper tet alone.
+TEST(BoundaryPeel, PeelsAFlatCapWithinTheSlackOnly) {
+  TetMesh t;
+  t.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, 1}, {0.3, 0.3, -1e-12}};
+  t.tets = {{0, 1, 2, 3}, {0, 2, 1, 4}};
+  t.tet_refs = {0, 0};
+  for (const auto& q : t.tets)
+    ASSERT_EQ(orient3d(t.points[q[0]], t.points[q[1]], t.points[q[2]], t.points[q[3]]), Sign::Positive);
+  const CellMesh start = cell_mesh_from_tets(t, true);
+  ASSERT_EQ(start.triangles.size(), 6u);
+  CellMesh m = start;
+  EXPECT_EQ(peel_flat_boundary_tets(m, 0).peeled, 0u);
+  EXPECT_EQ(peel_flat_boundary_tets(m, 1e-14).peeled, 0u);  // below the cap's height: not proven
+  EXPECT_EQ(m.block(CellType::Tet).size(), 2u);
+  // The certificate subdivides faces to 2^-16 of their size: a slack above
+  // that resolution (the unit faces here; 5e-8 on the bunny's) is provable.
+  const PeelStats s = peel_flat_boundary_tets(m, 1e-4);
+  EXPECT_EQ(s.peeled, 1u);
+  EXPECT_NEAR(s.volume, 1e-12 / 6, 1e-20);
+  ASSERT_EQ(m.block(CellType::Tet).size(), 1u);
+  EXPECT_EQ(m.cell(CellType::Tet, 0)[3], 3);
+  remove_unused_points(m);
+  EXPECT_EQ(m.points.size(), 4u);
+  EXPECT_EQ(m.triangles.size(), 4u);
+  EXPECT_TRUE(validate_cell_mesh(m).valid());
+}
+
+// Two nearly coplanar boundary triangles folded by a flat tet whose other
+// diagonal the tets above use: peeled, the boundary takes that diagonal.
+TEST(BoundaryPeel, PeelsAFlatFoldOfTwoBoundaryTriangles) {
+  TetMesh t;
+  // The quad 0-1-2-3 in z = 0, its diagonal 0-2 lifted by 1e-12 (the tets
+  // above stand on it; the boundary takes the diagonal 1-3 below), the apex 4.
+  t.points = {{0, 0, 1e-12}, {1, 0, 0}, {1, 1, 1e-12}, {0, 1, 0}, {0.5, 0.5, 1}};
+  t.tets = {{0, 1, 2, 4}, {0, 2, 3, 4}};
+  t.tets.push_back({0, 1, 2, 3});
+  for (auto& q : t.tets)
+    if (orient3d(t.points[q[0]], t.points[q[1]], t.points[q[2]], t.points[q[3]]) != Sign::Positive)
+      std::swap(q[2], q[3]);
+  for (const auto& q : t.tets)
+    ASSERT_EQ(orient3d(t.points[q[0]], t.points[q[1]], t.points[q[2]], t.points[q[3]]), Sign::Positive);
+  t.tet_refs = {0, 0, 0};
+  CellMesh m = cell_mesh_from_tets(t, true);
+  ASSERT_TRUE(validate_cell_mesh(m).valid());
+  const PeelStats s = peel_flat_boundary_tets(m, 1e-4);
+  EXPECT_EQ(s.peeled, 1u);
+  EXPECT_EQ(m.block(CellType::Tet).size(), 2u);
+  EXPECT_TRUE(validate_cell_mesh(m).valid());
+  std::set<std::array<Index, 3>> boundary;
+  for (auto f : m.triangles) {
+    std::sort(f.begin(), f.end());
+    boundary.insert(f);
+  }
+  EXPECT_TRUE(boundary.count({0, 1, 2}) && boundary.count({0, 2, 3}));  // the diagonal 0-2
 }
 
 }  // namespace

@@ -294,23 +294,30 @@ Status tetrahedralize_void(const VoidBoundary& v, const HexExtraction& hexes, co
   return ok_status();
 }
 
-// A void tet on the four corners of a hex quad of the void's surface: two of
+// A void tet on the four corners of a quad of the void's surface: two of
 // its faces are the quad's triangles, so it only fills the warp between the
-// quad's two diagonals (flat, a scaled Jacobian near zero). It is removed:
-// the quad is then met from the void by its other diagonal's two triangles
-// (the validator's hybrid interface accepts either), and its volume moves
-// from the void to the hexes, whose face is now split as the void's.
+// quad's two diagonals (flat, a scaled Jacobian near zero). It is removed,
+// and the quad is then met from the void by its other diagonal's two
+// triangles:
+//  - a hex's quad: the validator's hybrid interface accepts either, and the
+//    tet's volume moves from the void to the hexes, whose face is now split
+//    as the void's;
+//  - a quad of the output boundary that no hex covers: its output triangles
+//    take the other diagonal (`resplit`, output ids), which the boundary's
+//    certificates cover (robust/hausdorff.h and the self-intersection check
+//    test quads with both diagonals); the volume goes with the tet.
 // Combinatorial (sorted vertex ids); the volume bookkeeping is floating.
 void drop_warp_tets(const VoidBoundary& v, const std::set<FaceKey>& recombined_quads, const PointIds& ids,
-                    FilledMesh& out) {
-  std::set<FaceKey> hex_quads;
+                    std::set<FaceKey>& resplit, FilledMesh& out) {
+  std::set<FaceKey> hex_quads, boundary_quads;
   for (std::size_t f = 0; f < v.surface.facets.size(); ++f) {
     const Facet& F = v.surface.facets[f];
-    if (F.size() != 4 || v.hex_owner[f] == kNone || recombined_quads.count(make_key(F.v, 4))) continue;
-    hex_quads.insert(make_key(std::array<Index, 4>{ids.on_surface(F.v[0]), ids.on_surface(F.v[1]),
-                                                   ids.on_surface(F.v[2]), ids.on_surface(F.v[3])}));
+    if (F.size() != 4 || recombined_quads.count(make_key(F.v, 4))) continue;
+    const FaceKey key = make_key(std::array<Index, 4>{ids.on_surface(F.v[0]), ids.on_surface(F.v[1]),
+                                                      ids.on_surface(F.v[2]), ids.on_surface(F.v[3])});
+    (v.hex_owner[f] == kNone ? boundary_quads : hex_quads).insert(key);
   }
-  if (hex_quads.empty()) return;
+  if (hex_quads.empty() && boundary_quads.empty()) return;
   CellMesh& m = out.mesh;
   CellBlock& tets = m.block(CellType::Tet);
   // Faces of the void's tets (those a recombined hex tiles are not here): a
@@ -325,7 +332,8 @@ void drop_warp_tets(const VoidBoundary& v, const std::set<FaceKey>& recombined_q
   for (std::size_t t = 0; t < tets.size(); ++t)
     for (int k = 0; k < 4; ++k) ++face_uses[face(m.cell(CellType::Tet, t), k)];
   auto removable = [&](const Index* q) {
-    if (!hex_quads.count(make_key(std::array<Index, 4>{q[0], q[1], q[2], q[3]}))) return false;
+    const FaceKey key = make_key(std::array<Index, 4>{q[0], q[1], q[2], q[3]});
+    if (!hex_quads.count(key) && !boundary_quads.count(key)) return false;
     int shared = 0;
     for (int k = 0; k < 4; ++k) shared += face_uses[face(q, k)] == 2;
     return shared == 2;
@@ -335,10 +343,16 @@ void drop_warp_tets(const VoidBoundary& v, const std::set<FaceKey>& recombined_q
     const Index* q = m.cell(CellType::Tet, t);
     if (removable(q)) {
       const double vol = tet_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]);
+      const FaceKey key = make_key(std::array<Index, 4>{q[0], q[1], q[2], q[3]});
       out.void_volume -= vol;
-      out.hex_volume += vol;
+      if (hex_quads.count(key)) {
+        out.hex_volume += vol;
+        ++out.warp_tets_removed;
+      } else {
+        resplit.insert(key);
+        ++out.boundary_warp_tets_removed;
+      }
       --out.void_tets;
-      ++out.warp_tets_removed;
       continue;
     }
     kept.vertices.insert(kept.vertices.end(), q, q + 4);
@@ -386,8 +400,10 @@ void add_extracted_hexes(const HexExtraction& hexes, const VoidBoundary& v, Poin
 
 // The boundary: the quad-dominant boundary's triangles, its quads that are
 // hex faces, and its other quads as the two triangles TetGen kept.
+// `resplit`: quads (output ids) split along their other diagonal (drop_warp_tets).
 void add_output_boundary(const PolySurface& quad_boundary, const VoidBoundary& v,
-                         const std::set<FaceKey>& recombined_quads, PointIds& ids, FilledMesh& out) {
+                         const std::set<FaceKey>& recombined_quads, const std::set<FaceKey>& resplit, PointIds& ids,
+                         FilledMesh& out) {
   CellMesh& m = out.mesh;
   PolySurface outer;
   for (Index f = 0; f < static_cast<Index>(quad_boundary.facets.size()); ++f) {
@@ -401,10 +417,13 @@ void add_output_boundary(const PolySurface& quad_boundary, const VoidBoundary& v
       m.quads.push_back({g.v[0], g.v[1], g.v[2], g.v[3]});
       m.quad_refs.push_back(0);
     } else {
-      for (const auto& t : split_quad(g)) {
+      const bool other = resplit.count(make_key(g.v, 4)) > 0;
+      for (const auto& t : other ? split_quad_other_diagonal(g) : split_quad(g)) {
         m.triangles.push_back(t);
         m.triangle_refs.push_back(0);
+        if (other) outer.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
       }
+      if (other) continue;
     }
     outer.facets.push_back(g);
   }
@@ -448,16 +467,17 @@ Result<FilledMesh> fill_void(const VoidBoundary& v, const HexExtraction& hexes, 
   FilledMesh out;
   PointIds ids(v, out.mesh);
   std::set<FaceKey> recombined_quads;  // void-surface quads (v.surface ids) that are recombined hex faces
+  std::set<FaceKey> resplit;           // output-boundary quads split along their other diagonal
   if (!v.surface.facets.empty()) {
     Status tets = tetrahedralize_void(v, hexes, options, boundary_steiner, recombine, ids, recombined_quads, out);
     if (!tets) return tets.error();
-    drop_warp_tets(v, recombined_quads, ids, out);
+    drop_warp_tets(v, recombined_quads, ids, resplit, out);
   }
   if (pyramids) {
     if (Status st = add_pyramid_cells(*pyramids, ids, out); !st) return st.error();
   }
   add_extracted_hexes(hexes, v, ids, out);
-  add_output_boundary(quad_boundary, v, recombined_quads, ids, out);
+  add_output_boundary(quad_boundary, v, recombined_quads, resplit, ids, out);
   add_hybrid_interface(v, recombined_quads, ids, out);
   pair_pyramids(out);
   remove_unused_points(out.mesh);

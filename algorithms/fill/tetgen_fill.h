@@ -51,8 +51,10 @@ struct FilledMesh {
   std::size_t void_tets = 0, pyramids = 0;  // pyramids: --conforming's and paired_pyramids
   std::size_t paired_pyramids = 0;          // two void tets on a hybrid quad closing a pyramid on it (pyramids.h)
   std::size_t warp_tets_removed = 0;        // void tets on a hex quad's four corners, removed (tetgen_fill.cpp)
-  VoidOptimiseStats void_optimisation;      // filled by the caller that optimises (void_fill_rounds.cpp)
-  bool plain_retry = false;                 // TetGen with refinement failed; the void was filled without (-pY)
+  std::size_t boundary_warp_tets_removed = 0;  // ... on an output-boundary quad's, its triangles re-split
+  std::size_t boundary_peeled = 0;             // flat tets peeled off the boundary (boundary_peel.h)
+  VoidOptimiseStats void_optimisation;         // filled by the caller that optimises (void_fill_rounds.cpp)
+  bool plain_retry = false;                    // TetGen with refinement failed; the void was filled without (-pY)
   std::size_t hybrid_interfaces = 0;
   double void_volume = 0;      // floating sums, for the volume invariant:
   double hex_volume = 0;       // hexes (and pyramids) as polyhedra, their faces split as the void's

@@ -100,14 +100,25 @@ void keep_the_better_boundary(MeshRun& run, MeshRun inside, const HexStageInput&
   run = std::move(inside);
 }
 
+// Of the Hausdorff bound. The local certificate of a peel needs its faces
+// subdivided below it where old and new faces cross: at 1e-9 of the bound
+// the subdivision never got there (bunny: 0 of 12 proven), at 1e-3 every
+// candidate was.
+constexpr double kBoundarySlack = 1e-3;
+
 // The first rung: hexes against the quad-dominant boundary. An Error says why
 // the rung below is needed.
 Status quad_dominant_rung(MeshRun& run, const MeshRun& before, const HexStageInput& in, const PolySurface& boundary,
                           double eps, StageClock& clock) {
-  QuadDominantBoundary q = quad_dominant_boundary(run, in, boundary, eps, clock);
+  // Certified kBoundarySlack * eps inside the bound, so that §6 may peel a
+  // flat tet off it and move it by that much (fill/boundary_peel.h).
+  HexStageInput with_slack = in;
+  with_slack.boundary_slack = kBoundarySlack * eps;
+  QuadDominantBoundary q = quad_dominant_boundary(run, in, boundary, eps - with_slack.boundary_slack, clock);
+  run.boundary_stats.hausdorff = eps;
   if (q.unresolved) return Error{"the quad-dominant boundary: " + q.unresolved_reason};
   if (q.quads == 0) return Error{"the quad-dominant boundary has no quad"};
-  Status hexes = hexes_and_fill(run, in, q.surface, q.anchors, clock);
+  Status hexes = hexes_and_fill(run, with_slack, q.surface, q.anchors, clock);
   if (!hexes) return Error{"hexes against the quad-dominant boundary: " + hexes.error().message, hexes.error().kind};
   run.boundary_stats.used = true;
   run.hausdorff_used = eps;

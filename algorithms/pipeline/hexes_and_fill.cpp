@@ -170,6 +170,8 @@ void record_fill(MeshRun& run, const FilledMesh& f, bool recombined, const MeshO
   if (f.paired_pyramids > 0) run.events.push_back({EventKind::PairedPyramids, {{"pairs", double(f.paired_pyramids)}}});
   run.paired_pyramids = f.paired_pyramids;
   run.warp_tets_removed = f.warp_tets_removed;
+  run.boundary_warp_tets_removed = f.boundary_warp_tets_removed;
+  run.boundary_peeled = f.boundary_peeled;
   run.void_optimisation = f.void_optimisation;
   run.events.push_back({EventKind::HybridInterfaces,
                         {{"quads", double(f.hybrid_interfaces)}, {"warp_volume", run.interface_warp_volume}}});
@@ -186,6 +188,7 @@ Status hexes_and_fill_once(MeshRun& run, const HexStageInput& in, const PolySurf
   request.tetgen = void_tetgen_options(in, boundary);
   request.conforming = in.options.conforming;
   request.optimise_void = in.options.optimise_void;
+  request.boundary_slack = in.boundary_slack;
   std::unique_ptr<RecombineRequest> recombine;
   if (in.options.fill == MeshOptions::Fill::Recombine) {
     recombine = recombine_request(run, in, ex, eo, request.tetgen);

@@ -24,6 +24,10 @@ struct HexStageInput {
   const Parameterization& param;
   const Transitions& transitions;  // decided once per parameterization
   const MeshOptions& options;
+  // How far §6 may move the boundary it fills against (fill/boundary_peel.h),
+  // proven locally: the quad-dominant boundary is certified this much inside
+  // its bound; 0 for the input boundary, which stays exact.
+  double boundary_slack = 0;
 };
 
 // §4-§6 against `boundary` (the quad-dominant boundary with its anchors, or

@@ -95,6 +95,8 @@ struct MeshRun {
   RecombineStats recombination;                // --fill recombine
   std::size_t paired_pyramids = 0;             // void tet pairs merged into pyramids on hybrid quads (pyramids.h)
   VoidOptimiseStats void_optimisation;         // the kept fill's (void_optimise.h)
+  std::size_t boundary_warp_tets_removed = 0;  // ... on an output-boundary quad's (FilledMesh)
+  std::size_t boundary_peeled = 0;             // flat tets peeled off the boundary (FilledMesh)
   std::size_t warp_tets_removed = 0;           // void tets on a hex quad's four corners (FilledMesh::warp_tets_removed)
   std::vector<LatticeFrame> field_tet_frames;  // --fill recombine: the frame field's, per input tet
 };

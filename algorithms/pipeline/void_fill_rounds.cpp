@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "algorithms/fill/boundary_peel.h"
 #include "algorithms/fill/pyramids.h"
 #include "algorithms/hexes/void_conflicts.h"
 #include "algorithms/void/void_boundary.h"
@@ -129,6 +130,17 @@ Result<FilledMesh> fill_once(const HexExtraction& hexes, const VoidFillRequest& 
       f.void_volume += tet_volume(f.mesh.points[c[0]], f.mesh.points[c[1]], f.mesh.points[c[2]], f.mesh.points[c[3]]);
     }
     clock.finish("optimise the void's tets (flips, smoothing)");
+  }
+  if (r) {
+    FilledMesh& f = r.value();
+    const PeelStats peel = peel_flat_boundary_tets(f.mesh, request.boundary_slack);
+    if (peel.peeled > 0) {
+      f.boundary_peeled = peel.peeled;
+      f.void_tets -= peel.peeled;
+      f.void_volume -= peel.volume;
+      f.boundary_volume -= peel.volume;
+      remove_unused_points(f.mesh);
+    }
   }
   return r;
 }

@@ -25,6 +25,7 @@ struct VoidFillRequest {
   const RecombineRequest* recombine = nullptr;  // §6.1; null: §6's tets only
   bool conforming = false;                      // pyramids on the void's hex faces
   bool optimise_void = false;                   // flips and smoothing of the void's tets (void_optimise.h)
+  double boundary_slack = 0;                    // flat tets on the boundary peeled within it (boundary_peel.h)
 };
 
 // Fills the void left by `hexes`, dropping hexes in the rounds above (their

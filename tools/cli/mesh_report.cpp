@@ -230,6 +230,8 @@ nlohmann::json mesh_report(const MeshArgs& a, const MeshRun& r, const std::strin
           {"hybrid_interfaces", r.hybrid_interfaces},
           {"paired_pyramids", r.paired_pyramids},
           {"warp_tets_removed", r.warp_tets_removed},
+          {"boundary_warp_tets_removed", r.boundary_warp_tets_removed},
+          {"flat_tets_peeled_off_the_boundary", r.boundary_peeled},
           {"void_optimisation", void_optimisation_report(r)},
           {"interface_warp_volume", r.interface_warp_volume},
           {"auto", auto_report(r)},
