@@ -66,6 +66,39 @@ TEST(HexPipeline, AxisAlignedBoxIsAllHexes) {
     for (int a = 0; a < 3; ++a) EXPECT_EQ(x[a], std::round(x[a]));
 }
 
+// Input tags (HexMe's per-triangle CellEntityIds) reach the output's
+// boundary faces: each side of the box tagged by its outward axis, each
+// output boundary quad must carry its own side's tag.
+TEST(HexPipeline, InputTagsReachTheOutputBoundary) {
+  const int n = 4;
+  TetMesh m = box_tets(n);
+  auto side = [&](const std::array<Index, 3>& t) {
+    const Vec3 a = m.points[t[0]], b = m.points[t[1]], c = m.points[t[2]];
+    const Vec3 normal = cross(b - a, c - a);
+    for (int axis = 0; axis < 3; ++axis)
+      if (std::fabs(normal[axis]) > 0) return 1 + 2 * axis + (normal[axis] > 0 ? 1 : 0);
+    return 0;
+  };
+  for (const auto& t : tet_boundary_triangles(m)) {
+    m.tags.triangles.push_back(t);
+    m.tags.triangle_refs.push_back(side(t));
+  }
+  Parameterization p = identity(m);
+  auto r = mesh_tet_mesh(m, "box", test::plain_options(), &p, nullptr);
+  ASSERT_TRUE(r.ok()) << r.error_message();
+  const CellMesh& out = r.value().mesh;
+  ASSERT_EQ(out.quads.size(), 6u * n * n);
+  for (std::size_t q = 0; q < out.quads.size(); ++q) {
+    const std::array<Index, 3> t{out.quads[q][0], out.quads[q][1], out.quads[q][2]};
+    const Vec3 a = out.points[t[0]], b = out.points[t[1]], c = out.points[t[2]];
+    const Vec3 normal = cross(b - a, c - a);
+    int expected = 0;
+    for (int axis = 0; axis < 3; ++axis)
+      if (std::fabs(normal[axis]) > 0) expected = 1 + 2 * axis + (normal[axis] > 0 ? 1 : 0);
+    EXPECT_EQ(out.quad_refs[q], expected) << "quad " << q;
+  }
+}
+
 TEST(HexPipeline, DihedralFilterDropsShearedHexesAtItsAnalyticAngle) {
   // u = x + y / 2: every hex is a parallelepiped with edges (1,0,0),
   // (-1/2,1,0), (0,0,1), so its dihedral angles are 90 and

@@ -432,6 +432,7 @@ Assembled assemble(const MeshStore& s, const ChartPainting& charts, const std::v
     const auto& c = charts.quads[q].corners;
     if (vs != std::set<VertexId>(c.begin(), c.end())) continue;
     out.surface.facets.push_back(Facet::quad(c[0], c[1], c[2], c[3]));
+    out.surface.origin.push_back(s.facet(facets.front()).provenance.input_facet);
     out.pieces.push_back(facets);
     out.quad_chart.push_back(q);
     merged.insert(facets.begin(), facets.end());
@@ -441,6 +442,7 @@ Assembled assemble(const MeshStore& s, const ChartPainting& charts, const std::v
     const auto& c = s.facet(f).corners;
     HEXGAP_CHECK(c.size() == 3);
     out.surface.facets.push_back(Facet::triangle(c[0], c[1], c[2]));
+    out.surface.origin.push_back(s.facet(f).provenance.input_facet);
     out.pieces.push_back({f});
     out.quad_chart.push_back(kNone);
   }
@@ -680,6 +682,7 @@ void compact_output(const Assembled& a, const ChartPainting& charts, QuadDominan
     }
     q.facets.push_back(f);
   }
+  q.origin = a.surface.origin;
   for (std::size_t f = 0; f < a.surface.facets.size(); ++f) {
     const Index c = a.quad_chart[f];
     if (c == kNone) continue;

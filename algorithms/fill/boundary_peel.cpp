@@ -30,7 +30,7 @@ struct Incidence {
   std::map<FaceKey, int> boundary_facets_at_edge;
   std::vector<int> boundary_facets_at_vertex;
   std::map<FaceKey, int> tets_at_face;
-  std::set<FaceKey> boundary_triangles;
+  std::map<FaceKey, int> boundary_triangles;  // -> its tag
 };
 
 Incidence incidence(const CellMesh& m) {
@@ -52,17 +52,18 @@ Incidence incidence(const CellMesh& m) {
         for (int k = 0; k < 4; ++k) ++in.tets_at_face[key_of({c[(k + 1) % 4], c[(k + 2) % 4], c[(k + 3) % 4]})];
     }
   }
+  // The fill lists boundary triangles only (its hybrid interface is quads).
+  // Every quad counts as a boundary facet here, the interface's too: that
+  // only refuses more.
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-    if (m.triangle_refs[t] != 0) continue;
     const Triangle& tr = m.triangles[t];
-    in.boundary_triangles.insert(key_of(tr));
+    in.boundary_triangles[key_of(tr)] = t < m.triangle_refs.size() ? m.triangle_refs[t] : 0;
     for (int k = 0; k < 3; ++k) {
       ++in.boundary_facets_at_vertex[tr[k]];
       ++in.boundary_facets_at_edge[edge_key(tr[k], tr[(k + 1) % 3])];
     }
   }
   for (std::size_t q = 0; q < m.quads.size(); ++q) {
-    if (m.quad_refs[q] != 0) continue;
     for (int k = 0; k < 4; ++k) {
       ++in.boundary_facets_at_vertex[m.quads[q][k]];
       ++in.boundary_facets_at_edge[edge_key(m.quads[q][k], m.quads[q][(k + 1) % 4])];
@@ -74,13 +75,15 @@ Incidence incidence(const CellMesh& m) {
 // The peel of one tet: its boundary faces go, its other faces (reversed:
 // they now face out of the mesh) come, when every condition of the header
 // holds.
+// `tag`: the first boundary face's, which the new faces take.
 bool peel(const CellMesh& m, const Tet& t, const Incidence& in, double slack, std::vector<Triangle>& gone,
-          std::vector<Triangle>& come) {
+          std::vector<Triangle>& come, int& tag) {
   std::vector<int> on_boundary, inside;
   for (int k = 0; k < 4; ++k) {
     const Triangle f{t[kTetOutwardFace[k][0]], t[kTetOutwardFace[k][1]], t[kTetOutwardFace[k][2]]};
     const FaceKey key = key_of(f);
-    if (in.boundary_triangles.count(key)) {
+    if (const auto b = in.boundary_triangles.find(key); b != in.boundary_triangles.end()) {
+      if (gone.empty()) tag = b->second;
       on_boundary.push_back(k);
       gone.push_back(f);
     } else {
@@ -132,16 +135,17 @@ PeelStats peel_flat_boundary_tets(CellMesh& m, double slack) {
   const Incidence in = incidence(m);
   std::vector<char> used(m.points.size(), 0), peeled(block.size(), 0);
   std::set<FaceKey> gone_keys;
-  std::vector<Triangle> added;
+  std::vector<std::pair<Triangle, int>> added;
   for (std::size_t t : flat) {
     const Index* q = m.cell(CellType::Tet, t);
     const Tet tet{q[0], q[1], q[2], q[3]};
     if (std::any_of(tet.begin(), tet.end(), [&](Index v) { return used[v] != 0; })) continue;
     std::vector<Triangle> gone, come;
-    if (!peel(m, tet, in, slack, gone, come)) continue;
+    int tag = 0;
+    if (!peel(m, tet, in, slack, gone, come, tag)) continue;
     for (Index v : tet) used[v] = 1;
     for (const Triangle& f : gone) gone_keys.insert(key_of(f));
-    added.insert(added.end(), come.begin(), come.end());
+    for (const Triangle& f : come) added.push_back({f, tag});
     peeled[t] = 1;
     ++stats.peeled;
     stats.volume += tet_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]);
@@ -158,13 +162,13 @@ PeelStats peel_flat_boundary_tets(CellMesh& m, double slack) {
   std::vector<Triangle> triangles;
   std::vector<int> refs;
   for (std::size_t i = 0; i < m.triangles.size(); ++i) {
-    if (m.triangle_refs[i] == 0 && gone_keys.count(key_of(m.triangles[i]))) continue;
+    if (gone_keys.count(key_of(m.triangles[i]))) continue;
     triangles.push_back(m.triangles[i]);
-    refs.push_back(m.triangle_refs[i]);
+    refs.push_back(i < m.triangle_refs.size() ? m.triangle_refs[i] : 0);
   }
-  for (const Triangle& f : added) {
+  for (const auto& [f, tag] : added) {
     triangles.push_back(f);
-    refs.push_back(0);
+    refs.push_back(tag);
   }
   m.triangles = std::move(triangles);
   m.triangle_refs = std::move(refs);

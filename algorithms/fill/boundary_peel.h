@@ -35,8 +35,9 @@ struct PeelStats {
   double volume = 0;  // floating sum of the peeled tets' volumes
 };
 
-// Works on mesh's tets and its boundary triangles (`triangles` with ref 0);
-// a vertex left unused stays until remove_unused_points.
+// Works on mesh's tets and its boundary triangles (every one of `triangles`,
+// as the fill writes them; the new faces take the tag of the tet's first
+// boundary face); a vertex left unused stays until remove_unused_points.
 PeelStats peel_flat_boundary_tets(CellMesh& mesh, double slack);
 
 }  // namespace hexgap

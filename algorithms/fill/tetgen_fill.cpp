@@ -408,19 +408,20 @@ void add_output_boundary(const PolySurface& quad_boundary, const VoidBoundary& v
   PolySurface outer;
   for (Index f = 0; f < static_cast<Index>(quad_boundary.facets.size()); ++f) {
     const Facet& F = quad_boundary.facets[f];
+    const int tag = f < static_cast<Index>(quad_boundary.refs.size()) ? quad_boundary.refs[f] : 0;
     Facet g = F;
     for (int k = 0; k < F.size(); ++k) g.v[k] = ids(F.v[k]);
     if (F.size() == 3) {
       m.triangles.push_back({g.v[0], g.v[1], g.v[2]});
-      m.triangle_refs.push_back(0);
+      m.triangle_refs.push_back(tag);
     } else if (v.covered_quad[f] || recombined_quads.count(make_key(F.v, 4))) {
       m.quads.push_back({g.v[0], g.v[1], g.v[2], g.v[3]});
-      m.quad_refs.push_back(0);
+      m.quad_refs.push_back(tag);
     } else {
       const bool other = resplit.count(make_key(g.v, 4)) > 0;
       for (const auto& t : other ? split_quad_other_diagonal(g) : split_quad(g)) {
         m.triangles.push_back(t);
-        m.triangle_refs.push_back(0);
+        m.triangle_refs.push_back(tag);
         if (other) outer.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
       }
       if (other) continue;

@@ -1,22 +1,50 @@
 #include "algorithms/pipeline/hex_dominant.h"
 
+#include <algorithm>
+#include <map>
 #include "algorithms/boundary/imprint.h"
 #include "algorithms/boundary/paint_charts.h"
 #include "algorithms/boundary/restrict.h"
 #include "algorithms/boundary/simplify.h"
 #include "algorithms/pipeline/hexes_and_fill.h"
 #include "algorithms/pipeline/output_measures.h"
+
 #include "kernel/check.h"
 #include "kernel/exact_volume.h"
 
 namespace hexgap {
 namespace {
 
+// The input's boundary triangles, each with the tag its file gave it (HexMe
+// CellEntityIds; 0 when untagged).
 PolySurface boundary_of(const TetMesh& tets) {
+  std::map<std::array<Index, 3>, int> tag;
+  for (std::size_t i = 0; i < tets.tags.triangles.size() && i < tets.tags.triangle_refs.size(); ++i) {
+    std::array<Index, 3> k = tets.tags.triangles[i];
+    std::sort(k.begin(), k.end());
+    tag[k] = tets.tags.triangle_refs[i];
+  }
   PolySurface b;
   b.points = tets.points;
-  for (const auto& t : tet_boundary_triangles(tets)) b.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
+  for (const auto& t : tet_boundary_triangles(tets)) {
+    b.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
+    std::array<Index, 3> k = t;
+    std::sort(k.begin(), k.end());
+    const auto it = tag.find(k);
+    b.refs.push_back(it == tag.end() ? 0 : it->second);
+  }
   return b;
+}
+
+// Each facet of the quad-dominant boundary takes the tag of the input
+// triangle it descends from (store provenance; a facet across a tag border
+// takes one of them).
+void carry_tags(const PolySurface& input, PolySurface& q) {
+  q.refs.assign(q.facets.size(), 0);
+  for (std::size_t f = 0; f < q.facets.size() && f < q.origin.size(); ++f) {
+    const Index o = q.origin[f];
+    if (o >= 0 && o < static_cast<Index>(input.refs.size())) q.refs[f] = input.refs[o];
+  }
 }
 
 void record_imprint(MeshRun::BoundaryStats& b, const ImprintResult& imp) {
@@ -59,6 +87,7 @@ QuadDominantBoundary quad_dominant_boundary(MeshRun& run, const HexStageInput& i
   b.filtered_quads = charts.filtered_quads;
   clock.finish("paint charts (section 3.3)");
   QuadDominantBoundary q = simplify_charts(store, charts, boundary, eps);
+  carry_tags(boundary, q.surface);
   record_simplify(b, q, eps);
   clock.finish("simplify (section 3.4)");
   return q;
