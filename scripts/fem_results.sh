@@ -2,7 +2,7 @@
 # The FEM evidence of docs/results/fem.md: scripts/fem_check.py (CalculiX on
 # hexgap's output, on tets of about the same node count and on a finer
 # quadratic reference) for the built-in part, a CAD model and an organic
-# model, every hexgap default. Release build; about 30 minutes.
+# model, every hexgap default. Release build; about 20 minutes.
 #   scripts/fem_results.sh [SHARED_DIR]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
