@@ -418,13 +418,14 @@ void add_output_boundary(const PolySurface& quad_boundary, const VoidBoundary& v
       m.quads.push_back({g.v[0], g.v[1], g.v[2], g.v[3]});
       m.quad_refs.push_back(tag);
     } else {
-      const bool other = resplit.count(make_key(g.v, 4)) > 0;
-      for (const auto& t : other ? split_quad_other_diagonal(g) : split_quad(g)) {
+      // The two triangles TetGen kept: the other diagonal's where a warp tet
+      // went (`outer` gets them too, in the place triangulate would put them).
+      for (const auto& t : resplit.count(make_key(g.v, 4)) ? split_quad_other_diagonal(g) : split_quad(g)) {
         m.triangles.push_back(t);
         m.triangle_refs.push_back(tag);
-        if (other) outer.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
+        outer.facets.push_back(Facet::triangle(t[0], t[1], t[2]));
       }
-      if (other) continue;
+      continue;
     }
     outer.facets.push_back(g);
   }

@@ -304,8 +304,8 @@ double dihedral_at(const std::vector<Vec3>& p, const Tet& t, Index a, Index b) {
 
 // Why a tet below the target stays there (VoidOptimiseStats, one reason each).
 void classify_remaining(const TetStore& store, const std::vector<char>& on_boundary,
-                        const std::unordered_map<FaceKey, int, FaceKeyHash>& boundary_faces,
-                        const VoidOptimiseOptions& o, VoidOptimiseStats& stats) {
+                        const std::unordered_set<FaceKey, FaceKeyHash>& boundary_faces, const VoidOptimiseOptions& o,
+                        VoidOptimiseStats& stats) {
   const auto& p = store.points();
   for (TetId t = 0; t < static_cast<TetId>(store.tet_slots()); ++t) {
     if (!store.alive(t)) continue;
@@ -355,24 +355,20 @@ VoidOptimiseStats optimise_void_tets(CellMesh& mesh, const VoidOptimiseOptions& 
   stats.tets_before = stats.tets_after = count;
   if (count == 0) return stats;
   std::vector<Tet> tets(count);
-  std::unordered_map<FaceKey, int, FaceKeyHash> face_uses;
   for (std::size_t t = 0; t < count; ++t) {
     const Index* q = mesh.cell(CellType::Tet, t);
     tets[t] = {q[0], q[1], q[2], q[3]};
-    for (int k = 0; k < 4; ++k)
-      ++face_uses[make_key(std::array<Index, 3>{q[(k + 1) % 4], q[(k + 2) % 4], q[(k + 3) % 4]})];
   }
   // Locked: the vertices of every other cell and of the void's boundary faces.
   std::vector<char> on_boundary(mesh.points.size(), 0);
   for (int type = 0; type < kCellTypeCount; ++type)
     if (static_cast<CellType>(type) != CellType::Tet)
       for (Index v : mesh.cells[type].vertices) on_boundary[v] = 1;
-  std::unordered_map<FaceKey, int, FaceKeyHash> boundary_faces;
-  for (const auto& [key, uses] : face_uses)
-    if (uses == 1) {
-      boundary_faces.emplace(key, 1);
-      for (int k = 0; k < 3; ++k) on_boundary[key.v[k]] = 1;
-    }
+  std::unordered_set<FaceKey, FaceKeyHash> boundary_faces;
+  for (const auto& f : oriented_boundary(tets)) {
+    boundary_faces.insert(make_key(f));
+    for (Index v : f) on_boundary[v] = 1;
+  }
   std::unordered_set<FaceKey, FaceKeyHash> quads;
   for (int type = 0; type < kCellTypeCount; ++type) {
     const CellType ct = static_cast<CellType>(type);

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <map>
+
 #include "algorithms/boundary/imprint.h"
 #include "algorithms/boundary/paint_charts.h"
 #include "algorithms/boundary/restrict.h"
 #include "algorithms/boundary/simplify.h"
 #include "algorithms/pipeline/hexes_and_fill.h"
 #include "algorithms/pipeline/output_measures.h"
-
 #include "kernel/check.h"
 #include "kernel/exact_volume.h"
 

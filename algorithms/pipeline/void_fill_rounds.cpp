@@ -119,8 +119,9 @@ Result<FilledMesh> fill_once(const HexExtraction& hexes, const VoidFillRequest& 
                      request.recombine);
   clock.finish(request.recombine ? "fill the void (lattice, TetGen, recombination: section 6.1)"
                                  : "fill the void (TetGen, section 6)");
-  if (r && request.optimise_void) {
-    FilledMesh& f = r.value();
+  if (!r) return r;
+  FilledMesh& f = r.value();
+  if (request.optimise_void) {
     f.void_optimisation = optimise_void_tets(f.mesh);
     // The tets tile the same region; their floating sum is taken again.
     f.void_volume = 0;
@@ -131,16 +132,13 @@ Result<FilledMesh> fill_once(const HexExtraction& hexes, const VoidFillRequest& 
     }
     clock.finish("optimise the void's tets (flips, smoothing)");
   }
-  if (r) {
-    FilledMesh& f = r.value();
-    const PeelStats peel = peel_flat_boundary_tets(f.mesh, request.boundary_slack);
-    if (peel.peeled > 0) {
-      f.boundary_peeled = peel.peeled;
-      f.void_tets -= peel.peeled;
-      f.void_volume -= peel.volume;
-      f.boundary_volume -= peel.volume;
-      remove_unused_points(f.mesh);
-    }
+  const PeelStats peel = peel_flat_boundary_tets(f.mesh, request.boundary_slack);
+  if (peel.peeled > 0) {
+    f.boundary_peeled = peel.peeled;
+    f.void_tets -= peel.peeled;
+    f.void_volume -= peel.volume;
+    f.boundary_volume -= peel.volume;
+    remove_unused_points(f.mesh);
   }
   return r;
 }
