@@ -15,6 +15,7 @@ add_library(hexgap_algorithms STATIC
   solvers/conjugate_gradient.cpp
   frame_field/frame_basis.cpp
   frame_field/frame_field.cpp
+  frame_field/frame_optimise.cpp
   parameterization/frame_aligned.cpp
   parameterization/param_measures.cpp
   parameterization/pgp.cpp

@@ -21,7 +21,7 @@ TEST(MeshOptionsFromArguments, DefaultsAreTheDocumentedOnes) {
   const MeshOptions& m = o.value();
   EXPECT_EQ(m.fill, MeshOptions::Fill::Recombine);
   EXPECT_EQ(m.push_min_scaled_jacobian, 0.7);
-  EXPECT_TRUE(m.ff_nonlinear);
+  EXPECT_EQ(m.ff_solve, MeshOptions::FieldSolve::Lbfgs);
   EXPECT_TRUE(m.glue_seams);
   EXPECT_EQ(m.feature_angle_degrees, 60);
   EXPECT_EQ(m.hausdorff, -1);  // the pipeline's default: default_hausdorff (a quarter of the hex edge)
@@ -45,7 +45,7 @@ TEST(MeshOptionsFromArguments, TheLibrarysDefaultsAreTheCommandLines) {
   EXPECT_EQ(cli.hausdorff, lib.hausdorff);
   EXPECT_EQ(cli.conforming, lib.conforming);
   EXPECT_EQ(cli.optimise_void, lib.optimise_void);
-  EXPECT_EQ(cli.ff_nonlinear, lib.ff_nonlinear);
+  EXPECT_EQ(cli.ff_solve, lib.ff_solve);
   EXPECT_EQ(cli.glue_seams, lib.glue_seams);
   EXPECT_EQ(cli.feature_angle_degrees, lib.feature_angle_degrees);
   EXPECT_EQ(cli.ff_free_spread_degrees, lib.ff_free_spread_degrees);

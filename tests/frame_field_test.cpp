@@ -455,35 +455,39 @@ TEST(FrameField, CylinderSingularitiesFollowTheAxis) {
   auto tets_run = mesh_surface(cylinder_surface(48, 16, 8), "cylinder", o, nullptr);
   ASSERT_TRUE(tets_run.ok()) << tets_run.error_message();
   const TetMesh m = tet_mesh_from_cells(tets_run.value().mesh);
-  FrameFieldOptions fo;
-  fo.nonlinear = true;
-  fo.feature_angle_degrees = 60;
-  const FrameField field = compute_frame_field(m, fo);
-  ASSERT_GT(field.singular_edges.size(), 0u);
-  // A turn of 2 pi around the axis is the identity in the cube group: the
-  // axis itself is not singular; the smoothest fields split it into four
-  // singular curves of a quarter turn each, parallel to the axis, inside the
-  // cylinder (valence-3 lines). Measured here: four curves' worth of length.
-  double total = 0, inside = 0, vertical = 0, zmin = HUGE_VAL, zmax = -HUGE_VAL;
-  for (const auto& e : field.singular_edges) {
-    const Vec3 a = m.points[e[0]], b = m.points[e[1]];
-    const double len = norm(b - a);
-    const Vec3 mid = 0.5 * (a + b);
-    total += len;
-    const double r = std::hypot(mid.x, mid.y);
-    if (r > 0.05 && r < 0.95) inside += len;
-    vertical += std::fabs(b.z - a.z);  // the curves' rise: 2 per curve running cap to cap
-    zmin = std::min({zmin, a.z, b.z});
-    zmax = std::max({zmax, a.z, b.z});
+  for (bool lbfgs : {false, true}) {
+    SCOPED_TRACE(lbfgs ? "L-BFGS" : "sweeps");
+    FrameFieldOptions fo;
+    fo.nonlinear = !lbfgs;
+    fo.lbfgs_iterations = lbfgs ? 1000 : 0;
+    fo.feature_angle_degrees = 60;
+    const FrameField field = compute_frame_field(m, fo);
+    ASSERT_GT(field.singular_edges.size(), 0u);
+    // A turn of 2 pi around the axis is the identity in the cube group: the
+    // axis itself is not singular; the smoothest fields split it into four
+    // singular curves of a quarter turn each, parallel to the axis, inside the
+    // cylinder (valence-3 lines). Measured here: four curves' worth of length.
+    double total = 0, inside = 0, vertical = 0, zmin = HUGE_VAL, zmax = -HUGE_VAL;
+    for (const auto& e : field.singular_edges) {
+      const Vec3 a = m.points[e[0]], b = m.points[e[1]];
+      const double len = norm(b - a);
+      const Vec3 mid = 0.5 * (a + b);
+      total += len;
+      const double r = std::hypot(mid.x, mid.y);
+      if (r > 0.05 && r < 0.95) inside += len;
+      vertical += std::fabs(b.z - a.z);  // the curves' rise: 2 per curve running cap to cap
+      zmin = std::min({zmin, a.z, b.z});
+      zmax = std::max({zmax, a.z, b.z});
+    }
+    std::printf("cylinder: %zu singular edges, length %.2f, rise %.2f (height 2), %.0f%% inside, z %.2f..%.2f\n",
+                field.singular_edges.size(), total, vertical, 100 * inside / total, zmin, zmax);
+    EXPECT_GE(vertical, 4 * 2 * 0.8);  // about four curves from cap to cap
+    EXPECT_LE(vertical, 4 * 2 * 1.5);
+    EXPECT_LE(total, 4 * vertical);  // running along the axis, not around it
+    EXPECT_GE(inside, 0.9 * total);
+    EXPECT_LT(zmin, -0.8);
+    EXPECT_GT(zmax, 0.8);
   }
-  std::printf("cylinder: %zu singular edges, length %.2f, rise %.2f (height 2), %.0f%% inside, z %.2f..%.2f\n",
-              field.singular_edges.size(), total, vertical, 100 * inside / total, zmin, zmax);
-  EXPECT_GE(vertical, 4 * 2 * 0.8);  // about four curves from cap to cap
-  EXPECT_LE(vertical, 4 * 2 * 1.5);
-  EXPECT_LE(total, 4 * vertical);  // running along the axis, not around it
-  EXPECT_GE(inside, 0.9 * total);
-  EXPECT_LT(zmin, -0.8);
-  EXPECT_GT(zmax, 0.8);
 }
 
 // A sphere's frame field has singular curves, so the breadth-first matching

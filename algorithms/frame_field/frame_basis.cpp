@@ -177,6 +177,50 @@ SH9 sh_of_frame(const Frame& f) {
   return out;
 }
 
+namespace {
+// lambda of sh_of_unit_frame, fitted once against the quadrature (any unit
+// axis gives it: the ratio of the coefficient vectors).
+double addition_constant() {
+  static const double lambda = [] {
+    const Frame id{Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+    const SH9 exact = sh_of_frame(id);
+    SH9 sum{};
+    for (const Vec3& a : id) {
+      const auto b = basis(a);
+      for (int k = 0; k < 9; ++k) sum[k] += b[k];
+    }
+    double num = 0, den = 0;
+    for (int k = 0; k < 9; ++k) {
+      num += exact[k] * sum[k];
+      den += sum[k] * sum[k];
+    }
+    return num / den;
+  }();
+  return lambda;
+}
+}  // namespace
+
+SH9 sh_of_unit_frame(const Frame& f, std::array<SH9, 3>* jacobian) {
+  const double lambda = addition_constant();
+  const auto& q = quadrature();
+  SH9 out{};
+  if (jacobian) *jacobian = {};
+  for (const Vec3& a : f) {
+    const auto b = basis(a);
+    for (int k = 0; k < 9; ++k) out[k] += lambda * b[k];
+    if (!jacobian) continue;
+    // d Y_k(a) = grad Y_k(a) . (omega x a) = omega . (a x grad Y_k(a)).
+    const auto g = harmonic_quartic_gradients(a);
+    for (int k = 0; k < 9; ++k) {
+      const Vec3 d = (lambda * q.norm[k]) * cross(a, g[k]);
+      (*jacobian)[0][k] += d.x;
+      (*jacobian)[1][k] += d.y;
+      (*jacobian)[2][k] += d.z;
+    }
+  }
+  return out;
+}
+
 NormalFrameFamily frames_around(Vec3 n) {
   n = normalized(n);
   const Vec3 helper = std::fabs(n.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};

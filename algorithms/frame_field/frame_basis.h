@@ -20,6 +20,14 @@ using Frame = std::array<Vec3, 3>;  // orthonormal axes
 // exactly; they are used as given).
 SH9 sh_of_frame(const Frame& f);
 
+// The same coefficients in closed form: the band-4 part of (a . x)^4 is
+// lambda * sum_k Y_k(a) Y_k(x) (the addition theorem), so a frame's are
+// lambda * sum_i Y(a_i), three basis evaluations instead of a quadrature.
+// With `jacobian`, also d/d omega of the coefficients of the frame rotated
+// by the small rotation omega (a_i -> a_i + omega x a_i): (*jacobian)[c] is
+// the derivative along axis c. The axes must be unit vectors.
+SH9 sh_of_unit_frame(const Frame& f, std::array<SH9, 3>* jacobian = nullptr);
+
 // The frames with one axis along the unit vector n: s0 + cos(4t) s1 + sin(4t) s2
 // for the rotation t about n (Ray et al.'s boundary constraint).
 struct NormalFrameFamily {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <set>
 
+#include "algorithms/frame_field/frame_optimise.h"
 #include "algorithms/solvers/conjugate_gradient.h"
 
 namespace hexgap {
@@ -153,6 +154,7 @@ struct VertexConstraints {
   std::vector<Kind> kind;
   std::vector<SH9> base;
   std::vector<NormalFrameFamily> family;
+  std::vector<Vec3> normal;  // boundary vertices with one normal group: its mean
   std::vector<Index> first;  // the vertex's first unknown
   Index unknowns = 0;
 
@@ -195,6 +197,7 @@ VertexConstraints vertex_constraints(const TetMesh& mesh, const std::vector<std:
   c.kind.assign(nv, VertexConstraints::Inside);
   c.base.assign(nv, SH9{});
   c.family.resize(nv);
+  c.normal.assign(nv, Vec3{0, 0, 0});
   c.first.assign(nv, -1);
   for (std::size_t v = 0; v < nv; ++v) {
     const auto& g = groups[v];
@@ -204,6 +207,7 @@ VertexConstraints vertex_constraints(const TetMesh& mesh, const std::vector<std:
       continue;
     }
     ++out.boundary_vertices;
+    if (g.size() == 1) c.normal[v] = g[0];
     if (g.size() >= 2) {
       c.kind[v] = VertexConstraints::Fixed;
       ++out.feature_vertices;
@@ -383,6 +387,47 @@ void nonlinear_sweeps(const std::vector<std::array<Index, 2>>& edges, const Vert
   }
 }
 
+// The frames improved by L-BFGS (frame_optimise.h): inside (and free
+// boundary) vertices turn freely, smooth boundary vertices about their
+// normal, feature vertices stay.
+void lbfgs_frames(const std::vector<std::array<Index, 2>>& edges, const VertexConstraints& c,
+                  const FrameFieldOptions& options, std::vector<Frame>& inside_frame, FrameField& out) {
+  const std::size_t nv = c.kind.size();
+  FrameOptimiseProblem p;
+  p.neighbours.resize(nv);
+  for (const auto& e : edges) {
+    p.neighbours[e[0]].push_back(e[1]);
+    p.neighbours[e[1]].push_back(e[0]);
+  }
+  p.freedom.resize(nv);
+  p.axis.assign(nv, Vec3{0, 0, 0});
+  std::vector<Frame> frames(nv);
+  for (std::size_t v = 0; v < nv; ++v) {
+    switch (c.kind[v]) {
+      case VertexConstraints::Fixed:
+        p.freedom[v] = FrameFreedom::Fixed;
+        break;
+      case VertexConstraints::Smooth:
+        p.freedom[v] = FrameFreedom::AboutAxis;
+        p.axis[v] = c.normal[v];
+        frames[v] = with_axis_along(nearest_frame(out.vertex_sh[v]), c.normal[v]);
+        break;
+      case VertexConstraints::Inside:
+        p.freedom[v] = FrameFreedom::Free;
+        frames[v] = inside_frame[v];
+        break;
+    }
+  }
+  out.lbfgs_iterations_done = optimise_frames(p, c.base, frames, options.lbfgs_iterations, 1e-6).iterations;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v) {
+      if (c.kind[v] == VertexConstraints::Fixed) continue;
+      out.vertex_sh[v] = sh_of_frame(frames[v]);
+      if (c.kind[v] == VertexConstraints::Inside) inside_frame[v] = frames[v];
+    }
+  });
+}
+
 // Every vertex's frame, and every tet's: the frame nearest the mean of its
 // corners' coefficients, searched from its first corner's.
 void vertex_and_tet_frames(const TetMesh& mesh, const VertexConstraints& c, const std::vector<Frame>& inside_frame,
@@ -492,6 +537,7 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
   std::vector<Frame> inside_frame(mesh.points.size());
   project_field(c, relaxed, inside_frame, out);
   if (options.nonlinear) nonlinear_sweeps(edges, c, options.nonlinear_sweeps, inside_frame, out);
+  if (options.lbfgs_iterations > 0) lbfgs_frames(edges, c, options, inside_frame, out);
   out.energy = frame_field_energy(mesh, out.vertex_sh);
   vertex_and_tet_frames(mesh, c, inside_frame, out);
   find_singular_edges(mesh, groups, out);

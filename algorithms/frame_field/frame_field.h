@@ -9,10 +9,12 @@
 // the frame with one axis along the normal and one along the curve. The
 // smoothness energy, sum over mesh edges of |f_i - f_j|^2, is minimised by
 // preconditioned conjugate gradients (Eigen, incomplete Cholesky), then every vertex
-// is projected onto the nearest frame. `nonlinear` then improves the
-// projected field by local steps that each lower the energy (a Gauss-Seidel
-// on the frame manifold), which the relaxation alone cannot do for objects
-// of revolution (§7.2.1).
+// is projected onto the nearest frame. The projected field is then improved
+// on the frames themselves, which the relaxation alone cannot do (§7.2.1):
+// by L-BFGS on a rotation per vertex (`lbfgs_iterations`, frame_optimise.h;
+// the pipeline's default), or by local steps that each lower the energy
+// (`nonlinear`, a Gauss-Seidel on the frame manifold, far slower to converge:
+// docs/decisions/009-frame-field.md).
 //
 // Singular edges: interior edges around which the matchings between the
 // frames of consecutive tets (the closest of the 24 cube rotations) do not
@@ -33,7 +35,7 @@ struct FrameFieldOptions {
   // Between boundary normals: above it, a sharp feature. 60 measured better
   // than 35 on the shared organic models, whose coarse triangles made
   // hundreds of false features at 35 (630 of the bunny's 3,485 boundary
-  // vertices; with --ff nonlinear its share of volume in hexes 32.7% at 60).
+  // vertices; with the sweeps its share of volume in hexes 32.7% at 60).
   double feature_angle_degrees = 60;
   // A smooth boundary vertex whose incident triangles' normals spread more
   // than this many degrees from their mean is left free (no normal
@@ -43,6 +45,9 @@ struct FrameFieldOptions {
   // bunny at the default size, 753 singular edges (455 touching the
   // boundary) at 0, 232 (40) at 10.
   double free_spread_degrees = 10;
+  // After the projection (and the sweeps, if any): L-BFGS on the frames
+  // themselves (frame_optimise.h) for at most this many iterations; 0: off.
+  int lbfgs_iterations = 0;
 };
 
 struct FrameField {
@@ -57,6 +62,7 @@ struct FrameField {
   std::vector<std::array<Index, 2>> singular_edges;
   double singular_length = 0;
   std::size_t nonlinear_sweeps_done = 0;
+  std::size_t lbfgs_iterations_done = 0;
   std::size_t solver_iterations = 0;  // conjugate gradient iterations of the linear solve
 };
 

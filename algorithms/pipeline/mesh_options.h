@@ -35,9 +35,10 @@ struct MeshOptions {
   // machine with two cores or more (the same output as one after another,
   // tested; auto_parameterization.h).
   bool parallel_candidates = true;
-  // FrameField: the non-linear improvement of the projected field (measured:
-  // bunny 8.7% -> 27.1% of the volume in hexes at 80 degrees).
-  bool ff_nonlinear = true;
+  // FrameField: how the projected field is improved (frame_field.h):
+  // L-BFGS on the frames, energy-lowering sweeps, or not at all (the
+  // projected linear solution). Measured in docs/decisions/009-frame-field.md.
+  enum class FieldSolve { Linear, Sweeps, Lbfgs } ff_solve = FieldSolve::Lbfgs;
   bool glue_seams = true;  // FrameAlignedOptions::glue_seams
   // FrameFieldOptions::free_spread_degrees: smooth boundary vertices whose
   // triangles' normals spread more than this are not constrained (0: all are).

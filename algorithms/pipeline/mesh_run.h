@@ -65,7 +65,7 @@ struct MeshRun {
     bool used = false;
     double relaxed_energy = 0, energy = 0;
     std::size_t boundary_vertices = 0, feature_vertices = 0, tagged_feature_vertices = 0, singular_edges = 0,
-                nonlinear_sweeps = 0;
+                nonlinear_sweeps = 0, lbfgs_iterations = 0;
     double singular_length = 0;
     std::size_t patches = 0, invalid_tets = 0, matching_failures = 0, seam_faces = 0, seams_glued = 0,
                 relations_refused = 0;

@@ -12,9 +12,14 @@
 namespace hexgap {
 namespace {
 
+// A cap, not the usual count: the bunny at the default size converges in
+// about 200 iterations.
+constexpr int kFieldLbfgsIterations = 1000;
+
 FrameFieldOptions frame_field_options(const MeshOptions& options) {
   FrameFieldOptions fo;
-  fo.nonlinear = options.ff_nonlinear;
+  fo.nonlinear = options.ff_solve == MeshOptions::FieldSolve::Sweeps;
+  fo.lbfgs_iterations = options.ff_solve == MeshOptions::FieldSolve::Lbfgs ? kFieldLbfgsIterations : 0;
   fo.feature_angle_degrees = options.feature_angle_degrees;
   fo.free_spread_degrees = options.ff_free_spread_degrees;
   return fo;
@@ -86,6 +91,7 @@ void record_frame_field(MeshRun::FrameStats& f, const FrameField& field) {
   f.singular_edges = field.singular_edges.size();
   f.singular_length = field.singular_length;
   f.nonlinear_sweeps = field.nonlinear_sweeps_done;
+  f.lbfgs_iterations = field.lbfgs_iterations_done;
 }
 
 Parameterization pgp_from_field(MeshRun& run, const TetMesh& tets, const FrameField& field, bool curl_correction,
@@ -155,7 +161,11 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
   if (options.param_source == Source::Global) return global_parameterization(run, tets, options, h, clock);
   const FrameFieldOptions fo = frame_field_options(options);
   const FrameField field = compute_frame_field(tets, fo);
-  clock.finish(std::string("frame field (") + (fo.nonlinear ? "non-linear" : "linear") + ")");
+  clock.finish(std::string("frame field (") +
+               (fo.lbfgs_iterations > 0 ? "L-BFGS"
+                : fo.nonlinear          ? "sweeps"
+                                        : "linear") +
+               ")");
   if (options.fill == MeshOptions::Fill::Recombine)
     run.field_tet_frames.assign(field.tet_frames.begin(), field.tet_frames.end());
   record_frame_field(run.frame_stats, field);

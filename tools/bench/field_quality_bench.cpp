@@ -1,11 +1,14 @@
 // The frame field's and the integer-grid map's quality on one model, at the
 // pipeline's default sizes (not a timed test; the figures #19 asks for):
-//   hexgap_bench_field_quality MODEL [--linear] [--sweeps N] [--free-spread DEG]
+//   hexgap_bench_field_quality MODEL [--solve lbfgs|sweeps|linear] [--sweeps N] [--lbfgs N] [--free-spread DEG]
+//   [--feature-angle DEG] [--patch-angle DEG] [--seams-cut]
+// (the defaults are the pipeline's: L-BFGS, at most 1,000 iterations).
 // MODEL is a closed surface (tetrahedralized as `hexgap mesh` does) or a
 // tet mesh. Prints: tets; frame field seconds; singular edges, their length
 // in bounding-box diagonals, how many touch the boundary; the p90 rotation
 // between the frames of a boundary edge's two vertices; the energy; the map's
-// seconds, seam faces glued, tets invalid; the charts and hexes of an
+// seconds, seam faces glued, tets invalid, the share of the boundary's area
+// lying on integer isovalues; the charts and hexes of an
 // extraction against the input boundary.
 #include <sys/resource.h>
 
@@ -22,6 +25,7 @@
 #include "algorithms/parameterization/frame_aligned.h"
 #include "algorithms/parameterization/transitions.h"
 #include "algorithms/pipeline/mesh_options.h"
+#include "kernel/cells.h"
 #include "kernel/exact_volume.h"
 #include "robust/surface_checks.h"
 #include "robust/tet_mesh_checks.h"
@@ -108,20 +112,58 @@ void report_field(const TetMesh& m, const FrameField& f, double diagonal) {
       turn.empty() ? 0 : turn[turn.size() * 9 / 10], f.energy);
 }
 
+// The share of the boundary's area whose triangles lie on one integer
+// isovalue of a coordinate (a boundary patch of the map).
+double isovalue_area_share(const TetMesh& m, const Parameterization& p) {
+  const auto nb = tet_face_neighbors(m);
+  const auto& topo = topology(CellType::Tet);
+  double all = 0, on = 0;
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    for (int face = 0; face < 4; ++face) {
+      if (nb[t][face] != kNone) continue;
+      const auto& fv = topo.faces[face].v;
+      const Vec3 a = m.points[m.tets[t][fv[0]]], b = m.points[m.tets[t][fv[1]]], c = m.points[m.tets[t][fv[2]]];
+      const double area = 0.5 * norm(cross(b - a, c - a));
+      all += area;
+      for (int k = 0; k < 3; ++k) {
+        const double x = p.corners[t][fv[0]][k];
+        if (x == std::round(x) && p.corners[t][fv[1]][k] == x && p.corners[t][fv[2]][k] == x) {
+          on += area;
+          break;
+        }
+      }
+    }
+  return all > 0 ? on / all : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s MODEL [--linear] [--sweeps N] [--free-spread DEG]\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s MODEL [--solve lbfgs|sweeps|linear] [--sweeps N] [--lbfgs N] [--free-spread DEG] "
+                 "[--feature-angle DEG] [--patch-angle DEG] [--seams-cut]\n",
+                 argv[0]);
     return 2;
   }
   FrameFieldOptions fo;
-  fo.nonlinear = true;
+  FrameAlignedOptions pa;
+  fo.lbfgs_iterations = 1000;
   for (int i = 2; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--linear"))
-      fo.nonlinear = false;
-    else if (!std::strcmp(argv[i], "--sweeps") && i + 1 < argc)
+    if (!std::strcmp(argv[i], "--solve") && i + 1 < argc) {
+      const std::string solve = argv[++i];
+      fo.nonlinear = solve == "sweeps";
+      fo.lbfgs_iterations = solve == "lbfgs" ? 1000 : 0;
+    } else if (!std::strcmp(argv[i], "--sweeps") && i + 1 < argc)
       fo.nonlinear_sweeps = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--feature-angle") && i + 1 < argc)
+      fo.feature_angle_degrees = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--seams-cut"))
+      pa.glue_seams = false;
+    else if (!std::strcmp(argv[i], "--patch-angle") && i + 1 < argc)
+      pa.patch_angle_degrees = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--lbfgs") && i + 1 < argc)
+      fo.lbfgs_iterations = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--free-spread") && i + 1 < argc)
       fo.free_spread_degrees = std::atof(argv[++i]);
     else {
@@ -141,15 +183,19 @@ int main(int argc, char** argv) {
   std::printf("%s: %zu tets, hex edge %.4g\n", argv[1], m.tets.size(), h);
   auto t0 = std::chrono::steady_clock::now();
   const FrameField f = compute_frame_field(m, fo);
-  std::printf("frame field %.2f s: ", seconds_since(t0));
+  std::printf("frame field %.2f s (%zu sweeps, %zu L-BFGS iterations, energy %.1f relaxed): ", seconds_since(t0),
+              f.nonlinear_sweeps_done, f.lbfgs_iterations_done, f.relaxed_energy);
   report_field(m, f, box.diagonal());
   t0 = std::chrono::steady_clock::now();
   FrameAlignedStats st;
-  const Parameterization p = frame_aligned_parameterization(m, f, h, {}, &st);
-  std::printf("map %.2f s: %zu of %zu seam faces glued (%.1f%%), %zu tets invalid (%.2f%%)\n", seconds_since(t0),
+  const Parameterization p = frame_aligned_parameterization(m, f, h, pa, &st);
+  std::printf("map %.2f s: %zu of %zu seam faces glued (%.1f%%), %zu tets invalid (%.2f%%)", seconds_since(t0),
               st.seams_glued, st.seam_faces,
               st.seam_faces ? 100.0 * double(st.seams_glued) / double(st.seam_faces) : 100.0, st.invalid_tets,
               100.0 * double(st.invalid_tets) / double(m.tets.size()));
+  std::printf("; %zu matching failures, distortion median %.2f max %.3g, %zu patches\n", st.matching_failures,
+              st.distortion_median, st.distortion_max, st.patches);
+  std::printf("boundary area on integer isovalues %.1f%%\n", 100 * isovalue_area_share(m, p));
   t0 = std::chrono::steady_clock::now();
   const Transitions tr = compute_transitions(m, p);
   const HexExtraction ex = extract_hexes(m, boundary_of(m), p, {}, {}, &tr);

@@ -243,7 +243,8 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
       "axis-aligned; the built-in part's default), 'none' (tetrahedral baseline), or a file "
       "(docs/formats.md, tet mesh inputs)");
   c->add_option("--ff", a->ff,
-                "Frame field: nonlinear (default: the projected field improved by energy-lowering sweeps) or linear");
+                "Frame field: lbfgs (default: the projected field improved by L-BFGS on the frames), sweeps (by local "
+                "energy-lowering sweeps) or linear (the projected linear solution)");
   c->add_option("--quad-max-fold", a->quad_max_fold,
                 "Section 3.3 filter: a quad chart folding by more than DEG (between the normals of the triangles of "
                 "either diagonal) is painted as triangles (default 180: off)");

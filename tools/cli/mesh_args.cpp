@@ -6,7 +6,8 @@
 namespace hexgap::cli {
 
 Result<MeshOptions> mesh_options(const MeshArgs& a) {
-  if (a.ff != "linear" && a.ff != "nonlinear") return Error{"--ff '" + a.ff + "': expected linear or nonlinear"};
+  if (a.ff != "linear" && a.ff != "sweeps" && a.ff != "lbfgs")
+    return Error{"--ff '" + a.ff + "': expected lbfgs, sweeps or linear"};
   if (a.seams != "glue" && a.seams != "cut") return Error{"--seams '" + a.seams + "': expected glue or cut"};
   if (!a.fill.empty() && a.fill != "tetgen" && a.fill != "recombine")
     return Error{"--fill '" + a.fill + "': expected tetgen or recombine"};
@@ -34,7 +35,9 @@ Result<MeshOptions> mesh_options(const MeshArgs& a) {
       return Error{"--push '" + a.push + "': expected a scaled Jacobian in [0, 1] or off"};
   }
   MeshOptions opt;
-  opt.ff_nonlinear = a.ff == "nonlinear";
+  opt.ff_solve = a.ff == "linear"   ? MeshOptions::FieldSolve::Linear
+                 : a.ff == "sweeps" ? MeshOptions::FieldSolve::Sweeps
+                                    : MeshOptions::FieldSolve::Lbfgs;
   opt.glue_seams = a.seams == "glue";
   opt.feature_angle_degrees = a.feature_angle;
   opt.ff_free_spread_degrees = a.ff_free_spread;

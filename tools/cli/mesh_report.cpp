@@ -90,7 +90,8 @@ nlohmann::json frame_field_report(const MeshArgs& a, const MeshRun& r) {
           {"tagged_feature_vertices", r.frame_stats.tagged_feature_vertices},
           {"singular_edges", r.frame_stats.singular_edges},
           {"singular_length", r.frame_stats.singular_length},
-          {"nonlinear_sweeps", r.frame_stats.nonlinear_sweeps}};
+          {"nonlinear_sweeps", r.frame_stats.nonlinear_sweeps},
+          {"lbfgs_iterations", r.frame_stats.lbfgs_iterations}};
 }
 
 nlohmann::json parameterization_report(const MeshRun& r) {
