@@ -30,16 +30,17 @@ struct Candidate {
 // the five pipelines).
 constexpr double kInsetReach = 1.0;
 
-// The frame field's map, the axes and the global frame; the global frame
-// with and without inset patches unless the patches are set (measured:
-// neither wins on every shared model, frame_aligned.h), inset at 35 and at
-// 40 degrees (40 wins at 3% on most shared models, 35 at the finer sizes:
-// bunny 84.4 against 80.9% at 161k tets).
+// The frame field's map and the global frame; the global frame with and
+// without inset patches unless the patches are set (measured: neither wins
+// on every shared model, frame_aligned.h), inset at 35 and at 40 degrees (40
+// wins at 3% on most shared models, 35 at the finer sizes: bunny 84.4
+// against 80.9% at 161k tets). Not the axis-aligned map: the global frame is
+// the same grid turned to the boundary, with patches, and the axes never won
+// (docs/decisions/010-global-frame-and-auto.md).
 std::vector<Candidate> auto_candidates(const MeshOptions& options) {
   const double angle = options.patch_angle_degrees, inset = options.patch_inset;
   using Source = MeshOptions::ParamSource;
   std::vector<Candidate> candidates = {{Source::FrameField, angle, inset, "frame-field"},
-                                       {Source::Axis, 0, -1, "axis-aligned"},
                                        {Source::Global, angle, inset, "global-frame"}};
   if (angle <= 0 && inset < 0) {
     candidates.back().name = "global-frame (30 degrees)";

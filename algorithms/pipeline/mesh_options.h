@@ -27,8 +27,8 @@ struct MeshOptions {
   // FrameField: the CubeCover-style integer-grid map (frame_aligned.h);
   // Pgp / PgpNoCurl: PGP3D with and without curl correction (pgp.h);
   // Global: the integer-grid map of the boundary's dominant frame (one
-  // chart, no singular edge; global_frame_parameterization). Auto: FrameField,
-  // Axis and Global (with and without inset patches), keeping the output with
+  // chart, no singular edge; global_frame_parameterization). Auto: FrameField
+  // and Global (with and without inset patches), keeping the output with
   // the highest output_score (auto_parameterization.h). None: the baseline.
   enum class ParamSource { None, Axis, FrameField, Pgp, PgpNoCurl, Global, Auto } param_source = ParamSource::Auto;
   // Auto: the candidates before the inset ones run two at a time on a

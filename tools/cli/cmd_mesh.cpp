@@ -235,8 +235,9 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
                 "keeps the input boundary wherever it would move)");
   c->add_option(
       "--param", a->param,
-      "Parameterization: 'auto' (default: runs 'ff', 'axis' and 'global', keeps the output with the most volume in "
-      "hexes), 'ff' or 'cubecover' (frame field, then a CubeCover-style integer-grid map: seams glued, boundary "
+      "Parameterization: 'auto' (default: runs 'ff' and 'global', keeps the output with the most volume in "
+      "hexes plus half the boundary's area in quads), 'ff' or 'cubecover' (frame field, then a CubeCover-style "
+      "integer-grid map: seams glued, boundary "
       "on integer isovalues; singular edges not constrained to grid lines), 'pgp' / 'pgp-nocurl' (frame "
       "field, then PGP3D with / without curl correction), 'global' (the same integer-grid map for one "
       "frame everywhere, the one the boundary is most aligned with: one chart, no singular edge), 'axis' (analytic, "
