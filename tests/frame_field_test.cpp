@@ -131,6 +131,8 @@ TEST(FrameField, BoxGivesTheAxisFramesEverywhereWithoutSingularities) {
   EXPECT_LT(f.energy, 1e-10);
   EXPECT_TRUE(f.singular_edges.empty());
   EXPECT_EQ(f.feature_vertices, 8u + 12u * 2u);  // box corners and edge vertices (3 cells: 2 inner per edge)
+  EXPECT_EQ(f.singular_length_diagonals, 0.0);
+  EXPECT_LT(f.boundary_rotation_p90_degrees, 1e-4);  // one frame everywhere
 }
 
 TEST(FrameField, TaggedFeatureCurveFixesItsFrames) {
@@ -479,6 +481,11 @@ TEST(FrameField, CylinderSingularitiesFollowTheAxis) {
       zmin = std::min({zmin, a.z, b.z});
       zmax = std::max({zmax, a.z, b.z});
     }
+    // The report's measures against their definitions: the bounding box is
+    // [-1, 1]^3 (diagonal 2 sqrt 3); only the curves' ends reach the caps.
+    EXPECT_NEAR(field.singular_length_diagonals, total / (2 * std::sqrt(3.0)), 1e-9);
+    EXPECT_LT(field.singular_edges_on_boundary, field.singular_edges.size() / 4);
+    EXPECT_GT(field.boundary_rotation_p90_degrees, 0.0);
     std::printf("cylinder: %zu singular edges, length %.2f, rise %.2f (height 2), %.0f%% inside, z %.2f..%.2f\n",
                 field.singular_edges.size(), total, vertical, 100 * inside / total, zmin, zmax);
     EXPECT_GE(vertical, 4 * 2 * 0.8);  // about four curves from cap to cap

@@ -154,8 +154,8 @@ struct VertexConstraints {
   std::vector<Kind> kind;
   std::vector<SH9> base;
   std::vector<NormalFrameFamily> family;
-  std::vector<Vec3> normal;  // boundary vertices with one normal group: its mean
-  std::vector<Index> first;  // the vertex's first unknown
+  std::vector<Vec3> kept_axis;  // Smooth vertices: the unit direction one axis keeps (the normal)
+  std::vector<Index> first;     // the vertex's first unknown
   Index unknowns = 0;
 
   // Column c of B for vertex v, entry k (dense 9 x count).
@@ -197,7 +197,7 @@ VertexConstraints vertex_constraints(const TetMesh& mesh, const std::vector<std:
   c.kind.assign(nv, VertexConstraints::Inside);
   c.base.assign(nv, SH9{});
   c.family.resize(nv);
-  c.normal.assign(nv, Vec3{0, 0, 0});
+  c.kept_axis.assign(nv, Vec3{0, 0, 0});
   c.first.assign(nv, -1);
   for (std::size_t v = 0; v < nv; ++v) {
     const auto& g = groups[v];
@@ -207,7 +207,7 @@ VertexConstraints vertex_constraints(const TetMesh& mesh, const std::vector<std:
       continue;
     }
     ++out.boundary_vertices;
-    if (g.size() == 1) c.normal[v] = g[0];
+    if (g.size() == 1) c.kept_axis[v] = g[0];
     if (g.size() >= 2) {
       c.kind[v] = VertexConstraints::Fixed;
       ++out.feature_vertices;
@@ -409,8 +409,8 @@ void lbfgs_frames(const std::vector<std::array<Index, 2>>& edges, const VertexCo
         break;
       case VertexConstraints::Smooth:
         p.freedom[v] = FrameFreedom::AboutAxis;
-        p.axis[v] = c.normal[v];
-        frames[v] = with_axis_along(nearest_frame(out.vertex_sh[v]), c.normal[v]);
+        p.axis[v] = c.kept_axis[v];
+        frames[v] = with_axis_along(nearest_frame(out.vertex_sh[v]), c.kept_axis[v]);
         break;
       case VertexConstraints::Inside:
         p.freedom[v] = FrameFreedom::Free;
@@ -489,6 +489,34 @@ bool ring_is_regular(const std::vector<Frame>& tet_frames, const std::vector<Ind
   return axis == std::array<int, 3>{0, 1, 2} && sign == std::array<int, 3>{1, 1, 1};
 }
 
+// The angle (degrees) of the rotation taking frame a to frame b read in a's
+// labels (the matching's); 180 when no matching is clear.
+double rotation_degrees(const Frame& a, const Frame& b) {
+  std::array<int, 3> p{}, s{};
+  if (!match_frames(a, b, p, s)) return 180;
+  double trace = 0;
+  for (int k = 0; k < 3; ++k) trace += s[k] * dot(a[k], b[p[k]]);
+  return std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0)) * 180 / M_PI;
+}
+
+// The measures of a field's quality at the boundary (FrameField's).
+void boundary_measures(const TetMesh& mesh, const std::vector<std::vector<Vec3>>& groups, FrameField& out) {
+  BoundingBox box;
+  for (const Vec3& p : mesh.points) box.add(p);
+  out.singular_length_diagonals = box.diagonal() > 0 ? out.singular_length / box.diagonal() : 0;
+  for (const auto& e : out.singular_edges)
+    out.singular_edges_on_boundary += !groups[e[0]].empty() || !groups[e[1]].empty();
+  std::vector<double> turn;
+  for (const auto& t : tet_boundary_triangles(mesh))
+    for (int k = 0; k < 3; ++k)
+      if (t[k] < t[(k + 1) % 3])  // each edge once (the boundary is closed: its twin has the other order)
+        turn.push_back(rotation_degrees(out.vertex_frames[t[k]], out.vertex_frames[t[(k + 1) % 3]]));
+  if (turn.empty()) return;
+  const std::size_t p90 = turn.size() * 9 / 10;
+  std::nth_element(turn.begin(), turn.begin() + static_cast<std::ptrdiff_t>(p90), turn.end());
+  out.boundary_rotation_p90_degrees = turn[p90];
+}
+
 // Singular edges: the matchings around an interior edge do not compose to
 // the identity. Edges with both ends on the boundary are skipped (boundary
 // edges, and some interior chords).
@@ -541,6 +569,7 @@ FrameField compute_frame_field(const TetMesh& mesh, const FrameFieldOptions& opt
   out.energy = frame_field_energy(mesh, out.vertex_sh);
   vertex_and_tet_frames(mesh, c, inside_frame, out);
   find_singular_edges(mesh, groups, out);
+  boundary_measures(mesh, groups, out);
   return out;
 }
 

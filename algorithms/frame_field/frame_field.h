@@ -61,6 +61,9 @@ struct FrameField {
   std::size_t free_boundary_vertices = 0;   // left free by FrameFieldOptions::free_spread_degrees
   std::vector<std::array<Index, 2>> singular_edges;
   double singular_length = 0;
+  double singular_length_diagonals = 0;        // singular_length over the bounding box's diagonal
+  std::size_t singular_edges_on_boundary = 0;  // singular edges with an end on the boundary
+  double boundary_rotation_p90_degrees = 0;    // between the frames of a boundary edge's two ends
   std::size_t nonlinear_sweeps_done = 0;
   std::size_t lbfgs_iterations_done = 0;
   std::size_t solver_iterations = 0;  // conjugate gradient iterations of the linear solve

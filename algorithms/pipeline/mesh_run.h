@@ -66,7 +66,8 @@ struct MeshRun {
     double relaxed_energy = 0, energy = 0;
     std::size_t boundary_vertices = 0, feature_vertices = 0, tagged_feature_vertices = 0, singular_edges = 0,
                 nonlinear_sweeps = 0, lbfgs_iterations = 0;
-    double singular_length = 0;
+    double singular_length = 0, singular_length_diagonals = 0, boundary_rotation_p90_degrees = 0;
+    std::size_t singular_edges_on_boundary = 0;
     std::size_t patches = 0, invalid_tets = 0, matching_failures = 0, seam_faces = 0, seams_glued = 0,
                 relations_refused = 0;
     double max_rounding = 0, distortion_median = 0, distortion_max = 0;

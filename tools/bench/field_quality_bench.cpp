@@ -38,15 +38,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The rotation angle (degrees) between frame a and frame b read in a's labels.
-double rotation_degrees(const Frame& a, const Frame& b) {
-  std::array<int, 3> p{}, s{};
-  if (!match_frames(a, b, p, s)) return 180;
-  double trace = 0;
-  for (int k = 0; k < 3; ++k) trace += s[k] * dot(a[k], b[p[k]]);
-  return std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0)) * 180 / M_PI;
-}
-
 Result<TetMesh> model_tets(const std::string& path) {
   if (io::is_surface_format(path)) {
     auto s = io::read_surface(path);
@@ -77,14 +68,7 @@ PolySurface boundary_of(const TetMesh& tets) {
   return b;
 }
 
-void report_field(const TetMesh& m, const FrameField& f, double diagonal) {
-  std::vector<char> on_boundary(m.points.size(), 0);
-  std::vector<double> turn;
-  for (const auto& t : tet_boundary_triangles(m)) {
-    for (Index v : t) on_boundary[v] = 1;
-    for (int k = 0; k < 3; ++k)
-      turn.push_back(rotation_degrees(f.vertex_frames[t[k]], f.vertex_frames[t[(k + 1) % 3]]));
-  }
+void report_field(const TetMesh& m, const FrameField& f) {
   // How far each boundary vertex's frame is from having an axis along the
   // normal of an incident triangle (degrees).
   std::vector<double> misalign;
@@ -99,17 +83,14 @@ void report_field(const TetMesh& m, const FrameField& f, double diagonal) {
     }
   }
   std::sort(misalign.begin(), misalign.end());
-  std::size_t touching = 0;
-  for (const auto& e : f.singular_edges) touching += on_boundary[e[0]] || on_boundary[e[1]];
-  std::sort(turn.begin(), turn.end());
   std::printf("normal misalignment p50 %.1f p90 %.1f degrees; free boundary vertices %zu\n",
               misalign.empty() ? 0 : misalign[misalign.size() / 2],
               misalign.empty() ? 0 : misalign[misalign.size() * 9 / 10], f.free_boundary_vertices);
   std::printf(
-      "singular edges %zu (%.2f diagonals, %zu touch the boundary); boundary edge rotation p50 %.1f p90 %.1f "
-      "degrees; energy %.4g\n",
-      f.singular_edges.size(), f.singular_length / diagonal, touching, turn.empty() ? 0 : turn[turn.size() / 2],
-      turn.empty() ? 0 : turn[turn.size() * 9 / 10], f.energy);
+      "singular edges %zu (%.2f diagonals, %zu touch the boundary); boundary edge rotation p90 %.1f degrees; "
+      "energy %.4g\n",
+      f.singular_edges.size(), f.singular_length_diagonals, f.singular_edges_on_boundary,
+      f.boundary_rotation_p90_degrees, f.energy);
 }
 
 // The share of the boundary's area whose triangles lie on one integer
@@ -185,7 +166,7 @@ int main(int argc, char** argv) {
   const FrameField f = compute_frame_field(m, fo);
   std::printf("frame field %.2f s (%zu sweeps, %zu L-BFGS iterations, energy %.1f relaxed): ", seconds_since(t0),
               f.nonlinear_sweeps_done, f.lbfgs_iterations_done, f.relaxed_energy);
-  report_field(m, f, box.diagonal());
+  report_field(m, f);
   t0 = std::chrono::steady_clock::now();
   FrameAlignedStats st;
   const Parameterization p = frame_aligned_parameterization(m, f, h, pa, &st);

@@ -90,6 +90,9 @@ nlohmann::json frame_field_report(const MeshArgs& a, const MeshRun& r) {
           {"tagged_feature_vertices", r.frame_stats.tagged_feature_vertices},
           {"singular_edges", r.frame_stats.singular_edges},
           {"singular_length", r.frame_stats.singular_length},
+          {"singular_length_diagonals", r.frame_stats.singular_length_diagonals},
+          {"singular_edges_on_boundary", r.frame_stats.singular_edges_on_boundary},
+          {"boundary_rotation_p90_degrees", r.frame_stats.boundary_rotation_p90_degrees},
           {"nonlinear_sweeps", r.frame_stats.nonlinear_sweeps},
           {"lbfgs_iterations", r.frame_stats.lbfgs_iterations}};
 }
