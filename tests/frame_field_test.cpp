@@ -19,6 +19,7 @@
 #include "algorithms/parameterization/relation_union_find.h"
 #include "algorithms/pipeline/mesh_pipeline.h"
 #include "algorithms/solvers/conjugate_gradient.h"
+#include "algorithms/solvers/sparse_assembly.h"
 #include "robust/cell_mesh_checks.h"
 #include "tests/pipeline_expect.h"
 #include "tests/test_util.h"
@@ -562,6 +563,27 @@ namespace {
 
 // Both preconditioners solve a random sparse SPD system (a grid Laplacian
 // plus a random positive diagonal) to the dense solution.
+// Summed chunk by chunk, the matrix is the one built from every triplet at
+// once (duplicates summed), also when a chunk ends in a run of duplicates.
+TEST(SparseAssembly, ChunkedSumsEqualOneSetFromTriplets) {
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> index(0, 39);
+  std::uniform_real_distribution<double> value(-1, 1);
+  std::vector<Eigen::Triplet<double>> all;
+  SparseAssembly chunked(40, 40, 7);
+  for (int k = 0; k < 2000; ++k) {
+    const int r = index(rng), c = index(rng);
+    const double v = value(rng);
+    all.emplace_back(r, c, v);
+    chunked.add(r, c, v);
+  }
+  Eigen::SparseMatrix<double> once(40, 40);
+  once.setFromTriplets(all.begin(), all.end());
+  const Eigen::SparseMatrix<double> sum = chunked.finish();
+  EXPECT_LT((Eigen::MatrixXd(sum) - Eigen::MatrixXd(once)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_EQ(SparseAssembly(3, 3).finish().nonZeros(), 0);
+}
+
 TEST(ConjugateGradient, BothPreconditionersMatchADenseSolve) {
   const int n = 12, N = n * n;
   std::vector<Eigen::Triplet<double>> trip;

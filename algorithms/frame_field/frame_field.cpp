@@ -10,6 +10,7 @@
 
 #include "algorithms/frame_field/frame_optimise.h"
 #include "algorithms/solvers/conjugate_gradient.h"
+#include "algorithms/solvers/sparse_assembly.h"
 
 namespace hexgap {
 namespace {
@@ -235,7 +236,7 @@ VertexConstraints vertex_constraints(const TetMesh& mesh, const std::vector<std:
 
 // The normal equations of the sum over edges of |base_i + B_i y_i - base_j - B_j y_j|^2.
 void assemble_smoothness(const std::vector<std::array<Index, 2>>& edges, const VertexConstraints& c,
-                         std::vector<Eigen::Triplet<double>>& trip, Eigen::VectorXd& rhs) {
+                         SparseAssembly& assembly, Eigen::VectorXd& rhs) {
   for (const auto& e : edges) {
     const std::size_t i = static_cast<std::size_t>(e[0]), j = static_cast<std::size_t>(e[1]);
     SH9 d{};
@@ -258,7 +259,7 @@ void assemble_smoothness(const std::vector<std::array<Index, 2>>& edges, const V
               v = c.column(ends[a], ca, cb);
             else
               for (int k = 0; k < 9; ++k) v += c.column(ends[a], ca, k) * c.column(ends[b], cb, k);
-            if (v != 0) trip.emplace_back(ra, c.first[ends[b]] + cb, sgn[a] * sgn[b] * v);  // inside: 9 of 81
+            if (v != 0) assembly.add(ra, c.first[ends[b]] + cb, sgn[a] * sgn[b] * v);  // inside: 9 of 81
           }
       }
   }
@@ -267,12 +268,11 @@ void assemble_smoothness(const std::vector<std::array<Index, 2>>& edges, const V
 // The least-squares field under the constraints: every vertex's coefficients.
 std::vector<SH9> relaxed_field(const std::vector<std::array<Index, 2>>& edges, const VertexConstraints& c,
                                FrameField& out) {
-  std::vector<Eigen::Triplet<double>> trip;
+  SparseAssembly assembly(c.unknowns, c.unknowns);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(c.unknowns);
-  assemble_smoothness(edges, c, trip, rhs);
-  for (Index r = 0; r < c.unknowns; ++r) trip.emplace_back(r, r, 1e-9);  // a tiny regularisation: SPD always
-  Eigen::SparseMatrix<double> K(c.unknowns, c.unknowns);
-  K.setFromTriplets(trip.begin(), trip.end());
+  assemble_smoothness(edges, c, assembly, rhs);
+  for (Index r = 0; r < c.unknowns; ++r) assembly.add(r, r, 1e-9);  // a tiny regularisation: SPD always
+  const Eigen::SparseMatrix<double> K = assembly.finish();
   Eigen::VectorXd y = Eigen::VectorXd::Zero(c.unknowns);
   if (c.unknowns > 0) {
     // Conjugate gradients with an incomplete Cholesky preconditioner: the

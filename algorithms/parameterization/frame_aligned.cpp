@@ -10,6 +10,7 @@
 #include "algorithms/parameterization/param_measures.h"
 #include "algorithms/parameterization/relation_union_find.h"
 #include "algorithms/solvers/conjugate_gradient.h"
+#include "algorithms/solvers/sparse_assembly.h"
 #include "kernel/cells.h"
 #include "kernel/predicates.h"
 
@@ -100,8 +101,7 @@ class GradientFit {
       const Index r = ex[s].root;
       if (var[r] == kNone && !is_fixed(r)) var[r] = n++;
     }
-    std::vector<Eigen::Triplet<double>> trip;
-    trip.reserve(48 * mesh_.tets.size());
+    SparseAssembly assembly(n, n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
     for (Index t = 0; t < static_cast<Index>(mesh_.tets.size()); ++t) {
       if (!good_[t]) continue;
@@ -117,16 +117,13 @@ class GradientFit {
             const double K = vols_[t] * dot(grads_[t][i], grads_[t][j]);
             const Index col = var[ej.root];
             const double constant = col == kNone ? ej.sign * fixed[ej.root] + ej.offset : ej.offset;
-            if (col != kNone) trip.emplace_back(row, col, ei.sign * ej.sign * K);
+            if (col != kNone) assembly.add(row, col, ei.sign * ej.sign * K);
             rhs[row] -= ei.sign * K * constant;
           }
         }
       }
     }
-    Eigen::SparseMatrix<double> A(n, n);
-    A.setFromTriplets(trip.begin(), trip.end());
-    trip.clear();
-    trip.shrink_to_fit();
+    Eigen::SparseMatrix<double> A = assembly.finish();
     // A tiny diagonal term fixes the translations left free (no patch fixed).
     double mean_diag = 0;
     for (Index r = 0; r < n; ++r) mean_diag += A.coeff(r, r);

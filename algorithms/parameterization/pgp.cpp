@@ -7,6 +7,7 @@
 
 #include "algorithms/parameterization/param_measures.h"
 #include "algorithms/solvers/conjugate_gradient.h"
+#include "algorithms/solvers/sparse_assembly.h"
 #include "kernel/grid_map.h"
 #include "kernel/predicates.h"
 #include "kernel/union_find.h"
@@ -198,16 +199,13 @@ double curl_rms(const TetMesh& mesh, const EdgeField& ef, const std::vector<doub
 // stiffness * (scale - 1)^2; clamped to [1/2, 2].
 void correct_curl(const TetMesh& mesh, EdgeField& ef, double stiffness, PgpStats& st) {
   const Index n = static_cast<Index>(3 * mesh.points.size());
-  std::vector<Eigen::Triplet<double>> trip;
+  SparseAssembly assembly(n, n);
   for_each_curl_row(mesh, ef, [&](const std::array<Index, 3>& v, const std::array<double, 3>& c) {
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) trip.emplace_back(v[a], v[b], c[a] * c[b]);
+      for (int b = 0; b < 3; ++b) assembly.add(v[a], v[b], c[a] * c[b]);
   });
-  for (Index i = 0; i < n; ++i) trip.emplace_back(i, i, stiffness);
-  Eigen::SparseMatrix<double> A(n, n);
-  A.setFromTriplets(trip.begin(), trip.end());
-  trip.clear();
-  trip.shrink_to_fit();
+  for (Index i = 0; i < n; ++i) assembly.add(i, i, stiffness);
+  const Eigen::SparseMatrix<double> A = assembly.finish();
   const Eigen::VectorXd rhs = Eigen::VectorXd::Constant(n, stiffness);
   const Eigen::VectorXd s = solve_spd(A, rhs, Eigen::VectorXd::Ones(n), st);
   // The least squares can lower the curl by shrinking every scale (the
@@ -337,8 +335,7 @@ std::vector<double> solve_phases(const TetMesh& mesh, const EdgeField& ef, const
   Index n = 0;
   for (std::size_t i = 0; i < nodes; ++i)
     if (!fixed[i]) var[i] = n++;
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(8 * 3 * ef.edges().size());
+  SparseAssembly assembly(2 * n, 2 * n);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * n);
   auto add_block = [&](Index a, Index b, double m00, double m01, double m10, double m11) {
     // a's rows, b's columns; b fixed at (1, 0) moves m.(1, 0) to the right-hand side.
@@ -348,10 +345,10 @@ std::vector<double> solve_phases(const TetMesh& mesh, const EdgeField& ef, const
       rhs[2 * var[a] + 1] -= m10;
       return;
     }
-    trip.emplace_back(2 * var[a], 2 * var[b], m00);
-    trip.emplace_back(2 * var[a], 2 * var[b] + 1, m01);
-    trip.emplace_back(2 * var[a] + 1, 2 * var[b], m10);
-    trip.emplace_back(2 * var[a] + 1, 2 * var[b] + 1, m11);
+    assembly.add(2 * var[a], 2 * var[b], m00);
+    assembly.add(2 * var[a], 2 * var[b] + 1, m01);
+    assembly.add(2 * var[a] + 1, 2 * var[b], m10);
+    assembly.add(2 * var[a] + 1, 2 * var[b] + 1, m11);
   };
   for (std::size_t e = 0; e < ef.edges().size(); ++e) {
     if (!ef.ok(e)) {
@@ -370,11 +367,8 @@ std::vector<double> solve_phases(const TetMesh& mesh, const EdgeField& ef, const
       add_block(b, a, -c, s, -sg * s, -sg * c);
     }
   }
-  Eigen::SparseMatrix<double> A(2 * n, 2 * n);
-  A.setFromTriplets(trip.begin(), trip.end());
-  trip.clear();
-  trip.shrink_to_fit();
-  for (Index r = 0; r < 2 * n; ++r) A.coeffRef(r, r) += 1e-9;  // isolated nodes
+  for (Index r = 0; r < 2 * n; ++r) assembly.add(r, r, 1e-9);  // isolated nodes
+  Eigen::SparseMatrix<double> A = assembly.finish();
   const Eigen::VectorXd x = solve_spd(A, rhs, Eigen::VectorXd::Zero(2 * n), st);
   std::vector<double> z(2 * nodes, 0);
   for (std::size_t i = 0; i < nodes; ++i) {

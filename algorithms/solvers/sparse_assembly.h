@@ -1,0 +1,50 @@
+// A sparse matrix assembled from many small contributions without holding
+// them all at once: entries are buffered and summed into the matrix every
+// `chunk` entries, so the peak is the matrix plus one chunk instead of every
+// triplet (a finite-element assembly repeats each entry many times: 48 per
+// tet for the integer-grid map, whose 200k-tet fit held 10M triplets for
+// 1.6M distinct entries). The sum is Eigen's; a construction, deciding
+// nothing.
+#pragma once
+#include <Eigen/Sparse>
+
+#include <cstddef>
+#include <vector>
+
+namespace hexgap {
+
+class SparseAssembly {
+ public:
+  SparseAssembly(Eigen::Index rows, Eigen::Index cols, std::size_t chunk = 1 << 20)
+      : matrix_(rows, cols), chunk_(chunk) {
+    buffer_.reserve(chunk);
+  }
+  void add(Eigen::Index row, Eigen::Index col, double value) {
+    buffer_.emplace_back(row, col, value);
+    if (buffer_.size() >= chunk_) flush();
+  }
+  // The sum of every entry added (duplicates summed).
+  Eigen::SparseMatrix<double> finish() {
+    flush();
+    std::vector<Eigen::Triplet<double>>().swap(buffer_);
+    return std::move(matrix_);
+  }
+
+ private:
+  void flush() {
+    if (buffer_.empty()) return;
+    Eigen::SparseMatrix<double> part(matrix_.rows(), matrix_.cols());
+    part.setFromTriplets(buffer_.begin(), buffer_.end());
+    buffer_.clear();
+    if (matrix_.nonZeros() == 0)
+      matrix_ = std::move(part);
+    else
+      matrix_ += part;
+  }
+
+  Eigen::SparseMatrix<double> matrix_;
+  std::vector<Eigen::Triplet<double>> buffer_;
+  std::size_t chunk_;
+};
+
+}  // namespace hexgap
