@@ -10,9 +10,13 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent objects throughout: the static libraries also go into
+# the Python module (python/), a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(HEXGAP_TESTS "Build the GoogleTest suite" ON)
 option(HEXGAP_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(HEXGAP_PYTHON "Build the Python module (pybind11, for Debian's python3)" ON)
 
 if(HEXGAP_FUZZ)
   # Everything instrumented for libFuzzer's coverage and checked by ASan + UBSan.
@@ -52,6 +56,9 @@ add_subdirectory(robust)
 add_subdirectory(tools/io)
 add_subdirectory(algorithms)
 add_subdirectory(tools)
+if(HEXGAP_PYTHON)
+  add_subdirectory(python)
+endif()
 include(cmake/install.cmake)
 
 if(HEXGAP_TESTS)

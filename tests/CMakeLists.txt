@@ -110,3 +110,10 @@ set_tests_properties(cmake_package_consumer PROPERTIES LABELS basic)
 # UInt64 headers; big-endian) read back equal to the ASCII original.
 add_test(NAME vtu_binary_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vtu_binary.sh $<TARGET_FILE:hexgap>)
 set_tests_properties(vtu_binary_inputs PROPERTIES LABELS basic)
+
+# The Python module's tests (pytest from Debian, the system interpreter).
+if(HEXGAP_PYTHON_PATH)
+  add_test(NAME python_module COMMAND ${HEXGAP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES LABELS basic ENVIRONMENT "PYTHONPATH=${HEXGAP_PYTHON_PATH}")
+endif()

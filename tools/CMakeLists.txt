@@ -1,25 +1,29 @@
 # tools/: the hexgap command line (file formats live in tools/io).
 # The arguments' pure step to the library's options and the events' words,
 # unit-tested on their own.
-add_library(hexgap_cli_options STATIC cli/mesh_args.cpp cli/event_text.cpp)
-target_link_libraries(hexgap_cli_options PUBLIC hexgap_algorithms hexgap_kernel nlohmann_json::nlohmann_json
+# The validator's checks and the JSON reports, shared by the programs and the
+# Python module: kernel + robust + io only.
+add_library(hexgap_cli_validation STATIC cli/validation.cpp cli/report.cpp)
+target_link_libraries(hexgap_cli_validation PUBLIC hexgap_robust hexgap_io hexgap_kernel nlohmann_json::nlohmann_json
   PRIVATE hexgap_warnings)
+add_library(hexgap_cli_options STATIC cli/mesh_args.cpp cli/event_text.cpp cli/mesh_report.cpp)
+target_link_libraries(hexgap_cli_options PUBLIC hexgap_algorithms hexgap_cli_validation hexgap_kernel
+  nlohmann_json::nlohmann_json PRIVATE hexgap_warnings)
+target_compile_definitions(hexgap_cli_options PRIVATE HEXGAP_VERSION="${PROJECT_VERSION}")
 add_executable(hexgap
   cli/main.cpp
   cli/cmd_mesh.cpp
-  cli/mesh_report.cpp
   cli/cmd_validate.cpp
   cli/cmd_stats.cpp
   cli/cmd_surface_check.cpp
-  cli/report.cpp
   cli/run_command.cpp
 )
 target_link_libraries(hexgap PRIVATE hexgap_cli_options hexgap_algorithms hexgap_robust hexgap_io hexgap_kernel
   CLI11::CLI11 nlohmann_json::nlohmann_json hexgap_warnings)
 target_compile_definitions(hexgap PRIVATE HEXGAP_VERSION="${PROJECT_VERSION}")
 # The validator alone: kernel + robust + io, never the algorithms it judges.
-add_executable(hexgap-validate cli/validate_main.cpp cli/cmd_validate.cpp cli/report.cpp cli/run_command.cpp)
-target_link_libraries(hexgap-validate PRIVATE hexgap_robust hexgap_io hexgap_kernel
+add_executable(hexgap-validate cli/validate_main.cpp cli/cmd_validate.cpp cli/run_command.cpp)
+target_link_libraries(hexgap-validate PRIVATE hexgap_cli_validation hexgap_robust hexgap_io hexgap_kernel
   CLI11::CLI11 nlohmann_json::nlohmann_json hexgap_warnings)
 
 add_subdirectory(bench)

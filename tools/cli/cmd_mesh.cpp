@@ -22,18 +22,6 @@
 namespace hexgap::cli {
 namespace {
 
-std::vector<io::CellField> quality_fields(const CellMesh& m) {
-  io::CellField sj{"scaled_jacobian", {}}, type{"hexgap_cell_type", {}};
-  for (int ti = 0; ti < kCellTypeCount; ++ti) {
-    CellType t = static_cast<CellType>(ti);
-    for (std::size_t i = 0; i < m.block(t).size(); ++i) {
-      sj.values.push_back(scaled_jacobian(m, t, i));
-      type.values.push_back(ti);
-    }
-  }
-  return {sj, type};
-}
-
 // The output files: the ones asked for, else STEM.hexgap.mesh beside the
 // working folder (builtin_part.hexgap.mesh for the built-in part).
 std::vector<std::string> output_paths(const MeshArgs& a) {
@@ -135,19 +123,6 @@ Status write_outputs(const MeshArgs& a, MeshRun& r, const std::vector<std::strin
   r.stages.push_back(wr);
   progress(wr);
   return ok_status();
-}
-
-// Cells by type and the two shares the output is judged by, the boundary's
-// measured as `hexgap validate` does.
-nlohmann::json output_summary(const CellMesh& mesh) {
-  nlohmann::json summary = cell_summary(mesh);
-  ValidationOptions vo;
-  vo.allow_hybrid = true;
-  vo.check_self_intersection = false;
-  const CellMeshValidation bv = validate_cell_mesh(mesh, vo);
-  summary["boundary_quad_area_share"] = bv.boundary_quad_area_share();
-  summary["hexes_on_boundary"] = bv.hexes_on_boundary;
-  return summary;
 }
 
 // The notes, the cells and shares, and the shape quality per type, so that

@@ -1,5 +1,6 @@
 #include "tools/cli/mesh_report.h"
 
+#include "robust/cell_mesh_checks.h"
 #include "tools/cli/event_text.h"
 #include "tools/cli/report.h"
 
@@ -196,6 +197,17 @@ nlohmann::json events_report(const MeshRun& r) {
 }
 
 }  // namespace
+
+nlohmann::json output_summary(const CellMesh& mesh) {
+  nlohmann::json summary = cell_summary(mesh);
+  ValidationOptions vo;
+  vo.allow_hybrid = true;
+  vo.check_self_intersection = false;
+  const CellMeshValidation bv = validate_cell_mesh(mesh, vo);
+  summary["boundary_quad_area_share"] = bv.boundary_quad_area_share();
+  summary["hexes_on_boundary"] = bv.hexes_on_boundary;
+  return summary;
+}
 
 nlohmann::json mesh_report(const MeshArgs& a, const MeshRun& r, const std::string& source,
                            const nlohmann::json& input_info, const std::vector<std::string>& outputs,

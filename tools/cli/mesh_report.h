@@ -11,6 +11,10 @@
 
 namespace hexgap::cli {
 
+// Cells by type and the two shares the output is judged by, the boundary's
+// measured as `hexgap validate` does.
+nlohmann::json output_summary(const CellMesh& mesh);
+
 // `summary` and `quality` as cell_summary / quality_summary made them (with
 // the boundary's shares added to the summary).
 nlohmann::json mesh_report(const MeshArgs& a, const MeshRun& r, const std::string& source,

@@ -134,6 +134,18 @@ nlohmann::json quality_summary(const CellMesh& mesh) {
   return quality;
 }
 
+std::vector<io::CellField> quality_fields(const CellMesh& m) {
+  io::CellField sj{"scaled_jacobian", {}}, type{"hexgap_cell_type", {}};
+  for (int ti = 0; ti < kCellTypeCount; ++ti) {
+    CellType t = static_cast<CellType>(ti);
+    for (std::size_t i = 0; i < m.block(t).size(); ++i) {
+      sj.values.push_back(scaled_jacobian(m, t, i));
+      type.values.push_back(ti);
+    }
+  }
+  return {sj, type};
+}
+
 Status write_json(const nlohmann::json& j, const std::string& path) {
   return io::write_file_atomically(path, j.dump(2) + "\n");
 }
