@@ -75,9 +75,9 @@ endforeach()
 # shares: the volume in hexes at least the paper's (fandisk 75.5%, bone
 # 70.0%, fertility 79.9%; the bunny 87%, the paper's 89.8% less the 3 points
 # a boundary in quads may cost, decision 017), and the boundary's area in
-# quads at least a floor below today's figures (the bunny's: the reference
-# implementation's 22%). docs/results.md has the current figures.
-foreach(case "fandisk.off 0.755 0.75" "bone.obj 0.70 0.45" "fertility.off 0.799 0.33" "bunny.off 0.87 0.22")
+# quads at least a floor a few points below today's figures.
+# docs/results.md has the current figures.
+foreach(case "fandisk.off 0.755 0.75" "bone.obj 0.70 0.50" "fertility.off 0.799 0.46" "bunny.off 0.87 0.33")
   separate_arguments(case)
   list(GET case 0 model)
   list(GET case 1 share)
