@@ -108,6 +108,8 @@ add_test(NAME cmake_package_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/co
 set_tests_properties(cmake_package_consumer PROPERTIES LABELS basic)
 # Binary VTU (inline base64, zlib or not; appended raw and base64; UInt32 and
 # UInt64 headers; big-endian) read back equal to the ASCII original.
+add_test(NAME html_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/html_report.sh $<TARGET_FILE:hexgap>)
+set_tests_properties(html_report PROPERTIES LABELS basic SKIP_RETURN_CODE 77)
 add_test(NAME vtu_binary_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vtu_binary.sh $<TARGET_FILE:hexgap>)
 set_tests_properties(vtu_binary_inputs PROPERTIES LABELS basic)
 

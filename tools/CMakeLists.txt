@@ -16,6 +16,8 @@ add_executable(hexgap
   cli/cmd_validate.cpp
   cli/cmd_stats.cpp
   cli/cmd_surface_check.cpp
+  cli/cmd_report.cpp
+  cli/html_report.cpp
   cli/run_command.cpp
 )
 target_link_libraries(hexgap PRIVATE hexgap_cli_options hexgap_algorithms hexgap_robust hexgap_io hexgap_kernel

@@ -13,6 +13,7 @@
 #include "robust/cell_mesh_checks.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/event_text.h"
+#include "tools/cli/html_report.h"
 #include "tools/cli/mesh_args.h"
 #include "tools/cli/mesh_report.h"
 #include "tools/cli/report.h"
@@ -45,6 +46,7 @@ Status check_outputs(const MeshArgs& a, const std::vector<std::string>& outputs)
   }
   std::vector<std::string> targets = outputs;
   if (!a.report.empty()) targets.push_back(a.report);
+  if (!a.html.empty()) targets.push_back(a.html);
   for (const auto& o : targets)
     if (::access(folder_of(o).c_str(), W_OK) != 0)
       return Error{o + ": cannot write there (folder '" + folder_of(o) + "' is missing or read-only)"};
@@ -171,18 +173,22 @@ int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   MeshRun& r = run.value();
   if (Status st = write_outputs(a, r, outputs, g.quiet, progress); !st) return failed(st.error());
   const nlohmann::json summary = output_summary(r.mesh);
-  const nlohmann::json quality = a.report.empty() && g.quiet ? nlohmann::json::object() : quality_summary(r.mesh);
-  if (!a.report.empty()) {
+  const bool reported = !a.report.empty() || !a.html.empty();
+  const nlohmann::json quality = !reported && g.quiet ? nlohmann::json::object() : quality_summary(r.mesh);
+  if (reported) {
     const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (Status st =
-            write_json(mesh_report(a, r, source, input_info, outputs, summary, quality, total_seconds), a.report);
-        !st)
-      return bad_input(st.error().message);
+    const nlohmann::json report = mesh_report(a, r, source, input_info, outputs, summary, quality, total_seconds);
+    if (!a.report.empty())
+      if (Status st = write_json(report, a.report); !st) return bad_input(st.error().message);
+    if (!a.html.empty())
+      if (Status st = io::write_file_atomically(a.html, html_report(report, view_of(r.mesh))); !st)
+        return bad_input(st.error().message);
   }
   if (g.quiet) return kOk;
   print_summary(r, source, summary, quality);
   for (const auto& o : outputs) std::fprintf(stderr, "[hexgap] wrote %s\n", o.c_str());
   if (!a.report.empty()) std::fprintf(stderr, "[hexgap] wrote %s\n", a.report.c_str());
+  if (!a.html.empty()) std::fprintf(stderr, "[hexgap] wrote %s\n", a.html.c_str());
   return kOk;
 }
 
@@ -256,6 +262,9 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
   c->add_option("--save-param", a->save_param,
                 "Write the parameterization used (docs/formats.md), to read back with --param");
   c->add_option("--report", a->report, "Write a JSON report");
+  c->add_option("--html", a->html,
+                "Write the report as one self-contained HTML page (summary, stage times, quality histograms, "
+                "auto's candidates, a 3D view with a clipping plane)");
   c->add_option("--fill", a->fill,
                 "How the void is filled: 'recombine' (default; section 6.1: points on the local hex grid inside the "
                 "void, TetGen, then hexes recombined from its tets; with --conforming they get pyramids like the "

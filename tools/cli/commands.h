@@ -23,6 +23,7 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
 void add_validate_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run);
 void add_stats_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run);
 void add_surface_check_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run);
+void add_report_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run);
 
 // Prints "hexgap: error: <message>" on stderr and returns kBadInput.
 int bad_input(const std::string& message);

@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
                "  hexgap mesh tets.vtk -o out.mesh --param p.txt --report r.json\n"
                "  hexgap validate out.mesh --report v.json\n"
                "  hexgap stats out.msh\n"
-               "  hexgap surface-check part.stl\n\n"
+               "  hexgap surface-check part.stl\n"
+               "  hexgap report r.json -o r.html --mesh out.mesh\n\n"
                "Exit codes: 0 success/valid, 1 internal failure, 2 bad input or arguments, 3 invalid mesh.",
                "hexgap"};
   app.set_version_flag("--version", std::string("hexgap ") + HEXGAP_VERSION);
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   add_validate_command(app, global, run);
   add_stats_command(app, global, run);
   add_surface_check_command(app, global, run);
+  add_report_command(app, global, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -12,7 +12,7 @@ namespace hexgap::cli {
 struct MeshArgs {
   std::string input;
   std::vector<std::string> outputs;
-  std::string size, tet_size, param, report, ff = "lbfgs", seams = "glue", save_param, fill;
+  std::string size, tet_size, param, report, html, ff = "lbfgs", seams = "glue", save_param, fill;
   double hausdorff = -1;
   double feature_angle = 60;
   double ff_free_spread = 10;  // degrees; 0: every smooth boundary vertex aligned to its normal
