@@ -8,6 +8,7 @@
 
 #include "robust/cell_mesh_checks.h"
 #include "tests/test_util.h"
+#include "tools/io/formats.h"
 #include "tools/io/mesh_io.h"
 #include "tools/io/param_io.h"
 
@@ -75,6 +76,30 @@ TEST_P(RoundTrip, EveryCellTypeComesBackIdentical) {
 
 INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values(".mesh", ".msh", ".vtu", ".vtk"),
                          [](const auto& p) { return p.param.substr(1); });
+
+// The binary .vtu (base64, UInt64 headers) holds exactly what the ASCII one
+// does: both read back to the same points (bit for bit), cells and refs.
+TEST(VtuBinary, WrittenBinaryReadsBackAsTheAsciiDoes) {
+  const CellMesh m = one_of_each();
+  const std::string ascii = io::write_vtu(m, {}, io::VtuEncoding::Ascii);
+  const std::string binary = io::write_vtu(m, {}, io::VtuEncoding::Binary);
+  EXPECT_NE(binary.find("format=\"binary\""), std::string::npos);
+  EXPECT_EQ(binary.find("format=\"ascii\""), std::string::npos);
+  auto a = io::parse_cell_mesh("a.vtu", ascii), b = io::parse_cell_mesh("b.vtu", binary);
+  ASSERT_TRUE(a.ok()) << a.error_message();
+  ASSERT_TRUE(b.ok()) << b.error_message();
+  ASSERT_EQ(a.value().points.size(), b.value().points.size());
+  for (std::size_t i = 0; i < m.points.size(); ++i) {
+    EXPECT_EQ(b.value().points[i].x, m.points[i].x);
+    EXPECT_EQ(b.value().points[i].y, m.points[i].y);
+    EXPECT_EQ(b.value().points[i].z, m.points[i].z);
+  }
+  for (int ti = 0; ti < kCellTypeCount; ++ti) {
+    const CellType t = static_cast<CellType>(ti);
+    EXPECT_EQ(a.value().block(t).vertices, b.value().block(t).vertices) << cell_type_name(t);
+    EXPECT_EQ(a.value().block(t).refs, b.value().block(t).refs) << cell_type_name(t);
+  }
+}
 
 TEST(VtkOrder, WedgeIsPermutedInTheFile) {
   // VTK's wedge lists the bottom triangle the other way round: the file must hold (0,2,1,3,5,4).

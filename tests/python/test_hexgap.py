@@ -146,3 +146,17 @@ def test_the_example_runs(tmp_path):
                           env=dict(os.environ), capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert out.stat().st_size > 10000
+
+
+def test_large_vtu_is_binary_and_meshio_reads_it(tmp_path):
+    # From 100,000 cells on, .vtu is written in base64 binary.
+    tets = hexgap.mesh(param="none", tet_size="1.3%")
+    assert len(tets.cells["tetra"]) >= 100000, len(tets.cells["tetra"])
+    path = tmp_path / "large.vtu"
+    hexgap.write(path, tets)
+    head = path.read_bytes()[:4000].decode("ascii", "replace")
+    assert 'format="binary"' in head and 'format="ascii"' not in head
+    m = meshio.read(path)
+    assert np.array_equal(m.points, tets.points)
+    assert np.array_equal(m.cells_dict["tetra"], tets.cells["tetra"])
+    assert np.array_equal(hexgap.read(path).cells["tetra"], tets.cells["tetra"])

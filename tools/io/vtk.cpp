@@ -659,8 +659,35 @@ CellMesh read_vtu(const std::string& path, const std::string& xml) {
   }
 }
 
-std::string write_vtu(const CellMesh& m, const std::vector<CellField>& fields) {
+namespace {
+
+// One DataArray of `values` as T, in ASCII (one value or row per line) or
+// base64 binary.
+template <class T, class V>
+void data_array(std::string& out, const char* type, const std::string& name, int components,
+                const std::vector<V>& values, bool binary) {
+  out += std::string("<DataArray type=\"") + type + "\" Name=\"" + name + "\"";
+  if (components > 1) out += " NumberOfComponents=\"" + std::to_string(components) + "\"";
+  out += binary ? " format=\"binary\">\n" : " format=\"ascii\">\n";
+  if (binary) {
+    std::vector<T> typed(values.begin(), values.end());
+    out += encode_vtu_binary(typed.data(), typed.size() * sizeof(T));
+    out += '\n';
+  } else {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      put(out, values[i]);
+      out += (i + 1) % static_cast<std::size_t>(components) == 0 ? '\n' : ' ';
+    }
+  }
+  line(out, "</DataArray>");
+}
+
+}  // namespace
+
+std::string write_vtu(const CellMesh& m, const std::vector<CellField>& fields, VtuEncoding encoding) {
   FlatCells f = flatten(m);
+  const bool binary =
+      encoding == VtuEncoding::Binary || (encoding == VtuEncoding::Auto && f.types.size() >= kBinaryVtuCells);
   std::string out;
   out.reserve(m.points.size() * 60 + f.conn.size() * 8);
   line(out, "<?xml version=\"1.0\"?>");
@@ -668,37 +695,22 @@ std::string write_vtu(const CellMesh& m, const std::vector<CellField>& fields) {
   line(out, "<UnstructuredGrid>");
   out += "<Piece NumberOfPoints=\"" + std::to_string(m.points.size()) + "\" NumberOfCells=\"" +
          std::to_string(f.types.size()) + "\">\n";
+  std::vector<double> xyz;
+  xyz.reserve(3 * m.points.size());
+  for (const Vec3& p : m.points) xyz.insert(xyz.end(), {p.x, p.y, p.z});
   line(out, "<Points>");
-  line(out, "<DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">");
-  for (const Vec3& p : m.points) line(out, p.x, p.y, p.z);
-  line(out, "</DataArray>");
+  data_array<double>(out, "Float64", "Points", 3, xyz, binary);
   line(out, "</Points>");
   line(out, "<Cells>");
-  line(out, "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">");
-  for (std::size_t c = 0; c < f.types.size(); ++c) {
-    for (long long k = f.offsets[c]; k < f.offsets[c + 1]; ++k) {
-      put(out, f.conn[static_cast<std::size_t>(k)]);
-      out += ' ';
-    }
-    out += '\n';
-  }
-  line(out, "</DataArray>");
-  line(out, "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">");
-  for (std::size_t c = 1; c < f.offsets.size(); ++c) line(out, f.offsets[c]);
-  line(out, "</DataArray>");
-  line(out, "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">");
-  for (long long t : f.types) line(out, t);
-  line(out, "</DataArray>");
+  data_array<std::int64_t>(out, "Int64", "connectivity", 1, f.conn, binary);
+  const std::vector<long long> ends(f.offsets.begin() + 1, f.offsets.end());
+  data_array<std::int64_t>(out, "Int64", "offsets", 1, ends, binary);
+  data_array<std::uint8_t>(out, "UInt8", "types", 1, f.types, binary);
   line(out, "</Cells>");
   line(out, "<CellData Scalars=\"CellEntityIds\">");
-  line(out, "<DataArray type=\"Int32\" Name=\"CellEntityIds\" format=\"ascii\">");
-  for (long long r : f.refs) line(out, r);
-  line(out, "</DataArray>");
-  for (const CellField& field : fields) {
-    line(out, "<DataArray type=\"Float64\" Name=\"" + field.name + "\" format=\"ascii\">");
-    for (double v : field_on_flat(m, field)) line(out, v);
-    line(out, "</DataArray>");
-  }
+  data_array<std::int32_t>(out, "Int32", "CellEntityIds", 1, f.refs, binary);
+  for (const CellField& field : fields)
+    data_array<double>(out, "Float64", field.name, 1, field_on_flat(m, field), binary);
   line(out, "</CellData>");
   line(out, "</Piece>");
   line(out, "</UnstructuredGrid>");

@@ -223,4 +223,26 @@ std::vector<double> vtu_binary_values(const std::string& xml, const VtuLayout& L
   return values;
 }
 
+std::string encode_vtu_binary(const void* data, std::size_t bytes) {
+  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string raw(8 + bytes, '\0');
+  std::uint64_t n = bytes;
+  for (int k = 0; k < 8; ++k) raw[k] = static_cast<char>((n >> (8 * k)) & 0xff);
+  if (bytes > 0) std::memcpy(&raw[8], data, bytes);
+  std::string out;
+  out.reserve((raw.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < raw.size(); i += 3) {
+    const std::size_t left = raw.size() - i;
+    const std::uint32_t b0 = static_cast<unsigned char>(raw[i]);
+    const std::uint32_t b1 = left > 1 ? static_cast<unsigned char>(raw[i + 1]) : 0;
+    const std::uint32_t b2 = left > 2 ? static_cast<unsigned char>(raw[i + 2]) : 0;
+    const std::uint32_t w = (b0 << 16) | (b1 << 8) | b2;
+    out += digits[(w >> 18) & 63];
+    out += digits[(w >> 12) & 63];
+    out += left > 1 ? digits[(w >> 6) & 63] : '=';
+    out += left > 2 ? digits[w & 63] : '=';
+  }
+  return out;
+}
+
 }  // namespace hexgap::io

@@ -27,4 +27,10 @@ VtuLayout vtu_layout(const std::string& xml);
 std::vector<double> vtu_binary_values(const std::string& xml, const VtuLayout& layout, std::string_view head,
                                       std::string_view content, const std::string& name);
 
+// The content of a DataArray in format "binary" for a file with
+// header_type UInt64, uncompressed: base64 of the byte count (8 bytes, little
+// endian) followed by the `bytes` bytes at `data` (little endian already, as
+// on every machine hexgap builds for).
+std::string encode_vtu_binary(const void* data, std::size_t bytes);
+
 }  // namespace hexgap::io
