@@ -69,6 +69,16 @@ Result<TetMeshCheckReport> check_and_normalise_tet_mesh(TetMesh& mesh, const std
   if (mesh.tets.empty()) return fail("the mesh has no tetrahedra");
   if (mesh.tet_refs.size() != mesh.tets.size()) mesh.tet_refs.resize(mesh.tets.size(), 0);
   rep.tets = mesh.tets.size();
+  // Before any predicate: indices in range and finite coordinates (the exact
+  // predicates need finite input; a library caller may pass anything).
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    if (!is_finite(mesh.points[i]))
+      return fail("vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (Index v : mesh.tets[t])
+      if (v < 0 || static_cast<std::size_t>(v) >= mesh.points.size())
+        return fail("tet " + std::to_string(t) + " refers to vertex " + std::to_string(v) + ", out of range (" +
+                    std::to_string(mesh.points.size()) + " vertices)");
 
   std::size_t negative = 0;
   Index first_negative = kNone;

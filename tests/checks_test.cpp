@@ -2,6 +2,8 @@
 // checks. Oracles: meshes whose defects are known by construction.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "kernel/exact_volume.h"
 #include "robust/cell_mesh_checks.h"
 #include "robust/surface_checks.h"
@@ -42,6 +44,21 @@ TEST(TetMeshChecks, FlatTetIsRejectedExactly) {
   auto r = check_and_normalise_tet_mesh(m, "flat");
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("is flat"), std::string::npos) << r.error().message;
+}
+
+// A library caller's mesh may hold anything: a non-finite coordinate or an
+// index out of range is refused by name before any predicate runs.
+TEST(TetMeshChecks, NonFiniteVertexAndOutOfRangeIndexAreRefusedByName) {
+  TetMesh nan = cube_tets(1);
+  nan.points[2].z = std::nan("");
+  auto r = check_and_normalise_tet_mesh(nan, "nan");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message, "nan: vertex 2 has a coordinate that is not a finite number");
+  TetMesh far = cube_tets(1);
+  far.tets[1][3] = static_cast<Index>(far.points.size());
+  r = check_and_normalise_tet_mesh(far, "far");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("far: tet 1 refers to vertex"), std::string::npos) << r.error().message;
 }
 
 TEST(TetMeshChecks, CrackOfDuplicatedVerticesIsRejected) {

@@ -160,3 +160,15 @@ def test_large_vtu_is_binary_and_meshio_reads_it(tmp_path):
     assert np.array_equal(m.points, tets.points)
     assert np.array_equal(m.cells_dict["tetra"], tets.cells["tetra"])
     assert np.array_equal(hexgap.read(path).cells["tetra"], tets.cells["tetra"])
+
+
+def test_non_finite_points_raise_for_every_entry():
+    p = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, np.nan]], float)
+    tris = np.array([[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]])
+    tet = np.array([[0, 1, 2, 3]])
+    for call in (lambda: hexgap.mesh(p, triangles=tris), lambda: hexgap.mesh(p, tets=tet),
+                 lambda: hexgap.frame_field(p, tet), lambda: hexgap.parameterize(p, tet, method="global"),
+                 lambda: hexgap.hex_dominant(p, tet, np.zeros((1, 4, 3)))):
+        with pytest.raises(hexgap.Error, match="vertex 3 has a coordinate that is not a finite number"):
+            call()
+    assert not hexgap.validate({"points": p, "cells": {"tetra": tet}})["valid"]
