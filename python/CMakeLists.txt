@@ -18,5 +18,10 @@ target_link_libraries(_hexgap PRIVATE hexgap_cli_options hexgap_cli_validation h
   hexgap_io hexgap_kernel nlohmann_json::nlohmann_json)
 set_target_properties(_hexgap PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hexgap)
 configure_file(hexgap/__init__.py ${CMAKE_CURRENT_BINARY_DIR}/hexgap/__init__.py COPYONLY)
+# `cmake --install`: the package under PREFIX/lib/python3/dist-packages
+# (Debian's layout for its python3; put that folder on PYTHONPATH for
+# another prefix than /usr).
+install(TARGETS _hexgap LIBRARY DESTINATION lib/python3/dist-packages/hexgap)
+install(FILES hexgap/__init__.py DESTINATION lib/python3/dist-packages/hexgap)
 set(HEXGAP_PYTHON_PATH ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)
 set(HEXGAP_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `cmake --install` of this build into a fresh prefix, then an outside
 # project (tests/consumer) found through find_package(hexgap), built and run:
-# it meshes the built-in part and validates the result.
+# it meshes the built-in part and validates the result; the installed Python
+# module reads and validates it again.
 #   consumer_install.sh BUILD_DIR SOURCE_DIR
 set -eu
 build="$1"; src="$2"
@@ -14,4 +15,9 @@ cmake -S "$src/tests/consumer" -B "$dir/consumer" "${generator[@]}" -DCMAKE_BUIL
 cmake --build "$dir/consumer" > "$dir/build.log" || { cat "$dir/build.log"; exit 1; }
 "$dir/consumer/consumer" "$dir/out.mesh"
 "$dir/prefix/bin/hexgap" validate -q --allow-hybrid "$dir/out.mesh"
+# The Python module, when this build made it, imports from the prefix alone.
+if [ -f "$dir/prefix/lib/python3/dist-packages/hexgap/__init__.py" ]; then
+  (cd "$dir" && PYTHONPATH="$dir/prefix/lib/python3/dist-packages" /usr/bin/python3 -c \
+    "import hexgap; r = hexgap.read('$dir/out.mesh'); assert hexgap.validate(r, allow_hybrid=True)['valid']")
+fi
 echo "consumer_install: 1 passed, 0 failed"
