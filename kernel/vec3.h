@@ -23,6 +23,11 @@ inline Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
 inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline Vec3 cross(Vec3 a, Vec3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 inline double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
+// a / |a|, or zero for a zero vector (floating point, a construction).
+inline Vec3 unit(Vec3 a) {
+  const double n = norm(a);
+  return n > 0 ? (1 / n) * a : Vec3{0, 0, 0};
+}
 inline bool is_finite(Vec3 a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); }
 // Bitwise-exact equality of coordinates (used to merge STL vertices); not a tolerance.
 inline bool same_coordinates(Vec3 a, Vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }

@@ -8,8 +8,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "algorithms/frame_field/frame_field.h"
@@ -86,19 +88,8 @@ py::array_t<double> points_array(const std::vector<Vec3>& p) {
   return a;
 }
 
-const char* meshio_name(CellType t) {
-  switch (t) {
-    case CellType::Tet:
-      return "tetra";
-    case CellType::Pyramid:
-      return "pyramid";
-    case CellType::Prism:
-      return "wedge";
-    case CellType::Hex:
-      return "hexahedron";
-  }
-  return "";
-}
+// meshio's name of each cell type, indexed by CellType.
+constexpr const char* kMeshioNames[kCellTypeCount] = {"tetra", "pyramid", "wedge", "hexahedron"};
 
 py::dict cells_dict(const CellMesh& m) {
   py::dict cells;
@@ -115,7 +106,7 @@ py::dict cells_dict(const CellMesh& m) {
       io::permute_nodes(io::Format::Vtk, t, in, out);
       for (int k = 0; k < nv; ++k) w(i, k) = out[k];
     }
-    cells[meshio_name(t)] = a;
+    cells[kMeshioNames[ti]] = a;
   }
   return cells;
 }
@@ -126,17 +117,9 @@ CellMesh cell_mesh_from(const py::handle& points, const py::dict& cells) {
   m.points = points_from(points);
   for (const auto& [key, value] : cells) {
     const std::string name = py::str(key);
-    CellType t;
-    if (name == "tetra")
-      t = CellType::Tet;
-    else if (name == "pyramid")
-      t = CellType::Pyramid;
-    else if (name == "wedge")
-      t = CellType::Prism;
-    else if (name == "hexahedron")
-      t = CellType::Hex;
-    else
-      continue;  // faces and lower-dimensional cells: the volume cells decide
+    const auto* found = std::find(std::begin(kMeshioNames), std::end(kMeshioNames), name);
+    if (found == std::end(kMeshioNames)) continue;  // faces and lower-dimensional cells: the volume cells decide
+    const CellType t = static_cast<CellType>(found - std::begin(kMeshioNames));
     for (const auto& row : rows_from(value, vertex_count(t), m.points.size(), name)) {
       long long internal[8];
       io::permute_nodes(io::Format::Vtk, t, row.data(), internal);
@@ -233,10 +216,7 @@ MeshOptions options_for(const cli::MeshArgs& a, const std::vector<Vec3>& points,
                       "goes to hex_dominant)");
   BoundingBox box;
   for (const Vec3& p : points) box.add(p);
-  if (surface && !cli::parse_size(a.tet_size, box.diagonal(), opt.tet_size))
-    throw HexgapError("tet_size '" + a.tet_size + "' is not a positive length or percentage");
-  if (!cli::parse_size(a.size, box.diagonal(), opt.hex_size))
-    throw HexgapError("size '" + a.size + "' is not a positive length or percentage");
+  if (Status st = cli::apply_sizes(a, box.diagonal(), surface, opt); !st) throw HexgapError(st.error().message);
   return opt;
 }
 

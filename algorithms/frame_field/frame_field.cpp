@@ -15,11 +15,6 @@
 namespace hexgap {
 namespace {
 
-Vec3 unit(Vec3 v) {
-  const double n = norm(v);
-  return n > 0 ? (1 / n) * v : Vec3{0, 0, 0};
-}
-
 // Per boundary vertex: the groups of incident boundary normals (area-weighted
 // means of normals within the feature angle of each other).
 std::vector<std::vector<Vec3>> normal_groups(const TetMesh& m, double cos_feature) {
@@ -312,6 +307,16 @@ void project_field(const VertexConstraints& c, const std::vector<SH9>& relaxed, 
   });
 }
 
+// Each vertex's neighbours along the edges, in edge order.
+std::vector<std::vector<Index>> vertex_neighbours(const std::vector<std::array<Index, 2>>& edges, std::size_t nv) {
+  std::vector<std::vector<Index>> nbr(nv);
+  for (const auto& e : edges) {
+    nbr[e[0]].push_back(e[1]);
+    nbr[e[1]].push_back(e[0]);
+  }
+  return nbr;
+}
+
 // Gauss-Seidel by colours: vertices of one colour share no edge, so each
 // colour's steps are independent and run in parallel with the same result on
 // any number of threads (a greedy colouring in vertex order; fixed vertices
@@ -346,11 +351,7 @@ std::vector<std::vector<Index>> colour_classes(const std::vector<std::vector<Ind
 void nonlinear_sweeps(const std::vector<std::array<Index, 2>>& edges, const VertexConstraints& c, int sweeps,
                       std::vector<Frame>& inside_frame, FrameField& out) {
   const std::size_t nv = c.kind.size();
-  std::vector<std::vector<Index>> nbr(nv);
-  for (const auto& e : edges) {
-    nbr[e[0]].push_back(e[1]);
-    nbr[e[1]].push_back(e[0]);
-  }
+  const std::vector<std::vector<Index>> nbr = vertex_neighbours(edges, nv);
   const std::vector<std::vector<Index>> by_colour = colour_classes(nbr, c);
   std::vector<std::size_t> changed_at(nv, 0), looked_at(nv, 0);
   std::size_t phase = 0;
@@ -394,11 +395,7 @@ void lbfgs_frames(const std::vector<std::array<Index, 2>>& edges, const VertexCo
                   const FrameFieldOptions& options, std::vector<Frame>& inside_frame, FrameField& out) {
   const std::size_t nv = c.kind.size();
   FrameOptimiseProblem p;
-  p.neighbours.resize(nv);
-  for (const auto& e : edges) {
-    p.neighbours[e[0]].push_back(e[1]);
-    p.neighbours[e[1]].push_back(e[0]);
-  }
+  p.neighbours = vertex_neighbours(edges, nv);
   p.freedom.resize(nv);
   p.axis.assign(nv, Vec3{0, 0, 0});
   std::vector<Frame> frames(nv);

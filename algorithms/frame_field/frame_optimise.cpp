@@ -17,11 +17,6 @@ Vec3 rotate(Vec3 v, Vec3 w) {
   return std::cos(t) * v + std::sin(t) * cross(k, v) + ((1 - std::cos(t)) * dot(k, v)) * k;
 }
 
-Vec3 unit(Vec3 v) {
-  const double n = norm(v);
-  return n > 0 ? (1 / n) * v : v;
-}
-
 // Back to an orthonormal right-handed frame after rounding drift.
 Frame orthonormalised(Frame f) {
   f[0] = unit(f[0]);

@@ -74,10 +74,7 @@ Result<MeshRun> mesh_surface_input(const MeshArgs& a, MeshOptions opt, const std
   }
   BoundingBox box;
   for (const Vec3& p : surface.points) box.add(p);
-  if (!parse_size(a.tet_size, box.diagonal(), opt.tet_size))
-    return Error{"--tet-size '" + a.tet_size + "' is not a positive length or percentage"};
-  if (!parse_size(a.size, box.diagonal(), opt.hex_size))
-    return Error{"--size '" + a.size + "' is not a positive length or percentage"};
+  if (Status st = apply_sizes(a, box.diagonal(), true, opt); !st) return st.error();
   info = {{"kind", "surface"}, {"facets", surface.facets.size()}, {"vertices", surface.points.size()}};
   return mesh_surface(std::move(surface), source, opt, progress);
 }
@@ -89,8 +86,7 @@ Result<MeshRun> mesh_volume_input(const MeshArgs& a, MeshOptions opt, const std:
   TetMesh tets = std::move(t).value();
   BoundingBox box;
   for (const Vec3& p : tets.points) box.add(p);
-  if (!parse_size(a.size, box.diagonal(), opt.hex_size))
-    return Error{"--size '" + a.size + "' is not a positive length or percentage"};
+  if (Status st = apply_sizes(a, box.diagonal(), false, opt); !st) return st.error();
   info = {{"kind", "tet mesh"}, {"tets", tets.tets.size()}, {"vertices", tets.points.size()}};
   if (named_param_source(a.param, opt.param_source))
     return mesh_tet_mesh(std::move(tets), source, opt, nullptr, progress);

@@ -1,10 +1,10 @@
 #include "tools/cli/html_report.h"
 
-#include <algorithm>
 #include <array>
-#include <map>
+#include <unordered_map>
 
 #include "kernel/cells.h"
+#include "kernel/face_key.h"
 
 namespace hexgap::cli {
 namespace {
@@ -198,7 +198,7 @@ void replace_once(std::string& page, const std::string& marker, const std::strin
 nlohmann::json view_of(const CellMesh& mesh) {
   nlohmann::json faces = nlohmann::json::array(), owners = nlohmann::json::array(), types = nlohmann::json::array(),
                  centroids = nlohmann::json::array();
-  std::map<std::array<Index, 4>, std::size_t> index;  // sorted corners (kNone padded) -> face
+  std::unordered_map<FaceKey, std::size_t, FaceKeyHash> index;  // sorted corners -> face
   long cell = 0;
   for (int ti = 0; ti < kCellTypeCount; ++ti) {
     const CellType t = static_cast<CellType>(ti);
@@ -212,14 +212,13 @@ nlohmann::json view_of(const CellMesh& mesh) {
       centroids.push_back({c.x, c.y, c.z});
       for (int f = 0; f < topo.face_count; ++f) {
         const LocalFace& lf = topo.faces[f];
-        std::array<Index, 4> key{kNone, kNone, kNone, kNone};
+        std::array<Index, 4> ids{};
         nlohmann::json corners = nlohmann::json::array();
         for (int k = 0; k < lf.size; ++k) {
-          key[k] = v[lf.v[k]];
-          corners.push_back(v[lf.v[k]]);
+          ids[k] = v[lf.v[k]];
+          corners.push_back(ids[k]);
         }
-        std::sort(key.begin(), key.end());  // kNone pads triangles: still one key per face
-        auto [it, fresh] = index.emplace(key, faces.size());
+        auto [it, fresh] = index.emplace(make_key(ids, lf.size), faces.size());
         if (fresh) {
           faces.push_back(corners);
           owners.push_back({cell, -1});

@@ -74,6 +74,14 @@ bool parse_size(const std::string& text, double diagonal, double& out) {
   }
 }
 
+Status apply_sizes(const MeshArgs& a, double diagonal, bool surface, MeshOptions& opt) {
+  if (surface && !parse_size(a.tet_size, diagonal, opt.tet_size))
+    return Error{"--tet-size '" + a.tet_size + "' is not a positive length or percentage"};
+  if (!parse_size(a.size, diagonal, opt.hex_size))
+    return Error{"--size '" + a.size + "' is not a positive length or percentage"};
+  return ok_status();
+}
+
 bool named_param_source(const std::string& name, MeshOptions::ParamSource& out) {
   if (name.empty() || name == "auto")
     out = MeshOptions::ParamSource::Auto;

@@ -35,6 +35,10 @@ Result<MeshOptions> mesh_options(const MeshArgs& a);
 // "--size 0.1" (model units) or "--size 2%" (of `diagonal`); "" gives 0 (the default).
 bool parse_size(const std::string& text, double diagonal, double& out);
 
+// --size (and, for a surface input, --tet-size) into `opt`, against the
+// input's bounding-box diagonal; an error names the argument.
+Status apply_sizes(const MeshArgs& a, double diagonal, bool surface, MeshOptions& opt);
+
 // The parameterizations named on the command line ("" is auto); false for
 // anything else, which is a file name.
 bool named_param_source(const std::string& name, MeshOptions::ParamSource& out);
