@@ -37,6 +37,10 @@ prefix 3 "$tmp/b.ply" "$c/read_surface/tet_binary.ply"
 "$HEXGAP" mesh -q "$tmp/q.obj" --tet-size 0.6 -o "$tmp/m.mesh" -o "$tmp/m.msh" -o "$tmp/m.vtk" -o "$tmp/m.vtu"
 prefix 0 "$tmp/m.mesh" "$c/read_mesh/tets.mesh"; prefix 1 "$tmp/m.msh" "$c/read_mesh/tets.msh"
 prefix 2 "$tmp/m.vtk" "$c/read_mesh/tets.vtk"; prefix 3 "$tmp/m.vtu" "$c/read_mesh/tets.vtu"
+# hexgap's binary encodings: Gmsh 4.1 binary, appended raw .vtu with zlib.
+"$HEXGAP" mesh -q "$tmp/q.obj" --tet-size 0.6 --encoding binary -o "$tmp/b.msh"
+"$HEXGAP" mesh -q "$tmp/q.obj" --tet-size 0.6 --encoding appended --zlib -o "$tmp/a.vtu"
+prefix 1 "$tmp/b.msh" "$c/read_mesh/tets_binary.msh"; prefix 3 "$tmp/a.vtu" "$c/read_mesh/tets_appended_zlib.vtu"
 # The same as meshio writes binary VTU: inline base64, zlib-compressed and not.
 /usr/bin/python3 -c "
 import sys, meshio

@@ -15,6 +15,7 @@ add_library(hexgap_kernel STATIC
   surface.cpp
   cell_mesh.cpp
   quality.cpp
+  progress.cpp
 )
 target_include_directories(hexgap_kernel PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hexgap_kernel PUBLIC CGAL::CGAL PRIVATE hexgap_warnings)

@@ -425,10 +425,13 @@ py::dict read_file(const std::string& path) {
   return out;
 }
 
-void write_file(const std::string& path, const py::object& points, const py::dict& cells) {
+void write_file(const std::string& path, const py::object& points, const py::dict& cells, const std::string& encoding,
+                bool zlib) {
+  const io::CellMeshWriteOptions options{value_or_raise(io::encoding_named(encoding)), zlib};
   const CellMesh m = cell_mesh_from(points, cells);
   py::gil_scoped_release unlocked;
-  if (Status st = io::write_cell_mesh(m, path, cli::quality_fields(m)); !st) throw HexgapError(st.error().message);
+  if (Status st = io::write_cell_mesh(m, path, cli::quality_fields(m), options); !st)
+    throw HexgapError(st.error().message);
 }
 
 py::object validate(const py::object& mesh, const py::object& points, const py::object& cells,
@@ -470,7 +473,8 @@ PYBIND11_MODULE(_hexgap, m) {
         py::arg("free_spread"));
   m.def("parameterize", &parameterize, py::arg("points"), py::arg("tets"), py::arg("method"), py::arg("size"));
   m.def("read", &read_file, py::arg("path"));
-  m.def("write", &write_file, py::arg("path"), py::arg("points"), py::arg("cells"));
+  m.def("write", &write_file, py::arg("path"), py::arg("points"), py::arg("cells"), py::arg("encoding"),
+        py::arg("zlib"));
   m.def("validate", &validate, py::arg("mesh"), py::arg("points"), py::arg("cells"), py::arg("surface"),
         py::arg("hausdorff"), py::arg("allow_hybrid"), py::arg("strict"));
 }

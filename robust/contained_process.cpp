@@ -14,6 +14,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "kernel/progress.h"
+
 namespace hexgap {
 namespace {
 
@@ -131,7 +133,9 @@ Result<std::string> run_contained(const ContainedJob& job, const ContainmentLimi
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limits.seconds);
   char buf[1 << 16];
   bool open[2] = {true, true};
+  ProgressTask progress(what, 0);  // a child cannot say how far it is
   while (open[0] || open[1]) {
+    progress.advance_to(0);
     auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
     if (left <= 0) {

@@ -10,7 +10,7 @@ PACKAGES=(
   libtet1.5-dev libtbb-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenblas0-pthread zlib1g-dev
-  python3-meshio python3-numpy gmsh calculix-ccx xz-utils clang-format-14 universal-ctags
+  python3-meshio python3-numpy gmsh python3-gmsh calculix-ccx xz-utils clang-format-14 universal-ctags
   python3-dev pybind11-dev python3-pybind11 python3-pytest python3-matplotlib chromium
 )
 

@@ -21,6 +21,7 @@ function(hexgap_test name label)
 endfunction()
 
 hexgap_test(kernel_test basic kernel_test.cpp)
+hexgap_test(progress_test basic progress_test.cpp)
 hexgap_test(surface_topology_test basic surface_topology_test.cpp)
 hexgap_test(io_test basic io_test.cpp io_malformed_test.cpp)
 hexgap_test(abaqus_test basic abaqus_test.cpp)
@@ -112,6 +113,8 @@ add_test(NAME html_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/html_report.s
 set_tests_properties(html_report PROPERTIES LABELS basic SKIP_RETURN_CODE 77)
 add_test(NAME vtu_binary_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vtu_binary.sh $<TARGET_FILE:hexgap>)
 set_tests_properties(vtu_binary_inputs PROPERTIES LABELS basic)
+add_test(NAME progress_lines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_lines.sh $<TARGET_FILE:hexgap>)
+set_tests_properties(progress_lines PROPERTIES LABELS basic SKIP_RETURN_CODE 77)
 
 # The Python module's tests (pytest from Debian, the system interpreter).
 if(HEXGAP_PYTHON_PATH)

@@ -62,7 +62,7 @@ std::vector<Broken> broken_files() {
       {"count.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n100000\n0 0 0 0\n", "too short"},
       {"order.mesh", "MeshVersionFormatted 2\nDimension 3\nTetrahedra\n1\n1 2 3 4 0\n", "before the Vertices section"},
       // Gmsh
-      {"binary.msh", "$MeshFormat\n4.1 1 8\n$EndMeshFormat\n", "binary .msh files are not supported"},
+      {"binary.msh", "$MeshFormat\n4.1 1 8\n$EndMeshFormat\n", "byte order marker"},
       {"version.msh", "$MeshFormat\n3.0 0 8\n$EndMeshFormat\n", "unsupported .msh version 3.0"},
       {"node.msh",
        "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n1 4 0 1 2 3 "

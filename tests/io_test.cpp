@@ -77,28 +77,115 @@ TEST_P(RoundTrip, EveryCellTypeComesBackIdentical) {
 INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values(".mesh", ".msh", ".vtu", ".vtk"),
                          [](const auto& p) { return p.param.substr(1); });
 
-// The binary .vtu (base64, UInt64 headers) holds exactly what the ASCII one
-// does: both read back to the same points (bit for bit), cells and refs.
-TEST(VtuBinary, WrittenBinaryReadsBackAsTheAsciiDoes) {
-  const CellMesh m = one_of_each();
-  const std::string ascii = io::write_vtu(m, {}, io::VtuEncoding::Ascii);
-  const std::string binary = io::write_vtu(m, {}, io::VtuEncoding::Binary);
-  EXPECT_NE(binary.find("format=\"binary\""), std::string::npos);
-  EXPECT_EQ(binary.find("format=\"ascii\""), std::string::npos);
-  auto a = io::parse_cell_mesh("a.vtu", ascii), b = io::parse_cell_mesh("b.vtu", binary);
-  ASSERT_TRUE(a.ok()) << a.error_message();
-  ASSERT_TRUE(b.ok()) << b.error_message();
-  ASSERT_EQ(a.value().points.size(), b.value().points.size());
-  for (std::size_t i = 0; i < m.points.size(); ++i) {
-    EXPECT_EQ(b.value().points[i].x, m.points[i].x);
-    EXPECT_EQ(b.value().points[i].y, m.points[i].y);
-    EXPECT_EQ(b.value().points[i].z, m.points[i].z);
+void expect_same_mesh(const CellMesh& a, const CellMesh& b) {
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    EXPECT_EQ(b.points[i].x, a.points[i].x);
+    EXPECT_EQ(b.points[i].y, a.points[i].y);
+    EXPECT_EQ(b.points[i].z, a.points[i].z);
   }
   for (int ti = 0; ti < kCellTypeCount; ++ti) {
     const CellType t = static_cast<CellType>(ti);
-    EXPECT_EQ(a.value().block(t).vertices, b.value().block(t).vertices) << cell_type_name(t);
-    EXPECT_EQ(a.value().block(t).refs, b.value().block(t).refs) << cell_type_name(t);
+    EXPECT_EQ(a.block(t).vertices, b.block(t).vertices) << cell_type_name(t);
+    EXPECT_EQ(a.block(t).refs, b.block(t).refs) << cell_type_name(t);
   }
+  EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_EQ(a.quads, b.quads);
+  EXPECT_EQ(a.quad_refs, b.quad_refs);
+}
+
+// Every binary .vtu encoding (base64 inline or raw appended, zlib or not)
+// holds exactly what the ASCII one does: the same points bit for bit, cells
+// and refs; the file says which encoding it is.
+TEST(VtuBinary, EveryEncodingReadsBackAsTheAsciiDoes) {
+  const CellMesh m = one_of_each();
+  auto a = io::parse_cell_mesh("a.vtu", io::write_vtu(m, {}, io::Encoding::Ascii, false));
+  ASSERT_TRUE(a.ok()) << a.error_message();
+  expect_same_mesh(m, a.value());
+  for (io::Encoding e : {io::Encoding::Binary, io::Encoding::Appended})
+    for (bool zlib : {false, true}) {
+      const std::string text = io::write_vtu(m, {}, e, zlib);
+      const char* format = e == io::Encoding::Binary ? "format=\"binary\"" : "format=\"appended\"";
+      EXPECT_NE(text.find(format), std::string::npos);
+      EXPECT_EQ(text.find("format=\"ascii\""), std::string::npos);
+      EXPECT_EQ(text.find("vtkZLibDataCompressor") != std::string::npos, zlib);
+      auto b = io::parse_cell_mesh("b.vtu", text);
+      ASSERT_TRUE(b.ok()) << b.error_message();
+      SCOPED_TRACE(std::string(format) + (zlib ? " zlib" : ""));
+      expect_same_mesh(a.value(), b.value());
+    }
+}
+
+// zlib blocks of kVtuZlibBlock bytes: an array of several blocks, and the
+// compressed file smaller than the raw one for regular data.
+TEST(VtuBinary, ZlibSplitsLargeArraysIntoBlocks) {
+  CellMesh m;
+  for (int i = 0; i < 20000; ++i) m.points.push_back({double(i % 100), double(i / 100), 0.5});
+  for (int i = 0; i + 3 < 20000; i += 4) {
+    Index v[4] = {i, i + 1, i + 2, i + 3};
+    m.add_cell(CellType::Tet, v);
+  }
+  const std::string raw = io::write_vtu(m, {}, io::Encoding::Appended, false);
+  const std::string packed = io::write_vtu(m, {}, io::Encoding::Appended, true);
+  EXPECT_LT(packed.size(), raw.size() / 2);
+  auto a = io::parse_cell_mesh("a.vtu", raw), b = io::parse_cell_mesh("b.vtu", packed);
+  ASSERT_TRUE(a.ok()) << a.error_message();
+  ASSERT_TRUE(b.ok()) << b.error_message();
+  expect_same_mesh(a.value(), b.value());
+}
+
+// Gmsh 4.1 binary holds what the ASCII file does, refs included.
+TEST(GmshBinary, ReadsBackAsTheAsciiDoes) {
+  CellMesh m = one_of_each();
+  const std::string binary = io::write_gmsh41(m, true);
+  EXPECT_EQ(binary.compare(0, 20, "$MeshFormat\n4.1 1 8\n"), 0);
+  auto a = io::parse_cell_mesh("a.msh", io::write_gmsh41(m, false)), b = io::parse_cell_mesh("b.msh", binary);
+  ASSERT_TRUE(a.ok()) << a.error_message();
+  ASSERT_TRUE(b.ok()) << b.error_message();
+  expect_same_mesh(m, a.value());
+  expect_same_mesh(a.value(), b.value());
+}
+
+// Cut anywhere, a binary .msh is refused with a message naming the file, and
+// never read past its end.
+TEST(GmshBinary, EveryTruncationIsAClearError) {
+  const std::string binary = io::write_gmsh41(one_of_each(), true);
+  const std::size_t body = binary.find("$Entities");
+  for (std::size_t n = body; n + 14 < binary.size(); n += 7) {
+    auto r = io::parse_cell_mesh("cut.msh", binary.substr(0, n));
+    ASSERT_FALSE(r.ok()) << n;
+    EXPECT_EQ(r.error_message().compare(0, 8, "cut.msh:"), 0) << r.error_message();
+  }
+}
+
+// The header's promises are checked: the byte-order int, the data size, and
+// binary files of version 2.2 (not read) are each named.
+TEST(GmshBinary, HeaderFaultsAreNamed) {
+  std::string binary = io::write_gmsh41(one_of_each(), true);
+  std::string bad_marker = binary;
+  bad_marker[20] = 7;
+  std::string bad_size = binary;
+  bad_size[18] = '4';
+  const std::string v22 = "$MeshFormat\n2.2 1 8\n\x01\0\0\0\n$EndMeshFormat\n";
+  for (const auto& [text, words] :
+       {std::pair{bad_marker, "byte order"}, std::pair{bad_size, "data size 4"}, std::pair{v22, "4.1 only"}}) {
+    auto r = io::parse_cell_mesh("h.msh", text);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error_message().find(words), std::string::npos) << r.error_message();
+  }
+}
+
+// An encoding a format has not is refused before anything is written.
+TEST(WriteOptions, EncodingsAFormatHasNotAreRefused) {
+  const std::string d = test::temp_dir();
+  const CellMesh m = one_of_each();
+  EXPECT_FALSE(io::write_cell_mesh(m, d + "/a.mesh", {}, {io::Encoding::Binary, false}).ok());
+  EXPECT_FALSE(io::write_cell_mesh(m, d + "/a.msh", {}, {io::Encoding::Appended, false}).ok());
+  EXPECT_FALSE(io::write_cell_mesh(m, d + "/a.msh", {}, {io::Encoding::Auto, true}).ok());
+  EXPECT_FALSE(io::write_cell_mesh(m, d + "/a.vtu", {}, {io::Encoding::Ascii, true}).ok());
+  for (const char* f : {"/a.mesh", "/a.msh", "/a.vtu"}) EXPECT_FALSE(std::ifstream(d + f).good()) << f;
+  EXPECT_TRUE(io::write_cell_mesh(m, d + "/b.vtu", {}, {io::Encoding::Auto, true}).ok());
+  EXPECT_FALSE(io::encoding_named("base64").ok());
 }
 
 TEST(VtkOrder, WedgeIsPermutedInTheFile) {

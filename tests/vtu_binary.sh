@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
-# Binary VTU read by hexgap: Debian's meshio writes the built-in part's
-# output inline in base64, zlib-compressed and not; a numpy writer here makes
-# appended raw and appended base64 files with UInt32 and UInt64 headers and
-# a big-endian one. Each must give the ASCII original's cells and points
-# (hexgap stats), bit for bit.
+# The binary formats, against Debian's meshio. Read by hexgap: meshio writes
+# the built-in part's output as .vtu inline base64, zlib-compressed and not,
+# and as Gmsh 4.1 binary; a numpy writer here makes appended raw and
+# appended base64 .vtu files with UInt32 and UInt64 headers and a big-endian
+# one. Each must give the ASCII original's cells and points (hexgap stats).
+# Written by hexgap: every --encoding (binary, appended, zlib) of .vtu and
+# binary .msh must read in meshio to the ASCII original's points, bit for
+# bit, and cells.
 #   vtu_binary.sh HEXGAP
 set -u
 HEXGAP="$1"
 PY=/usr/bin/python3
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
-"$HEXGAP" mesh -q --size 0.4 -o "$dir/part.vtu" || exit 1
+"$HEXGAP" mesh -q --size 0.4 -o "$dir/part.vtu" -o "$dir/part.msh" || exit 1
 "$PY" - "$dir" <<'PYEOF' || exit 1
 import base64, struct, sys, zlib
 import numpy as np
@@ -18,6 +21,7 @@ d = sys.argv[1]
 m = meshio.read(f"{d}/part.vtu")
 meshio.write(f"{d}/inline_zlib.vtu", m, binary=True, compression="zlib")
 meshio.write(f"{d}/inline_raw.vtu", m, binary=True, compression=None)
+meshio.write(f"{d}/meshio_binary.msh", meshio.read(f"{d}/part.msh"), file_format="gmsh", binary=True)
 vtk = {"tetra": 10, "pyramid": 14, "wedge": 13, "hexahedron": 12}
 conn = np.concatenate([b.data.ravel() for b in m.cells if b.type in vtk]).astype(np.int64)
 sizes = np.concatenate([np.full(len(b.data), b.data.shape[1]) for b in m.cells if b.type in vtk])
@@ -69,9 +73,48 @@ for k in ['cells', 'vertices', 'volume']:
     assert a[k] == b[k], (k, a[k], b[k])
 " "$dir/ascii.json" "$dir/$f.json" || { echo "FAIL: $f.vtu differs from the ASCII original"; fail=1; }
 done
+# hexgap's binary outputs, read by meshio.
+for enc in "binary" "appended" "binary --zlib" "appended --zlib"; do
+  name="hexgap_$(echo "$enc" | tr -d ' -')"
+  # shellcheck disable=SC2086
+  "$HEXGAP" mesh -q --size 0.4 --encoding $enc -o "$dir/$name.vtu" || { echo "FAIL: hexgap mesh --encoding $enc"; fail=1; }
+done
+"$HEXGAP" mesh -q --size 0.4 --encoding binary -o "$dir/hexgap_binary.msh" ||
+  { echo "FAIL: hexgap mesh --encoding binary .msh"; fail=1; }
+"$PY" - "$dir" <<'PYEOF' || fail=1
+import sys
+import numpy as np
+import meshio
+d = sys.argv[1]
+def same(a, b, what):
+    assert np.array_equal(a.points, b.points), (what, "points")
+    ca = {c.type: c.data for c in a.cells}
+    cb = {c.type: c.data for c in b.cells}
+    assert ca.keys() == cb.keys(), (what, ca.keys(), cb.keys())
+    for k in ca:
+        assert np.array_equal(ca[k], cb[k]), (what, k)
+ascii_vtu = meshio.read(f"{d}/part.vtu")
+for f in ["hexgap_binary", "hexgap_appended", "hexgap_binaryzlib", "hexgap_appendedzlib"]:
+    text = open(f"{d}/{f}.vtu", "rb").read()
+    assert b'format="ascii"' not in text, f
+    assert (b"vtkZLibDataCompressor" in text) == f.endswith("zlib"), f
+    same(ascii_vtu, meshio.read(f"{d}/{f}.vtu"), f)
+binary = open(f"{d}/hexgap_binary.msh", "rb").read()
+assert binary.startswith(b"$MeshFormat\n4.1 1 8\n"), binary[:30]
+same(meshio.read(f"{d}/part.msh"), meshio.read(f"{d}/hexgap_binary.msh"), "hexgap_binary.msh")
+print("meshio reads hexgap's binary .vtu and .msh")
+PYEOF
+"$HEXGAP" stats -q "$dir/meshio_binary.msh" --report "$dir/meshio_binary.json" ||
+  { echo "FAIL: hexgap cannot read meshio's binary .msh"; fail=1; }
+"$PY" -c "
+import json, sys
+a, b = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+for k in ['cells', 'vertices', 'volume']:
+    assert a[k] == b[k], (k, a[k], b[k])
+" "$dir/ascii.json" "$dir/meshio_binary.json" || { echo "FAIL: meshio's binary .msh differs"; fail=1; }
 # A truncated compressed file is refused with a message naming it.
 head -c 3000 "$dir/inline_zlib.vtu" > "$dir/cut.vtu"
 out=$("$HEXGAP" stats -q "$dir/cut.vtu" 2>&1); rc=$?
 if [ $rc -ne 2 ] || ! echo "$out" | grep -q "cut.vtu"; then echo "FAIL: truncated binary VTU: exit $rc: $out"; fail=1; fi
-[ $fail -eq 0 ] && echo "vtu_binary: 7 passed, 0 failed"
+[ $fail -eq 0 ] && echo "vtu_binary: 14 passed, 0 failed"
 exit $fail

@@ -18,6 +18,7 @@ add_executable(hexgap
   cli/cmd_surface_check.cpp
   cli/cmd_report.cpp
   cli/html_report.cpp
+  cli/progress_line.cpp
   cli/run_command.cpp
 )
 target_link_libraries(hexgap PRIVATE hexgap_cli_options hexgap_algorithms hexgap_robust hexgap_io hexgap_kernel

@@ -7,6 +7,7 @@
 
 #include "kernel/check.h"
 #include "kernel/predicates.h"
+#include "kernel/progress.h"
 #include "robust/self_intersection.h"
 
 namespace hexgap {
@@ -139,7 +140,9 @@ class Imprinter {
   }
 
   void split_edges() {
+    ProgressTask progress("imprint (cutting the facets)", static_cast<double>(p_.size()));
     for (Index f = 0; f < static_cast<Index>(p_.size()); ++f) {
+      progress.advance_to(static_cast<double>(f));
       if (!usable(f)) continue;
       for (int k = 0; k < 3; ++k) {
         const Index a = corners_[f][k], b = corners_[f][(k + 1) % 3];

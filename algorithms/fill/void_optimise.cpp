@@ -8,6 +8,7 @@
 
 #include "kernel/cells.h"
 #include "kernel/face_key.h"
+#include "kernel/progress.h"
 #include "kernel/quality.h"
 #include "robust/tet_store.h"
 
@@ -391,7 +392,9 @@ VoidOptimiseStats optimise_void_tets(CellMesh& mesh, const VoidOptimiseOptions& 
     stats.below_target_before += r < options.target_degrees;
   }
   Optimiser optimiser(store, quads, options, stats);
+  ProgressTask progress("void optimisation (passes)", std::max(options.max_passes, 0));
   while (stats.passes < static_cast<std::size_t>(std::max(options.max_passes, 0))) {
+    progress.advance_to(static_cast<double>(stats.passes));
     ++stats.passes;
     if (!optimiser.pass()) break;
   }

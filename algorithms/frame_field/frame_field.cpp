@@ -11,6 +11,7 @@
 #include "algorithms/frame_field/frame_optimise.h"
 #include "algorithms/solvers/conjugate_gradient.h"
 #include "algorithms/solvers/sparse_assembly.h"
+#include "kernel/progress.h"
 
 namespace hexgap {
 namespace {
@@ -376,7 +377,9 @@ void nonlinear_sweeps(const std::vector<std::array<Index, 2>>& edges, const Vert
       changed_at[v] = phase;
     }
   };
+  ProgressTask progress("frame field (sweeps)", sweeps);
   for (int sweep = 0; sweep < sweeps; ++sweep) {
+    progress.advance_to(sweep);
     ++out.nonlinear_sweeps_done;
     for (const std::vector<Index>& group : by_colour) {
       ++phase;

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <deque>
 
+#include "kernel/progress.h"
+
 namespace hexgap {
 namespace {
 
@@ -163,7 +165,9 @@ FrameOptimiseStats optimise_frames(const FrameOptimiseProblem& problem, const st
   std::deque<Pair> memory;
   const std::size_t memory_size = 10;
   int calm = 0;  // consecutive iterations below the tolerance
+  ProgressTask progress("frame field (L-BFGS)", max_iterations);
   for (int it = 0; it < max_iterations; ++it) {
+    progress.advance_to(it);
     // Two-loop recursion: d = -H g.
     std::vector<double> d(g.size());
     for (std::size_t i = 0; i < g.size(); ++i) d[i] = -g[i];

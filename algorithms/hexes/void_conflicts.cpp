@@ -11,6 +11,7 @@
 #include "kernel/cells.h"
 #include "kernel/check.h"
 #include "kernel/face_key.h"
+#include "kernel/progress.h"
 #include "robust/self_intersection.h"
 #include "robust/surface_topology.h"
 
@@ -69,7 +70,9 @@ ConflictStats drop_conflicting_hexes(const PolySurface& boundary, const std::vec
                                      std::vector<std::array<Index, 8>>& kept) {
   ConflictStats st;
   st.round_bound = kept.size() + 1;
+  ProgressTask progress("hex conflict rounds", 0);
   for (;;) {
+    progress.advance_to(static_cast<double>(st.rounds));
     ++st.rounds;
     HEXGAP_CHECK_MSG(st.rounds <= st.round_bound, "hex conflict rounds exceeded their bound");
     const VoidSurface vs = combine_boundary_and_hexes(boundary, points, boundary_vertex, kept);

@@ -10,6 +10,7 @@
 #include "algorithms/pipeline/hex_dominant.h"
 #include "algorithms/pipeline/output_measures.h"
 #include "algorithms/pipeline/parameterization_sources.h"
+#include "kernel/progress.h"
 
 namespace hexgap {
 namespace {
@@ -58,6 +59,7 @@ MeshRun run_candidate(const MeshRun& start, const TetMesh& tets, const MeshOptio
   o.patch_angle_degrees = c.patch_angle;
   o.patch_inset = c.patch_inset;
   MeshRun current = start;
+  const ProgressLabel label(c.name);
   StageClock clock(current, progress);
   clock.start();
   current.parameterization = computed_parameterization(current, tets, o, clock);

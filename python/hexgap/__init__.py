@@ -82,11 +82,13 @@ def read(path):
     return _result(_hexgap.read(str(path)))
 
 
-def write(path, result):
+def write(path, result, encoding="auto", zlib=False):
     """Writes a Result (or meshio.Mesh, or dict) atomically; the format from
-    the extension (.mesh .msh .vtu .vtk .inp)."""
+    the extension (.mesh .msh .vtu .vtk .inp). encoding: "auto" (ASCII below
+    100,000 cells), "ascii", "binary" (.vtu, .msh) or "appended" (.vtu);
+    zlib compresses a .vtu's arrays."""
     points, cells = _points_and_cells(result)
-    _hexgap.write(str(path), points, dict(cells))
+    _hexgap.write(str(path), points, dict(cells), str(encoding), bool(zlib))
 
 
 def validate(mesh_or_path, surface=None, allow_hybrid=False, hausdorff=None, strict=False):

@@ -162,6 +162,29 @@ def test_large_vtu_is_binary_and_meshio_reads_it(tmp_path):
     assert np.array_equal(hexgap.read(path).cells["tetra"], tets.cells["tetra"])
 
 
+@pytest.mark.parametrize("name,encoding,zlib", [("a.vtu", "binary", True), ("b.vtu", "appended", False),
+                                                 ("c.vtu", "appended", True), ("d.msh", "binary", False)])
+def test_every_binary_encoding_reads_back_in_meshio(tmp_path, name, encoding, zlib):
+    part = hexgap.mesh(size=0.5)
+    path = tmp_path / name
+    hexgap.write(path, part, encoding=encoding, zlib=zlib)
+    m = meshio.read(path)
+    assert np.array_equal(m.points, part.points)
+    for kind, cells in part.cells.items():
+        assert np.array_equal(m.cells_dict[kind], cells), kind
+    back = hexgap.read(path)
+    assert all(np.array_equal(back.cells[k], c) for k, c in part.cells.items())
+
+
+def test_an_encoding_the_format_lacks_raises(tmp_path):
+    part = hexgap.mesh(size=0.5)
+    with pytest.raises(hexgap.Error, match="appended encoding is for .vtu outputs only"):
+        hexgap.write(tmp_path / "a.msh", part, encoding="appended")
+    with pytest.raises(hexgap.Error, match="unknown encoding 'base64'"):
+        hexgap.write(tmp_path / "a.vtu", part, encoding="base64")
+    assert not list(tmp_path.iterdir())
+
+
 def test_non_finite_points_raise_for_every_entry():
     p = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, np.nan]], float)
     tris = np.array([[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]])

@@ -16,6 +16,7 @@
 #include "tools/cli/html_report.h"
 #include "tools/cli/mesh_args.h"
 #include "tools/cli/mesh_report.h"
+#include "tools/cli/progress_line.h"
 #include "tools/cli/report.h"
 #include "tools/io/mesh_io.h"
 #include "tools/io/param_io.h"
@@ -44,6 +45,10 @@ Status check_outputs(const MeshArgs& a, const std::vector<std::string>& outputs)
     if (e != ".mesh" && e != ".msh" && e != ".vtu" && e != ".vtk" && e != ".inp")
       return Error{o + ": unknown output format '" + e + "' (expected .mesh, .msh, .vtu, .vtk or .inp)"};
   }
+  auto encoding = io::encoding_named(a.encoding);
+  if (!encoding) return Error{"--encoding: " + encoding.error().message};
+  for (const auto& o : outputs)
+    if (Status st = io::check_write_options(o, {encoding.value(), a.zlib}); !st) return st;
   std::vector<std::string> targets = outputs;
   if (!a.report.empty()) targets.push_back(a.report);
   if (!a.html.empty()) targets.push_back(a.html);
@@ -114,8 +119,9 @@ Status write_outputs(const MeshArgs& a, MeshRun& r, const std::vector<std::strin
   }
   const auto tw = std::chrono::steady_clock::now();
   const std::vector<io::CellField> fields = quality_fields(r.mesh);
+  const io::CellMeshWriteOptions write{io::encoding_named(a.encoding).value(), a.zlib};  // checked before the run
   for (const auto& o : outputs)
-    if (Status st = io::write_cell_mesh(r.mesh, o, fields); !st) return st;
+    if (Status st = io::write_cell_mesh(r.mesh, o, fields, write); !st) return st;
   StageRecord wr{"write output", std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count(),
                  peak_rss_kib(), 0};
   r.stages.push_back(wr);
@@ -153,10 +159,10 @@ void print_summary(const MeshRun& r, const std::string& source, const nlohmann::
 // parse (CLI11, mesh_args.h) -> options -> run -> write -> report.
 int run_mesh(const MeshArgs& a, const GlobalOptions& g) {
   const auto t0 = std::chrono::steady_clock::now();
+  install_progress_line(g.quiet);
   ProgressFn progress = [&](const StageRecord& r) {
     if (!g.quiet)
-      std::fprintf(stderr, "[hexgap] %-28s %8.3f s  (peak %ld MiB)\n", r.name.c_str(), r.seconds,
-                   r.peak_rss_kib / 1024);
+      print_line("[hexgap] %-28s %8.3f s  (peak %ld MiB)\n", r.name.c_str(), r.seconds, r.peak_rss_kib / 1024);
   };
   const std::vector<std::string> outputs = output_paths(a);
   if (Status st = check_outputs(a, outputs); !st) return bad_input(st.error().message);
@@ -199,6 +205,10 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
   c->add_option(
       "-o,--output", a->outputs,
       "Output file(s); format from the extension: .mesh .msh .vtu .vtk .inp (Abaqus / CalculiX) (repeatable)");
+  c->add_option("--encoding", a->encoding,
+                "How .vtu and .msh outputs store numbers: auto (default: ASCII below 100,000 cells, binary from "
+                "there on), ascii, binary (.vtu base64, .msh Gmsh 4.1 binary) or appended (.vtu raw appended data)");
+  c->add_flag("--zlib", a->zlib, "Compress a .vtu output's arrays with zlib (binary or appended; implies binary)");
   c->add_option(
       "--size", a->size,
       "Target hex edge length, in model units or as a percentage of the bounding-box diagonal (e.g. 2%; default: the "

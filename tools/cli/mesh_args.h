@@ -12,6 +12,8 @@ namespace hexgap::cli {
 struct MeshArgs {
   std::string input;
   std::vector<std::string> outputs;
+  std::string encoding = "auto";  // io::encoding_named
+  bool zlib = false;
   std::string size, tet_size, param, report, html, ff = "lbfgs", seams = "glue", save_param, fill;
   double hausdorff = -1;
   double feature_angle = 60;

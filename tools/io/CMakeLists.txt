@@ -5,6 +5,8 @@ add_library(hexgap_io STATIC
   ply_reader.cpp
   medit.cpp
   gmsh.cpp
+  gmsh_binary.cpp
+  gmsh_blocks.cpp
   vtk.cpp
   vtu_binary.cpp
   abaqus.cpp

@@ -12,19 +12,14 @@ CellMesh read_medit(const std::string& path, const std::string& text);
 std::string write_medit(const CellMesh& mesh);
 
 CellMesh read_gmsh(const std::string& path, const std::string& text);
-std::string write_gmsh41(const CellMesh& mesh);
+std::string write_gmsh41(const CellMesh& mesh, bool binary);
 
 CellMesh read_vtk_legacy(const std::string& path, const std::string& text);
 std::string write_vtk_legacy(const CellMesh& mesh, const std::vector<CellField>& fields);
 
 CellMesh read_vtu(const std::string& path, const std::string& text);
-// ASCII below kBinaryVtuCells cells, base64 binary (uncompressed, UInt64
-// headers) from there on, where text would be several times larger; `binary`
-// forces either.
-constexpr std::size_t kBinaryVtuCells = 100000;
-enum class VtuEncoding { Auto, Ascii, Binary };
-std::string write_vtu(const CellMesh& mesh, const std::vector<CellField>& fields,
-                      VtuEncoding encoding = VtuEncoding::Auto);
+// `encoding` is resolved already (not Auto).
+std::string write_vtu(const CellMesh& mesh, const std::vector<CellField>& fields, Encoding encoding, bool zlib);
 
 // Abaqus / CalculiX .inp (written only).
 std::string write_abaqus(const CellMesh& mesh);

@@ -1,89 +1,31 @@
-// Gmsh .msh ASCII, versions 2.2 and 4.1 (read), 4.1 (write; every block has a
-// physical tag named "hexgap ref R", mapped back to R on reading). Element types
-// 1 line, 2 triangle, 3 quad, 4 tet, 5 hex, 6 prism, 7 pyramid, 15 point;
-// first-order only. Refs: the physical tag when there is one, else the
-// elementary (entity) tag. Node orders equal kernel/cells.h.
+// Gmsh .msh: versions 2.2 (ASCII) and 4.1 (ASCII or binary) read, 4.1 written
+// (every block has a physical tag named "hexgap ref R", mapped back to R on
+// reading). First-order element types only (gmsh_blocks.h). Refs: the
+// physical tag when there is one, else the elementary (entity) tag. Node
+// orders equal kernel/cells.h.
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <map>
-#include <unordered_map>
 
 #include "tools/io/formats.h"
-#include "tools/io/node_order.h"
+#include "tools/io/gmsh_binary.h"
+#include "tools/io/gmsh_blocks.h"
 #include "tools/io/text_scanner.h"
 #include "tools/io/text_writer.h"
 
 namespace hexgap::io {
 namespace {
 
-int gmsh_node_count(int type) {
-  switch (type) {
-    case 1:
-      return 2;
-    case 2:
-      return 3;
-    case 3:
-      return 4;
-    case 4:
-      return 4;
-    case 5:
-      return 8;
-    case 6:
-      return 6;
-    case 7:
-      return 5;
-    case 15:
-      return 1;
-    default:
-      return -1;
-  }
-}
-
-struct NodeTable {
-  std::unordered_map<long long, Index> index_of;
-  Index find(TextScanner& sc, long long tag) const {
-    auto it = index_of.find(tag);
-    if (it == index_of.end()) sc.fail("element refers to node " + std::to_string(tag) + ", which is not defined");
-    return it->second;
-  }
-};
-
-void add_element(TextScanner& sc, CellMesh& m, int type, const std::vector<Index>& v, int ref) {
-  switch (type) {
-    case 15:
-      m.corners.push_back(v[0]);
-      m.corner_refs.push_back(ref);
-      break;
-    case 1:
-      m.edges.push_back({v[0], v[1]});
-      m.edge_refs.push_back(ref);
-      break;
-    case 2:
-      m.triangles.push_back({v[0], v[1], v[2]});
-      m.triangle_refs.push_back(ref);
-      break;
-    case 3:
-      m.quads.push_back({v[0], v[1], v[2], v[3]});
-      m.quad_refs.push_back(ref);
-      break;
-    default: {
-      CellType t = type == 4   ? CellType::Tet
-                   : type == 5 ? CellType::Hex
-                   : type == 6 ? CellType::Prism
-                               : CellType::Pyramid;
-      long long in[8] = {}, out[8] = {};
-      for (int k = 0; k < vertex_count(t); ++k) in[k] = v[k];
-      permute_nodes(Format::Gmsh, t, in, out);
-      Index c[8];
-      for (int k = 0; k < vertex_count(t); ++k) c[k] = static_cast<Index>(out[k]);
-      m.add_cell(t, c, ref);
-      (void)sc;
-    }
-  }
+Index node_of(TextScanner& sc, const GmshNodeTable& nodes, long long tag) {
+  const Index v = nodes.find(tag);
+  if (v < 0) sc.fail("element refers to node " + std::to_string(tag) + ", which is not defined");
+  return v;
 }
 
 // hexgap writes every block with a physical tag (meshio needs all or none)
 // and names it "hexgap ref R" so that any ref, 0 and negative included, reads back.
-void read_physical_names(TextScanner& sc, std::map<std::pair<int, int>, int>& named) {
+void read_physical_names(TextScanner& sc, GmshTagMap& named) {
   long long n = sc.integer_in("physical name count", 0, 100000000);
   for (long long i = 0; i < n; ++i) {
     int dim = static_cast<int>(sc.integer_in("physical dimension", 0, 3));
@@ -102,7 +44,7 @@ void read_physical_names(TextScanner& sc, std::map<std::pair<int, int>, int>& na
 }
 
 // Refs read as physical tags are mapped through the "hexgap ref R" names.
-void apply_named_refs(CellMesh& m, const std::map<std::pair<int, int>, int>& named) {
+void apply_named_refs(CellMesh& m, const GmshTagMap& named) {
   auto map = [&](int dim, std::vector<int>& refs) {
     for (int& r : refs) {
       auto it = named.find({dim, r});
@@ -121,7 +63,7 @@ void skip_section(TextScanner& sc, const std::string& name) {
   while (sc.token(("'" + end + "'").c_str()) != end) {}
 }
 
-void read_nodes_22(TextScanner& sc, CellMesh& m, NodeTable& nodes) {
+void read_nodes_22(TextScanner& sc, CellMesh& m, GmshNodeTable& nodes) {
   long long n = sc.integer_in("node count", 0, 2000000000);
   sc.check_count_fits(n, 8, "nodes");
   m.points.reserve(static_cast<std::size_t>(n));
@@ -135,7 +77,7 @@ void read_nodes_22(TextScanner& sc, CellMesh& m, NodeTable& nodes) {
   sc.expect("$EndNodes");
 }
 
-void read_elements_22(TextScanner& sc, CellMesh& m, const NodeTable& nodes) {
+void read_elements_22(TextScanner& sc, CellMesh& m, const GmshNodeTable& nodes) {
   long long n = sc.integer_in("element count", 0, 2000000000);
   sc.check_count_fits(n, 8, "elements");
   std::vector<Index> v;
@@ -143,9 +85,7 @@ void read_elements_22(TextScanner& sc, CellMesh& m, const NodeTable& nodes) {
     sc.integer("element tag");
     int type = static_cast<int>(sc.integer("element type"));
     int nn = gmsh_node_count(type);
-    if (nn < 0)
-      sc.fail("unsupported element type " + std::to_string(type) +
-              " (only first-order points, lines, triangles, quads, tets, hexes, prisms, pyramids)");
+    if (nn < 0) sc.fail(unsupported_gmsh_type(type));
     long long ntags = sc.integer_in("tag count", 0, 100);
     int ref = 0;
     for (long long k = 0; k < ntags; ++k) {
@@ -153,14 +93,14 @@ void read_elements_22(TextScanner& sc, CellMesh& m, const NodeTable& nodes) {
       if (k == 0) ref = static_cast<int>(t);
     }
     v.resize(static_cast<std::size_t>(nn));
-    for (int k = 0; k < nn; ++k) v[k] = nodes.find(sc, sc.integer("node tag"));
-    add_element(sc, m, type, v, ref);
+    for (int k = 0; k < nn; ++k) v[k] = node_of(sc, nodes, sc.integer("node tag"));
+    add_gmsh_element(m, type, v, ref);
   }
   sc.expect("$EndElements");
 }
 
 // $Entities of 4.1: map (dim, tag) -> first physical tag.
-void read_entities_41(TextScanner& sc, std::map<std::pair<int, int>, int>& physical) {
+void read_entities_41(TextScanner& sc, GmshTagMap& physical) {
   long long counts[4];
   for (auto& c : counts) c = sc.integer_in("entity count", 0, 100000000);
   for (int dim = 0; dim < 4; ++dim) {
@@ -181,7 +121,7 @@ void read_entities_41(TextScanner& sc, std::map<std::pair<int, int>, int>& physi
   sc.expect("$EndEntities");
 }
 
-void read_nodes_41(TextScanner& sc, CellMesh& m, NodeTable& nodes) {
+void read_nodes_41(TextScanner& sc, CellMesh& m, GmshNodeTable& nodes) {
   long long blocks = sc.integer_in("node block count", 0, 2000000000);
   long long n = sc.integer_in("node count", 0, 2000000000);
   sc.integer("min node tag");
@@ -209,8 +149,7 @@ void read_nodes_41(TextScanner& sc, CellMesh& m, NodeTable& nodes) {
   sc.expect("$EndNodes");
 }
 
-void read_elements_41(TextScanner& sc, CellMesh& m, const NodeTable& nodes,
-                      const std::map<std::pair<int, int>, int>& physical) {
+void read_elements_41(TextScanner& sc, CellMesh& m, const GmshNodeTable& nodes, const GmshTagMap& physical) {
   long long blocks = sc.integer_in("element block count", 0, 2000000000);
   long long n = sc.integer_in("element count", 0, 2000000000);
   sc.integer("min element tag");
@@ -223,17 +162,15 @@ void read_elements_41(TextScanner& sc, CellMesh& m, const NodeTable& nodes,
     int tag = static_cast<int>(sc.integer("entity tag"));
     int type = static_cast<int>(sc.integer("element type"));
     int nn = gmsh_node_count(type);
-    if (nn < 0)
-      sc.fail("unsupported element type " + std::to_string(type) +
-              " (only first-order points, lines, triangles, quads, tets, hexes, prisms, pyramids)");
+    if (nn < 0) sc.fail(unsupported_gmsh_type(type));
     long long k = sc.integer_in("elements in block", 0, n);
     auto ph = physical.find({dim, tag});
     int ref = ph != physical.end() ? ph->second : tag;
     v.resize(static_cast<std::size_t>(nn));
     for (long long e = 0; e < k; ++e) {
       sc.integer("element tag");
-      for (int q = 0; q < nn; ++q) v[q] = nodes.find(sc, sc.integer("node tag"));
-      add_element(sc, m, type, v, ref);
+      for (int q = 0; q < nn; ++q) v[q] = node_of(sc, nodes, sc.integer("node tag"));
+      add_gmsh_element(m, type, v, ref);
     }
     seen += k;
   }
@@ -244,39 +181,83 @@ void read_elements_41(TextScanner& sc, CellMesh& m, const NodeTable& nodes,
 
 }  // namespace
 
+namespace {
+
+// The first byte of a binary section body: the one after the section name's line end.
+std::size_t binary_body(TextScanner& sc, const std::string& text) {
+  std::size_t at = sc.offset();
+  if (at < text.size() && text[at] == '\r') ++at;
+  if (at >= text.size() || text[at] != '\n') sc.fail("a section name must end its line in a binary file");
+  return at + 1;
+}
+
+// "4.1 1 8": the int 1 that follows gives the byte order.
+bool big_endian_marker(TextScanner& sc, const std::string& text) {
+  const std::size_t at = binary_body(sc, text);
+  if (at + 4 > text.size()) sc.fail("the binary file's byte order marker is missing");
+  unsigned char b[4];
+  std::memcpy(b, text.data() + at, 4);
+  sc.seek(at + 4);
+  if (b[0] == 1 && b[1] == 0 && b[2] == 0 && b[3] == 0) return false;
+  if (b[0] == 0 && b[1] == 0 && b[2] == 0 && b[3] == 1) return true;
+  sc.fail("the binary file's byte order marker is not the int 1");
+}
+
+}  // namespace
+
 CellMesh read_gmsh(const std::string& path, const std::string& text) {
   TextScanner sc(path, text, 0);
   sc.expect("$MeshFormat");
   std::string_view version = sc.token("format version");
-  long long file_type = sc.integer("file type");
-  sc.integer("data size");
-  if (file_type != 0) sc.fail("binary .msh files are not supported (save as ASCII)");
+  const long long file_type = sc.integer_in("file type (0 ASCII, 1 binary)", 0, 1);
+  const long long data_size = sc.integer("data size");
   const bool v4 = version == "4.1";
   if (!v4 && version != "2.2")
     sc.fail("unsupported .msh version " + std::string(version.substr(0, 10)) + " (2.2 and 4.1 are supported)");
+  const bool binary = file_type == 1;
+  if (binary && !v4) sc.fail("binary .msh files are read in version 4.1 only (save 2.2 files as ASCII)");
+  if (binary && data_size != 8)
+    sc.fail("binary .msh files with data size " + std::to_string(data_size) + " (8 is read)");
+  const bool big_endian = binary && big_endian_marker(sc, text);
   sc.expect("$EndMeshFormat");
   CellMesh m;
-  NodeTable nodes;
-  std::map<std::pair<int, int>, int> physical;
-  std::map<std::pair<int, int>, int> named_refs;  // (dim, physical tag) -> ref, from names "hexgap ref R"
+  GmshNodeTable nodes;
+  GmshTagMap physical;
+  GmshTagMap named_refs;  // (dim, physical tag) -> ref, from names "hexgap ref R"
   bool have_nodes = false, have_elements = false;
+  // Runs `read` on the binary body of the current section, then expects its end.
+  auto binary_section = [&](const std::string& name, auto read) {
+    BinaryCursor in(path, text, binary_body(sc, text), big_endian);
+    read(in);
+    sc.seek(in.offset());
+    sc.expect("$End" + name.substr(1));
+  };
   while (!sc.at_end()) {
     std::string sec(sc.token("a section name"));
     if (sec == "$Nodes") {
       if (have_nodes) sc.fail("a second $Nodes section");
-      v4 ? read_nodes_41(sc, m, nodes) : read_nodes_22(sc, m, nodes);
+      if (binary)
+        binary_section(sec, [&](BinaryCursor& in) { read_nodes_41_binary(in, m, nodes); });
+      else
+        v4 ? read_nodes_41(sc, m, nodes) : read_nodes_22(sc, m, nodes);
       have_nodes = true;
     } else if (sec == "$Elements") {
       if (!have_nodes) sc.fail("$Elements before $Nodes");
       if (have_elements) sc.fail("a second $Elements section");
-      v4 ? read_elements_41(sc, m, nodes, physical) : read_elements_22(sc, m, nodes);
+      if (binary)
+        binary_section(sec, [&](BinaryCursor& in) { read_elements_41_binary(in, m, nodes, physical); });
+      else
+        v4 ? read_elements_41(sc, m, nodes, physical) : read_elements_22(sc, m, nodes);
       have_elements = true;
     } else if (sec == "$Entities" && v4) {
-      read_entities_41(sc, physical);
+      if (binary)
+        binary_section(sec, [&](BinaryCursor& in) { read_entities_41_binary(in, physical); });
+      else
+        read_entities_41(sc, physical);
     } else if (sec == "$PhysicalNames") {
-      read_physical_names(sc, named_refs);
+      read_physical_names(sc, named_refs);  // ASCII in binary files too
     } else if (!sec.empty() && sec[0] == '$' && sec.compare(0, 4, "$End") != 0) {
-      skip_section(sc, sec);  // $PhysicalNames, $NodeData, ...
+      skip_section(sc, sec);  // $NodeData, $Periodic, ...
     } else {
       sc.fail("unexpected '" + sec.substr(0, 40) + "' between sections");
     }
@@ -286,72 +267,26 @@ CellMesh read_gmsh(const std::string& path, const std::string& text) {
   return m;
 }
 
-std::string write_gmsh41(const CellMesh& m) {
-  // One entity per (dimension, ref); the ref is stored as the entity's physical tag
-  // (refs <= 0 have none) so that it reads back.
-  struct Block {
-    int dim, type, ref;
-    std::vector<const Index*> elems;
-  };
-  std::vector<Block> blocks;
-  std::map<std::tuple<int, int, int>, std::size_t> find;
-  auto block_for = [&](int dim, int type, int ref) -> Block& {
-    auto key = std::make_tuple(dim, type, ref);
-    auto it = find.find(key);
-    if (it != find.end()) return blocks[it->second];
-    find[key] = blocks.size();
-    blocks.push_back({dim, type, ref, {}});
-    return blocks.back();
-  };
-  auto ref_at = [](const std::vector<int>& r, std::size_t i) { return i < r.size() ? r[i] : 0; };
-  for (std::size_t i = 0; i < m.corners.size(); ++i)
-    block_for(0, 15, ref_at(m.corner_refs, i)).elems.push_back(&m.corners[i]);
-  for (std::size_t i = 0; i < m.edges.size(); ++i)
-    block_for(1, 1, ref_at(m.edge_refs, i)).elems.push_back(m.edges[i].data());
-  for (std::size_t i = 0; i < m.triangles.size(); ++i)
-    block_for(2, 2, ref_at(m.triangle_refs, i)).elems.push_back(m.triangles[i].data());
-  for (std::size_t i = 0; i < m.quads.size(); ++i)
-    block_for(2, 3, ref_at(m.quad_refs, i)).elems.push_back(m.quads[i].data());
-  const int gtype[kCellTypeCount] = {4, 7, 6, 5};
-  for (int ti = 0; ti < kCellTypeCount; ++ti) {
-    CellType t = static_cast<CellType>(ti);
-    for (std::size_t i = 0; i < m.block(t).size(); ++i)
-      block_for(3, gtype[ti], m.block(t).refs[i]).elems.push_back(m.cell(t, i));
-  }
-  // Entity tags, and physical tags, per dimension: one per distinct ref. Every
-  // block gets a physical tag named "hexgap ref R" (any R reads back).
-  std::map<std::pair<int, int>, int> entity;  // (dim, ref) -> tag (entity tag = physical tag)
-  int next[4] = {1, 1, 1, 1};
-  for (const Block& b : blocks)
-    if (!entity.count({b.dim, b.ref})) entity[{b.dim, b.ref}] = next[b.dim]++;
-  BoundingBox box;
-  for (const Vec3& p : m.points) box.add(p);
-  if (box.empty()) box.add(Vec3{0, 0, 0});
+namespace {
 
-  std::string out;
-  out.reserve(m.points.size() * 60 + m.cell_count() * 50);
-  line(out, "$MeshFormat");
-  line(out, "4.1 0 8");
-  line(out, "$EndMeshFormat");
-  line(out, "$PhysicalNames");
-  line(out, static_cast<long long>(entity.size()));
-  for (const auto& [key, tag] : entity) line(out, key.first, tag, "\"hexgap ref " + std::to_string(key.second) + "\"");
-  line(out, "$EndPhysicalNames");
+void write_entities_ascii(std::string& out, const GmshPlan& plan) {
   line(out, "$Entities");
-  line(out, next[0] - 1, next[1] - 1, next[2] - 1, next[3] - 1);
+  line(out, plan.entity_count[0], plan.entity_count[1], plan.entity_count[2], plan.entity_count[3]);
+  const BoundingBox& box = plan.box;
   for (int dim = 0; dim < 4; ++dim)
-    for (const auto& [key, tag] : entity) {
+    for (const auto& [key, tag] : plan.entity) {
       if (key.first != dim) continue;
       put(out, tag);
-      if (dim == 0) {
-        out += ' ';
+      out += ' ';
+      if (dim == 0)
         line(out, box.min.x, box.min.y, box.min.z, 1, tag);
-      } else {
-        out += ' ';
+      else
         line(out, box.min.x, box.min.y, box.min.z, box.max.x, box.max.y, box.max.z, 1, tag, 0);
-      }
     }
   line(out, "$EndEntities");
+}
+
+void write_nodes_and_elements_ascii(std::string& out, const CellMesh& m, const GmshPlan& plan) {
   line(out, "$Nodes");
   const long long np = static_cast<long long>(m.points.size());
   line(out, 1, np, np > 0 ? 1 : 0, np);
@@ -359,25 +294,16 @@ std::string write_gmsh41(const CellMesh& m) {
   for (long long i = 1; i <= np; ++i) line(out, i);
   for (const Vec3& p : m.points) line(out, p.x, p.y, p.z);
   line(out, "$EndNodes");
-  long long total = 0;
-  for (const Block& b : blocks) total += static_cast<long long>(b.elems.size());
+  const long long total = plan.element_count;
   line(out, "$Elements");
-  line(out, static_cast<long long>(blocks.size()), total, total > 0 ? 1 : 0, total);
+  line(out, static_cast<long long>(plan.blocks.size()), total, total > 0 ? 1 : 0, total);
   long long tag = 1;
-  for (const Block& b : blocks) {
-    line(out, b.dim, entity[{b.dim, b.ref}], b.type, static_cast<long long>(b.elems.size()));
-    int nn = gmsh_node_count(b.type);
-    CellType t = b.type == 4   ? CellType::Tet
-                 : b.type == 5 ? CellType::Hex
-                 : b.type == 6 ? CellType::Prism
-                               : CellType::Pyramid;
+  long long file[8];
+  for (const GmshBlock& b : plan.blocks) {
+    line(out, b.dim, plan.entity.at({b.dim, b.ref}), b.type, static_cast<long long>(b.elems.size()));
+    const int nn = gmsh_node_count(b.type);
     for (const Index* e : b.elems) {
-      long long in[8], file[8];
-      for (int k = 0; k < nn; ++k) in[k] = e[k];
-      if (b.dim == 3)
-        permute_nodes(Format::Gmsh, t, in, file);
-      else
-        std::copy(in, in + nn, file);
+      gmsh_element_nodes(b, e, file);
       put(out, tag++);
       for (int k = 0; k < nn; ++k) {
         out += ' ';
@@ -387,6 +313,35 @@ std::string write_gmsh41(const CellMesh& m) {
     }
   }
   line(out, "$EndElements");
+}
+
+}  // namespace
+
+std::string write_gmsh41(const CellMesh& m, bool binary) {
+  const GmshPlan plan = plan_gmsh_blocks(m);
+  std::string out;
+  if (!binary) out.reserve(m.points.size() * 60 + m.cell_count() * 50);
+  line(out, "$MeshFormat");
+  if (binary) {
+    out += "4.1 1 8\n";
+    const std::int32_t one = 1;
+    out.append(reinterpret_cast<const char*>(&one), 4);  // little endian, as every machine hexgap builds for
+    out += '\n';
+  } else {
+    line(out, "4.1 0 8");
+  }
+  line(out, "$EndMeshFormat");
+  line(out, "$PhysicalNames");
+  line(out, static_cast<long long>(plan.entity.size()));
+  for (const auto& [key, tag] : plan.entity)
+    line(out, key.first, tag, "\"hexgap ref " + std::to_string(key.second) + "\"");
+  line(out, "$EndPhysicalNames");
+  if (binary) {
+    out += write_gmsh41_binary_sections(m, plan);
+  } else {
+    write_entities_ascii(out, plan);
+    write_nodes_and_elements_ascii(out, m, plan);
+  }
   return out;
 }
 

@@ -93,15 +93,62 @@ Result<TetMesh> read_tet_mesh(const std::string& path) {
   return tet_mesh_from_cells(c);
 }
 
-Status write_cell_mesh(const CellMesh& mesh, const std::string& path, const std::vector<CellField>& fields) {
+Result<Encoding> encoding_named(const std::string& name) {
+  if (name == "auto") return Encoding::Auto;
+  if (name == "ascii") return Encoding::Ascii;
+  if (name == "binary") return Encoding::Binary;
+  if (name == "appended") return Encoding::Appended;
+  return Error{"unknown encoding '" + name + "' (expected auto, ascii, binary or appended)"};
+}
+
+namespace {
+const char* encoding_word(Encoding e) {
+  switch (e) {
+    case Encoding::Ascii:
+      return "ascii";
+    case Encoding::Binary:
+      return "binary";
+    case Encoding::Appended:
+      return "appended";
+    default:
+      return "auto";
+  }
+}
+
+}  // namespace
+
+Status check_write_options(const std::string& path, const CellMeshWriteOptions& o) {
+  const std::string ext = extension_of(path);
+  const bool vtu = ext == ".vtu", msh = ext == ".msh";
+  if (o.zlib && !vtu) return Error{path + ": zlib compression is for .vtu outputs only"};
+  if (o.zlib && o.encoding == Encoding::Ascii) return Error{path + ": zlib compression needs a binary encoding"};
+  if (o.encoding == Encoding::Appended && !vtu) return Error{path + ": the appended encoding is for .vtu outputs only"};
+  if (o.encoding == Encoding::Binary && !vtu && !msh)
+    return Error{path + ": " + ext + " has no " + encoding_word(o.encoding) + " encoding (.vtu and .msh have)"};
+  return ok_status();
+}
+
+namespace {
+// The encoding of a checked output: Auto resolved by the format and the cell count.
+Encoding resolve_encoding(const CellMesh& mesh, const std::string& ext, const CellMeshWriteOptions& o) {
+  if (o.encoding != Encoding::Auto) return o.encoding;
+  if (ext != ".vtu" && ext != ".msh") return Encoding::Ascii;
+  return o.zlib || mesh.cell_count() >= kBinaryCells ? Encoding::Binary : Encoding::Ascii;
+}
+}  // namespace
+
+Status write_cell_mesh(const CellMesh& mesh, const std::string& path, const std::vector<CellField>& fields,
+                       const CellMeshWriteOptions& options) {
   std::string ext = extension_of(path);
+  if (Status st = check_write_options(path, options); !st) return st;
+  const Encoding encoding = resolve_encoding(mesh, ext, options);
   std::string content;
   if (ext == ".mesh")
     content = write_medit(mesh);
   else if (ext == ".msh")
-    content = write_gmsh41(mesh);
+    content = write_gmsh41(mesh, encoding == Encoding::Binary);
   else if (ext == ".vtu")
-    content = write_vtu(mesh, fields);
+    content = write_vtu(mesh, fields, encoding, options.zlib);
   else if (ext == ".vtk")
     content = write_vtk_legacy(mesh, fields);
   else if (ext == ".inp")

@@ -23,8 +23,9 @@ Result<PolySurface> read_surface(const std::string& path);
 Result<PolySurface> parse_surface(const std::string& name, const std::string& bytes);
 bool is_surface_format(const std::string& path);
 
-// Volume meshes: .mesh (MEDIT), .msh (Gmsh 2.2 / 4.1 ASCII), .vtk (legacy
-// ASCII unstructured grid), .vtu (VTK XML, ASCII data), .node/.ele (TetGen,
+// Volume meshes: .mesh (MEDIT), .msh (Gmsh 2.2 ASCII, 4.1 ASCII or binary),
+// .vtk (legacy ASCII unstructured grid), .vtu (VTK XML: ASCII, base64 or
+// appended data, raw or zlib), .node/.ele (TetGen,
 // either name). Cell references / CellEntityIds / physical tags become refs.
 // With allow_non_finite_points, vertex coordinates may be nan or inf (the
 // validator's reading: such a mesh is invalid, not unreadable).
@@ -46,8 +47,29 @@ struct CellField {
   std::vector<double> values;
 };
 
-// Writers by extension: .mesh .msh .vtu .vtk .inp (Abaqus / CalculiX; no reader).
-Status write_cell_mesh(const CellMesh& mesh, const std::string& path, const std::vector<CellField>& fields = {});
+// How .vtu and .msh files store their numbers. Auto: ASCII below
+// kBinaryCells cells, binary from there on, where text would be several times
+// larger and slower to read. Binary: .vtu base64 inside each DataArray, .msh
+// the Gmsh 4.1 binary form. Appended: .vtu only, raw bytes in one
+// <AppendedData> block (the most compact; what ParaView writes).
+enum class Encoding { Auto, Ascii, Binary, Appended };
+constexpr std::size_t kBinaryCells = 100000;
+struct CellMeshWriteOptions {
+  Encoding encoding = Encoding::Auto;
+  bool zlib = false;  // .vtu only: zlib-compressed blocks (with Auto, always binary)
+};
+// The encoding named by "auto", "ascii", "binary" or "appended"; an Error naming the word otherwise.
+Result<Encoding> encoding_named(const std::string& name);
+
+// Ok when the file `path` names can be written with `options`; else an Error
+// naming the file and what its format lacks (the CLI checks before any work).
+Status check_write_options(const std::string& path, const CellMeshWriteOptions& options);
+
+// Writers by extension: .mesh .msh .vtu .vtk .inp (Abaqus / CalculiX; no
+// reader). Options check_write_options refuses give its Error, and nothing
+// is written.
+Status write_cell_mesh(const CellMesh& mesh, const std::string& path, const std::vector<CellField>& fields = {},
+                       const CellMeshWriteOptions& options = {});
 // Surfaces: .obj .off .mesh (Triangles/Quadrilaterals only).
 Status write_surface(const PolySurface& s, const std::string& path);
 

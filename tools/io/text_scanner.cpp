@@ -1,5 +1,6 @@
 #include "tools/io/text_scanner.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -54,6 +55,12 @@ TextScanner::TextScanner(std::string path, std::string_view text, char comment)
 
 void TextScanner::fail(const std::string& message) const {
   throw ParseFailure(path_ + ":" + std::to_string(line_) + ": " + message);
+}
+
+void TextScanner::seek(std::size_t offset) {
+  offset = std::min(offset, text_.size());
+  for (; pos_ < offset; ++pos_)
+    if (text_[pos_] == '\n') ++line_;
 }
 
 void TextScanner::skip_space_and_comments() {

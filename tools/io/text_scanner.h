@@ -34,6 +34,9 @@ class TextScanner {
   // Next non-empty line split into tokens; false at end of file.
   bool next_line(std::vector<std::string_view>& tokens);
   void expect(std::string_view keyword);
+  // Moves forward to byte `offset` (past a binary block read elsewhere),
+  // counting the newline bytes on the way as lines.
+  void seek(std::size_t offset);
 
   int line() const { return line_; }
   std::size_t offset() const { return pos_; }

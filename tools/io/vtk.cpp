@@ -661,37 +661,53 @@ CellMesh read_vtu(const std::string& path, const std::string& xml) {
 
 namespace {
 
-// One DataArray of `values` as T, in ASCII (one value or row per line) or
-// base64 binary.
-template <class T, class V>
-void data_array(std::string& out, const char* type, const std::string& name, int components,
-                const std::vector<V>& values, bool binary) {
-  out += std::string("<DataArray type=\"") + type + "\" Name=\"" + name + "\"";
-  if (components > 1) out += " NumberOfComponents=\"" + std::to_string(components) + "\"";
-  out += binary ? " format=\"binary\">\n" : " format=\"ascii\">\n";
-  if (binary) {
-    std::vector<T> typed(values.begin(), values.end());
-    out += encode_vtu_binary(typed.data(), typed.size() * sizeof(T));
-    out += '\n';
-  } else {
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      put(out, values[i]);
-      out += (i + 1) % static_cast<std::size_t>(components) == 0 ? '\n' : ' ';
+// Writes DataArrays in one encoding; appended arrays collect their bytes in
+// `appended`, each at its offset.
+struct VtuArrayWriter {
+  Encoding encoding;
+  bool zlib;
+  std::string appended;
+
+  // One DataArray of `values` as T (ASCII: one value or row per line).
+  template <class T, class V>
+  void write(std::string& out, const char* type, const std::string& name, int components,
+             const std::vector<V>& values) {
+    out += std::string("<DataArray type=\"") + type + "\" Name=\"" + name + "\"";
+    if (components > 1) out += " NumberOfComponents=\"" + std::to_string(components) + "\"";
+    if (encoding == Encoding::Ascii) {
+      out += " format=\"ascii\">\n";
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        put(out, values[i]);
+        out += (i + 1) % static_cast<std::size_t>(components) == 0 ? '\n' : ' ';
+      }
+      line(out, "</DataArray>");
+      return;
     }
+    const std::vector<T> typed(values.begin(), values.end());
+    const VtuArrayBytes bytes = vtu_array_bytes(typed.data(), typed.size() * sizeof(T), zlib);
+    if (encoding == Encoding::Appended) {
+      out += " format=\"appended\" offset=\"" + std::to_string(appended.size()) + "\"/>\n";
+      appended += bytes.header;
+      appended += bytes.payload;
+      return;
+    }
+    out += " format=\"binary\">\n";
+    out += vtu_inline_binary(bytes, zlib);
+    out += '\n';
+    line(out, "</DataArray>");
   }
-  line(out, "</DataArray>");
-}
+};
 
 }  // namespace
 
-std::string write_vtu(const CellMesh& m, const std::vector<CellField>& fields, VtuEncoding encoding) {
+std::string write_vtu(const CellMesh& m, const std::vector<CellField>& fields, Encoding encoding, bool zlib) {
   FlatCells f = flatten(m);
-  const bool binary =
-      encoding == VtuEncoding::Binary || (encoding == VtuEncoding::Auto && f.types.size() >= kBinaryVtuCells);
+  VtuArrayWriter arrays{encoding, zlib && encoding != Encoding::Ascii, {}};
   std::string out;
-  out.reserve(m.points.size() * 60 + f.conn.size() * 8);
+  out.reserve(encoding == Encoding::Ascii ? m.points.size() * 60 + f.conn.size() * 8 : 1024);
   line(out, "<?xml version=\"1.0\"?>");
-  line(out, "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">");
+  out += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\"";
+  line(out, arrays.zlib ? " compressor=\"vtkZLibDataCompressor\">" : ">");
   line(out, "<UnstructuredGrid>");
   out += "<Piece NumberOfPoints=\"" + std::to_string(m.points.size()) + "\" NumberOfCells=\"" +
          std::to_string(f.types.size()) + "\">\n";
@@ -699,21 +715,27 @@ std::string write_vtu(const CellMesh& m, const std::vector<CellField>& fields, V
   xyz.reserve(3 * m.points.size());
   for (const Vec3& p : m.points) xyz.insert(xyz.end(), {p.x, p.y, p.z});
   line(out, "<Points>");
-  data_array<double>(out, "Float64", "Points", 3, xyz, binary);
+  arrays.write<double>(out, "Float64", "Points", 3, xyz);
   line(out, "</Points>");
   line(out, "<Cells>");
-  data_array<std::int64_t>(out, "Int64", "connectivity", 1, f.conn, binary);
+  arrays.write<std::int64_t>(out, "Int64", "connectivity", 1, f.conn);
   const std::vector<long long> ends(f.offsets.begin() + 1, f.offsets.end());
-  data_array<std::int64_t>(out, "Int64", "offsets", 1, ends, binary);
-  data_array<std::uint8_t>(out, "UInt8", "types", 1, f.types, binary);
+  arrays.write<std::int64_t>(out, "Int64", "offsets", 1, ends);
+  arrays.write<std::uint8_t>(out, "UInt8", "types", 1, f.types);
   line(out, "</Cells>");
   line(out, "<CellData Scalars=\"CellEntityIds\">");
-  data_array<std::int32_t>(out, "Int32", "CellEntityIds", 1, f.refs, binary);
-  for (const CellField& field : fields)
-    data_array<double>(out, "Float64", field.name, 1, field_on_flat(m, field), binary);
+  arrays.write<std::int32_t>(out, "Int32", "CellEntityIds", 1, f.refs);
+  for (const CellField& field : fields) arrays.write<double>(out, "Float64", field.name, 1, field_on_flat(m, field));
   line(out, "</CellData>");
   line(out, "</Piece>");
   line(out, "</UnstructuredGrid>");
+  if (encoding == Encoding::Appended) {
+    line(out, "<AppendedData encoding=\"raw\">");
+    out += '_';
+    out += arrays.appended;
+    out += '\n';
+    line(out, "</AppendedData>");
+  }
   line(out, "</VTKFile>");
   return out;
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <new>
 
 #include "tools/io/parse_failure.h"
 
@@ -223,12 +224,39 @@ std::vector<double> vtu_binary_values(const std::string& xml, const VtuLayout& L
   return values;
 }
 
-std::string encode_vtu_binary(const void* data, std::size_t bytes) {
+VtuArrayBytes vtu_array_bytes(const void* data, std::size_t bytes, bool zlib) {
+  auto put_u64 = [](std::string& out, std::uint64_t n) {
+    for (int k = 0; k < 8; ++k) out += static_cast<char>((n >> (8 * k)) & 0xff);
+  };
+  VtuArrayBytes a;
+  const char* in = static_cast<const char*>(data);
+  if (!zlib) {
+    put_u64(a.header, bytes);
+    a.payload.assign(in, bytes);
+    return a;
+  }
+  const std::size_t blocks = (bytes + kVtuZlibBlock - 1) / kVtuZlibBlock;
+  put_u64(a.header, blocks);
+  put_u64(a.header, kVtuZlibBlock);
+  put_u64(a.header, blocks == 0 ? 0 : bytes - (blocks - 1) * kVtuZlibBlock);
+  std::string block;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t size = std::min(kVtuZlibBlock, bytes - b * kVtuZlibBlock);
+    uLongf packed = compressBound(static_cast<uLong>(size));
+    block.resize(packed);
+    // compress2 fails only for lack of memory or a bad level; neither can be caused by the data.
+    if (compress2(reinterpret_cast<Bytef*>(block.data()), &packed,
+                  reinterpret_cast<const Bytef*>(in + b * kVtuZlibBlock), static_cast<uLong>(size),
+                  Z_DEFAULT_COMPRESSION) != Z_OK)
+      throw std::bad_alloc();
+    put_u64(a.header, packed);
+    a.payload.append(block.data(), packed);
+  }
+  return a;
+}
+
+std::string encode_base64(std::string_view raw) {
   static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string raw(8 + bytes, '\0');
-  std::uint64_t n = bytes;
-  for (int k = 0; k < 8; ++k) raw[k] = static_cast<char>((n >> (8 * k)) & 0xff);
-  if (bytes > 0) std::memcpy(&raw[8], data, bytes);
   std::string out;
   out.reserve((raw.size() + 2) / 3 * 4);
   for (std::size_t i = 0; i < raw.size(); i += 3) {
@@ -243,6 +271,11 @@ std::string encode_vtu_binary(const void* data, std::size_t bytes) {
     out += left > 2 ? digits[w & 63] : '=';
   }
   return out;
+}
+
+std::string vtu_inline_binary(const VtuArrayBytes& array, bool zlib) {
+  if (zlib) return encode_base64(array.header) + encode_base64(array.payload);
+  return encode_base64(array.header + array.payload);
 }
 
 }  // namespace hexgap::io

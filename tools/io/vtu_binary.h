@@ -27,10 +27,23 @@ VtuLayout vtu_layout(const std::string& xml);
 std::vector<double> vtu_binary_values(const std::string& xml, const VtuLayout& layout, std::string_view head,
                                       std::string_view content, const std::string& name);
 
-// The content of a DataArray in format "binary" for a file with
-// header_type UInt64, uncompressed: base64 of the byte count (8 bytes, little
-// endian) followed by the `bytes` bytes at `data` (little endian already, as
-// on every machine hexgap builds for).
-std::string encode_vtu_binary(const void* data, std::size_t bytes);
+// One array as VTK stores it with UInt64 headers, little endian (as on every
+// machine hexgap builds for): `header` is the byte count, or with zlib the
+// block table (block count, block size, last block's size, each block's
+// compressed size; blocks of kVtuZlibBlock bytes); `payload` is the data, or
+// the compressed blocks one after another.
+constexpr std::size_t kVtuZlibBlock = 32768;
+struct VtuArrayBytes {
+  std::string header, payload;
+};
+VtuArrayBytes vtu_array_bytes(const void* data, std::size_t bytes, bool zlib);
+
+// Base64 of `bytes`, with '=' padding.
+std::string encode_base64(std::string_view bytes);
+
+// The content of a DataArray in format "binary": base64 of header and
+// payload together, or, compressed, each on its own (the way VTK writes it
+// and meshio expects it).
+std::string vtu_inline_binary(const VtuArrayBytes& array, bool zlib);
 
 }  // namespace hexgap::io
