@@ -153,7 +153,7 @@ PolySurface surface_from(const py::handle& points, const py::handle& triangles) 
 
 // `hexgap mesh`'s arguments from keyword options with the same names (size,
 // tet_size, param, ff, seams, fill, hausdorff, feature_angle, ff_free_spread,
-// patch_angle, patch_inset, quad_max_fold, quad_min_angle, hex_min_dihedral,
+// patch_angle, patch_inset, patch_completion, quad_max_fold, quad_min_angle, hex_min_dihedral,
 // push, conforming, void_optimise, tetgen_seconds, tetgen_memory_gib).
 cli::MeshArgs mesh_args_from(const py::dict& options) {
   cli::MeshArgs a;
@@ -187,6 +187,8 @@ cli::MeshArgs mesh_args_from(const py::dict& options) {
       a.patch_angle = value.cast<double>();
     else if (k == "patch_inset")
       a.patch_inset = value.cast<double>();
+    else if (k == "patch_completion")
+      a.patch_completion = value.cast<double>();
     else if (k == "quad_max_fold")
       a.quad_max_fold = value.cast<double>();
     else if (k == "quad_min_angle")

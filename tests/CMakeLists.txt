@@ -89,13 +89,14 @@ endforeach()
 # A CalculiX solve on hexgap's output against tets and a finer quadratic
 # reference (scripts/fem_check.py): a coarse built-in part (basic), and a
 # coarse shared CAD part and organic model (shared), each with the stated
-# limits on the largest displacement's error (hex-dominant, tets). At 8% of
-# the diagonal the hex-dominant meshes measured 23-30% (fandisk) and 32-37%
-# (bunny) against the tets' 17% and 23%: coarse curved parts favour tets
+# limits on the largest displacement's error (hex-dominant, tets). Fandisk
+# at 6% of the diagonal measured 10-18% with 1,566 nodes against the tets'
+# 19% with 9,280 (at 8% it holds 41 hexes and 37% against 19%); the bunny
+# at 8% 32-38% against the tets' 23%: coarse curved parts favour tets
 # (docs/results/fem.md has the default sizes).
 add_test(NAME fem_check_builtin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fem_check.sh $<TARGET_FILE:hexgap> ${PROJECT_SOURCE_DIR}/scripts builtin 12% 0.10 0.20)
 set_tests_properties(fem_check_builtin PROPERTIES LABELS basic SKIP_RETURN_CODE 77)
-foreach(case "fandisk.off 8% 0.35 0.25" "bunny.off 8% 0.45 0.30")
+foreach(case "fandisk.off 6% 0.25 0.25" "bunny.off 8% 0.45 0.30")
   separate_arguments(case)
   list(GET case 0 model)
   list(GET case 1 size)

@@ -11,6 +11,7 @@
 #include <map>
 #include <random>
 
+#include "algorithms/boundary/restrict.h"
 #include "algorithms/fill/tetgen_fill.h"
 #include "algorithms/frame_field/frame_field.h"
 #include "algorithms/hexes/push_to_boundary.h"
@@ -617,6 +618,75 @@ TEST(ConjugateGradient, BothPreconditionersMatchADenseSolve) {
   }
   // A cap of one iteration is reported as not converged.
   EXPECT_FALSE(solve_conjugate_gradient(A, b, Eigen::VectorXd::Zero(N), 1e-12, 1, Preconditioner::Diagonal).converged);
+}
+
+}  // namespace
+}  // namespace hexgap
+
+namespace hexgap {
+namespace {
+
+// The angle (degrees) between a boundary triangle's normal and the nearest
+// axis of the identity frame.
+double axis_angle(const TetMesh& m, const BoundaryParam& b) {
+  const Vec3 n =
+      unit(cross(m.points[b.triangle[1]] - m.points[b.triangle[0]], m.points[b.triangle[2]] - m.points[b.triangle[0]]));
+  const double c = std::max({std::fabs(n.x), std::fabs(n.y), std::fabs(n.z)});
+  return std::acos(std::min(1.0, c)) * 180 / M_PI;
+}
+
+// Patch completion on a sphere with one global frame: patches (boundary
+// triangles on one integer isovalue) lie within the patch angle of an axis,
+// and with completion within its own angle (a few more, whose corners all
+// lie on patches, just beyond);
+// more of the surface lies on isovalues; and end to end the boundary's area
+// in quads grows while the output stays valid with no less of its volume
+// in hexes than a point below.
+TEST(FrameAligned, PatchCompletionMakesWholeSquaresWithinItsAngle) {
+  MeshOptions o = test::plain_options();
+  o.tet_size = 0.2;
+  auto tets_run = mesh_surface(test::icosphere(3), "sphere", o, nullptr);
+  ASSERT_TRUE(tets_run.ok()) << tets_run.error_message();
+  const TetMesh m = tet_mesh_from_cells(tets_run.value().mesh);
+  const Frame identity{Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+  std::size_t valid[2] = {0, 0};
+  for (int with = 0; with < 2; ++with) {
+    FrameAlignedOptions fo;
+    fo.completion_angle_degrees = with ? 45 : 0;
+    FrameAlignedStats st;
+    const Parameterization p = global_frame_parameterization(m, identity, 0.25, fo, &st);
+    EXPECT_EQ(st.completed_triangles > 0, with == 1);
+    // A triangle whose three corners all lie on patches is on the isovalue
+    // too, whatever its normal: a few, slightly beyond the angle.
+    const double limit = with ? 45 : 30;
+    std::size_t beyond = 0;
+    double worst = 0;
+    for (const BoundaryParam& b : restrict_to_boundary(m, p)) {
+      if (!b.valid) continue;
+      ++valid[with];
+      beyond += axis_angle(m, b) > limit + 1e-9;
+      worst = std::max(worst, axis_angle(m, b));
+    }
+    EXPECT_LE(beyond, valid[with] / 50);
+    EXPECT_LE(worst, limit + 5);
+  }
+  EXPECT_GT(valid[1], valid[0] + valid[0] / 10);
+  double quads[2] = {0, 0}, hexes[2] = {0, 0};
+  for (int with = 0; with < 2; ++with) {
+    MeshOptions e = o;
+    e.param_source = MeshOptions::ParamSource::Global;
+    e.hex_size = 0.25;
+    e.patch_completion_degrees = with ? 45 : 0;
+    auto r = mesh_tet_mesh(m, "sphere", e, nullptr, nullptr);
+    ASSERT_TRUE(r.ok()) << r.error_message();
+    test::expect_valid_with_volume_kept(r.value());
+    quads[with] = r.value().shares.boundary_quad_area;
+    hexes[with] = r.value().shares.hex_volume;
+  }
+  std::printf("sphere, global frame: without completion %.1f%% / %.1f%%, with %.1f%% / %.1f%%\n", 100 * hexes[0],
+              100 * quads[0], 100 * hexes[1], 100 * quads[1]);
+  EXPECT_GT(quads[1], quads[0] + 0.03);
+  EXPECT_GE(hexes[1], hexes[0] - 0.01);
 }
 
 }  // namespace

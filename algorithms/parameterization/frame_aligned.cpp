@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
+#include <tuple>
 
 #include "algorithms/parameterization/param_measures.h"
 #include "algorithms/parameterization/relation_union_find.h"
@@ -21,6 +23,11 @@ constexpr double kSnap = 1e-6;            // in cells: root values this close to
 constexpr double kMaxShift = 1e9;         // seam shifts beyond this are not glued (exactness of the offsets)
 constexpr Index kMaxIterations = 2000;    // conjugate gradient iterations per fit
 constexpr Index kDiagonalAbove = 500000;  // unknowns above which the fits' CG uses the diagonal preconditioner
+// Patch completion: a joining triangle's far corner lies within this many
+// cells of the patch's level in the aligned fit (further, and flattening it
+// onto the level folds the tets below: 0.75 with a 60-degree limit took
+// fertility from 84.7% to 82.7% of the volume in hexes).
+constexpr double kCompletionLevelReach = 0.5;
 
 // The scalar unknown of coordinate k at corner c of tet t.
 Index scalar_id(Index t, int c, int k) { return static_cast<Index>((4 * t + c) * 3 + k); }
@@ -260,10 +267,150 @@ class IntegerGridMap {
           }
           if (!uf_.relate(scalar_id(t, fv[0], k), scalar_id(t, fv[1], k), 1, 0)) ++st_.relations_refused;
           if (!uf_.relate(scalar_id(t, fv[1], k), scalar_id(t, fv[2], k), 1, 0)) ++st_.relations_refused;
+          patch_axis_[{t, f}] = k;
         }
       }
   }
 
+  // Patch completion. A unit square that a patch covers only in part is no
+  // quad in §3 (measured on the bunny with the frame field: 30% of the
+  // boundary's area). A free boundary triangle sharing an edge with a patch
+  // joins it when the normal is within options.completion_angle_degrees of
+  // the patch's axis, its far corner stays within kCompletionLevelReach of
+  // the patch's level, and every corner's (u,v) lies within
+  // options.completion_margin cells of a square the patch reaches in
+  // `aligned`. Joined triangles let their neighbours join in turn (the
+  // squares stay those of the patch as fixed). Returns the number of
+  // triangles that joined; the caller fits again.
+  std::size_t complete_patches(const std::vector<double>& aligned, const FrameAlignedOptions& options) {
+    if (options.completion_angle_degrees <= 0) return 0;
+    Completion c(*this, aligned, options);
+    for (std::size_t q = 0; q < c.queue.size(); ++q) c.grow_from(c.queue[q]);
+    return c.joined;
+  }
+
+  std::vector<double> refit(const std::vector<double>& warm) { return fit_.solve(uf_, fixed_, &warm, false); }
+
+ private:
+  // complete_patches' state: the boundary triangles, by edge; each one's
+  // patch (its root before any triangle joined: roots move as sets merge)
+  // and axis; the squares each patch reaches.
+  struct Completion {
+    struct Tri {
+      Index t;
+      int f;
+    };
+    IntegerGridMap& map;
+    const std::vector<double>& aligned;
+    double margin, cos_limit;
+    std::vector<Tri> tris;
+    std::map<std::pair<Index, Index>, std::vector<std::size_t>> by_edge;
+    std::vector<int> axis_of;
+    std::vector<Index> patch_of;
+    std::set<std::tuple<Index, long, long>> reached;
+    std::vector<std::size_t> queue;
+    std::size_t joined = 0;
+
+    Completion(IntegerGridMap& m, const std::vector<double>& values, const FrameAlignedOptions& options)
+        : map(m),
+          aligned(values),
+          margin(options.completion_margin),
+          cos_limit(std::cos(options.completion_angle_degrees * M_PI / 180)) {
+      for (Index t = 0; t < static_cast<Index>(map.nt_); ++t)
+        for (int f = 0; f < 4; ++f) {
+          if (map.nb_[t][f] != kNone) continue;
+          const Tri x{t, f};
+          for (int i = 0; i < 3; ++i) by_edge[edge_key(x, i)].push_back(tris.size());
+          tris.push_back(x);
+        }
+      axis_of.assign(tris.size(), -1);
+      patch_of.assign(tris.size(), kNone);
+      for (std::size_t i = 0; i < tris.size(); ++i) {
+        auto it = map.patch_axis_.find({tris[i].t, tris[i].f});
+        if (it == map.patch_axis_.end()) continue;
+        const int k = it->second;
+        axis_of[i] = k;
+        const Index root = map.uf_.find(scalar_id(tris[i].t, corner(tris[i], 0), k)).root;
+        if (std::isnan(map.fixed_[root])) continue;
+        std::array<double, 2> centre{0, 0};
+        for (int v = 0; v < 3; ++v) {
+          const auto uv = uv_of(tris[i], v, k);
+          reach(root, uv);
+          centre[0] += uv[0] / 3;
+          centre[1] += uv[1] / 3;
+        }
+        reach(root, centre);
+        patch_of[i] = root;
+        queue.push_back(i);
+      }
+    }
+
+    static int corner(const Tri& x, int i) { return topology(CellType::Tet).faces[x.f].v[i]; }
+    Index vertex(const Tri& x, int i) const { return map.mesh_.tets[x.t][corner(x, i)]; }
+    std::pair<Index, Index> edge_key(const Tri& x, int i) const {
+      const Index a = vertex(x, i), b = vertex(x, (i + 1) % 3);
+      return {std::min(a, b), std::max(a, b)};
+    }
+    std::array<double, 2> uv_of(const Tri& x, int i, int k) const {
+      std::array<double, 2> uv{};
+      for (int a = 0, m = 0; a < 3; ++a)
+        if (a != k) uv[m++] = aligned[scalar_id(x.t, corner(x, i), a)];
+      return uv;
+    }
+    void reach(Index patch, const std::array<double, 2>& uv) {
+      reached.insert({patch, std::lround(std::floor(uv[0])), std::lround(std::floor(uv[1]))});
+    }
+    bool near_reached(Index patch, const std::array<double, 2>& uv) const {
+      for (double du : {-margin, 0.0, margin})
+        for (double dv : {-margin, 0.0, margin})
+          if (reached.count({patch, std::lround(std::floor(uv[0] + du)), std::lround(std::floor(uv[1] + dv))}))
+            return true;
+      return false;
+    }
+
+    // Free triangles across the edges of patch triangle p, joined where they fit.
+    void grow_from(std::size_t p) {
+      const Tri& P = tris[p];
+      const int k = axis_of[p];
+      const Index root = map.uf_.find(scalar_id(P.t, corner(P, 0), k)).root;
+      const double level = aligned[scalar_id(P.t, corner(P, 0), k)];
+      for (int e = 0; e < 3; ++e)
+        for (std::size_t j : by_edge[edge_key(P, e)]) {
+          if (axis_of[j] >= 0 || !fits(tris[j], k, root, level, patch_of[p], edge_key(P, e))) continue;
+          const Tri& T = tris[j];
+          const Index s0 = scalar_id(T.t, corner(T, 0), k), s1 = scalar_id(T.t, corner(T, 1), k),
+                      s2 = scalar_id(T.t, corner(T, 2), k);
+          if (!map.relate_keeping_fixed(s0, s1, 1, 0) || !map.relate_keeping_fixed(s1, s2, 1, 0)) continue;
+          axis_of[j] = k;
+          patch_of[j] = patch_of[p];
+          map.patch_axis_[{T.t, T.f}] = k;
+          queue.push_back(j);
+          ++joined;
+        }
+    }
+
+    // T may join the patch (root, level) of axis k across the shared edge.
+    bool fits(const Tri& T, int k, Index root, double level, Index patch, std::pair<Index, Index> edge) const {
+      const Vec3 p0 = map.mesh_.points[vertex(T, 0)];
+      const Vec3 nrm = cross(map.mesh_.points[vertex(T, 1)] - p0, map.mesh_.points[vertex(T, 2)] - p0);
+      const double len = norm(nrm);
+      if (!(len > 0) || !(std::fabs(dot(map.axes_[T.t][k], nrm)) >= cos_limit * len)) return false;
+      int shared = 0;
+      for (int v = 0; v < 3; ++v) {
+        const Index s = scalar_id(T.t, corner(T, v), k);
+        if (vertex(T, v) == edge.first || vertex(T, v) == edge.second) {
+          if (map.uf_.find(s).root != root) return false;  // not related through glued faces: another frame
+          ++shared;
+        } else if (!(std::fabs(aligned[s] - level) <= kCompletionLevelReach)) {
+          return false;
+        }
+        if (!near_reached(patch, uv_of(T, v, k))) return false;
+      }
+      return shared == 2;
+    }
+  };
+
+ public:
   // First fit with the seams cut: the coordinates are independent here, so
   // each may be shifted by a constant; the shift that puts the patch values
   // nearest to their targets (integers, or integers plus their offsets) is
@@ -399,6 +546,7 @@ class IntegerGridMap {
   std::vector<std::array<unsigned char, 4>> glued_;
   std::vector<InteriorFace> faces_;
   std::vector<Index> patch_scalars_;
+  std::map<std::pair<Index, int>, int> patch_axis_;  // (tet, face) of a boundary patch triangle -> its axis
   std::vector<double> patch_offset_;  // per patch scalar: its target's offset from the integers (options.patch_inset)
   std::vector<double> fixed_;         // per root: its fixed value, NaN when free
   FrameAlignedStats& st_;
@@ -454,7 +602,9 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
   map.find_interior_faces();
   map.glue_identity_faces();
   map.relate_boundary_patches(options);
-  const std::vector<double> aligned = map.aligned_fit(map.shifted_cut_fit());
+  std::vector<double> aligned = map.aligned_fit(map.shifted_cut_fit());
+  st.completed_triangles = map.complete_patches(aligned, options);
+  if (st.completed_triangles > 0) aligned = map.refit(aligned);
   std::vector<SeamShift> seams = map.seam_shifts(aligned);
   if (options.glue_seams) map.glue_seams(std::move(seams));
   const std::vector<double> value = map.final_fit(aligned);

@@ -36,13 +36,14 @@
 namespace hexgap {
 
 struct FrameAlignedStats {
-  std::size_t patches = 0;            // boundary patches snapped to integers
-  double max_rounding = 0;            // largest |value - integer| moved by the rounding
-  std::size_t invalid_tets = 0;       // inverted or flat (facets on singular edges are flagged, not counted here)
-  std::size_t matching_failures = 0;  // neighbour frames with no clear matching
-  std::size_t seam_faces = 0;         // faces across which the matched axes differ by a rotation
-  std::size_t seams_glued = 0;        // of those, glued by an integer grid map
-  std::size_t relations_refused = 0;  // scalar relations contradicting earlier ones (faces left cut)
+  std::size_t patches = 0;              // boundary patches snapped to integers
+  std::size_t completed_triangles = 0;  // free boundary triangles that joined a patch (FrameAlignedOptions)
+  double max_rounding = 0;              // largest |value - integer| moved by the rounding
+  std::size_t invalid_tets = 0;         // inverted or flat (facets on singular edges are flagged, not counted here)
+  std::size_t matching_failures = 0;    // neighbour frames with no clear matching
+  std::size_t seam_faces = 0;           // faces across which the matched axes differ by a rotation
+  std::size_t seams_glued = 0;          // of those, glued by an integer grid map
+  std::size_t relations_refused = 0;    // scalar relations contradicting earlier ones (faces left cut)
   double distortion_median = 0, distortion_max = 0;  // per tet: condition number of the map's Jacobian
   std::size_t solver_iterations = 0;                 // conjugate gradient iterations, the three fits together
   std::size_t unconverged_fits = 0;                  // fits stopped by the iteration cap (the result is used as is)
@@ -74,6 +75,17 @@ struct FrameAlignedOptions {
   // finer sizes 35 does better (bunny at 161k tets 84.4% against 80.9%), so
   // --param auto runs both.
   double patch_inset = 0;
+  // Patch completion (frame_aligned.cpp, complete_patches): after the
+  // patches are fixed, a free boundary triangle next to a patch joins it when
+  // its normal is within this angle of the patch's axis and its corners lie
+  // within `completion_margin` cells of the unit squares the patch reaches,
+  // so that squares a patch covers in part become whole (quads in §3). 0
+  // turns it off. Measured (docs/decisions/007-integer-grid-map.md): 45
+  // degrees and 1 cell against none, the bunny's frame-field map 87.1 / 38.0
+  // -> 87.6 / 42.1 (% of the volume in hexes / of the boundary's area in
+  // quads), the rocker arm's global frame 89.4 / 47.7 -> 89.8 / 51.9.
+  double completion_angle_degrees = 45;
+  double completion_margin = 1;
 };
 
 Parameterization frame_aligned_parameterization(const TetMesh& mesh, const FrameField& field, double hex_edge,

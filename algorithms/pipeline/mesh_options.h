@@ -49,9 +49,10 @@ struct MeshOptions {
   // at 40 degrees.
   double patch_angle_degrees = 0;
   double patch_inset = -1;
-  double feature_angle_degrees = 60;  // FrameFieldOptions::feature_angle_degrees
-  QuadFilter quad_filter;             // §3.3's optional filter of non-flat or distorted quads (off)
-  double hex_min_dihedral = 0;        // §4's optional dihedral-angle filter, degrees (0: off)
+  double patch_completion_degrees = 45;  // FrameAlignedOptions::completion_angle_degrees (0: off)
+  double feature_angle_degrees = 60;     // FrameFieldOptions::feature_angle_degrees
+  QuadFilter quad_filter;                // §3.3's optional filter of non-flat or distorted quads (off)
+  double hex_min_dihedral = 0;           // §4's optional dihedral-angle filter, degrees (0: off)
   // §4's extracted hexes stretched towards the boundary (push_to_boundary.h),
   // with this as PushOptions::min_scaled_jacobian (the floor of the hexes
   // that may leave the 0.95 band, within its budget); NaN: off. When

@@ -68,6 +68,7 @@ struct MeshRun {
                 nonlinear_sweeps = 0, lbfgs_iterations = 0;
     double singular_length = 0, singular_length_diagonals = 0, boundary_rotation_p90_degrees = 0;
     std::size_t singular_edges_on_boundary = 0;
+    std::size_t completed_triangles = 0;  // boundary triangles that joined a patch (FrameAlignedOptions)
     std::size_t patches = 0, invalid_tets = 0, matching_failures = 0, seam_faces = 0, seams_glued = 0,
                 relations_refused = 0;
     double max_rounding = 0, distortion_median = 0, distortion_max = 0;

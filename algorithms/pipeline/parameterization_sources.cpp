@@ -31,6 +31,7 @@ FrameAlignedOptions integer_grid_options(const MeshOptions& options) {
   pa.glue_seams = options.glue_seams;
   if (options.patch_angle_degrees > 0) pa.patch_angle_degrees = options.patch_angle_degrees;
   if (options.patch_inset >= 0) pa.patch_inset = options.patch_inset;
+  pa.completion_angle_degrees = options.patch_completion_degrees;
   return pa;
 }
 
@@ -64,6 +65,7 @@ Parameterization global_parameterization(MeshRun& run, const TetMesh& tets, cons
   auto& f = run.frame_stats;
   f.method = "integer-grid map, global frame";
   f.patches = st.patches;
+  f.completed_triangles = st.completed_triangles;
   f.max_rounding = st.max_rounding;
   record_map_measures(f, st.invalid_tets, st.distortion_median, st.distortion_max, tets.tets.size());
   run.events.push_back({EventKind::GlobalParameterization,
@@ -133,6 +135,7 @@ Parameterization integer_grid_from_field(MeshRun& run, const TetMesh& tets, cons
   auto& f = run.frame_stats;
   f.method = "integer-grid map";
   f.patches = st.patches;
+  f.completed_triangles = st.completed_triangles;
   f.matching_failures = st.matching_failures;
   f.seam_faces = st.seam_faces;
   f.seams_glued = st.seams_glued;

@@ -256,6 +256,10 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
   c->add_option("--patch-angle", a->patch_angle,
                 "Integer-grid maps (ff, global): boundary triangles whose normal is within DEG of a grid axis lie on "
                 "one isovalue (default 30)");
+  c->add_option("--patch-completion", a->patch_completion,
+                "Integer-grid maps (ff, global): a free boundary triangle next to a patch joins it, so that unit "
+                "squares the patch covers in part become quads, when its normal is within DEG of the patch's axis "
+                "(default 45; 0: off)");
   c->add_option(
       "--patch-inset", a->patch_inset,
       "Integer-grid maps (ff, global): those isovalues lie F cells beyond an integer on the outward side, in "

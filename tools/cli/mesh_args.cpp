@@ -19,6 +19,8 @@ Result<MeshOptions> mesh_options(const MeshArgs& a) {
     return Error{"--ff-free-spread " + std::to_string(a.ff_free_spread) + ": expected degrees in [0, 90) (0: off)"};
   if (!(a.patch_angle >= 0 && a.patch_angle < 90))
     return Error{"--patch-angle " + std::to_string(a.patch_angle) + ": expected degrees in [0, 90) (0: the default)"};
+  if (!(a.patch_completion >= 0 && a.patch_completion < 90))
+    return Error{"--patch-completion " + std::to_string(a.patch_completion) + ": expected degrees in [0, 90) (0: off)"};
   if (a.patch_inset != -1 && !(a.patch_inset >= 0 && a.patch_inset < 0.5))
     return Error{"--patch-inset " + std::to_string(a.patch_inset) + ": expected a fraction of a cell in [0, 0.5)"};
   if (!(a.quad_max_fold > 0 && a.quad_max_fold <= 180))
@@ -43,6 +45,7 @@ Result<MeshOptions> mesh_options(const MeshArgs& a) {
   opt.ff_free_spread_degrees = a.ff_free_spread;
   opt.patch_angle_degrees = a.patch_angle;
   opt.patch_inset = a.patch_inset;
+  opt.patch_completion_degrees = a.patch_completion;
   opt.quad_filter.max_fold_degrees = a.quad_max_fold;
   opt.quad_filter.min_corner_degrees = a.quad_min_angle;
   opt.hex_min_dihedral = a.hex_min_dihedral;
