@@ -370,31 +370,31 @@ TEST(SharedGlobalFrame, HexMeI14cFillsAfterThePush) {
   EXPECT_GE(test::hex_volume_share(test::expect_valid_with_volume_kept(run.value())), 0.88);
 }
 
-// HexMe s11c (a cube with a cylinder) at the default hex edge, with its kept
-// map (global frame, 30 degrees) and the Hausdorff bound at 0.1% of the
-// diagonal (the default's floor; the default, a quarter of the hex edge,
-// gives a boundary with no such tet here): the fill's tets flat to rounding
-// against extracted hexes send those hexes back to the void (measured: 16
-// tets with a scaled Jacobian below 1e-6 without it, 4 with it, each of those
-// 4 with no hex corner: boundary slivers, left open). Oracle: the
-// validator's shape measure on the output.
+// HexMe i01c at the default hex edge with the global frame (30 degrees)
+// and the Hausdorff bound at 0.1% of the diagonal (the default's floor): the
+// fill's tets flat to rounding against extracted hexes send those hexes back
+// to the void (measured: 23 hexes given back, no flat tet left, 92.7% of the
+// volume in hexes). Oracle: the validator's shape measure on the output.
 TEST(SharedFill, FlatTetsAtHexCornersGiveTheirHexesBack) {
   HEXGAP_SHARED_MODELS_OR_SKIP(dir);
-  auto tets = io::read_tet_mesh(dir + "/hexme_s11c_cube_cyl.vtk");
+  auto tets = io::read_tet_mesh(dir + "/hexme_i01c_m1.vtk");
   ASSERT_TRUE(tets.ok()) << tets.error_message();
   MeshOptions o = global_frame_options(30, 0);
   o.fill = MeshOptions::Fill::Recombine;
   BoundingBox box;
   for (const Vec3& p : tets.value().points) box.add(p);
   o.hausdorff = kDefaultHausdorff * box.diagonal();
-  auto run = mesh_tet_mesh(tets.value(), "s11c", o, nullptr, nullptr);
+  auto run = mesh_tet_mesh(tets.value(), "i01c", o, nullptr, nullptr);
   ASSERT_TRUE(run.ok()) << run.error_message();
   EXPECT_GT(run.value().hex_stats.dropped_for_flat_tets, 0u);
   const CellMesh& m = run.value().mesh;
   std::size_t flat = 0;
   for (std::size_t t = 0; t < m.block(CellType::Tet).size(); ++t) flat += scaled_jacobian(m, CellType::Tet, t) < 1e-6;
-  EXPECT_LE(flat, 6u);
-  EXPECT_GE(test::hex_volume_share(test::expect_valid_with_volume_kept(run.value())), 0.95);
+  const double share = test::hex_volume_share(test::expect_valid_with_volume_kept(run.value()));
+  std::printf("i01c: %zu hexes given back, %zu flat tets left, %.1f%% of the volume in hexes\n",
+              run.value().hex_stats.dropped_for_flat_tets, flat, 100 * share);
+  EXPECT_LE(flat, 2u);
+  EXPECT_GE(share, 0.90);
 }
 
 }  // namespace

@@ -257,11 +257,13 @@ class Imprinter {
   // none degenerate (exact orient2d): strictly convex ears, smallest first
   // (they eat the collinear chains before the corners they need); else a fan
   // from a corner that makes no flat triangle; else any fan (then the
-  // intersection check blames the facet and the loop flags it).
-  static std::vector<std::array<int, 3>> clip_ears(const std::vector<UV>& q, Sign orientation) {
+  // intersection check blames the facet and the loop flags it). `flat(a, b,
+  // d)` names triangles that are flat whatever the frame says (on_one_input_edge).
+  template <class Flat>
+  static std::vector<std::array<int, 3>> clip_ears(const std::vector<UV>& q, Sign orientation, Flat flat) {
     const int n = static_cast<int>(q.size());
     auto convex = [&](int a, int b, int d) {
-      return orient2d(q[a][0], q[a][1], q[b][0], q[b][1], q[d][0], q[d][1]) == orientation;
+      return orient2d(q[a][0], q[a][1], q[b][0], q[b][1], q[d][0], q[d][1]) == orientation && !flat(a, b, d);
     };
     auto area = [&](int a, int b, int d) {
       return std::fabs((q[b][0] - q[a][0]) * (q[d][1] - q[a][1]) - (q[d][0] - q[a][0]) * (q[b][1] - q[a][1]));
@@ -313,16 +315,46 @@ class Imprinter {
       const Sign orientation = orient2d(u0[0], u0[1], u1[0], u1[1], u2[0], u2[1]);
       std::vector<UV> q(n);
       for (int k = 0; k < n; ++k) q[k] = frame_of(f, c[k]);
-      std::vector<std::array<int, 3>> tris = clip_ears(q, orientation);
+      auto flat = [&](int a, int b, int d) { return on_one_input_edge(c[a], c[b], c[d]); };
+      std::vector<std::array<int, 3>> tris = clip_ears(q, orientation, flat);
       if (s_.triangulate_facet(g, tris) == OpRefusal::None) continue;
-      // Refused (an edge it would create exists elsewhere): try every fan; a
-      // polygon left untriangulated is blamed by the check and its facet flagged.
-      for (int v = 0; v < n; ++v) {
-        std::vector<std::array<int, 3>> fan;
-        for (int k = 1; k + 1 < n; ++k) fan.push_back({v, (v + k) % n, (v + k + 1) % n});
-        if (s_.triangulate_facet(g, fan) == OpRefusal::None) break;
-      }
+      // Refused (an edge it would create exists elsewhere): try every fan,
+      // those without a triangle flat by construction first; a polygon left
+      // untriangulated is blamed by the check and its facet flagged.
+      bool done = false;
+      for (int pass = 0; pass < 2 && !done; ++pass)
+        for (int v = 0; v < n && !done; ++v) {
+          std::vector<std::array<int, 3>> fan;
+          bool has_flat = false;
+          for (int k = 1; k + 1 < n; ++k) {
+            fan.push_back({v, (v + k) % n, (v + k + 1) % n});
+            has_flat = has_flat || flat(fan.back()[0], fan.back()[1], fan.back()[2]);
+          }
+          if (pass == 0 && has_flat) continue;
+          done = s_.triangulate_facet(g, fan) == OpRefusal::None;
+        }
     }
+  }
+
+  // Combinatorial, exact: x, y and z lie on one edge of the input (each its
+  // end or a point cut on it), so their triangle is flat, however its
+  // rounded corners or a flagged facet's frame place them (the bunny's
+  // output had such a triangle, 6e-16 of its longest edge high, and a flat
+  // tet on it).
+  bool on_one_input_edge(VertexId x, VertexId y, VertexId z) const {
+    for (VertexId w : {x, y, z}) {
+      auto it = origin_.find(w);
+      if (it == origin_.end() || it->second.kind != Origin::OnEdge) continue;
+      const Index a = it->second.a, b = it->second.b;
+      auto on = [&](VertexId v) {
+        if (v == a || v == b) return true;
+        auto o = origin_.find(v);
+        return o != origin_.end() && o->second.kind == Origin::OnEdge &&
+               std::minmax(o->second.a, o->second.b) == std::minmax(a, b);
+      };
+      return on(x) && on(y) && on(z);
+    }
+    return false;
   }
 
   MeshStore& s_;

@@ -118,7 +118,7 @@ std::string array_bytes(const VtuLayout& L, const std::string& name, Decode deco
   const std::uint64_t blocks = read_unsigned(first, 0, h, L.big_endian);
   const std::uint64_t block_size = read_unsigned(first, h, h, L.big_endian);
   const std::uint64_t last_size = read_unsigned(first, 2 * h, h, L.big_endian);
-  if (blocks > (std::uint64_t(1) << 24) || block_size > (std::uint64_t(1) << 32))
+  if (blocks > (std::uint64_t(1) << 24) || block_size > (std::uint64_t(1) << 32) || last_size > block_size)
     throw ParseFailure("DataArray '" + name + "': an impossible compression header");
   const std::size_t table = static_cast<std::size_t>((3 + blocks) * h);
   std::string head = decode(table);
@@ -134,6 +134,10 @@ std::string array_bytes(const VtuLayout& L, const std::string& name, Decode deco
   for (std::uint64_t b = 0; b < blocks; ++b) {
     const auto in = static_cast<uLong>(read_unsigned(head, static_cast<std::size_t>((3 + b) * h), h, L.big_endian));
     uLongf size = static_cast<uLongf>(b + 1 == blocks && last_size != 0 ? last_size : block_size);
+    // zlib inflates at most about 1032 times (fuzz finding: a header asking
+    // for gigabytes per block of a few compressed bytes).
+    if (size > 1032 * static_cast<std::uint64_t>(in) + 1024)
+      throw ParseFailure("DataArray '" + name + "': block " + std::to_string(b) + " cannot inflate to its stated size");
     std::string block(size, '\0');
     if (uncompress(reinterpret_cast<Bytef*>(block.data()), &size, reinterpret_cast<const Bytef*>(all.data() + at),
                    in) != Z_OK)
