@@ -58,7 +58,45 @@ TEST(Imprint, RandomParameterizationsStayClosedAndIntersectionFree) {
     PolySurface s = store.triangle_quad_surface();
     EXPECT_TRUE(intersecting_facet_pairs(s).empty());
     EXPECT_NEAR(enclosed_volume(s.points, triangulate(s)), 8.0, 1e-9);
+    // No triangle flat to rounding (three points of one box edge, say): a
+    // tet on it would be too.
+    for (const Facet& f : s.facets) {
+      if (f.size() != 3) continue;
+      const Vec3 a = s.points[f.v[0]], b = s.points[f.v[1]], c = s.points[f.v[2]];
+      const double longest = std::max({norm(b - a), norm(c - b), norm(a - c)});
+      EXPECT_GT(norm(cross(b - a, c - a)) / (longest * longest), 1e-12) << "at " << a.x << " " << a.y << " " << a.z;
+    }
   }
+}
+
+// A triangle without a parameterization keeps the vertices its neighbours
+// cut on its edges, and is triangulated from them: never into a triangle on
+// three points of one of its edges (flat, whatever the rounding; the
+// bunny's boundary had one, and a flat tet on it).
+TEST(Imprint, AFacetWithoutParameterizationGetsNoFlatTriangle) {
+  const TetMesh m = box_tets(2);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> scale(1.1, 3.9), shift(0.0, 1.0);
+  std::size_t flat = 0, flagged = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    // Only the two x faces lie on integers; their isolines cut the edges
+    // they share with the others at fractions that barycentric coordinates
+    // round.
+    const double sy = scale(rng), sz = scale(rng), oy = shift(rng), oz = shift(rng);
+    const Parameterization p = test::parameterization_of(m, [&](Vec3 x) {
+      return UVW{2 * x.x, sy * x.y + oy, sz * x.z + oz};
+    });
+    MeshStore store(boundary_surface(m));
+    flagged += imprint_isolines(store, restrict_to_boundary(m, p)).flagged_invalid;
+    const PolySurface s = store.triangle_quad_surface();
+    for (const Facet& f : s.facets) {
+      if (f.size() != 3) continue;
+      const Vec3 a = s.points[f.v[0]], b = s.points[f.v[1]], c = s.points[f.v[2]];
+      const double longest = std::max({norm(b - a), norm(c - b), norm(a - c)});
+      flat += !(norm(cross(b - a, c - a)) > 1e-12 * longest * longest);
+    }
+  }
+  EXPECT_EQ(flat, 0u) << flagged << " facets flagged";
 }
 
 TEST(Imprint, RotatedIsolinesCrossTrianglesAnywhere) {
