@@ -51,6 +51,7 @@ TEST(MeshOptionsFromArguments, TheLibrarysDefaultsAreTheCommandLines) {
   EXPECT_EQ(cli.ff_free_spread_degrees, lib.ff_free_spread_degrees);
   EXPECT_EQ(cli.patch_angle_degrees, lib.patch_angle_degrees);
   EXPECT_EQ(cli.patch_inset, lib.patch_inset);
+  EXPECT_EQ(cli.patch_completion_degrees, lib.patch_completion_degrees);
   EXPECT_EQ(cli.quad_filter.max_fold_degrees, lib.quad_filter.max_fold_degrees);
   EXPECT_EQ(cli.quad_filter.min_corner_degrees, lib.quad_filter.min_corner_degrees);
   EXPECT_EQ(cli.hex_min_dihedral, lib.hex_min_dihedral);
@@ -126,6 +127,8 @@ TEST(MeshOptionsFromArguments, BadValuesNameTheirArgument) {
       {[](MeshArgs& a) { a.patch_angle = 90; }, "--patch-angle"},
       {[](MeshArgs& a) { a.ff_free_spread = -1; }, "--ff-free-spread"},
       {[](MeshArgs& a) { a.patch_inset = 0.5; }, "--patch-inset"},
+      {[](MeshArgs& a) { a.patch_completion = 90; }, "--patch-completion"},
+      {[](MeshArgs& a) { a.patch_completion = std::nan(""); }, "--patch-completion"},
       {[](MeshArgs& a) { a.quad_max_fold = 0; }, "--quad-max-fold"},
       {[](MeshArgs& a) { a.quad_min_angle = 90; }, "--quad-min-angle"},
       {[](MeshArgs& a) { a.hex_min_dihedral = -1; }, "--hex-min-dihedral"},
