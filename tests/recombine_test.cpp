@@ -280,11 +280,12 @@ TEST(Recombine, CurvedPartWithTheFrameFieldGainsHexesAndStaysValid) {
 }
 
 // The void's warp slivers (a tet on the four corners of a hex quad) are
-// removed where their other two faces meet void tets: on the built-in part
-// with the frame field, both fills. Oracle: an independent count of the
-// output's tets on a hex face's or pyramid base's corners (measured: 86
-// removed with the recombination, 1 left, next to the void's boundary).
-TEST(WarpTets, AlmostEveryTetOnAHexQuadIsRemoved) {
+// removed where their other two faces meet void tets, and where one lies
+// on the output boundary the hex is given back to the void (void fill
+// rounds): on the built-in part with the frame field, both fills, none is
+// left. Oracle: an independent count of the output's tets on a hex face's
+// or pyramid base's corners (measured: 85 and 67 removed).
+TEST(WarpTets, EveryTetOnAHexQuadIsRemovedOrItsHexGivenBack) {
   for (const bool recombine : {false, true}) {
     SCOPED_TRACE(recombine ? "recombine" : "tetgen");
     MeshOptions o = test::plain_options();
@@ -296,7 +297,7 @@ TEST(WarpTets, AlmostEveryTetOnAHexQuadIsRemoved) {
     test::expect_valid_with_volume_kept(run.value());
     const std::size_t left = test::tets_on_hex_quads(run.value().mesh);
     EXPECT_GT(run.value().warp_tets_removed, 20u);
-    EXPECT_LE(20 * left, run.value().warp_tets_removed) << left << " left";
+    EXPECT_EQ(left, 0u);
   }
 }
 

@@ -10,6 +10,7 @@
 #include "algorithms/fill/pyramids.h"
 #include "algorithms/hexes/void_conflicts.h"
 #include "algorithms/void/void_boundary.h"
+#include "kernel/cells.h"
 #include "kernel/exact_volume.h"
 #include "kernel/quality.h"
 #include "robust/cell_mesh_checks.h"
@@ -55,35 +56,61 @@ std::size_t drop_hexes_near(HexExtraction& ex, const std::vector<Vec3>& points) 
 using Key = std::array<double, 3>;
 Key key_of(const Vec3& p) { return {p.x, p.y, p.z}; }
 
-// The fill's tets flatter than kFlatTetScaledJacobian: their corners that
-// are corners of `ex`'s hexes (same coordinates: the fill copies them).
-// Floating point: it only picks hexes to give back, never decides validity.
+// What the fill left that giving hexes back to the void can mend: tets
+// flatter than kFlatTetScaledJacobian with a corner at a hex corner (those
+// corners: the fill copies the hexes' coordinates), and tets on the four
+// corners of a hex face (the warp between the quad's two diagonals where
+// the void optimiser found no move; measured on fandisk's 200k-tet PGP map:
+// 3, each between its quad and the output boundary). Floating point: it
+// only picks hexes to give back, never decides validity.
 constexpr double kFlatTetScaledJacobian = 1e-6;
-std::vector<Vec3> flat_tet_hex_corners(const CellMesh& filled, const HexExtraction& ex) {
+using QuadKey = std::array<Key, 4>;  // a face's corner coordinates, sorted
+struct FillFaults {
+  std::vector<Vec3> flat_corners;
+  std::set<QuadKey> quad_faces;
+  std::size_t size() const { return flat_corners.size() + quad_faces.size(); }
+};
+
+template <class Corner>
+QuadKey quad_key(Corner corner) {
+  QuadKey q{corner(0), corner(1), corner(2), corner(3)};
+  std::sort(q.begin(), q.end());
+  return q;
+}
+
+FillFaults fill_faults(const CellMesh& filled, const HexExtraction& ex) {
+  const CellTopology& ht = topology(CellType::Hex);
   std::set<Key> corners;
-  for (const auto& h : ex.hexes)
+  std::set<QuadKey> faces;
+  for (const auto& h : ex.hexes) {
     for (Index v : h) corners.insert(key_of(ex.points[v]));
-  std::set<Key> found;
-  for (std::size_t t = 0; t < filled.block(CellType::Tet).size(); ++t) {
-    if (!(scaled_jacobian(filled, CellType::Tet, t) < kFlatTetScaledJacobian)) continue;
-    for (int k = 0; k < 4; ++k) {
-      const Key p = key_of(filled.points[filled.cell(CellType::Tet, t)[k]]);
-      if (corners.count(p)) found.insert(p);
-    }
+    for (int f = 0; f < 6; ++f) faces.insert(quad_key([&](int k) { return key_of(ex.points[h[ht.faces[f].v[k]]]); }));
   }
-  std::vector<Vec3> out;
-  for (const auto& c : found) out.push_back({c[0], c[1], c[2]});
+  std::set<Key> found;
+  FillFaults out;
+  for (std::size_t t = 0; t < filled.block(CellType::Tet).size(); ++t) {
+    const Index* c = filled.cell(CellType::Tet, t);
+    const QuadKey q = quad_key([&](int k) { return key_of(filled.points[c[k]]); });
+    if (faces.count(q)) out.quad_faces.insert(q);
+    if (!(scaled_jacobian(filled, CellType::Tet, t) < kFlatTetScaledJacobian)) continue;
+    for (int k = 0; k < 4; ++k)
+      if (corners.count(key_of(filled.points[c[k]]))) found.insert(key_of(filled.points[c[k]]));
+  }
+  for (const auto& c : found) out.flat_corners.push_back({c[0], c[1], c[2]});
   return out;
 }
 
-// Drops the hexes with a corner at one of `points` (exact coordinates);
-// returns how many.
-std::size_t drop_hexes_at(HexExtraction& ex, const std::vector<Vec3>& points) {
+// Drops the hexes with a corner at one of the flat tets' corners or a face
+// under a tet on its four corners (exact coordinates); returns how many.
+std::size_t drop_hexes_for(HexExtraction& ex, const FillFaults& faults) {
+  const CellTopology& ht = topology(CellType::Hex);
   std::set<Key> at;
-  for (const Vec3& p : points) at.insert(key_of(p));
+  for (const Vec3& p : faults.flat_corners) at.insert(key_of(p));
   return drop_hexes_if(ex, [&](const std::array<Index, 8>& h) {
     for (Index v : h)
       if (at.count(key_of(ex.points[v]))) return true;
+    for (int f = 0; f < 6; ++f)
+      if (faults.quad_faces.count(quad_key([&](int k) { return key_of(ex.points[h[ht.faces[f].v[k]]]); }))) return true;
     return false;
   });
 }
@@ -169,30 +196,32 @@ Result<FilledMesh> fill_with_steiner_rounds(HexExtraction& hexes, const VoidFill
 
 // A tet of the fill flat to rounding against an extracted hex (a hex corner
 // on the plane of a boundary triangle next to it, or four corners of the
-// void's surface nearly coplanar): the hexes at its corners are given back
-// to the void and it is filled again, each round kept only when it succeeds
-// with fewer such corners (measured at the default size: tets with scaled
-// Jacobians of 2.6e-15 to -6e-18 in floating point on 6 of the 25 shared
-// models; HexMe s11c 16 -> 4 tets below 1e-6).
+// void's surface nearly coplanar), or on a hex quad's four corners: the
+// hexes there are given back to the void and it is filled again, each round
+// kept only when it succeeds with fewer such faults (measured at the default
+// size: tets with scaled Jacobians of 2.6e-15 to -6e-18 in floating point on
+// 6 of the 25 shared models; HexMe s11c 16 -> 4 tets below 1e-6).
 void flat_tet_rounds(HexExtraction& hexes, FilledMesh& filled, const VoidFillRequest& request, MeshRun& run,
                      StageClock& clock) {
-  std::vector<Vec3> corners = flat_tet_hex_corners(filled.mesh, hexes);
-  for (int round = 0; round < kFillRounds && !corners.empty(); ++round) {
+  FillFaults faults = fill_faults(filled.mesh, hexes);
+  for (int round = 0; round < kFillRounds && faults.size() > 0; ++round) {
     HexExtraction fewer = hexes;
-    std::size_t dropped = drop_hexes_at(fewer, corners);
+    std::size_t dropped = drop_hexes_for(fewer, faults);
     if (dropped == 0) break;
     dropped += drop_pinching_hexes(fewer, *request.boundary);
     if (fewer.hexes.empty()) break;
     Result<FilledMesh> again = fill_once(fewer, request, nullptr, clock);
     if (!again) break;
-    std::vector<Vec3> left = flat_tet_hex_corners(again.value().mesh, fewer);
-    if (left.size() >= corners.size()) break;
+    FillFaults left = fill_faults(again.value().mesh, fewer);
+    if (left.size() >= faults.size()) break;
     run.hex_stats.dropped_for_flat_tets += dropped;
-    run.events.push_back(
-        {EventKind::FlatTetRetry, {{"corners", double(corners.size())}, {"hexes_dropped", double(dropped)}}});
+    run.events.push_back({EventKind::FlatTetRetry,
+                          {{"corners", double(faults.flat_corners.size())},
+                           {"quad_tets", double(faults.quad_faces.size())},
+                           {"hexes_dropped", double(dropped)}}});
     hexes = std::move(fewer);
     filled = std::move(again).value();
-    corners = std::move(left);
+    faults = std::move(left);
   }
 }
 

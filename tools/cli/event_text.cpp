@@ -57,8 +57,9 @@ std::string fill_sentence(const Event& e) {
       return "TetGen put " + count(e, "steiner_points") + " Steiner point(s) on the void's boundary; the " +
              count(e, "hexes_dropped") + " hexes around them were given back to the void and it was filled again";
     case EventKind::FlatTetRetry:
-      return "the fill had tets flat to rounding at " + count(e, "corners") + " hex corner(s); the " +
-             count(e, "hexes_dropped") + " hexes there were given back to the void and it was filled again";
+      return "the fill had tets flat to rounding at " + count(e, "corners") + " hex corner(s) and " +
+             count(e, "quad_tets") + " tet(s) on a hex quad's four corners; the " + count(e, "hexes_dropped") +
+             " hexes there were given back to the void and it was filled again";
     case EventKind::RecombinationAbandoned:
       return "--fill recombine: " + text(e, 0) + "; the void was filled by TetGen alone";
     case EventKind::PlainTetgenFill:
