@@ -78,13 +78,18 @@ QuadKey quad_key(Corner corner) {
   return q;
 }
 
-FillFaults fill_faults(const CellMesh& filled, const HexExtraction& ex) {
+// Face f of hex h of `ex`, by its corners' coordinates.
+QuadKey hex_face_key(const HexExtraction& ex, const std::array<Index, 8>& h, int f) {
   const CellTopology& ht = topology(CellType::Hex);
+  return quad_key([&](int k) { return key_of(ex.points[h[ht.faces[f].v[k]]]); });
+}
+
+FillFaults fill_faults(const CellMesh& filled, const HexExtraction& ex) {
   std::set<Key> corners;
   std::set<QuadKey> faces;
   for (const auto& h : ex.hexes) {
     for (Index v : h) corners.insert(key_of(ex.points[v]));
-    for (int f = 0; f < 6; ++f) faces.insert(quad_key([&](int k) { return key_of(ex.points[h[ht.faces[f].v[k]]]); }));
+    for (int f = 0; f < 6; ++f) faces.insert(hex_face_key(ex, h, f));
   }
   std::set<Key> found;
   FillFaults out;
@@ -103,14 +108,13 @@ FillFaults fill_faults(const CellMesh& filled, const HexExtraction& ex) {
 // Drops the hexes with a corner at one of the flat tets' corners or a face
 // under a tet on its four corners (exact coordinates); returns how many.
 std::size_t drop_hexes_for(HexExtraction& ex, const FillFaults& faults) {
-  const CellTopology& ht = topology(CellType::Hex);
   std::set<Key> at;
   for (const Vec3& p : faults.flat_corners) at.insert(key_of(p));
   return drop_hexes_if(ex, [&](const std::array<Index, 8>& h) {
     for (Index v : h)
       if (at.count(key_of(ex.points[v]))) return true;
     for (int f = 0; f < 6; ++f)
-      if (faults.quad_faces.count(quad_key([&](int k) { return key_of(ex.points[h[ht.faces[f].v[k]]]); }))) return true;
+      if (faults.quad_faces.count(hex_face_key(ex, h, f))) return true;
     return false;
   });
 }

@@ -101,22 +101,6 @@ Result<Encoding> encoding_named(const std::string& name) {
   return Error{"unknown encoding '" + name + "' (expected auto, ascii, binary or appended)"};
 }
 
-namespace {
-const char* encoding_word(Encoding e) {
-  switch (e) {
-    case Encoding::Ascii:
-      return "ascii";
-    case Encoding::Binary:
-      return "binary";
-    case Encoding::Appended:
-      return "appended";
-    default:
-      return "auto";
-  }
-}
-
-}  // namespace
-
 Status check_write_options(const std::string& path, const CellMeshWriteOptions& o) {
   const std::string ext = extension_of(path);
   const bool vtu = ext == ".vtu", msh = ext == ".msh";
@@ -124,7 +108,7 @@ Status check_write_options(const std::string& path, const CellMeshWriteOptions& 
   if (o.zlib && o.encoding == Encoding::Ascii) return Error{path + ": zlib compression needs a binary encoding"};
   if (o.encoding == Encoding::Appended && !vtu) return Error{path + ": the appended encoding is for .vtu outputs only"};
   if (o.encoding == Encoding::Binary && !vtu && !msh)
-    return Error{path + ": " + ext + " has no " + encoding_word(o.encoding) + " encoding (.vtu and .msh have)"};
+    return Error{path + ": " + ext + " has no binary encoding (.vtu and .msh have)"};
   return ok_status();
 }
 
