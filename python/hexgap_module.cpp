@@ -428,8 +428,10 @@ py::dict read_file(const std::string& path) {
 }
 
 void write_file(const std::string& path, const py::object& points, const py::dict& cells, const std::string& encoding,
-                bool zlib) {
-  const io::CellMeshWriteOptions options{value_or_raise(io::encoding_named(encoding)), zlib};
+                bool zlib, const std::string& vtu_header) {
+  if (vtu_header != "uint64" && vtu_header != "uint32")
+    throw HexgapError("vtu_header '" + vtu_header + "': expected uint64 or uint32");
+  const io::CellMeshWriteOptions options{value_or_raise(io::encoding_named(encoding)), zlib, vtu_header == "uint32"};
   const CellMesh m = cell_mesh_from(points, cells);
   py::gil_scoped_release unlocked;
   if (Status st = io::write_cell_mesh(m, path, cli::quality_fields(m), options); !st)
@@ -476,7 +478,7 @@ PYBIND11_MODULE(_hexgap, m) {
   m.def("parameterize", &parameterize, py::arg("points"), py::arg("tets"), py::arg("method"), py::arg("size"));
   m.def("read", &read_file, py::arg("path"));
   m.def("write", &write_file, py::arg("path"), py::arg("points"), py::arg("cells"), py::arg("encoding"),
-        py::arg("zlib"));
+        py::arg("zlib"), py::arg("vtu_header"));
   m.def("validate", &validate, py::arg("mesh"), py::arg("points"), py::arg("cells"), py::arg("surface"),
         py::arg("hausdorff"), py::arg("allow_hybrid"), py::arg("strict"));
 }

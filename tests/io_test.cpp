@@ -103,17 +103,19 @@ TEST(VtuBinary, EveryEncodingReadsBackAsTheAsciiDoes) {
   ASSERT_TRUE(a.ok()) << a.error_message();
   expect_same_mesh(m, a.value());
   for (io::Encoding e : {io::Encoding::Binary, io::Encoding::Appended})
-    for (bool zlib : {false, true}) {
-      const std::string text = io::write_vtu(m, {}, e, zlib);
-      const char* format = e == io::Encoding::Binary ? "format=\"binary\"" : "format=\"appended\"";
-      EXPECT_NE(text.find(format), std::string::npos);
-      EXPECT_EQ(text.find("format=\"ascii\""), std::string::npos);
-      EXPECT_EQ(text.find("vtkZLibDataCompressor") != std::string::npos, zlib);
-      auto b = io::parse_cell_mesh("b.vtu", text);
-      ASSERT_TRUE(b.ok()) << b.error_message();
-      SCOPED_TRACE(std::string(format) + (zlib ? " zlib" : ""));
-      expect_same_mesh(a.value(), b.value());
-    }
+    for (bool zlib : {false, true})
+      for (int header : {4, 8}) {
+        const std::string text = io::write_vtu(m, {}, e, zlib, header);
+        const char* format = e == io::Encoding::Binary ? "format=\"binary\"" : "format=\"appended\"";
+        EXPECT_NE(text.find(format), std::string::npos);
+        EXPECT_EQ(text.find("format=\"ascii\""), std::string::npos);
+        EXPECT_EQ(text.find("vtkZLibDataCompressor") != std::string::npos, zlib);
+        EXPECT_NE(text.find(header == 4 ? "header_type=\"UInt32\"" : "header_type=\"UInt64\""), std::string::npos);
+        auto b = io::parse_cell_mesh("b.vtu", text);
+        ASSERT_TRUE(b.ok()) << b.error_message();
+        SCOPED_TRACE(std::string(format) + (zlib ? " zlib " : " ") + std::to_string(header));
+        expect_same_mesh(a.value(), b.value());
+      }
 }
 
 // zlib blocks of kVtuZlibBlock bytes: an array of several blocks, and the
@@ -132,6 +134,21 @@ TEST(VtuBinary, ZlibSplitsLargeArraysIntoBlocks) {
   ASSERT_TRUE(a.ok()) << a.error_message();
   ASSERT_TRUE(b.ok()) << b.error_message();
   expect_same_mesh(a.value(), b.value());
+}
+
+// The largest array of a .vtu (what a UInt32 header must hold) against its
+// count by hand: 10 points (240 bytes of coordinates) and 20 tets (80
+// connectivity entries, 640 bytes).
+TEST(VtuBinary, LargestArrayIsCountedByHand) {
+  CellMesh m;
+  for (int i = 0; i < 10; ++i) m.points.push_back({double(i), 0, 0});
+  for (int t = 0; t < 20; ++t) {
+    Index v[4] = {0, 1, 2, 3};
+    m.add_cell(CellType::Tet, v);
+  }
+  EXPECT_EQ(io::vtu_largest_array_bytes(m), 640u);
+  m.cells[0] = {};
+  EXPECT_EQ(io::vtu_largest_array_bytes(m), 240u);
 }
 
 // Gmsh 4.1 binary holds what the ASCII file does, refs included.
@@ -183,6 +200,7 @@ TEST(WriteOptions, EncodingsAFormatHasNotAreRefused) {
   EXPECT_FALSE(io::write_cell_mesh(m, d + "/a.msh", {}, {io::Encoding::Appended, false}).ok());
   EXPECT_FALSE(io::write_cell_mesh(m, d + "/a.msh", {}, {io::Encoding::Auto, true}).ok());
   EXPECT_FALSE(io::write_cell_mesh(m, d + "/a.vtu", {}, {io::Encoding::Ascii, true}).ok());
+  EXPECT_FALSE(io::write_cell_mesh(m, d + "/a.msh", {}, {io::Encoding::Binary, false, true}).ok());
   for (const char* f : {"/a.mesh", "/a.msh", "/a.vtu"}) EXPECT_FALSE(std::ifstream(d + f).good()) << f;
   EXPECT_TRUE(io::write_cell_mesh(m, d + "/b.vtu", {}, {io::Encoding::Auto, true}).ok());
   EXPECT_FALSE(io::encoding_named("base64").ok());

@@ -74,7 +74,7 @@ for k in ['cells', 'vertices', 'volume']:
 " "$dir/ascii.json" "$dir/$f.json" || { echo "FAIL: $f.vtu differs from the ASCII original"; fail=1; }
 done
 # hexgap's binary outputs, read by meshio.
-for enc in "binary" "appended" "binary --zlib" "appended --zlib"; do
+for enc in "binary" "appended" "binary --zlib" "appended --zlib" "appended --zlib --vtu-header uint32"; do
   name="hexgap_$(echo "$enc" | tr -d ' -')"
   # shellcheck disable=SC2086
   "$HEXGAP" mesh -q --size 0.4 --encoding $enc -o "$dir/$name.vtu" || { echo "FAIL: hexgap mesh --encoding $enc"; fail=1; }
@@ -94,10 +94,12 @@ def same(a, b, what):
     for k in ca:
         assert np.array_equal(ca[k], cb[k]), (what, k)
 ascii_vtu = meshio.read(f"{d}/part.vtu")
-for f in ["hexgap_binary", "hexgap_appended", "hexgap_binaryzlib", "hexgap_appendedzlib"]:
+for f in ["hexgap_binary", "hexgap_appended", "hexgap_binaryzlib", "hexgap_appendedzlib",
+          "hexgap_appendedzlibvtuheaderuint32"]:
     text = open(f"{d}/{f}.vtu", "rb").read()
     assert b'format="ascii"' not in text, f
-    assert (b"vtkZLibDataCompressor" in text) == f.endswith("zlib"), f
+    assert (b"vtkZLibDataCompressor" in text) == ("zlib" in f), f
+    assert (b'header_type="UInt32"' in text) == f.endswith("uint32"), f
     same(ascii_vtu, meshio.read(f"{d}/{f}.vtu"), f)
 binary = open(f"{d}/hexgap_binary.msh", "rb").read()
 assert binary.startswith(b"$MeshFormat\n4.1 1 8\n"), binary[:30]
@@ -116,5 +118,5 @@ for k in ['cells', 'vertices', 'volume']:
 head -c 3000 "$dir/inline_zlib.vtu" > "$dir/cut.vtu"
 out=$("$HEXGAP" stats -q "$dir/cut.vtu" 2>&1); rc=$?
 if [ $rc -ne 2 ] || ! echo "$out" | grep -q "cut.vtu"; then echo "FAIL: truncated binary VTU: exit $rc: $out"; fail=1; fi
-[ $fail -eq 0 ] && echo "vtu_binary: 14 passed, 0 failed"
+[ $fail -eq 0 ] && echo "vtu_binary: 15 passed, 0 failed"
 exit $fail

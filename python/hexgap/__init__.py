@@ -82,13 +82,13 @@ def read(path):
     return _result(_hexgap.read(str(path)))
 
 
-def write(path, result, encoding="auto", zlib=False):
+def write(path, result, encoding="auto", zlib=False, vtu_header="uint64"):
     """Writes a Result (or meshio.Mesh, or dict) atomically; the format from
     the extension (.mesh .msh .vtu .vtk .inp). encoding: "auto" (ASCII below
     100,000 cells), "ascii", "binary" (.vtu, .msh) or "appended" (.vtu);
-    zlib compresses a .vtu's arrays."""
+    zlib compresses a .vtu's arrays; vtu_header "uint64" or "uint32"."""
     points, cells = _points_and_cells(result)
-    _hexgap.write(str(path), points, dict(cells), str(encoding), bool(zlib))
+    _hexgap.write(str(path), points, dict(cells), str(encoding), bool(zlib), str(vtu_header))
 
 
 def validate(mesh_or_path, surface=None, allow_hybrid=False, hausdorff=None, strict=False):

@@ -162,12 +162,15 @@ def test_large_vtu_is_binary_and_meshio_reads_it(tmp_path):
     assert np.array_equal(hexgap.read(path).cells["tetra"], tets.cells["tetra"])
 
 
-@pytest.mark.parametrize("name,encoding,zlib", [("a.vtu", "binary", True), ("b.vtu", "appended", False),
-                                                 ("c.vtu", "appended", True), ("d.msh", "binary", False)])
-def test_every_binary_encoding_reads_back_in_meshio(tmp_path, name, encoding, zlib):
+@pytest.mark.parametrize("name,encoding,zlib,header", [("a.vtu", "binary", True, "uint64"),
+                                                        ("b.vtu", "appended", False, "uint64"),
+                                                        ("c.vtu", "appended", True, "uint64"),
+                                                        ("e.vtu", "binary", True, "uint32"),
+                                                        ("d.msh", "binary", False, "uint64")])
+def test_every_binary_encoding_reads_back_in_meshio(tmp_path, name, encoding, zlib, header):
     part = hexgap.mesh(size=0.5)
     path = tmp_path / name
-    hexgap.write(path, part, encoding=encoding, zlib=zlib)
+    hexgap.write(path, part, encoding=encoding, zlib=zlib, vtu_header=header)
     m = meshio.read(path)
     assert np.array_equal(m.points, part.points)
     for kind, cells in part.cells.items():

@@ -38,6 +38,12 @@ std::string folder_of(const std::string& path) {
   return slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
 }
 
+// The writers' options from the arguments (--encoding checked by check_outputs).
+io::CellMeshWriteOptions write_options(const MeshArgs& a) {
+  const auto encoding = io::encoding_named(a.encoding);
+  return {encoding ? encoding.value() : io::Encoding::Auto, a.zlib, a.vtu_header == "uint32"};
+}
+
 // Fails before any work when an output cannot be written (nothing half-done).
 Status check_outputs(const MeshArgs& a, const std::vector<std::string>& outputs) {
   for (const auto& o : outputs) {
@@ -47,8 +53,10 @@ Status check_outputs(const MeshArgs& a, const std::vector<std::string>& outputs)
   }
   auto encoding = io::encoding_named(a.encoding);
   if (!encoding) return Error{"--encoding: " + encoding.error().message};
+  if (a.vtu_header != "uint64" && a.vtu_header != "uint32")
+    return Error{"--vtu-header '" + a.vtu_header + "': expected uint64 or uint32"};
   for (const auto& o : outputs)
-    if (Status st = io::check_write_options(o, {encoding.value(), a.zlib}); !st) return st;
+    if (Status st = io::check_write_options(o, write_options(a)); !st) return st;
   std::vector<std::string> targets = outputs;
   if (!a.report.empty()) targets.push_back(a.report);
   if (!a.html.empty()) targets.push_back(a.html);
@@ -119,9 +127,8 @@ Status write_outputs(const MeshArgs& a, MeshRun& r, const std::vector<std::strin
   }
   const auto tw = std::chrono::steady_clock::now();
   const std::vector<io::CellField> fields = quality_fields(r.mesh);
-  const io::CellMeshWriteOptions write{io::encoding_named(a.encoding).value(), a.zlib};  // checked before the run
   for (const auto& o : outputs)
-    if (Status st = io::write_cell_mesh(r.mesh, o, fields, write); !st) return st;
+    if (Status st = io::write_cell_mesh(r.mesh, o, fields, write_options(a)); !st) return st;
   StageRecord wr{"write output", std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count(),
                  peak_rss_kib(), 0};
   r.stages.push_back(wr);
@@ -209,6 +216,9 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
                 "How .vtu and .msh outputs store numbers: auto (default: ASCII below 100,000 cells, binary from "
                 "there on), ascii, binary (.vtu base64, .msh Gmsh 4.1 binary) or appended (.vtu raw appended data)");
   c->add_flag("--zlib", a->zlib, "Compress a .vtu output's arrays with zlib (binary or appended; implies binary)");
+  c->add_option("--vtu-header", a->vtu_header,
+                "The size of a binary .vtu's array headers: uint64 (default) or uint32 (for older VTK readers; arrays "
+                "below 4 GiB)");
   c->add_option(
       "--size", a->size,
       "Target hex edge length, in model units or as a percentage of the bounding-box diagonal (e.g. 2%; default: the "

@@ -14,6 +14,7 @@ struct MeshArgs {
   std::vector<std::string> outputs;
   std::string encoding = "auto";  // io::encoding_named
   bool zlib = false;
+  std::string vtu_header = "uint64";  // or "uint32"
   std::string size, tet_size, param, report, html, ff = "lbfgs", seams = "glue", save_param, fill;
   double hausdorff = -1;
   double feature_angle = 60;

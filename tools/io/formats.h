@@ -18,8 +18,12 @@ CellMesh read_vtk_legacy(const std::string& path, const std::string& text);
 std::string write_vtk_legacy(const CellMesh& mesh, const std::vector<CellField>& fields);
 
 CellMesh read_vtu(const std::string& path, const std::string& text);
-// `encoding` is resolved already (not Auto).
-std::string write_vtu(const CellMesh& mesh, const std::vector<CellField>& fields, Encoding encoding, bool zlib);
+// `encoding` is resolved already (not Auto); `header_bytes` 4 (UInt32) or 8
+// (UInt64), and with 4 no array may reach 4 GiB (vtu_largest_array_bytes).
+std::string write_vtu(const CellMesh& mesh, const std::vector<CellField>& fields, Encoding encoding, bool zlib,
+                      int header_bytes = 8);
+// The bytes of the largest array write_vtu writes for `mesh`, uncompressed.
+std::size_t vtu_largest_array_bytes(const CellMesh& mesh);
 
 // Abaqus / CalculiX .inp (written only).
 std::string write_abaqus(const CellMesh& mesh);

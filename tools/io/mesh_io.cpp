@@ -105,6 +105,7 @@ Status check_write_options(const std::string& path, const CellMeshWriteOptions& 
   const std::string ext = extension_of(path);
   const bool vtu = ext == ".vtu", msh = ext == ".msh";
   if (o.zlib && !vtu) return Error{path + ": zlib compression is for .vtu outputs only"};
+  if (o.vtu_uint32_headers && !vtu) return Error{path + ": UInt32 headers are for .vtu outputs only"};
   if (o.zlib && o.encoding == Encoding::Ascii) return Error{path + ": zlib compression needs a binary encoding"};
   if (o.encoding == Encoding::Appended && !vtu) return Error{path + ": the appended encoding is for .vtu outputs only"};
   if (o.encoding == Encoding::Binary && !vtu && !msh)
@@ -126,13 +127,17 @@ Status write_cell_mesh(const CellMesh& mesh, const std::string& path, const std:
   std::string ext = extension_of(path);
   if (Status st = check_write_options(path, options); !st) return st;
   const Encoding encoding = resolve_encoding(mesh, ext, options);
+  if (ext == ".vtu" && options.vtu_uint32_headers && encoding != Encoding::Ascii &&
+      vtu_largest_array_bytes(mesh) > 0xffffffffULL)
+    return Error{path + ": an array of " + std::to_string(vtu_largest_array_bytes(mesh)) +
+                 " bytes does not fit a UInt32 header (write UInt64 headers)"};
   std::string content;
   if (ext == ".mesh")
     content = write_medit(mesh);
   else if (ext == ".msh")
     content = write_gmsh41(mesh, encoding == Encoding::Binary);
   else if (ext == ".vtu")
-    content = write_vtu(mesh, fields, encoding, options.zlib);
+    content = write_vtu(mesh, fields, encoding, options.zlib, options.vtu_uint32_headers ? 4 : 8);
   else if (ext == ".vtk")
     content = write_vtk_legacy(mesh, fields);
   else if (ext == ".inp")

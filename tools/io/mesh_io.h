@@ -57,6 +57,9 @@ constexpr std::size_t kBinaryCells = 100000;
 struct CellMeshWriteOptions {
   Encoding encoding = Encoding::Auto;
   bool zlib = false;  // .vtu only: zlib-compressed blocks (with Auto, always binary)
+  // .vtu only: UInt32 array headers (VTK's older default, for readers that
+  // know no other) instead of UInt64; an array of 4 GiB or more is an Error.
+  bool vtu_uint32_headers = false;
 };
 // The encoding named by "auto", "ascii", "binary" or "appended"; an Error naming the word otherwise.
 Result<Encoding> encoding_named(const std::string& name);

@@ -666,6 +666,7 @@ namespace {
 struct VtuArrayWriter {
   Encoding encoding;
   bool zlib;
+  int header_bytes;
   std::string appended;
 
   // One DataArray of `values` as T (ASCII: one value or row per line).
@@ -684,7 +685,7 @@ struct VtuArrayWriter {
       return;
     }
     const std::vector<T> typed(values.begin(), values.end());
-    const VtuArrayBytes bytes = vtu_array_bytes(typed.data(), typed.size() * sizeof(T), zlib);
+    const VtuArrayBytes bytes = vtu_array_bytes(typed.data(), typed.size() * sizeof(T), zlib, header_bytes);
     if (encoding == Encoding::Appended) {
       out += " format=\"appended\" offset=\"" + std::to_string(appended.size()) + "\"/>\n";
       appended += bytes.header;
@@ -700,13 +701,22 @@ struct VtuArrayWriter {
 
 }  // namespace
 
-std::string write_vtu(const CellMesh& m, const std::vector<CellField>& fields, Encoding encoding, bool zlib) {
+std::size_t vtu_largest_array_bytes(const CellMesh& m) {
+  std::size_t conn = m.corners.size() + 2 * m.edges.size() + 3 * m.triangles.size() + 4 * m.quads.size();
+  for (const auto& b : m.cells) conn += b.vertices.size();
+  const std::size_t elements = m.corners.size() + m.edges.size() + m.triangles.size() + m.quads.size() + m.cell_count();
+  return std::max({24 * m.points.size(), 8 * conn, 8 * elements});
+}
+
+std::string write_vtu(const CellMesh& m, const std::vector<CellField>& fields, Encoding encoding, bool zlib,
+                      int header_bytes) {
   FlatCells f = flatten(m);
-  VtuArrayWriter arrays{encoding, zlib && encoding != Encoding::Ascii, {}};
+  VtuArrayWriter arrays{encoding, zlib && encoding != Encoding::Ascii, header_bytes, {}};
   std::string out;
   out.reserve(encoding == Encoding::Ascii ? m.points.size() * 60 + f.conn.size() * 8 : 1024);
   line(out, "<?xml version=\"1.0\"?>");
-  out += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\"";
+  out += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"";
+  out += header_bytes == 4 ? "UInt32\"" : "UInt64\"";
   line(out, arrays.zlib ? " compressor=\"vtkZLibDataCompressor\">" : ">");
   line(out, "<UnstructuredGrid>");
   out += "<Piece NumberOfPoints=\"" + std::to_string(m.points.size()) + "\" NumberOfCells=\"" +

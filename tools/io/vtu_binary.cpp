@@ -228,9 +228,9 @@ std::vector<double> vtu_binary_values(const std::string& xml, const VtuLayout& L
   return values;
 }
 
-VtuArrayBytes vtu_array_bytes(const void* data, std::size_t bytes, bool zlib) {
-  auto put_u64 = [](std::string& out, std::uint64_t n) {
-    for (int k = 0; k < 8; ++k) out += static_cast<char>((n >> (8 * k)) & 0xff);
+VtuArrayBytes vtu_array_bytes(const void* data, std::size_t bytes, bool zlib, int header_bytes) {
+  auto put_u64 = [header_bytes](std::string& out, std::uint64_t n) {
+    for (int k = 0; k < header_bytes; ++k) out += static_cast<char>((n >> (8 * k)) & 0xff);
   };
   VtuArrayBytes a;
   const char* in = static_cast<const char*>(data);

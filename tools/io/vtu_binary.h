@@ -27,8 +27,9 @@ VtuLayout vtu_layout(const std::string& xml);
 std::vector<double> vtu_binary_values(const std::string& xml, const VtuLayout& layout, std::string_view head,
                                       std::string_view content, const std::string& name);
 
-// One array as VTK stores it with UInt64 headers, little endian (as on every
-// machine hexgap builds for): `header` is the byte count, or with zlib the
+// One array as VTK stores it with headers of `header_bytes` (4: UInt32, 8:
+// UInt64; the sizes must fit), little endian (as on every machine hexgap
+// builds for): `header` is the byte count, or with zlib the
 // block table (block count, block size, last block's size, each block's
 // compressed size; blocks of kVtuZlibBlock bytes); `payload` is the data, or
 // the compressed blocks one after another.
@@ -36,7 +37,7 @@ constexpr std::size_t kVtuZlibBlock = 32768;
 struct VtuArrayBytes {
   std::string header, payload;
 };
-VtuArrayBytes vtu_array_bytes(const void* data, std::size_t bytes, bool zlib);
+VtuArrayBytes vtu_array_bytes(const void* data, std::size_t bytes, bool zlib, int header_bytes);
 
 // Base64 of `bytes`, with '=' padding.
 std::string encode_base64(std::string_view bytes);
