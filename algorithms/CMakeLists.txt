@@ -13,6 +13,7 @@ add_library(hexgap_algorithms STATIC
   hexes/hex_shape.cpp
   parameterization/axis_aligned.cpp
   solvers/conjugate_gradient.cpp
+  solvers/aggregation_multigrid.cpp
   frame_field/frame_basis.cpp
   frame_field/frame_field.cpp
   frame_field/frame_optimise.cpp
@@ -49,6 +50,6 @@ target_link_libraries(hexgap_algorithms PUBLIC hexgap_robust hexgap_kernel PRIVA
 # needs libomp-dev, without which the solves are serial and give the same result.
 find_package(OpenMP COMPONENTS CXX)
 if(OpenMP_CXX_FOUND)
-  set_source_files_properties(solvers/conjugate_gradient.cpp PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
+  set_source_files_properties(solvers/conjugate_gradient.cpp solvers/aggregation_multigrid.cpp PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
   target_link_libraries(hexgap_algorithms PRIVATE OpenMP::OpenMP_CXX)
 endif()

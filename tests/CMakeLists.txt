@@ -43,6 +43,8 @@ hexgap_test(quad_boundary_test basic quad_boundary_test.cpp)
 hexgap_test(hausdorff_screen_test basic hausdorff_screen_test.cpp)
 hexgap_test(frame_field_test basic frame_field_test.cpp)
 hexgap_test(frame_optimise_test basic frame_optimise_test.cpp)
+hexgap_test(solvers_test basic solvers_test.cpp)
+target_link_libraries(solvers_test PRIVATE Eigen3::Eigen)
 target_link_libraries(frame_field_test PRIVATE Eigen3::Eigen)  # the CG test builds its system
 hexgap_test(pgp_test basic pgp_test.cpp)
 hexgap_test(tetgen_test basic tetgen_test.cpp)

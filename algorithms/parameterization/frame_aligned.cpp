@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -19,10 +20,9 @@
 namespace hexgap {
 namespace {
 
-constexpr double kSnap = 1e-6;            // in cells: root values this close to an integer become it
-constexpr double kMaxShift = 1e9;         // seam shifts beyond this are not glued (exactness of the offsets)
-constexpr Index kMaxIterations = 2000;    // conjugate gradient iterations per fit
-constexpr Index kDiagonalAbove = 500000;  // unknowns above which the fits' CG uses the diagonal preconditioner
+constexpr double kSnap = 1e-6;          // in cells: root values this close to an integer become it
+constexpr double kMaxShift = 1e9;       // seam shifts beyond this are not glued (exactness of the offsets)
+constexpr Index kMaxIterations = 2000;  // conjugate gradient iterations per fit
 // Patch completion: a joining triangle's far corner lies within this many
 // cells of the patch's level in the aligned fit (further, and flattening it
 // onto the level folds the tets below: 0.75 with a 60-degree limit took
@@ -143,15 +143,12 @@ class GradientFit {
         const Index v = var[ex[s].root];
         if (v != kNone && std::isfinite((*warm)[s])) y0[v] = ex[s].sign * ((*warm)[s] - ex[s].offset);
       }
-    // The iteration cap keeps large meshes from iterating for hours
-    // (measured: 2M tets ran over 20 minutes with n / 10 as the cap).
-    // Large systems take the diagonal preconditioner: the incomplete
-    // Cholesky factorisation grows faster than the mesh (2M tets: not done
-    // after 25 minutes, gdb). At 399k tets the two gave the same map (28.3 s
-    // diagonal, 34.7 s Cholesky); below the threshold the Cholesky one stays,
-    // which every figure measured up to 400k tets used.
-    const Preconditioner pre = n > kDiagonalAbove ? Preconditioner::Diagonal : Preconditioner::IncompleteCholesky;
-    const ConjugateGradientResult cg = solve_conjugate_gradient(A, rhs, y0, 1e-10, kMaxIterations, pre);
+    // Conjugate gradients preconditioned by a multigrid V-cycle: the
+    // iterations stay nearly flat as the mesh grows (measured per fit: 200k
+    // tets, 36 iterations against 234 with an incomplete Cholesky factor;
+    // 2M tets, 62 against the 2,000-iteration cap with the diagonal).
+    const ConjugateGradientResult cg =
+        solve_conjugate_gradient(A, rhs, y0, 1e-10, kMaxIterations, Preconditioner::Multigrid);
     Eigen::VectorXd y = cg.x;
     iterations_ += cg.iterations;
     if (!cg.converged) ++unconverged_;

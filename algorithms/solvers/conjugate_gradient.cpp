@@ -2,6 +2,10 @@
 
 #include <Eigen/IterativeLinearSolvers>
 
+#include <cmath>
+
+#include "algorithms/solvers/aggregation_multigrid.h"
+
 namespace hexgap {
 
 namespace {
@@ -18,6 +22,51 @@ ConjugateGradientResult run(Solver& cg, const Eigen::SparseMatrix<double>& A, co
   out.converged = cg.info() == Eigen::Success;
   return out;
 }
+
+// Preconditioned conjugate gradients with one multigrid V-cycle as the
+// preconditioner; the stopping rule is Eigen's (|r| <= tolerance |b|).
+ConjugateGradientResult run_multigrid(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
+                                      const Eigen::VectorXd& guess, double tolerance, long max_iterations) {
+  ConjugateGradientResult out;
+  out.x = guess;
+  const double b_norm = b.norm();
+  if (b_norm == 0) {
+    out.x.setZero();
+    out.converged = true;
+    return out;
+  }
+  const AggregationMultigrid::RowMatrix M = A;  // row-major: the products run on every core (OpenMP)
+  Eigen::VectorXd x = guess;
+  Eigen::VectorXd r = b - M * x;
+  const double threshold = tolerance * b_norm;
+  if (r.norm() <= threshold) {  // the guess already solves it: no hierarchy built
+    out.converged = true;
+    return out;
+  }
+  const AggregationMultigrid multigrid(A);
+  Eigen::VectorXd z = multigrid.apply(r);
+  Eigen::VectorXd p = z;
+  double rz = r.dot(z);
+  for (long it = 0; it < max_iterations; ++it) {
+    const Eigen::VectorXd q = M * p;
+    const double pq = p.dot(q);
+    if (!(pq > 0) || !std::isfinite(pq)) break;  // A or the V-cycle not positive definite in floating point
+    const double alpha = rz / pq;
+    x += alpha * p;
+    r -= alpha * q;
+    out.iterations = static_cast<std::size_t>(it + 1);
+    if (r.norm() <= threshold) {
+      out.converged = true;
+      break;
+    }
+    z = multigrid.apply(r);
+    const double rz_next = r.dot(z);
+    p = z + (rz_next / rz) * p;
+    rz = rz_next;
+  }
+  out.x = std::move(x);
+  return out;
+}
 }  // namespace
 
 ConjugateGradientResult solve_conjugate_gradient(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
@@ -30,6 +79,7 @@ ConjugateGradientResult solve_conjugate_gradient(const Eigen::SparseMatrix<doubl
     out.x = guess;
     return out;
   }
+  if (preconditioner == Preconditioner::Multigrid) return run_multigrid(A, b, guess, tolerance, max_iterations);
   if (preconditioner == Preconditioner::Diagonal) {
     Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
                              Eigen::DiagonalPreconditioner<double>>

@@ -23,7 +23,7 @@ struct ConjugateGradientResult {
 // Solves A x = b (A symmetric positive definite, both triangles stored)
 // from `guess`, to the relative residual `tolerance`, in at most
 // `max_iterations` iterations: a cap, not a promise of convergence.
-enum class Preconditioner { IncompleteCholesky, Diagonal };
+enum class Preconditioner { IncompleteCholesky, Diagonal, Multigrid };
 
 ConjugateGradientResult solve_conjugate_gradient(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
                                                  const Eigen::VectorXd& guess, double tolerance, long max_iterations,

@@ -1,13 +1,17 @@
 // A sparse matrix assembled from many small contributions without holding
 // them all at once: entries are buffered and summed into the matrix every
-// `chunk` entries, so the peak is the matrix plus one chunk instead of every
-// triplet (a finite-element assembly repeats each entry many times: 48 per
-// tet for the integer-grid map, whose 200k-tet fit held 10M triplets for
-// 1.6M distinct entries). The sum is Eigen's; a construction, deciding
+// `chunk` entries or, once the matrix has more entries than that, every time
+// the buffer is as long as the matrix, so the peak is about twice the matrix
+// instead of every triplet (a finite-element assembly repeats each entry many
+// times: 48 per tet for the integer-grid map, whose 200k-tet fit held 10M
+// triplets for 1.6M distinct entries), and each sum costs no more than the
+// entries it adds (a fixed chunk made the assembly quadratic: 2M tets spent
+// most of a fit summing). The sum is Eigen's; a construction, deciding
 // nothing.
 #pragma once
 #include <Eigen/Sparse>
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -21,7 +25,7 @@ class SparseAssembly {
   }
   void add(Eigen::Index row, Eigen::Index col, double value) {
     buffer_.emplace_back(row, col, value);
-    if (buffer_.size() >= chunk_) flush();
+    if (buffer_.size() >= std::max(chunk_, static_cast<std::size_t>(matrix_.nonZeros()))) flush();
   }
   // The sum of every entry added (duplicates summed).
   Eigen::SparseMatrix<double> finish() {

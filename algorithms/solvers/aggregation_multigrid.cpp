@@ -1,0 +1,176 @@
+#include "algorithms/solvers/aggregation_multigrid.h"
+
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hexgap {
+
+struct AggregationMultigrid::CoarseSolver {
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  bool ok = false;
+};
+
+namespace {
+
+using RowMatrix = AggregationMultigrid::RowMatrix;
+
+// The largest eigenvalue of D^-1 A, from below, by power iteration from a
+// fixed start (the same hierarchy on every run).
+double jacobi_spectral_radius(const RowMatrix& A, const Eigen::VectorXd& inverse_diagonal) {
+  const Eigen::Index n = A.rows();
+  Eigen::VectorXd x(n);
+  for (Eigen::Index i = 0; i < n; ++i) x[i] = 1.0 + 0.5 * std::sin(static_cast<double>(i));
+  double rho = 1;
+  for (int step = 0; step < 15; ++step) {
+    const double norm = x.norm();
+    if (!(norm > 0)) break;
+    x /= norm;
+    Eigen::VectorXd y = inverse_diagonal.cwiseProduct(A * x);
+    rho = y.norm();
+    x = std::move(y);
+  }
+  return std::isfinite(rho) && rho > 0 ? rho : 1;
+}
+
+// Rows longer than this many times the mean (and a few more) are dense.
+bool is_dense(Eigen::Index row_entries, double mean_row) { return static_cast<double>(row_entries) > 8 * mean_row + 8; }
+
+// Each node's aggregate, and the aggregate count. Dense rows of a coarse
+// level stay alone: grouping along them would make one aggregate of
+// everything they touch.
+std::vector<Eigen::Index> aggregate(const RowMatrix& A, const Eigen::VectorXd& diagonal, double theta,
+                                    Eigen::Index& count) {
+  const Eigen::Index n = A.rows();
+  const double mean_row = n > 0 ? static_cast<double>(A.nonZeros()) / static_cast<double>(n) : 0;
+  auto dense = [&](Eigen::Index i) { return is_dense(A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i], mean_row); };
+  auto strong = [&](Eigen::Index i, Eigen::Index j, double a) {
+    return i != j && std::fabs(a) >= theta * std::sqrt(std::fabs(diagonal[i] * diagonal[j])) && !dense(j);
+  };
+  constexpr Eigen::Index kFree = -1;
+  std::vector<Eigen::Index> of(static_cast<std::size_t>(n), kFree);
+  count = 0;
+  // Pass 1: a node whose strong neighbours are all free roots an aggregate of them.
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (of[i] != kFree || dense(i)) continue;
+    bool all_free = true, any = false;
+    for (RowMatrix::InnerIterator it(A, i); it; ++it)
+      if (strong(i, it.index(), it.value())) {
+        any = true;
+        all_free = all_free && of[it.index()] == kFree;
+      }
+    if (!any || !all_free) continue;
+    of[i] = count;
+    for (RowMatrix::InnerIterator it(A, i); it; ++it)
+      if (strong(i, it.index(), it.value())) of[it.index()] = count;
+    ++count;
+  }
+  // Pass 2: a free node joins the first-pass aggregate it is most strongly tied to.
+  const std::vector<Eigen::Index> first = of;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (of[i] != kFree || dense(i)) continue;
+    double best = 0;
+    for (RowMatrix::InnerIterator it(A, i); it; ++it)
+      if (strong(i, it.index(), it.value()) && first[it.index()] != kFree && std::fabs(it.value()) > best) {
+        best = std::fabs(it.value());
+        of[i] = first[it.index()];
+      }
+  }
+  // Pass 3: what is left roots aggregates of its free strong neighbours, or stays alone.
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (of[i] != kFree) continue;
+    of[i] = count;
+    if (!dense(i))
+      for (RowMatrix::InnerIterator it(A, i); it; ++it)
+        if (strong(i, it.index(), it.value()) && of[it.index()] == kFree) of[it.index()] = count;
+    ++count;
+  }
+  return of;
+}
+
+}  // namespace
+
+AggregationMultigrid::AggregationMultigrid(const Eigen::SparseMatrix<double>& A, const MultigridOptions& options)
+    : options_(options), coarse_(std::make_unique<CoarseSolver>()) {
+  if (A.rows() == 0) return;
+  RowMatrix current = A;
+  for (int depth = 0;; ++depth) {
+    Level level;
+    level.A = std::move(current);
+    const Eigen::Index n = level.A.rows();
+    const Eigen::VectorXd diagonal = level.A.diagonal();
+    Eigen::VectorXd inverse = diagonal.cwiseInverse();
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (!std::isfinite(inverse[i]) || !(diagonal[i] > 0)) inverse[i] = 0;
+    const double omega = 4.0 / (3.0 * jacobi_spectral_radius(level.A, inverse));
+    level.jacobi = omega * inverse;
+    if (n <= options.coarsest || depth + 1 >= options.max_levels) {
+      levels_.push_back(std::move(level));
+      break;
+    }
+    Eigen::Index count = 0;
+    const std::vector<Eigen::Index> of = aggregate(level.A, diagonal, options.strength, count);
+    if (count >= n || static_cast<double>(count) > 0.85 * static_cast<double>(n)) {  // no longer coarsening
+      levels_.push_back(std::move(level));
+      break;
+    }
+    // P: each node takes its aggregate's value (piecewise constant, the
+    // constants being what a Laplacian's smoothing leaves hardest to damp).
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(static_cast<std::size_t>(n));
+    for (Eigen::Index i = 0; i < n; ++i) entries.emplace_back(i, of[i], 1.0);
+    Eigen::SparseMatrix<double> P(n, count);
+    P.setFromTriplets(entries.begin(), entries.end());
+    const Eigen::SparseMatrix<double> R = P.transpose();
+    const Eigen::SparseMatrix<double> coarse = R * (level.A * P);
+    level.P = P;
+    level.R = R;
+    levels_.push_back(std::move(level));
+    current = coarse;
+  }
+  // The coarsest level is factored unless coarsening stalled far above its
+  // size (then smoothing alone serves there).
+  const Eigen::SparseMatrix<double> last = levels_.back().A;
+  if (last.rows() > 4 * options.coarsest) return;
+  coarse_->ldlt.compute(last);
+  coarse_->ok = coarse_->ldlt.info() == Eigen::Success;
+}
+
+AggregationMultigrid::~AggregationMultigrid() = default;
+
+double AggregationMultigrid::operator_complexity() const {
+  double total = 0;
+  for (const Level& l : levels_) total += static_cast<double>(l.A.nonZeros());
+  return levels_.empty() || levels_[0].A.nonZeros() == 0 ? 1 : total / static_cast<double>(levels_[0].A.nonZeros());
+}
+
+void AggregationMultigrid::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+  const Level& level = levels_[l];
+  if (l + 1 == levels_.size()) {
+    if (coarse_->ok) {
+      x = coarse_->ldlt.solve(b);
+      if (x.allFinite()) return;
+    }
+    // No factor: smoothing alone (still symmetric).
+    x = level.jacobi.cwiseProduct(b);
+    for (int s = 1; s < 8 * options_.smoothing_sweeps; ++s) x += level.jacobi.cwiseProduct(b - level.A * x);
+    return;
+  }
+  x = level.jacobi.cwiseProduct(b);
+  for (int s = 1; s < options_.smoothing_sweeps; ++s) x += level.jacobi.cwiseProduct(b - level.A * x);
+  const Eigen::VectorXd coarse_b = level.R * (b - level.A * x);
+  Eigen::VectorXd coarse_x;
+  cycle(l + 1, coarse_b, coarse_x);
+  x += level.P * coarse_x;
+  for (int s = 0; s < options_.smoothing_sweeps; ++s) x += level.jacobi.cwiseProduct(b - level.A * x);
+}
+
+Eigen::VectorXd AggregationMultigrid::apply(const Eigen::VectorXd& r) const {
+  if (levels_.empty()) return r;
+  Eigen::VectorXd z;
+  cycle(0, r, z);
+  return z;
+}
+
+}  // namespace hexgap

@@ -1,0 +1,69 @@
+// Aggregation algebraic multigrid as a preconditioner for conjugate
+// gradients on the pipeline's Laplacian-like systems (the integer-grid
+// map's fits). Preconditioned by the diagonal or by an incomplete factor,
+// conjugate gradients need more iterations as the mesh grows (the map's fits
+// on 2M tets stopped at their 2,000-iteration cap); a V-cycle keeps the
+// count nearly flat.
+//
+// The hierarchy: nodes grouped into aggregates along strong connections
+// (|a_ij| >= theta sqrt(a_ii a_jj)), the piecewise-constant prolongator P
+// (each node takes its aggregate's value) and the Galerkin product P^T A P
+// for the next level, down to a system small enough to factor directly.
+// Plain, not smoothed, aggregation: smoothing P by a Jacobi step (Vanek,
+// Mandel and Brezina) cut the iterations but made the coarse levels four
+// times as dense as the finest, and the set-up took 58 s of a 70-s fit on
+// 2M tets against 5 s here. Rows with far more entries than the mean (a
+// boundary patch's level that thousands of corners share) are aggregates of
+// their own. One V-cycle (damped Jacobi before and after, the same number of
+// sweeps, an exact coarsest solve) is symmetric positive definite when A is,
+// so conjugate gradients may use it.
+// A construction: nothing it returns decides topology.
+#pragma once
+#include <Eigen/Sparse>
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace hexgap {
+
+struct MultigridOptions {
+  double strength = 0.08;        // theta: a connection weaker than this is not followed by the aggregation
+  int smoothing_sweeps = 2;      // damped Jacobi sweeps before and after each coarse correction
+  Eigen::Index coarsest = 2000;  // a level at most this large is factored directly
+  int max_levels = 20;
+};
+
+class AggregationMultigrid {
+ public:
+  using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+  // A: symmetric positive definite, both triangles stored.
+  explicit AggregationMultigrid(const Eigen::SparseMatrix<double>& A, const MultigridOptions& options = {});
+  ~AggregationMultigrid();
+  AggregationMultigrid(const AggregationMultigrid&) = delete;
+  AggregationMultigrid& operator=(const AggregationMultigrid&) = delete;
+
+  // z = one V-cycle applied to r, from zero.
+  Eigen::VectorXd apply(const Eigen::VectorXd& r) const;
+
+  std::size_t levels() const { return levels_.size(); }
+  // Total nonzeros of every level's matrix over the finest one's.
+  double operator_complexity() const;
+
+ private:
+  struct Level {
+    RowMatrix A;
+    Eigen::VectorXd jacobi;  // the damped inverse diagonal, omega / a_ii
+    RowMatrix P;             // to this level from the next coarser one (empty on the coarsest)
+    RowMatrix R;             // P^T
+  };
+  struct CoarseSolver;
+  void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+
+  MultigridOptions options_;
+  std::vector<Level> levels_;
+  std::unique_ptr<CoarseSolver> coarse_;
+};
+
+}  // namespace hexgap

@@ -1,0 +1,111 @@
+// The sparse solvers against independent answers: Eigen's direct LDLT
+// factorisation of the same system, and the V-cycle's own algebra
+// (symmetric, positive), on 3D grid Laplacians like the map's fits.
+#include <gtest/gtest.h>
+
+#include <Eigen/SparseCholesky>
+
+#include <random>
+#include <vector>
+
+#include "algorithms/solvers/aggregation_multigrid.h"
+#include "algorithms/solvers/conjugate_gradient.h"
+
+namespace hexgap {
+namespace {
+
+// The 7-point Laplacian of an n^3 grid with one face held (a Dirichlet
+// layer, as a boundary patch fixes a level) and, when `patch` is set, one
+// extra unknown tied to every node of the opposite face: the dense row a
+// free patch level makes in the integer-grid map.
+Eigen::SparseMatrix<double> grid_laplacian(int n, bool patch) {
+  const int N = n * n * n + (patch ? 1 : 0);
+  auto id = [n](int i, int j, int k) { return (i * n + j) * n + k; };
+  std::vector<Eigen::Triplet<double>> trip;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const int r = id(i, j, k);
+        double diagonal = k == 0 ? 1.0 : 0.0;  // the held face
+        const int step[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        for (const auto& s : step) {
+          const int a = i + s[0], b = j + s[1], c = k + s[2];
+          if (a >= n || b >= n || c >= n) continue;
+          const int q = id(a, b, c);
+          trip.emplace_back(r, q, -1.0);
+          trip.emplace_back(q, r, -1.0);
+          trip.emplace_back(q, q, 1.0);
+          diagonal += 1.0;
+        }
+        if (patch && k == n - 1) {  // tied to the patch unknown with weight 1
+          trip.emplace_back(r, N - 1, -1.0);
+          trip.emplace_back(N - 1, r, -1.0);
+          trip.emplace_back(N - 1, N - 1, 1.0);
+          diagonal += 1.0;
+        }
+        trip.emplace_back(r, r, diagonal);
+      }
+  Eigen::SparseMatrix<double> A(N, N);
+  A.setFromTriplets(trip.begin(), trip.end());
+  return A;
+}
+
+Eigen::VectorXd random_vector(Eigen::Index n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::VectorXd v(n);
+  for (Eigen::Index i = 0; i < n; ++i) v[i] = u(rng);
+  return v;
+}
+
+TEST(AggregationMultigrid, PreconditionedConjugateGradientsMatchADirectSolve) {
+  for (const bool patch : {false, true}) {
+    const Eigen::SparseMatrix<double> A = grid_laplacian(24, patch);
+    const Eigen::VectorXd b = random_vector(A.rows(), 3);
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> direct(A);
+    ASSERT_EQ(direct.info(), Eigen::Success);
+    const Eigen::VectorXd exact = direct.solve(b);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(A.rows());
+    const ConjugateGradientResult mg = solve_conjugate_gradient(A, b, zero, 1e-10, 500, Preconditioner::Multigrid);
+    const ConjugateGradientResult diagonal =
+        solve_conjugate_gradient(A, b, zero, 1e-10, 5000, Preconditioner::Diagonal);
+    ASSERT_TRUE(mg.converged) << "patch " << patch;
+    ASSERT_TRUE(diagonal.converged);
+    EXPECT_LT((mg.x - exact).norm(), 1e-7 * exact.norm()) << "patch " << patch;
+    // The point of the hierarchy: far fewer iterations than the diagonal.
+    EXPECT_LT(4 * mg.iterations, diagonal.iterations) << mg.iterations << " against " << diagonal.iterations;
+  }
+}
+
+// Conjugate gradients need a symmetric positive definite preconditioner:
+// u . M v = v . M u and v . M v > 0.
+TEST(AggregationMultigrid, OneVCycleIsSymmetricAndPositive) {
+  const Eigen::SparseMatrix<double> A = grid_laplacian(16, true);
+  const AggregationMultigrid M(A);
+  EXPECT_GE(M.levels(), 2u);
+  EXPECT_GT(M.operator_complexity(), 1.0);
+  EXPECT_LT(M.operator_complexity(), 1.5);  // plain aggregation keeps the coarse levels sparse
+  for (unsigned seed = 0; seed < 4; ++seed) {
+    const Eigen::VectorXd u = random_vector(A.rows(), 10 + seed), v = random_vector(A.rows(), 20 + seed);
+    const double uMv = u.dot(M.apply(v)), vMu = v.dot(M.apply(u));
+    EXPECT_NEAR(uMv, vMu, 1e-10 * (std::fabs(uMv) + std::fabs(vMu)));
+    EXPECT_GT(v.dot(M.apply(v)), 0);
+  }
+}
+
+// A system at most the coarsest size is one direct factorisation: one
+// iteration solves it; an empty one is nothing to do.
+TEST(AggregationMultigrid, SmallAndEmptySystems) {
+  const Eigen::SparseMatrix<double> A = grid_laplacian(6, false);
+  const Eigen::VectorXd b = random_vector(A.rows(), 5);
+  const ConjugateGradientResult cg =
+      solve_conjugate_gradient(A, b, Eigen::VectorXd::Zero(A.rows()), 1e-10, 50, Preconditioner::Multigrid);
+  EXPECT_TRUE(cg.converged);
+  EXPECT_LE(cg.iterations, 2u);
+  const AggregationMultigrid empty{Eigen::SparseMatrix<double>()};
+  EXPECT_EQ(empty.levels(), 0u);
+  EXPECT_EQ(empty.apply(Eigen::VectorXd()).size(), 0);
+}
+
+}  // namespace
+}  // namespace hexgap
