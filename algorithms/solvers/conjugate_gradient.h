@@ -1,6 +1,8 @@
 // The one sparse SPD solve of the pipeline's floating-point stages (frame
 // field, integer-grid map, PGP3D): conjugate gradients preconditioned by an
-// incomplete Cholesky factor in natural order, or by the diagonal (Jacobi).
+// incomplete Cholesky factor in natural order, by the diagonal (Jacobi), or
+// by one aggregation multigrid V-cycle (aggregation_multigrid.h; the map's
+// fits, decision 022).
 // Eigen's default AMD ordering of the factor took over 9 minutes on a 2M-tet
 // mesh (perf: minimum_degree_ordering); in natural order its factorisation
 // was still running after 25 minutes there (gdb), while at 200k-400k tets the
