@@ -31,6 +31,7 @@ add_library(hexgap_algorithms STATIC
   fill/void_optimise.cpp
   fill/boundary_peel.cpp
   tetrahedralize/tetgen_contained.cpp
+  tetrahedralize/bridge_split.cpp
   pipeline/mesh_options.cpp
   pipeline/events.cpp
   pipeline/stage_clock.cpp

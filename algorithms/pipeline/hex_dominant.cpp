@@ -65,6 +65,16 @@ void record_simplify(MeshRun::BoundaryStats& b, const QuadDominantBoundary& q, d
   b.hausdorff = eps;
   b.triangles = q.surface.triangle_count();
   b.volume = enclosed_volume(q.surface.points, triangulate(q.surface));
+  const auto area = [&](const std::array<Index, 3>& t) {
+    const auto& p = q.surface.points;
+    return 0.5 * norm(cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]));
+  };
+  double quad_area = 0, total = 0;
+  for (const Facet& f : q.surface.facets)
+    if (f.size() == 4)
+      for (const auto& t : split_quad(f)) quad_area += area(t);
+  for (const auto& t : triangulate(q.surface)) total += area(t);
+  b.quad_area_share = total > 0 ? quad_area / total : 0;
 }
 
 // §3: restrict, imprint, paint, simplify. The result is certified (closed,

@@ -112,6 +112,10 @@ Result<MeshRun> mesh_surface(PolySurface surface, const std::string& source, con
   run.tetgen_switches = tg.value().switches;
   TetMesh tets = std::move(tg.value().mesh);
   clock.finish("tetrahedralize (TetGen)");
+  // Our own tets only: a given tet mesh is used as it is (its maps, read or
+  // saved, belong to it).
+  run.bridge_split = split_boundary_bridges(tets);
+  clock.finish("split the edges bridging the boundary");
 
   auto tcheck = check_and_normalise_tet_mesh(tets, source + " (tetrahedralized)");
   if (!tcheck)

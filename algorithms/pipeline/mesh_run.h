@@ -11,6 +11,7 @@
 #include "algorithms/pipeline/events.h"
 #include "algorithms/pipeline/feature_alignment.h"
 #include "algorithms/pipeline/output_measures.h"
+#include "algorithms/tetrahedralize/bridge_split.h"
 #include "kernel/cell_mesh.h"
 #include "kernel/parameterization.h"
 
@@ -47,6 +48,7 @@ struct MeshRun {
   double tet_size_used = 0;
   double hex_size_used = 0;
   std::string tetgen_switches;
+  BridgeSplitStats bridge_split;  // the tet mesh's boundary-bridging edges split (bridge_split.h)
   bool parameterization_used = false;
   struct HexStats {
     std::size_t usable_tets = 0, charts = 0, candidates = 0;
@@ -90,6 +92,7 @@ struct MeshRun {
     std::size_t triangles = 0;
     std::size_t inconsistent_charts = 0, singular_corner_charts = 0;  // groups not made quads (paint_charts.h)
     double volume = 0;                                                // enclosed by it (floating)
+    double quad_area_share = 0;                                       // of its area, in quads (floating)
   } boundary_stats;
   TransitionCounts transitions;  // the parameterization's faces by kind (transitions.h)
   std::size_t hybrid_interfaces = 0;

@@ -44,6 +44,8 @@ nlohmann::json options_report(const MeshArgs& a, const MeshRun& r) {
           {"fill", a.fill.empty() ? std::string("recombine") : a.fill},
           {"hex_size_used", r.hex_size_used},
           {"tetgen_switches", r.tetgen_switches},
+          {"bridging_edges_split", r.bridge_split.edges_split},
+          {"bridging_edges_kept", r.bridge_split.edges_kept},
           {"tetgen_seconds", a.tetgen_seconds},
           {"tetgen_memory_gib", a.tetgen_memory_gib}};
 }
@@ -143,6 +145,7 @@ nlohmann::json quad_dominant_boundary_report(const MeshRun& r) {
           {"quads", r.boundary_stats.quads},
           {"demoted_quads", r.boundary_stats.demoted_quads},
           {"triangles", r.boundary_stats.triangles},
+          {"quad_area_share", r.boundary_stats.quad_area_share},
           {"removed_vertices", r.boundary_stats.removed_vertices},
           {"rejected_removals", r.boundary_stats.rejected_removals},
           {"screened_removals", r.boundary_stats.screened_removals},
