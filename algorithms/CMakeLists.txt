@@ -11,6 +11,7 @@ add_library(hexgap_algorithms STATIC
   hexes/push_to_boundary.cpp
   hexes/void_conflicts.cpp
   hexes/hex_shape.cpp
+  hexes/shape_repair.cpp
   parameterization/axis_aligned.cpp
   solvers/conjugate_gradient.cpp
   solvers/aggregation_multigrid.cpp

@@ -49,6 +49,7 @@ target_link_libraries(frame_field_test PRIVATE Eigen3::Eigen)  # the CG test bui
 hexgap_test(pgp_test basic pgp_test.cpp)
 hexgap_test(tetgen_test basic tetgen_test.cpp)
 hexgap_test(bridge_split_test basic bridge_split_test.cpp)
+hexgap_test(shape_repair_test basic shape_repair_test.cpp)
 hexgap_test(recombine_test basic recombine_test.cpp)
 hexgap_test(pyramid_pairs_test basic pyramid_pairs_test.cpp)
 hexgap_test(hex_shape_test basic hex_shape_test.cpp)

@@ -13,6 +13,7 @@
 #include "algorithms/hexes/boundary_contact.h"
 #include "algorithms/hexes/hex_shape.h"
 #include "algorithms/hexes/push_to_boundary.h"
+#include "algorithms/hexes/shape_repair.h"
 #include "algorithms/hexes/void_conflicts.h"
 #include "algorithms/void/void_surface.h"
 #include "kernel/cells.h"
@@ -364,6 +365,17 @@ std::vector<std::array<Index, 8>> shape_filter(const std::vector<std::array<Inde
   return kept;
 }
 
+// The candidates' free corners moved where that makes more of them well
+// shaped (shape_repair.h); anchored corners stay on the boundary.
+void repair_shapes(const std::vector<std::array<Index, 8>>& cand, const HexExtractionOptions& options,
+                   HexExtraction& out) {
+  std::vector<char> anchored(out.points.size(), 0);
+  for (std::size_t i = 0; i < out.points.size(); ++i) anchored[i] = out.boundary_vertex[i] != kNone;
+  const ShapeRepairStats rs = repair_hex_shapes(out.points, cand, anchored, options.max_condition);
+  out.shape_repaired = rs.mended;
+  out.shape_repair_moves = rs.moves;
+}
+
 void drop_touching_boundary(std::vector<std::array<Index, 8>>& kept, const PolySurface& boundary,
                             const std::vector<Index>& id_of, HexExtraction& out) {
   const std::vector<char> touch = touching_boundary(out.points, kept, boundary, id_of);
@@ -429,6 +441,7 @@ HexExtraction extract_hexes(const TetMesh& mesh, const PolySurface& boundary, co
         out.boundary_vertex[i] != kNone ? out.boundary_vertex[i] : static_cast<Index>(boundary.points.size() + i);
   const std::vector<std::array<Index, 8>> cand = candidate_cells(g, alias, out.points);
   out.candidates = cand.size();
+  repair_shapes(cand, options, out);
   std::vector<std::array<Index, 8>> kept = shape_filter(cand, options, out);
   drop_touching_boundary(kept, boundary, id_of, out);
   // The conflict rounds below check the union again after the push.

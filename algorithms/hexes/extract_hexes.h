@@ -10,6 +10,8 @@
 // in the chart's frame; a unit cell with its 8 corners present is a candidate
 // hex (mirrored when the parameterization reverses orientation).
 //
+// Before the filters, the free corners of the candidates that are not well
+// shaped are moved where more of them become so (shape_repair.h).
 // Filters (every decision exact): inverted or not-proven-positive hexes
 // (corner tets + Bernstein certificate), badly shaped hexes (metric tensor
 // condition number above max_condition at a corner; floating measure), hexes
@@ -53,7 +55,8 @@ struct HexExtraction {
   std::vector<int> hex_ref;                 // per hex: its cell reference in the output; empty: all 1 (extracted)
   std::size_t candidates = 0, charts = 0, usable_tets = 0;
   std::size_t dropped_inverted = 0, dropped_shape = 0, dropped_boundary = 0, dropped_conflict = 0;
-  std::size_t dropped_dihedral = 0;  // by min_dihedral_degrees
+  std::size_t dropped_dihedral = 0;                        // by min_dihedral_degrees
+  std::size_t shape_repaired = 0, shape_repair_moves = 0;  // candidates made well shaped (shape_repair.h), moves kept
   std::size_t rounds = 0, round_bound = 0;
   std::size_t anchored_points = 0, anchors_refused = 0;
   std::size_t snapped_points =

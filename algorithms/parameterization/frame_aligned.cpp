@@ -24,10 +24,15 @@ constexpr double kSnap = 1e-6;          // in cells: root values this close to a
 constexpr double kMaxShift = 1e9;       // seam shifts beyond this are not glued (exactness of the offsets)
 constexpr Index kMaxIterations = 2000;  // conjugate gradient iterations per fit
 // Patch completion: a joining triangle's far corner lies within this many
-// cells of the patch's level in the aligned fit (further, and flattening it
-// onto the level folds the tets below: 0.75 with a 60-degree limit took
-// fertility from 84.7% to 82.7% of the volume in hexes).
-constexpr double kCompletionLevelReach = 0.5;
+// cells of the patch's level in the aligned fit. With no tet flat on the
+// boundary (tetrahedralize/bridge_split.h), one cell against half a cell took
+// the rocker arm's default output from 52.7% to 60.8% of the boundary's area
+// in quads and the bone's from 58.0% to 60.9%; 1.5 cells gained no more and
+// cost volume (decision 024). With an inset the patches give no quad, and one
+// cell lowered the hexes' median scaled Jacobian (the bone at 3%, 35 degrees,
+// inset 0.25: 0.951 -> 0.912), so half a cell stays.
+constexpr double kCompletionLevelReach = 1.0;
+constexpr double kInsetCompletionLevelReach = 0.5;
 
 // The scalar unknown of coordinate k at corner c of tet t.
 Index scalar_id(Index t, int c, int k) { return static_cast<Index>((4 * t + c) * 3 + k); }
@@ -273,8 +278,8 @@ class IntegerGridMap {
   // quad in §3 (measured on the bunny with the frame field: 30% of the
   // boundary's area). A free boundary triangle sharing an edge with a patch
   // joins it when the normal is within options.completion_angle_degrees of
-  // the patch's axis, its far corner stays within kCompletionLevelReach of
-  // the patch's level, and every corner's (u,v) lies within
+  // the patch's axis, its far corner stays within kCompletionLevelReach
+  // (with an inset, kInsetCompletionLevelReach) of the patch's level, and every corner's (u,v) lies within
   // options.completion_margin cells of a square the patch reaches in
   // `aligned`. Joined triangles let their neighbours join in turn (the
   // squares stay those of the patch as fixed). Returns the number of
@@ -299,7 +304,7 @@ class IntegerGridMap {
     };
     IntegerGridMap& map;
     const std::vector<double>& aligned;
-    double margin, cos_limit;
+    double margin, cos_limit, level_reach;
     std::vector<Tri> tris;
     std::map<std::pair<Index, Index>, std::vector<std::size_t>> by_edge;
     std::vector<int> axis_of;
@@ -312,7 +317,8 @@ class IntegerGridMap {
         : map(m),
           aligned(values),
           margin(options.completion_margin),
-          cos_limit(std::cos(options.completion_angle_degrees * M_PI / 180)) {
+          cos_limit(std::cos(options.completion_angle_degrees * M_PI / 180)),
+          level_reach(options.patch_inset > 0 ? kInsetCompletionLevelReach : kCompletionLevelReach) {
       for (Index t = 0; t < static_cast<Index>(map.nt_); ++t)
         for (int f = 0; f < 4; ++f) {
           if (map.nb_[t][f] != kNone) continue;
@@ -398,7 +404,7 @@ class IntegerGridMap {
         if (vertex(T, v) == edge.first || vertex(T, v) == edge.second) {
           if (map.uf_.find(s).root != root) return false;  // not related through glued faces: another frame
           ++shared;
-        } else if (!(std::fabs(aligned[s] - level) <= kCompletionLevelReach)) {
+        } else if (!(std::fabs(aligned[s] - level) <= level_reach)) {
           return false;
         }
         if (!near_reached(patch, uv_of(T, v, k))) return false;

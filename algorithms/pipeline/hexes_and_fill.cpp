@@ -37,6 +37,8 @@ HexExtraction extract(MeshRun& run, const HexStageInput& in, const HexExtraction
   h.dropped_boundary = ex.dropped_boundary;
   h.dropped_conflict = ex.dropped_conflict;
   h.dropped_dihedral = ex.dropped_dihedral;
+  h.shape_repaired = ex.shape_repaired;
+  h.shape_repair_moves = ex.shape_repair_moves;
   h.kept = ex.hexes.size();
   h.rounds = ex.rounds;
   h.round_bound = ex.round_bound;

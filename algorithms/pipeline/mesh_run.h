@@ -54,6 +54,7 @@ struct MeshRun {
     std::size_t usable_tets = 0, charts = 0, candidates = 0;
     std::size_t dropped_inverted = 0, dropped_shape = 0, dropped_boundary = 0, dropped_conflict = 0;
     std::size_t dropped_dihedral = 0;
+    std::size_t shape_repaired = 0, shape_repair_moves = 0;  // candidates mended before the shape filter
     std::size_t kept = 0, rounds = 0, round_bound = 0;
     std::size_t dropped_for_tetgen = 0;     // given back to the void around Steiner points TetGen put on its boundary
     std::size_t dropped_for_flat_tets = 0;  // given back to the void at the corners of fill tets flat to rounding

@@ -66,6 +66,8 @@ nlohmann::json hex_extraction_report(const MeshRun& r) {
           {"charts", r.hex_stats.charts},
           {"candidates", r.hex_stats.candidates},
           {"dropped_inverted", r.hex_stats.dropped_inverted},
+          {"shape_repaired", r.hex_stats.shape_repaired},
+          {"shape_repair_moves", r.hex_stats.shape_repair_moves},
           {"dropped_shape", r.hex_stats.dropped_shape},
           {"dropped_touching_boundary", r.hex_stats.dropped_boundary},
           {"dropped_conflict", r.hex_stats.dropped_conflict},
