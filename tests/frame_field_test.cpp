@@ -359,6 +359,14 @@ TEST(FrameAligned, CurvedPartEndToEndIsValid) {
     // kept the first sheet only).
     EXPECT_GT(run.value().hex_stats.later_sheet_points, 0u);
     EXPECT_GE(test::hex_volume_share(v), 0.45);
+    // The field's measures reach the run's record (the report's frame_field).
+    const auto& f = run.value().frame_stats;
+    ASSERT_GT(f.singular_edges, 0u);
+    BoundingBox box;
+    for (const Vec3& p : make_block_with_hole().points) box.add(p);
+    EXPECT_NEAR(f.singular_length_diagonals, f.singular_length / box.diagonal(), 1e-12);
+    EXPECT_GT(f.boundary_rotation_p90_degrees, 0.0);
+    EXPECT_LE(f.singular_edges_on_boundary, f.singular_edges);
   }
 }
 

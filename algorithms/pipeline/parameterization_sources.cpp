@@ -92,6 +92,9 @@ void record_frame_field(MeshRun::FrameStats& f, const FrameField& field) {
   f.tagged_feature_vertices = field.tagged_feature_vertices;
   f.singular_edges = field.singular_edges.size();
   f.singular_length = field.singular_length;
+  f.singular_length_diagonals = field.singular_length_diagonals;
+  f.singular_edges_on_boundary = field.singular_edges_on_boundary;
+  f.boundary_rotation_p90_degrees = field.boundary_rotation_p90_degrees;
   f.nonlinear_sweeps = field.nonlinear_sweeps_done;
   f.lbfgs_iterations = field.lbfgs_iterations_done;
 }
