@@ -238,6 +238,19 @@ TEST(HexPipeline, AutoCandidatesInParallelGiveTheSerialMesh) {
   for (std::size_t k = 0; k < serial.value().auto_candidates.size(); ++k)
     EXPECT_EQ(serial.value().auto_candidates[k].hex_volume_share, parallel.value().auto_candidates[k].hex_volume_share);
   EXPECT_GT(progress_calls, 0u);
+  const auto in_sequence = [](const MeshRun& r) {
+    return std::count_if(r.events.begin(), r.events.end(),
+                         [](const Event& e) { return e.kind == EventKind::CandidatesInSequence; });
+  };
+  EXPECT_EQ(in_sequence(parallel.value()), 0);  // a small input: side by side, no event
+  EXPECT_EQ(in_sequence(serial.value()), 0);    // asked for: no event either
+  // At or above the tet limit the candidates run one after another, say so,
+  // and give the same mesh.
+  o.side_by_side_tet_limit = 1;
+  auto limited = mesh_surface(make_block_with_hole(), "part", o, nullptr);
+  ASSERT_TRUE(limited.ok());
+  EXPECT_EQ(in_sequence(limited.value()), 1);
+  for (int t = 0; t < kCellTypeCount; ++t) EXPECT_EQ(limited.value().mesh.cells[t].vertices, a.cells[t].vertices) << t;
 }
 
 // The push's retry, every step of it: with TetGen given no time to fill any

@@ -67,6 +67,17 @@ MeshRun run_candidate(const MeshRun& start, const TetMesh& tets, const MeshOptio
   return current;
 }
 
+// Side by side below options.side_by_side_tet_limit: each candidate peaks in
+// its map, and side by side the peaks add up. Measured at 200k tets
+// (decision 025): fandisk (211k) 24.0 s and 627 MiB side by side, 31.9 s and
+// 434 MiB one after the other; the rocker arm (210k) 33.7 s / 639 MiB against
+// 42.6 s / 429 MiB; the bunny (161k) 19.2 s / 500 MiB against 24.7 s /
+// 370 MiB. Below it the time matters more (the shared models at the default
+// size take 3-16 s).
+bool side_by_side(const MeshOptions& options, const TetMesh& tets) {
+  return options.parallel_candidates && tets.tets.size() < options.side_by_side_tet_limit;
+}
+
 // The candidates before the first inset one, two at a time when the machine
 // has two cores: they are independent (each from its own copy of `start`),
 // so the runs, and the choice made from them in order, are the same as one
@@ -93,7 +104,7 @@ std::vector<MeshRun> run_leading_candidates(const MeshRun& start, const TetMesh&
       }
     }
   };
-  if (options.parallel_candidates && std::thread::hardware_concurrency() >= 2 && count >= 2) {
+  if (side_by_side(options, tets) && std::thread::hardware_concurrency() >= 2 && count >= 2) {
     std::thread other(worker);
     worker();
     other.join();
@@ -107,6 +118,9 @@ std::vector<MeshRun> run_leading_candidates(const MeshRun& start, const TetMesh&
 
 void auto_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions& options, const ProgressFn& progress) {
   const std::vector<Candidate> candidates = auto_candidates(options);
+  if (options.parallel_candidates && !side_by_side(options, tets))
+    run.events.push_back({EventKind::CandidatesInSequence,
+                          {{"tets", double(tets.tets.size())}, {"limit", double(options.side_by_side_tet_limit)}}});
   std::size_t leading = 0;
   while (leading < candidates.size() && !candidates[leading].inset) ++leading;
   std::vector<MeshRun> leading_runs = run_leading_candidates(run, tets, options, candidates, leading, progress);

@@ -56,6 +56,8 @@ const char* event_kind_name(EventKind kind) {
       return "quad_dominant_boundary_failed";
     case EventKind::BaselineKept:
       return "baseline_kept";
+    case EventKind::CandidatesInSequence:
+      return "candidates_in_sequence";
     case EventKind::AutoChoice:
       return "auto_choice";
     case EventKind::FeatureCurves:

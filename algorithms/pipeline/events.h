@@ -36,6 +36,7 @@ enum class EventKind {
   InputBoundarySkipped,         // score: the quad-dominant output's, out of the input boundary's reach
   QuadDominantBoundaryFailed,   // texts: why
   BaselineKept,                 // texts: why
+  CandidatesInSequence,         // tets, limit: auto's candidates one after another (memory)
   AutoChoice,                   // texts: each candidate's name, then the kept one's; numbers: each one's two shares
   FeatureCurves,                // tagged, curves_followed, curves, length_followed_percent
 };

@@ -35,6 +35,10 @@ struct MeshOptions {
   // machine with two cores or more (the same output as one after another,
   // tested; auto_parameterization.h).
   bool parallel_candidates = true;
+  // ... but one after another from this many tets on: side by side their
+  // peaks in memory add up (measured in docs/decisions/025-candidates-in-sequence.md:
+  // at 200k tets 434 against 627 MiB for fandisk, 31.9 against 24.0 s).
+  std::size_t side_by_side_tet_limit = 100000;
   // FrameField: how the projected field is improved (frame_field.h):
   // L-BFGS on the frames, energy-lowering sweeps, or not at all (the
   // projected linear solution). Measured in docs/decisions/009-frame-field.md.

@@ -145,6 +145,11 @@ std::string run_sentence(const Event& e) {
           "the input boundary %.1f%% and %.1f%%: kept the latter (boundary = input)",
           100 * e.number("quad_hex_share"), 100 * e.number("quad_boundary_share"), 100 * e.number("input_hex_share"),
           100 * e.number("input_boundary_share"));
+    case EventKind::CandidatesInSequence:
+      return format(
+          "%.0f tets (%.0f or more): auto's candidates ran one after another, not side by side, so that the peak "
+          "memory is one candidate's",
+          e.number("tets"), e.number("limit"));
     case EventKind::InputBoundarySkipped:
       return format(
           "the quad-dominant boundary's output scored %.3f (hexes plus half the boundary's quads): hexes inside the "
