@@ -13,13 +13,13 @@
 //    fit in which the seams are cut. A relation that contradicts the
 //    ones already made (around a singular edge, or a rounding that disagrees
 //    with a neighbour's) is refused and the face stays cut and invalid.
-// 3. Three least-squares fits of the gradients to the matched axes divided by
-//    the hex edge (one coupled sparse system, conjugate gradients with
-//    incomplete Cholesky): seams cut (then each coordinate shifted by the
-//    constant that brings the patches nearest to integers); seams cut with
-//    every patch fixed at its nearest integer (this fit gives the seam shifts);
-//    seams glued, patches fixed. A seam relation that would move a fixed
-//    patch is refused.
+// 3. Least-squares fits of the gradients to the matched axes divided by
+//    the hex edge (one coupled sparse system, conjugate gradients with an
+//    aggregation multigrid preconditioner): seams cut (then each coordinate
+//    shifted by the constant that brings the patches nearest to integers);
+//    seams cut with every patch fixed at its nearest integer, then again
+//    after patch completion (these give the seam shifts); seams glued,
+//    patches fixed. A seam relation that would move a fixed patch is refused.
 //
 // So hexes continue across glued seams (their transitions are grid maps, which
 // §4 recognises), and boundary faces lie on integer isovalues as §3 needs.
