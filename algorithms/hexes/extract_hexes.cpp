@@ -365,13 +365,18 @@ std::vector<std::array<Index, 8>> shape_filter(const std::vector<std::array<Inde
   return kept;
 }
 
+// Per point: anchored on a boundary vertex (the repair and the push leave it).
+std::vector<char> anchored_points(const HexExtraction& out) {
+  std::vector<char> anchored(out.points.size(), 0);
+  for (std::size_t i = 0; i < out.points.size(); ++i) anchored[i] = out.boundary_vertex[i] != kNone;
+  return anchored;
+}
+
 // The candidates' free corners moved where that makes more of them well
 // shaped (shape_repair.h); anchored corners stay on the boundary.
 void repair_shapes(const std::vector<std::array<Index, 8>>& cand, const HexExtractionOptions& options,
                    HexExtraction& out) {
-  std::vector<char> anchored(out.points.size(), 0);
-  for (std::size_t i = 0; i < out.points.size(); ++i) anchored[i] = out.boundary_vertex[i] != kNone;
-  const ShapeRepairStats rs = repair_hex_shapes(out.points, cand, anchored, options.max_condition);
+  const ShapeRepairStats rs = repair_hex_shapes(out.points, cand, anchored_points(out), options.max_condition);
   out.shape_repaired = rs.mended;
   out.shape_repair_moves = rs.moves;
 }
@@ -392,8 +397,7 @@ void drop_touching_boundary(std::vector<std::array<Index, 8>>& kept, const PolyS
 // The outer hexes stretched towards the boundary (push_to_boundary.h).
 void push_outer_hexes(std::vector<std::array<Index, 8>>& kept, const PolySurface& boundary,
                       const std::vector<Index>& id_of, const HexExtractionOptions& options, HexExtraction& out) {
-  std::vector<char> anchored(out.points.size(), 0);
-  for (std::size_t i = 0; i < out.points.size(); ++i) anchored[i] = out.boundary_vertex[i] != kNone;
+  const std::vector<char> anchored = anchored_points(out);
   PushOptions po = options.push;
   po.max_condition = options.max_condition;
   const PushStats ps = push_hexes_to_boundary(out.points, kept, anchored, boundary, id_of, po);

@@ -12,8 +12,9 @@
 // vertex). The best position is kept, and only when no candidate around the
 // vertex that was positive and well shaped stops being so (one at a scaled
 // Jacobian of 0.95 or more stays there, one below loses at most 0.05), and
-// either more of them become so or the worst of them improves. The positions are floating constructions; positivity is
-// decided exactly (positive_hex), and the filters after this step decide again.
+// either more of them become so or the worst of them improves. The positions
+// are floating constructions; positivity is decided exactly (positive_hex),
+// and the filters after this step decide again.
 #pragma once
 #include <array>
 #include <vector>

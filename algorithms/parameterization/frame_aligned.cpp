@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <optional>
 #include <set>
 #include <tuple>
 
@@ -279,9 +278,9 @@ class IntegerGridMap {
   // boundary's area). A free boundary triangle sharing an edge with a patch
   // joins it when the normal is within options.completion_angle_degrees of
   // the patch's axis, its far corner stays within kCompletionLevelReach
-  // (with an inset, kInsetCompletionLevelReach) of the patch's level, and every corner's (u,v) lies within
-  // options.completion_margin cells of a square the patch reaches in
-  // `aligned`. Joined triangles let their neighbours join in turn (the
+  // (with an inset, kInsetCompletionLevelReach) of the patch's level, and
+  // every corner's (u,v) lies within options.completion_margin cells of a
+  // square the patch reaches in `aligned`. Joined triangles let their neighbours join in turn (the
   // squares stay those of the patch as fixed). Returns the number of
   // triangles that joined; the caller fits again.
   std::size_t complete_patches(const std::vector<double>& aligned, const FrameAlignedOptions& options) {

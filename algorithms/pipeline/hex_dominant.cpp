@@ -64,7 +64,8 @@ void record_simplify(MeshRun::BoundaryStats& b, const QuadDominantBoundary& q, d
   b.simplify_bound = q.restarts.bound;
   b.hausdorff = eps;
   b.triangles = q.surface.triangle_count();
-  b.volume = enclosed_volume(q.surface.points, triangulate(q.surface));
+  const auto triangles = triangulate(q.surface);
+  b.volume = enclosed_volume(q.surface.points, triangles);
   const auto area = [&](const std::array<Index, 3>& t) {
     const auto& p = q.surface.points;
     return 0.5 * norm(cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]));
@@ -73,7 +74,7 @@ void record_simplify(MeshRun::BoundaryStats& b, const QuadDominantBoundary& q, d
   for (const Facet& f : q.surface.facets)
     if (f.size() == 4)
       for (const auto& t : split_quad(f)) quad_area += area(t);
-  for (const auto& t : triangulate(q.surface)) total += area(t);
+  for (const auto& t : triangles) total += area(t);
   b.quad_area_share = total > 0 ? quad_area / total : 0;
 }
 

@@ -153,17 +153,25 @@ void AggregationMultigrid::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen:
       if (x.allFinite()) return;
     }
     // No factor: smoothing alone (still symmetric).
-    x = level.jacobi.cwiseProduct(b);
-    for (int s = 1; s < 8 * options_.smoothing_sweeps; ++s) x += level.jacobi.cwiseProduct(b - level.A * x);
+    smooth_from_zero(level, b, x, 8 * options_.smoothing_sweeps);
     return;
   }
-  x = level.jacobi.cwiseProduct(b);
-  for (int s = 1; s < options_.smoothing_sweeps; ++s) x += level.jacobi.cwiseProduct(b - level.A * x);
+  smooth_from_zero(level, b, x, options_.smoothing_sweeps);
   const Eigen::VectorXd coarse_b = level.R * (b - level.A * x);
   Eigen::VectorXd coarse_x;
   cycle(l + 1, coarse_b, coarse_x);
   x += level.P * coarse_x;
-  for (int s = 0; s < options_.smoothing_sweeps; ++s) x += level.jacobi.cwiseProduct(b - level.A * x);
+  smooth(level, b, x, options_.smoothing_sweeps);
+}
+
+void AggregationMultigrid::smooth(const Level& level, const Eigen::VectorXd& b, Eigen::VectorXd& x, int sweeps) {
+  for (int s = 0; s < sweeps; ++s) x += level.jacobi.cwiseProduct(b - level.A * x);
+}
+
+void AggregationMultigrid::smooth_from_zero(const Level& level, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                                            int sweeps) {
+  x = level.jacobi.cwiseProduct(b);  // the first sweep from x = 0, without its product
+  smooth(level, b, x, sweeps - 1);
 }
 
 Eigen::VectorXd AggregationMultigrid::apply(const Eigen::VectorXd& r) const {

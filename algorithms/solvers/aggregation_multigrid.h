@@ -60,6 +60,9 @@ class AggregationMultigrid {
   };
   struct CoarseSolver;
   void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  // `sweeps` damped Jacobi sweeps on x; from zero: x is set, not read.
+  static void smooth(const Level& level, const Eigen::VectorXd& b, Eigen::VectorXd& x, int sweeps);
+  static void smooth_from_zero(const Level& level, const Eigen::VectorXd& b, Eigen::VectorXd& x, int sweeps);
 
   MultigridOptions options_;
   std::vector<Level> levels_;
