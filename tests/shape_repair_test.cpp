@@ -86,15 +86,22 @@ TEST(ShapeRepair, RandomDisplacementsNeverTurnAGoodCellBadAndAnchorsStay) {
     std::size_t now_good = 0;
     for (std::size_t h = 0; h < g.hexes.size(); ++h) {
       const bool is_good = good(g.points, g.hexes[h]);
-      if (was_good[h]) EXPECT_TRUE(is_good) << "trial " << trial << " hex " << h;
+      if (was_good[h]) {
+        EXPECT_TRUE(is_good) << "trial " << trial << " hex " << h;
+      }
       now_good += is_good;
     }
     const std::size_t good_before = std::count(was_good.begin(), was_good.end(), 1);
     EXPECT_EQ(now_good, good_before + st.mended);
     EXPECT_EQ(st.failing, g.hexes.size() - good_before);
-    for (std::size_t i = 0; i < g.points.size(); ++i)
-      if (g.anchored[i]) EXPECT_EQ(norm(g.points[i] - before[i]), 0.0);
-    if (st.failing > 0) EXPECT_GT(st.mended, 0u) << "trial " << trial;
+    for (std::size_t i = 0; i < g.points.size(); ++i) {
+      if (g.anchored[i]) {
+        EXPECT_EQ(norm(g.points[i] - before[i]), 0.0);
+      }
+    }
+    if (st.failing > 0) {
+      EXPECT_GT(st.mended, 0u) << "trial " << trial;
+    }
   }
 }
 
