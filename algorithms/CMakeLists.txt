@@ -30,6 +30,8 @@ add_library(hexgap_algorithms STATIC
   fill/recombine.cpp
   fill/absorb_recombined.cpp
   fill/void_optimise.cpp
+  fill/star_placement.cpp
+  fill/void_leftovers.cpp
   fill/boundary_peel.cpp
   tetrahedralize/tetgen_contained.cpp
   tetrahedralize/bridge_split.cpp

@@ -91,22 +91,22 @@ double min_dihedral_degrees(const CellMesh& mesh, CellType t, std::size_t i) {
 double tet_min_dihedral_degrees(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
   // Face k is opposite corner k; every two faces meet at the edge of the
   // other two corners, where the dihedral is 180 minus the angle between
-  // their outward normals (the orientation cancels).
+  // their outward normals (the orientation cancels). The smallest dihedral
+  // is at the pair of unit normals with the smallest dot product: one acos.
   const std::array<Vec3, 4> p{a, b, c, d};
   std::array<Vec3, 4> n{};
   for (int k = 0; k < 4; ++k) {
     const Vec3 q0 = p[(k + 1) % 4], q1 = p[(k + 2) % 4], q2 = p[(k + 3) % 4];
     n[k] = cross(q1 - q0, q2 - q0);
     if (k % 2 == 1) n[k] = -1.0 * n[k];  // odd faces of the cyclic pattern turn the other way
+    const double length = norm(n[k]);
+    if (!(length > 0) || !std::isfinite(length)) return 0;
+    n[k] = (1 / length) * n[k];
   }
-  double worst = 180;
+  double lowest = 1;
   for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) {
-      double between = 0;
-      if (!angle_degrees(n[i], n[j], between)) return 0;
-      worst = std::min(worst, 180 - between);
-    }
-  return worst;
+    for (int j = i + 1; j < 4; ++j) lowest = std::min(lowest, dot(n[i], n[j]));
+  return 180 - std::acos(std::clamp(lowest, -1.0, 1.0)) * 180 / M_PI;
 }
 
 bool angle_degrees(Vec3 a, Vec3 b, double& degrees) {

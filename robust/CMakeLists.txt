@@ -4,6 +4,7 @@ add_library(hexgap_robust STATIC
   surface_topology.cpp
   surface_checks.cpp
   self_intersection.cpp
+  versioned_intersections.cpp
   tet_mesh_checks.cpp
   cell_mesh_checks.cpp
   quality_checks.cpp

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -133,24 +134,28 @@ TEST(VoidOptimise, ThreeTwoFlipWhereTheTwoTetsRateBetter) {
   EXPECT_NEAR(volume(m), v, 1e-15);
 }
 
-// A tet grid whose inner vertices were moved at random (each move checked
-// by the store, so the mesh stays valid) to make bad tets; the optimiser
+// A tet grid (its height scaled) whose inner vertices were moved at random
+// by `seed`, each move checked by the store, so the mesh stays valid.
+CellMesh shaken_grid(unsigned seed, double sigma, double height = 1) {
+  CellMesh m = test::tet_grid(4);
+  for (Vec3& p : m.points) p.z *= height;
+  TetStore shaker(m.points, tets_of(m));
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> step(0, sigma);
+  for (int k = 0; k < 4000; ++k) {
+    const Index v = static_cast<Index>(rng() % m.points.size());
+    shaker.move(v, shaker.points()[v] + Vec3{step(rng), step(rng), step(rng)});
+  }
+  m.points = shaker.points();
+  return m;
+}
+
+// On a shaken grid, with bad tets, the optimiser
 // must raise the worst angle, lower the count below the target, keep every
 // tet strictly positive, the boundary and the boundary's points as they were
 // and the volume; the validator agrees.
 TEST(VoidOptimise, ImprovesAShakenGridAndKeepsItsBoundary) {
-  CellMesh m = test::tet_grid(4);
-  {
-    TetStore shaker(m.points, tets_of(m));
-    std::mt19937 rng(7);
-    std::normal_distribution<double> step(0, 0.12);
-    for (int k = 0; k < 4000; ++k) {
-      const Index v = static_cast<Index>(rng() % m.points.size());
-      const Vec3 p = shaker.points()[v] + Vec3{step(rng), step(rng), step(rng)};
-      shaker.move(v, p);  // refused on the boundary and where a tet would not stay positive
-    }
-    m.points = shaker.points();
-  }
+  CellMesh m = shaken_grid(7, 0.12);
   const std::vector<Vec3> start_points = m.points;
   const auto boundary = oriented_boundary(tets_of(m));
   const double v = volume(m), worst = worst_dihedral(m);
@@ -170,6 +175,59 @@ TEST(VoidOptimise, ImprovesAShakenGridAndKeepsItsBoundary) {
     for (Index p : f) EXPECT_TRUE(same_coordinates(m.points[p], start_points[p]));
   EXPECT_NEAR(volume(m), v, 1e-12);
   EXPECT_TRUE(validate_cell_mesh(m).valid());
+}
+
+// Relaxation starts where the other moves stop, and each relaxation raises
+// its tets' worst angle without adding any below the target: so with it no
+// more tets end below the target, and the worst is not lower. The output is
+// the same on a second run (the random samples are seeded by the vertex).
+TEST(VoidOptimise, RelaxationOnlyAddsToTheOtherMoves) {
+  std::size_t relaxations = 0;
+  for (unsigned seed : {11u, 23u, 31u}) {
+    const CellMesh shaken = shaken_grid(seed, 0.1, 0.2);  // a flat box: its inner vertices have little room
+    CellMesh with = shaken, without = shaken, again = shaken;
+    VoidOptimiseOptions off;
+    off.relax = false;
+    const VoidOptimiseStats a = optimise_void_tets(with), b = optimise_void_tets(without, off);
+    ASSERT_LT(std::max(a.passes, b.passes), 8u) << "the pass bound cut a run short: the comparison needs convergence";
+    EXPECT_LE(a.below_target_after, b.below_target_after) << "seed " << seed;
+    EXPECT_GE(worst_dihedral(with), worst_dihedral(without)) << "seed " << seed;
+    EXPECT_EQ(b.relaxations, 0u);
+    relaxations += a.relaxations;
+    optimise_void_tets(again);
+    EXPECT_EQ(tets_of(again), tets_of(with));
+    ASSERT_EQ(again.points.size(), with.points.size());
+    for (std::size_t i = 0; i < with.points.size(); ++i) EXPECT_TRUE(same_coordinates(again.points[i], with.points[i]));
+    EXPECT_TRUE(validate_cell_mesh(with).valid());
+  }
+  EXPECT_GT(relaxations, 0u) << "no seed exercised a relaxation";
+}
+
+// The smallest dihedral angle against the six computed edge by edge (the
+// angle between the other two corners seen along the edge) on random tets,
+// and the regular tet's arccos(1/3).
+TEST(Quality, TetMinDihedralIsTheSmallestOfTheSixEdgeAngles) {
+  const double regular = tet_min_dihedral_degrees({1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1});
+  EXPECT_NEAR(regular, std::acos(1.0 / 3) * 180 / M_PI, 1e-12);
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> coordinate(-1, 1);
+  for (int k = 0; k < 500; ++k) {
+    std::array<Vec3, 4> p;
+    for (Vec3& q : p) q = {coordinate(rng), coordinate(rng), coordinate(rng)};
+    double smallest = 180;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        int o[2], n = 0;
+        for (int l = 0; l < 4; ++l)
+          if (l != i && l != j) o[n++] = l;
+        const Vec3 e = (1 / norm(p[j] - p[i])) * (p[j] - p[i]);
+        auto across = [&](Vec3 x) { return (x - p[i]) - dot(x - p[i], e) * e; };
+        const Vec3 u = across(p[o[0]]), w = across(p[o[1]]);
+        smallest = std::min(smallest, std::acos(std::clamp(dot(u, w) / (norm(u) * norm(w)), -1.0, 1.0)) * 180 / M_PI);
+      }
+    EXPECT_NEAR(tet_min_dihedral_degrees(p[0], p[1], p[2], p[3]), smallest, 1e-9) << "tet " << k;
+  }
+  EXPECT_EQ(tet_min_dihedral_degrees({0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}), 0);  // a zero face normal
 }
 
 // The other cells and their vertices stay; no new tet stands on a quad's corners.

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <unordered_map>
 #include <unordered_set>
 
+#include "algorithms/fill/star_placement.h"
+#include "algorithms/fill/void_leftovers.h"
 #include "kernel/cells.h"
 #include "kernel/face_key.h"
 #include "kernel/progress.h"
@@ -16,16 +20,12 @@ namespace hexgap {
 
 namespace {
 
-constexpr double kInverted = -1;  // the rating of a tet that floating point finds not positive
+constexpr double kInverted = kInvertedRating;
+constexpr int kBoxSamples = 64;    // random places tried for a vertex before its pattern search
+constexpr int kSmoothRounds = 40;  // pattern search rounds of a smoothing move
+constexpr int kRelaxRounds = 12;   // and after each connectivity move of relax()
 
-// Floating-point rating of a tet: its smallest dihedral angle, or kInverted.
-// It only ranks moves; the store decides positivity exactly.
-double rating(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
-  if (!(dot(cross(b - a, c - a), d - a) > 0)) return kInverted;
-  return tet_min_dihedral_degrees(a, b, c, d);
-}
-
-double rating(const std::vector<Vec3>& p, const Tet& t) { return rating(p[t[0]], p[t[1]], p[t[2]], p[t[3]]); }
+double rating(const std::vector<Vec3>& p, const Tet& t) { return tet_rating(p, t); }
 
 bool even_permutation(const Tet& of, const Tet& as) {
   int pos[4];
@@ -36,34 +36,6 @@ bool even_permutation(const Tet& of, const Tet& as) {
   return inversions % 2 == 0;
 }
 
-// A pattern search (the six axis steps, halved when none helps) for the
-// point that maximises rate(x), from `start`; returns it, its rating in `rated`.
-template <class Rate>
-Vec3 pattern_search(Vec3 start, double step, const Rate& rate, double& rated) {
-  Vec3 x = start;
-  rated = rate(x);
-  const double smallest = 1e-3 * step;
-  const Vec3 directions[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  for (int round = 0; round < 40 && step > smallest; ++round) {
-    Vec3 better = x;
-    double best = rated;
-    for (const Vec3& d : directions) {
-      const Vec3 y = x + step * d;
-      if (const double q = rate(y); q > best) {
-        best = q;
-        better = y;
-      }
-    }
-    if (best > rated) {
-      rated = best;
-      x = better;
-    } else {
-      step *= 0.5;
-    }
-  }
-  return x;
-}
-
 class Optimiser {
  public:
   // `quads`: the quad faces of the other cells, on whose four corners no new
@@ -72,8 +44,10 @@ class Optimiser {
             VoidOptimiseStats& stats)
       : store_(store), quads_(quads), o_(o), stats_(stats) {}
 
-  // One pass over the tets below the target, worst first; true when a move was kept.
-  bool pass() {
+  // One pass over the tets below the target, worst first; true when a move
+  // was kept. `relaxing`: relax() is tried too (costly, so only once the
+  // cheaper moves have nothing left to do).
+  bool pass(bool relaxing) {
     std::vector<std::pair<double, TetId>> bad;
     for (TetId t = 0; t < static_cast<TetId>(store_.tet_slots()); ++t)
       if (store_.alive(t)) {
@@ -83,21 +57,25 @@ class Optimiser {
     std::sort(bad.begin(), bad.end());
     bool moved = false;
     for (const auto& [r, t] : bad)
-      if (store_.alive(t) && fresh_rating(store_.tet(t)) < o_.target_degrees) moved |= improve(t);
+      if (store_.alive(t) && fresh_rating(store_.tet(t)) < o_.target_degrees) moved |= improve(t, relaxing);
     return moved;
   }
 
   // The first kept move among the tet's edges, faces and inner vertices.
-  bool improve(TetId t) {
+  bool improve(TetId t, bool relaxing) {
     const Tet T = store_.tet(t);
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j)
         if (remove_edge(T[i], T[j])) return true;
     for (int k = 0; k < 4; ++k)
       if (flip_23(t, k)) return true;
-    if (o_.smooth)
+    if (o_.smooth) {
       for (Index v : T)
-        if (!store_.is_locked(v) && smooth(v)) return true;
+        if (!store_.is_locked(v) && unless_settled(v, smooth_failed_, [&](Index u) { return smooth(u); })) return true;
+      for (Index v : T)
+        if (!store_.is_locked(v) && relaxing && unless_settled(v, relax_failed_, [&](Index u) { return relax(u); }))
+          return true;
+    }
     for (Index v : T)
       if (!store_.is_locked(v) && contract(v)) return true;
     return false;
@@ -113,7 +91,57 @@ class Optimiser {
     return w;
   }
 
+  // The worst rating of a set of tets (ids may repeat) and how many of them are below the target.
+  struct Summary {
+    double worst = std::numeric_limits<double>::infinity();
+    std::size_t below = 0;
+  };
+  Summary summary_of(std::vector<TetId> tets) const {
+    std::sort(tets.begin(), tets.end());
+    tets.erase(std::unique(tets.begin(), tets.end()), tets.end());
+    Summary out;
+    for (TetId t : tets) {
+      const double r = fresh_rating(store_.tet(t));
+      out.worst = std::min(out.worst, r);
+      out.below += r < o_.target_degrees;
+    }
+    return out;
+  }
+
+  // A hash of v's star: its tets' ids (a changed tet gets a new id) and the
+  // positions of their corners.
+  std::uint64_t star_signature(Index v) const {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&](std::uint64_t x) { h = (h ^ x) * 1099511628211ull; };
+    for (TetId t : store_.tets_around(v)) {
+      mix(static_cast<std::uint64_t>(t));
+      for (Index w : store_.tet(t))
+        for (int axis = 0; axis < 3; ++axis) {
+          std::uint64_t bits = 0;
+          const double x = store_.points()[w][axis];
+          std::memcpy(&bits, &x, sizeof bits);
+          mix(bits);
+        }
+    }
+    return h;
+  }
+
+  // Runs `move` on v unless v's star is as it was when `move` last failed there.
+  template <class Move>
+  bool unless_settled(Index v, std::unordered_map<Index, std::uint64_t>& failed, const Move& move) {
+    const std::uint64_t signature = star_signature(v);
+    if (auto it = failed.find(v); it != failed.end() && it->second == signature) return false;
+    if (move(v)) return true;
+    failed[v] = signature;
+    return false;
+  }
+
+  // The re-tiling of `old` by `fresh`, unless it leaves more tets below the
+  // target (the callers have checked that the worst rating rises).
   bool keep(const std::vector<TetId>& old, const std::vector<Tet>& fresh, std::size_t& counter) {
+    std::size_t below = 0;
+    for (const Tet& t : fresh) below += fresh_rating(t) < o_.target_degrees;
+    if (below > summary_of(old).below) return false;
     const TetRefusal r = store_.replace(old, fresh);
     if (r != TetRefusal::None) {
       ++stats_.refused_exact;
@@ -151,14 +179,15 @@ class Optimiser {
     return loop;
   }
 
-  // Klincsek's programme: the triangulation of the ring that maximises the
-  // worst rating of the tets (r_i, r_m, r_j, b) and (r_i, r_j, r_m, a).
-  bool remove_edge(Index a, Index b) {
-    const std::vector<TetId> around = store_.tets_around(a, b);
+  // Klincsek's programme: the triangulation of the ring of edge (a, b) that
+  // maximises the worst rating of the tets (r_i, r_m, r_j, b) and
+  // (r_i, r_j, r_m, a); its worst rating in `worst`. Empty when the ring does
+  // not close or is longer than `max_ring`.
+  std::vector<Tet> ring_tiling(Index a, Index b, const std::vector<TetId>& around, double& worst) const {
     const int k = static_cast<int>(around.size());
-    if (k < 3 || k > o_.max_ring) return false;
+    if (k < 3 || k > o_.max_ring) return {};
     const std::vector<Index> r = ring(a, b, around);
-    if (r.empty()) return false;
+    if (r.empty()) return {};
     auto triangle = [&](int i, int m, int j) {
       return std::min(fresh_rating({r[i], r[m], r[j], b}), fresh_rating({r[i], r[j], r[m], a}));
     };
@@ -177,7 +206,7 @@ class Optimiser {
           }
         }
       }
-    if (!(best[0][k - 1] > worst_of(around))) return false;
+    worst = best[0][k - 1];
     std::vector<Tet> fresh;
     std::vector<std::pair<int, int>> todo{{0, k - 1}};
     while (!todo.empty()) {
@@ -190,68 +219,125 @@ class Optimiser {
       todo.push_back({i, m});
       todo.push_back({m, j});
     }
+    return fresh;
+  }
+
+  bool remove_edge(Index a, Index b) {
+    const std::vector<TetId> around = store_.tets_around(a, b);
+    double worst = 0;
+    const std::vector<Tet> fresh = ring_tiling(a, b, around, worst);
+    if (fresh.empty() || !(worst > worst_of(around))) return false;
     return keep(around, fresh, stats_.edge_removals);
   }
 
-  // The two tets on the face of t opposite corner k become three around the
-  // edge between their apexes.
-  bool flip_23(TetId t, int k) {
-    const TetId u = store_.across(t, k);
-    if (u == kNone) return false;
+  // The two tets on the face of t opposite corner k, t and the tet `u`
+  // across it, as three around the edge between their apexes; empty on the
+  // region's boundary.
+  std::vector<Tet> flip_23_tets(TetId t, int k, TetId& u) const {
+    u = store_.across(t, k);
+    if (u == kNone) return {};
     const Tet& T = store_.tet(t);
     const Index d = T[k];
     const Index f0 = T[kTetOutwardFace[k][0]], f1 = T[kTetOutwardFace[k][1]], f2 = T[kTetOutwardFace[k][2]];
     Index e = kNone;
     for (Index v : store_.tet(u))
       if (v != f0 && v != f1 && v != f2) e = v;
-    const std::vector<Tet> fresh{{d, e, f0, f1}, {d, e, f1, f2}, {d, e, f2, f0}};
+    return {{d, e, f0, f1}, {d, e, f1, f2}, {d, e, f2, f0}};
+  }
+
+  bool flip_23(TetId t, int k) {
+    TetId u = kNone;
+    const std::vector<Tet> fresh = flip_23_tets(t, k, u);
+    if (fresh.empty()) return false;
     double worst_new = std::numeric_limits<double>::infinity();
     for (const Tet& n : fresh) worst_new = std::min(worst_new, fresh_rating(n));
     if (!(worst_new > worst_of({t, u}))) return false;
     return keep({t, u}, fresh, stats_.flips_23);
   }
 
-  // The worst rating of v's star with v at x.
   double star_rating(Index v, const std::vector<TetId>& star, Vec3 x) const {
-    const auto& p = store_.points();
-    double w = std::numeric_limits<double>::infinity();
-    for (TetId t : star) {
-      Vec3 c[4];
-      for (int i = 0; i < 4; ++i) c[i] = store_.tet(t)[i] == v ? x : p[store_.tet(t)[i]];
-      w = std::min(w, rating(c[0], c[1], c[2], c[3]));
-    }
-    return w;
+    return hexgap::star_rating(store_, v, star, x);
+  }
+  Vec3 best_position(Index v, const std::vector<TetId>& star, int samples, int rounds, double& best) const {
+    return best_star_position(store_, v, star, samples, rounds, best);
   }
 
-  // A pattern search for the position of v that maximises its star's worst
-  // rating, from the better of its place and its neighbours' centroid.
   bool smooth(Index v) {
     const std::vector<TetId> star = store_.tets_around(v);
     if (star.empty()) return false;
-    const auto& p = store_.points();
-    Vec3 centroid{0, 0, 0};
-    double spacing = 0;
-    int n = 0;
-    for (TetId t : star)
-      for (Index w : store_.tet(t))
-        if (w != v) {
-          centroid = centroid + p[w];
-          spacing += norm(p[w] - p[v]);
-          ++n;
-        }
-    centroid = (1.0 / n) * centroid;
-    const double start = star_rating(v, star, p[v]);
-    const Vec3 from = star_rating(v, star, centroid) > start ? centroid : p[v];
     double best = 0;
-    const Vec3 x = pattern_search(
-        from, 0.1 * spacing / n, [&](Vec3 y) { return star_rating(v, star, y); }, best);
-    if (!(best > start)) return false;
+    const Vec3 x = best_position(v, star, kBoxSamples, kSmoothRounds, best);
+    if (!(best > star_rating(v, star, store_.points()[v]))) return false;
+    const Summary before = summary_of(star);
+    const std::size_t mark = store_.begin();
     if (store_.move(v, x) != TetRefusal::None) {
       ++stats_.refused_exact;
       return false;
     }
+    if (summary_of(star).below > before.below) {
+      store_.rollback(mark);
+      return false;
+    }
+    store_.commit(mark);
     ++stats_.smoothing_moves;
     return true;
+  }
+
+  // A connectivity move in the star of the inner vertex v that need not pay
+  // by itself (an edge removal at an edge of v, or a 2-3 flip across a face
+  // of a tet of v), followed by smoothing v: where v's star is at a local
+  // optimum of its worst angle for its present connectivity. Kept when the
+  // worst rating among the tets changed (killed or moved, against created or
+  // moved) strictly rises and no more of them are below the target;
+  // otherwise rolled back.
+  bool relax(Index v) {
+    const std::vector<TetId> star = store_.tets_around(v);
+    if (star.empty()) return false;
+    std::vector<std::pair<std::vector<TetId>, std::vector<Tet>>> candidates;
+    std::vector<Index> neighbours;
+    for (TetId t : star)
+      for (Index w : store_.tet(t))
+        if (w != v && std::find(neighbours.begin(), neighbours.end(), w) == neighbours.end()) neighbours.push_back(w);
+    for (Index w : neighbours) {
+      std::vector<TetId> around = store_.tets_around(v, w);
+      double worst = 0;
+      std::vector<Tet> fresh = ring_tiling(v, w, around, worst);
+      if (!fresh.empty()) candidates.push_back({std::move(around), std::move(fresh)});
+    }
+    for (TetId t : star)
+      for (int k = 0; k < 4; ++k) {
+        TetId u = kNone;
+        std::vector<Tet> fresh = flip_23_tets(t, k, u);
+        const bool u_in_star = std::find(star.begin(), star.end(), u) != star.end();
+        if (!fresh.empty() && (!u_in_star || t < u)) candidates.push_back({{t, u}, std::move(fresh)});
+      }
+    for (const auto& [old, fresh] : candidates) {
+      std::vector<TetId> changed = star;
+      changed.insert(changed.end(), old.begin(), old.end());
+      const Summary before = summary_of(std::move(changed));
+      // The fresh tets without v do not move with it: one of them no better
+      // than the worst before rules the candidate out.
+      if (std::any_of(fresh.begin(), fresh.end(), [&](const Tet& t) {
+            return std::find(t.begin(), t.end(), v) == t.end() && !(fresh_rating(t) > before.worst);
+          }))
+        continue;
+      const std::size_t mark = store_.begin();
+      std::vector<TetId> created;
+      if (store_.replace(old, fresh, &created) != TetRefusal::None) continue;
+      const std::vector<TetId> moved_star = store_.tets_around(v);
+      double best = 0;
+      const Vec3 x = best_position(v, moved_star, 0, kRelaxRounds, best);
+      if (best > star_rating(v, moved_star, store_.points()[v])) store_.move(v, x);  // a refusal leaves v where it is
+      created.insert(created.end(), moved_star.begin(), moved_star.end());
+      const Summary after = summary_of(std::move(created));
+      if (after.worst > before.worst && after.below <= before.below) {
+        store_.commit(mark);
+        ++stats_.relaxations;
+        return true;
+      }
+      store_.rollback(mark);
+    }
+    return false;
   }
 
   // Edge contraction: the inner vertex v merged into the neighbour w that
@@ -285,67 +371,13 @@ class Optimiser {
   }
 
   TetStore& store_;
+  // Per vertex and per move kind, the signature of its star when the move
+  // last found nothing: an unchanged star is not searched again.
+  std::unordered_map<Index, std::uint64_t> smooth_failed_, relax_failed_;
   const std::unordered_set<FaceKey, FaceKeyHash>& quads_;
   const VoidOptimiseOptions& o_;
   VoidOptimiseStats& stats_;
 };
-
-// The smallest dihedral angle at edge (a, b) of tet t, in degrees.
-double dihedral_at(const std::vector<Vec3>& p, const Tet& t, Index a, Index b) {
-  Index o[2];
-  int n = 0;
-  for (Index v : t)
-    if (v != a && v != b) o[n++] = v;
-  const Vec3 e = p[b] - p[a];
-  const Vec3 n1 = cross(e, p[o[0]] - p[a]), n2 = cross(e, p[o[1]] - p[a]);
-  double angle = 0;
-  angle_degrees(n1, n2, angle);
-  return angle;
-}
-
-// Why a tet below the target stays there (VoidOptimiseStats, one reason each).
-void classify_remaining(const TetStore& store, const std::vector<char>& on_boundary,
-                        const std::unordered_set<FaceKey, FaceKeyHash>& boundary_faces, const VoidOptimiseOptions& o,
-                        VoidOptimiseStats& stats) {
-  const auto& p = store.points();
-  for (TetId t = 0; t < static_cast<TetId>(store.tet_slots()); ++t) {
-    if (!store.alive(t)) continue;
-    const Tet& T = store.tet(t);
-    if (!(rating(p, T) < o.target_degrees)) continue;
-    if (std::any_of(T.begin(), T.end(), [&](Index v) { return !on_boundary[v]; })) {
-      ++stats.below_with_inner_vertex;
-      continue;
-    }
-    bool forced_angle = false;
-    for (int i = 0; i < 4 && !forced_angle; ++i)
-      for (int j = i + 1; j < 4 && !forced_angle; ++j) {
-        const std::vector<TetId> around = store.tets_around(T[i], T[j]);
-        int faces_on_boundary = 0;
-        double angle = 0;
-        for (TetId u : around) {
-          angle += dihedral_at(p, store.tet(u), T[i], T[j]);
-          for (int k = 0; k < 4; ++k) {
-            const Tet& U = store.tet(u);
-            const Index a = U[(k + 1) % 4], b = U[(k + 2) % 4], c = U[(k + 3) % 4];
-            const bool has_edge = (a == T[i] || b == T[i] || c == T[i]) && (a == T[j] || b == T[j] || c == T[j]);
-            if (has_edge && boundary_faces.count(make_key(std::array<Index, 3>{a, b, c}))) ++faces_on_boundary;
-          }
-        }
-        forced_angle = faces_on_boundary >= 2 && angle < o.target_degrees;
-      }
-    if (forced_angle) {
-      ++stats.below_boundary_angle;
-      continue;
-    }
-    int faces = 0;
-    for (int k = 0; k < 4; ++k)
-      faces += boundary_faces.count(make_key(std::array<Index, 3>{T[(k + 1) % 4], T[(k + 2) % 4], T[(k + 3) % 4]})) > 0;
-    if (faces >= 2)
-      ++stats.below_boundary_faces;
-    else
-      ++stats.below_no_move;
-  }
-}
 
 }  // namespace
 
@@ -387,25 +419,28 @@ VoidOptimiseStats optimise_void_tets(CellMesh& mesh, const VoidOptimiseOptions& 
   for (std::size_t v = 0; v < on_boundary.size(); ++v)
     if (on_boundary[v]) store.lock_vertex(static_cast<Index>(v));
   for (const Tet& t : tets) {
-    const double r = rating(mesh.points, t);
+    const double r = tet_rating(mesh.points, t);
     stats.min_dihedral_before = std::min(stats.min_dihedral_before, r);
     stats.below_target_before += r < options.target_degrees;
   }
   Optimiser optimiser(store, quads, options, stats);
   ProgressTask progress("void optimisation (passes)", std::max(options.max_passes, 0));
+  bool relaxing = false;
   while (stats.passes < static_cast<std::size_t>(std::max(options.max_passes, 0))) {
     progress.advance_to(static_cast<double>(stats.passes));
     ++stats.passes;
-    if (!optimiser.pass()) break;
+    if (optimiser.pass(relaxing)) continue;
+    if (relaxing || !options.relax || !options.smooth) break;
+    relaxing = true;
   }
-  classify_remaining(store, on_boundary, boundary_faces, options, stats);
+  classify_below_target(store, on_boundary, boundary_faces, options, stats);
   const std::vector<Tet> kept = store.alive_tets();
   const int ref = block.refs.empty() ? 0 : block.refs.front();  // the void's tets share one
   block.vertices.clear();
   block.refs.assign(kept.size(), ref);
   for (const Tet& t : kept) {
     block.vertices.insert(block.vertices.end(), t.begin(), t.end());
-    const double r = rating(store.points(), t);
+    const double r = tet_rating(store.points(), t);
     stats.min_dihedral_after = std::min(stats.min_dihedral_after, r);
     stats.below_target_after += r < options.target_degrees;
   }

@@ -10,13 +10,18 @@
 //    (Klincsek's dynamic programme on the smallest dihedral angle);
 //  - 2-3 flips across an inner face;
 //  - smoothing: a vertex strictly inside the void moved (a pattern search
-//    from the centroid of its neighbours) to raise its star's worst angle;
+//    from the best of its place, its neighbours' centroid and random places
+//    in its link's box, seeded by the vertex) to raise its star's worst
+//    angle; a star that has not changed since its last failure is skipped;
 //  - edge contraction: a vertex strictly inside the void merged into a
 //    neighbour (its star re-tiled as the cone from that neighbour), where
-//    no place for it does well (a Steiner point in a thin part of the void).
+//    no place for it does well (a Steiner point in a thin part of the void);
+//  - relaxation, once the moves above have nothing left to do: an edge
+//    removal or a 2-3 flip in the star of an inner vertex that need not pay
+//    by itself, followed by smoothing that vertex, kept as one move.
 // A move is kept only when the smallest dihedral angle among the tets it
-// replaces strictly rises, and never makes a tet on the four corners of a
-// quad face of another cell. Passes are bounded (`max_passes`), each visits
+// replaces strictly rises and no more of them are below the target, and
+// never makes a tet on the four corners of a quad face of another cell. Passes are bounded (`max_passes`), each visits
 // the tets below the target once, worst first: the work is a checked bound.
 #pragma once
 #include <cstddef>
@@ -30,6 +35,7 @@ struct VoidOptimiseOptions {
   int max_passes = 8;
   int max_ring = 7;  // edge removal around edges of at most this many tets
   bool smooth = true;
+  bool relax = true;  // once the other moves are done: connectivity moves around inner vertices, then smoothing
 };
 
 struct VoidOptimiseStats {
@@ -37,6 +43,7 @@ struct VoidOptimiseStats {
   std::size_t below_target_before = 0, below_target_after = 0;
   double min_dihedral_before = 180, min_dihedral_after = 180;
   std::size_t edge_removals = 0, flips_23 = 0, smoothing_moves = 0, contractions = 0;
+  std::size_t relaxations = 0;    // a connectivity move in an inner vertex's star, then smoothing it
   std::size_t refused_exact = 0;  // moves that floating point rated better and the store refused
   std::size_t passes = 0;
   // What keeps each tet still below the target, one reason per tet, first that applies:

@@ -8,32 +8,14 @@
 
 #include "algorithms/hexes/hex_shape.h"
 #include "algorithms/void/void_surface.h"
-#include "kernel/cells.h"
 #include "kernel/check.h"
-#include "kernel/face_key.h"
 #include "kernel/progress.h"
 #include "robust/self_intersection.h"
 #include "robust/surface_topology.h"
+#include "robust/versioned_intersections.h"
 
 namespace hexgap {
 namespace {
-
-// Per hex, how many of its faces another hex of `hexes` shares (combinatorial).
-std::vector<int> face_neighbour_counts(const std::vector<std::array<Index, 8>>& hexes) {
-  const CellTopology& topo = topology(CellType::Hex);
-  std::unordered_map<FaceKey, int, FaceKeyHash> uses;
-  auto key = [&](const std::array<Index, 8>& h, int f) {
-    std::array<Index, 4> ids{};
-    for (int k = 0; k < 4; ++k) ids[k] = h[topo.faces[f].v[k]];
-    return make_key(ids);
-  };
-  for (const auto& h : hexes)
-    for (int f = 0; f < 6; ++f) ++uses[key(h, f)];
-  std::vector<int> count(hexes.size(), 0);
-  for (std::size_t i = 0; i < hexes.size(); ++i)
-    for (int f = 0; f < 6; ++f) count[i] += uses[key(hexes[i], f)] > 1;
-  return count;
-}
 
 // `facets` of `s` grouped into classes of facets joined by shared vertices
 // (union-find; combinatorial). Each class is sorted; classes in order of
@@ -71,11 +53,21 @@ ConflictStats drop_conflicting_hexes(const PolySurface& boundary, const std::vec
   ConflictStats st;
   st.round_bound = kept.size() + 1;
   ProgressTask progress("hex conflict rounds", 0);
+  VersionedIntersections crossings;  // each round checks only the facets new since the last
   for (;;) {
     progress.advance_to(static_cast<double>(st.rounds));
     ++st.rounds;
     HEXGAP_CHECK_MSG(st.rounds <= st.round_bound, "hex conflict rounds exceeded their bound");
     const VoidSurface vs = combine_boundary_and_hexes(boundary, points, boundary_vertex, kept);
+    std::vector<double> shape(kept.size());
+    std::vector<char> shaped(kept.size(), 0);
+    auto shape_of = [&](Index h) {  // worst_shape, once per hex and round
+      if (!shaped[h]) {
+        shape[h] = worst_shape(points, kept[h]);
+        shaped[h] = 1;
+      }
+      return shape[h];
+    };
     const std::vector<Index> pinched = analyse_surface_topology(vs.surface, 0).problem_facets;
     std::vector<Index> problems;
     // Two crossing hex faces blame one hex (two sheets of one chart may
@@ -87,11 +79,11 @@ ConflictStats drop_conflicting_hexes(const PolySurface& boundary, const std::vec
       for (Index v : kept[h]) n += later_sheet[v];
       return n;
     };
-    for (auto [a, b] : intersecting_facet_pairs(vs.surface)) {
+    for (auto [a, b] : crossings.pairs(vs.surface)) {
       const Index ha = vs.hex_owner[a], hb = vs.hex_owner[b];
       if (ha != kNone && hb != kNone && ha != hb) {
         const int sa = later_sheets(ha), sb = later_sheets(hb);
-        const bool blame_a = sa != sb ? sa > sb : worst_shape(points, kept[ha]) >= worst_shape(points, kept[hb]);
+        const bool blame_a = sa != sb ? sa > sb : shape_of(ha) >= shape_of(hb);
         problems.push_back(blame_a ? a : b);
         continue;
       }
@@ -115,14 +107,14 @@ ConflictStats drop_conflicting_hexes(const PolySurface& boundary, const std::vec
     // non-manifold edges and 20 vertices). Per cluster of problem facets
     // sharing vertices, the hex with the most corners on later sheets, then
     // the fewest faces against other hexes, then the worse-shaped.
-    const std::vector<int> hex_neighbours = pinched.empty() ? std::vector<int>{} : face_neighbour_counts(kept);
+    const std::vector<int>& hex_neighbours = vs.hex_shared_faces;
     for (const std::vector<Index>& cluster : vertex_connected_clusters(vs.surface, pinched)) {
       Index pick = kNone;
       auto worse = [&](Index a, Index b) {  // a is a better culprit than b
         const int sa = later_sheets(a), sb = later_sheets(b);
         if (sa != sb) return sa > sb;
         if (hex_neighbours[a] != hex_neighbours[b]) return hex_neighbours[a] < hex_neighbours[b];
-        return worst_shape(points, kept[a]) > worst_shape(points, kept[b]);
+        return shape_of(a) > shape_of(b);
       };
       for (Index f : cluster) {
         const Index h = vs.hex_owner[f];

@@ -5,7 +5,9 @@
 // edges and vertices and the other defects of surface_topology.h
 // (combinatorial), and a boundary triangle on three corners of a hex quad
 // left in the void (no thickness between them). Every round drops at least
-// one hex, so there are at most hexes + 1 rounds: a checked bound.
+// one hex, so there are at most hexes + 1 rounds: a checked bound. A round
+// checks for crossings only the facets that are new since the last one
+// (robust/versioned_intersections.h: the same pairs as a full check).
 #pragma once
 #include <array>
 #include <vector>

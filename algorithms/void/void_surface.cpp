@@ -1,6 +1,6 @@
 #include "algorithms/void/void_surface.h"
 
-#include <map>
+#include <algorithm>
 #include <unordered_map>
 
 #include "kernel/cells.h"
@@ -43,39 +43,55 @@ VoidSurface combine_boundary_and_hexes(const PolySurface& q, const std::vector<V
     const Index b = i < boundary_vertex.size() ? boundary_vertex[i] : kNone;
     out.hex_point_id[i] = b != kNone ? b : out.hex_offset + static_cast<Index>(i);
   }
-  // Hex faces used once, in surface ids.
+  // Hex faces used once, in surface ids, in the order of their keys (every
+  // face sorted once: cheaper than a map, and the same order).
+  struct HexFace {
+    FaceKey key;
+    Index hex;
+    std::array<Index, 4> ids;
+  };
   const auto& topo = topology(CellType::Hex);
-  std::map<FaceKey, std::pair<int, std::pair<Index, std::array<Index, 4>>>> faces;
+  std::vector<HexFace> all;
+  all.reserve(6 * hexes.size());
   for (Index h = 0; h < static_cast<Index>(hexes.size()); ++h)
     for (int f = 0; f < 6; ++f) {
       std::array<Index, 4> ids{};
       for (int k = 0; k < 4; ++k) ids[k] = out.hex_point_id[hexes[h][topo.faces[f].v[k]]];
-      auto& e = faces[make_key(ids)];
-      e.first++;
-      e.second = {h, ids};
+      all.push_back({make_key(ids), h, ids});
     }
-  std::map<FaceKey, Index> q_quads;
+  std::sort(all.begin(), all.end(), [](const HexFace& a, const HexFace& b) { return a.key < b.key; });
+  std::vector<const HexFace*> once;
+  out.hex_shared_faces.assign(hexes.size(), 6);
+  for (std::size_t i = 0; i < all.size();) {
+    std::size_t j = i + 1;
+    while (j < all.size() && all[j].key == all[i].key) ++j;
+    if (j == i + 1) {
+      once.push_back(&all[i]);
+      --out.hex_shared_faces[all[i].hex];
+    }
+    i = j;
+  }
+  std::unordered_map<FaceKey, Index, FaceKeyHash> q_quads;
   for (Index f = 0; f < static_cast<Index>(q.facets.size()); ++f)
     if (q.facets[f].size() == 4) {
       const Facet& F = q.facets[f];
       q_quads[make_key(std::array<Index, 4>{F.v[0], F.v[1], F.v[2], F.v[3]})] = f;
     }
   out.covered_quad.assign(q.facets.size(), 0);
-  for (const auto& [key, e] : faces)
-    if (e.first == 1) {
-      auto it = q_quads.find(key);
-      if (it != q_quads.end()) out.covered_quad[it->second] = 1;
-    }
+  for (const HexFace* e : once) {
+    auto it = q_quads.find(e->key);
+    if (it != q_quads.end()) out.covered_quad[it->second] = 1;
+  }
   for (Index f = 0; f < static_cast<Index>(q.facets.size()); ++f)
     if (!out.covered_quad[f]) {
       out.surface.facets.push_back(q.facets[f]);
       out.hex_owner.push_back(kNone);
     }
-  for (const auto& [key, e] : faces) {
-    if (e.first != 1 || q_quads.count(key)) continue;
-    const auto& v = e.second.second;
+  for (const HexFace* e : once) {
+    if (q_quads.count(e->key)) continue;
+    const auto& v = e->ids;
     out.surface.facets.push_back(Facet::quad(v[3], v[2], v[1], v[0]));
-    out.hex_owner.push_back(e.second.first);
+    out.hex_owner.push_back(e->hex);
     ++out.interface_quads;
   }
   return out;

@@ -12,11 +12,12 @@
 namespace hexgap {
 
 struct VoidSurface {
-  PolySurface surface;              // points: Q's, then the hex points
-  Index hex_offset = 0;             // hex point i (not anchored) is surface point hex_offset + i
-  std::vector<Index> hex_point_id;  // hex point -> surface point id
-  std::vector<Index> hex_owner;     // per facet: the hex of an interface face, kNone for a facet of Q
-  std::vector<char> covered_quad;   // per facet of Q: 1 when it is a hex face (so not in `surface`)
+  PolySurface surface;                // points: Q's, then the hex points
+  Index hex_offset = 0;               // hex point i (not anchored) is surface point hex_offset + i
+  std::vector<Index> hex_point_id;    // hex point -> surface point id
+  std::vector<Index> hex_owner;       // per facet: the hex of an interface face, kNone for a facet of Q
+  std::vector<char> covered_quad;     // per facet of Q: 1 when it is a hex face (so not in `surface`)
+  std::vector<int> hex_shared_faces;  // per hex: how many of its faces another hex has too
   std::size_t interface_quads = 0;
 };
 

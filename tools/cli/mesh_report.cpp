@@ -187,6 +187,7 @@ nlohmann::json void_optimisation_report(const MeshRun& r) {
           {"edge_removals", s.edge_removals},
           {"flips_23", s.flips_23},
           {"smoothing_moves", s.smoothing_moves},
+          {"relaxations", s.relaxations},
           {"contractions", s.contractions},
           {"refused_exact", s.refused_exact},
           {"passes", s.passes},

@@ -1,0 +1,97 @@
+#include "algorithms/fill/star_placement.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <random>
+
+namespace hexgap {
+
+namespace {
+
+template <class Rate>
+Vec3 pattern_search(Vec3 start, double step, int rounds, const Rate& rate, double& rated) {
+  Vec3 x = start;
+  rated = rate(x);
+  const double smallest = 1e-3 * step;
+  const Vec3 directions[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int round = 0; round < rounds && step > smallest; ++round) {
+    Vec3 better = x;
+    double best = rated;
+    for (const Vec3& d : directions) {
+      const Vec3 y = x + step * d;
+      if (const double q = rate(y); q > best) {
+        best = q;
+        better = y;
+      }
+    }
+    if (best > rated) {
+      rated = best;
+      x = better;
+    } else {
+      step *= 0.5;
+    }
+  }
+  return x;
+}
+
+}  // namespace
+
+double tet_rating(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+  if (!(dot(cross(b - a, c - a), d - a) > 0)) return kInvertedRating;
+  return tet_min_dihedral_degrees(a, b, c, d);
+}
+
+double tet_rating(const std::vector<Vec3>& points, const Tet& t) {
+  return tet_rating(points[t[0]], points[t[1]], points[t[2]], points[t[3]]);
+}
+
+double star_rating(const TetStore& store, Index v, const std::vector<TetId>& star, Vec3 x) {
+  const auto& p = store.points();
+  double w = std::numeric_limits<double>::infinity();
+  for (TetId t : star) {
+    Vec3 c[4];
+    for (int i = 0; i < 4; ++i) c[i] = store.tet(t)[i] == v ? x : p[store.tet(t)[i]];
+    w = std::min(w, tet_rating(c[0], c[1], c[2], c[3]));
+  }
+  return w;
+}
+
+Vec3 best_star_position(const TetStore& store, Index v, const std::vector<TetId>& star, int samples, int rounds,
+                        double& best) {
+  const auto& p = store.points();
+  Vec3 centroid{0, 0, 0}, lo = p[v], hi = p[v];
+  double spacing = 0;
+  int n = 0;
+  for (TetId t : star)
+    for (Index w : store.tet(t))
+      if (w != v) {
+        centroid = centroid + p[w];
+        spacing += norm(p[w] - p[v]);
+        ++n;
+        lo = {std::min(lo.x, p[w].x), std::min(lo.y, p[w].y), std::min(lo.z, p[w].z)};
+        hi = {std::max(hi.x, p[w].x), std::max(hi.y, p[w].y), std::max(hi.z, p[w].z)};
+      }
+  if (n == 0) {
+    best = star_rating(store, v, star, p[v]);
+    return p[v];
+  }
+  centroid = (1.0 / n) * centroid;
+  Vec3 from = p[v];
+  double from_rating = star_rating(store, v, star, from);
+  auto consider = [&](Vec3 x) {
+    if (const double q = star_rating(store, v, star, x); q > from_rating) {
+      from_rating = q;
+      from = x;
+    }
+  };
+  consider(centroid);
+  std::mt19937 generator(static_cast<std::uint32_t>(v));
+  auto unit = [&] { return static_cast<double>(generator() >> 8) * 0x1p-24; };
+  for (int i = 0; i < samples; ++i)
+    consider({lo.x + (hi.x - lo.x) * unit(), lo.y + (hi.y - lo.y) * unit(), lo.z + (hi.z - lo.z) * unit()});
+  return pattern_search(
+      from, 0.1 * spacing / n, rounds, [&](Vec3 y) { return star_rating(store, v, star, y); }, best);
+}
+
+}  // namespace hexgap

@@ -1,0 +1,33 @@
+// Where one inner vertex of a tet region does best: the place that
+// maximises the worst rating of its star (its smallest dihedral angle), the
+// rest of the star fixed.
+//
+// Floating point throughout, deliberately: a place found here is only
+// proposed; the tet store (robust/tet_store.h) decides exactly whether every
+// tet of the star stays strictly positive there.
+#pragma once
+#include <vector>
+
+#include "kernel/quality.h"  // before the tet store: its CellType::Tet would shadow hexgap::Tet
+#include "robust/tet_store.h"
+
+namespace hexgap {
+
+constexpr double kInvertedRating = -1;  // the rating of a tet that floating point finds not positive
+
+// A tet's smallest dihedral angle in degrees, or kInvertedRating.
+double tet_rating(Vec3 a, Vec3 b, Vec3 c, Vec3 d);
+double tet_rating(const std::vector<Vec3>& points, const Tet& t);
+
+// The worst rating of the tets `star` of `store` (those using v) with v at x.
+double star_rating(const TetStore& store, Index v, const std::vector<TetId>& star, Vec3 x);
+
+// A pattern search (the six axis steps, halved when none helps; at most
+// `rounds` rounds) from the best of v's place, its neighbours' centroid and
+// `samples` random places in the box of its star, so that the search does
+// not start on a ridge where two tets trade off. The samples are seeded by v
+// alone: the same places on every run. Returns the place, its rating in `best`.
+Vec3 best_star_position(const TetStore& store, Index v, const std::vector<TetId>& star, int samples, int rounds,
+                        double& best);
+
+}  // namespace hexgap
