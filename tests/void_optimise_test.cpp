@@ -50,6 +50,17 @@ double volume(const CellMesh& m) {
   return v;
 }
 
+// Tets below `degrees` with a vertex off the region's boundary.
+std::size_t inner_below(const CellMesh& m, double degrees) {
+  std::set<Index> on_boundary;
+  for (const auto& f : oriented_boundary(tets_of(m))) on_boundary.insert(f.begin(), f.end());
+  std::size_t n = 0;
+  for (const Tet& t : tets_of(m))
+    n += tet_min_dihedral_degrees(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) < degrees &&
+         std::any_of(t.begin(), t.end(), [&](Index v) { return !on_boundary.count(v); });
+  return n;
+}
+
 // Two tets on the face (0, 1, 2), apexes 3 (below) and 4 (above).
 TetStore two_tets() {
   std::vector<Vec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, -1}, {0.3, 0.3, 1}};
@@ -159,9 +170,11 @@ TEST(VoidOptimise, ImprovesAShakenGridAndKeepsItsBoundary) {
   const std::vector<Vec3> start_points = m.points;
   const auto boundary = oriented_boundary(tets_of(m));
   const double v = volume(m), worst = worst_dihedral(m);
-  const std::size_t bad = below(m, 10);
+  const std::size_t bad = below(m, 10), inner_bad = inner_below(m, 10);
   ASSERT_GT(bad, 20u);
   const VoidOptimiseStats s = optimise_void_tets(m);
+  EXPECT_EQ(s.below_with_inner_vertex, inner_below(m, 10));
+  EXPECT_LE(s.below_with_inner_vertex, inner_bad);  // no move adds one
   EXPECT_EQ(s.below_target_before, bad);
   EXPECT_EQ(s.below_target_after, below(m, 10));
   EXPECT_LT(2 * s.below_target_after, bad) << s.below_target_after << " of " << bad << " left; " << s.edge_removals
@@ -178,8 +191,9 @@ TEST(VoidOptimise, ImprovesAShakenGridAndKeepsItsBoundary) {
 }
 
 // Relaxation starts where the other moves stop, and each relaxation raises
-// its tets' worst angle without adding any below the target: so with it no
-// more tets end below the target, and the worst is not lower. The output is
+// its tets' worst angle and lowers (tets below the target with an inner
+// vertex, all tets below it) lexicographically or keeps it: so with it that
+// pair ends no higher, and the worst is not lower. The output is
 // the same on a second run (the random samples are seeded by the vertex).
 TEST(VoidOptimise, RelaxationOnlyAddsToTheOtherMoves) {
   std::size_t relaxations = 0;
@@ -190,7 +204,9 @@ TEST(VoidOptimise, RelaxationOnlyAddsToTheOtherMoves) {
     off.relax = false;
     const VoidOptimiseStats a = optimise_void_tets(with), b = optimise_void_tets(without, off);
     ASSERT_LT(std::max(a.passes, b.passes), 8u) << "the pass bound cut a run short: the comparison needs convergence";
-    EXPECT_LE(a.below_target_after, b.below_target_after) << "seed " << seed;
+    EXPECT_LE(std::make_pair(a.below_with_inner_vertex, a.below_target_after),
+              std::make_pair(b.below_with_inner_vertex, b.below_target_after))
+        << "seed " << seed;
     EXPECT_GE(worst_dihedral(with), worst_dihedral(without)) << "seed " << seed;
     EXPECT_EQ(b.relaxations, 0u);
     relaxations += a.relaxations;

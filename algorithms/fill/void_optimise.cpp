@@ -91,20 +91,35 @@ class Optimiser {
     return w;
   }
 
-  // The worst rating of a set of tets (ids may repeat) and how many of them are below the target.
+  // The worst rating of a set of tets and how many of them are below the
+  // target, all and those with a vertex inside the void (the ones that
+  // could do better: a move must not add to either count).
   struct Summary {
     double worst = std::numeric_limits<double>::infinity();
-    std::size_t below = 0;
+    std::size_t below = 0, below_inner = 0;
+    void add(double rating, bool inner, double target) {
+      worst = std::min(worst, rating);
+      below += rating < target;
+      below_inner += rating < target && inner;
+    }
+    bool no_more_below_than(const Summary& o) const {
+      return below_inner < o.below_inner || (below_inner == o.below_inner && below <= o.below);
+    }
   };
+  bool inner(const Tet& t) const {
+    return std::any_of(t.begin(), t.end(), [&](Index v) { return !store_.is_locked(v); });
+  }
+  Summary summary_of(const std::vector<Tet>& tets) const {
+    Summary out;
+    for (const Tet& t : tets) out.add(fresh_rating(t), inner(t), o_.target_degrees);
+    return out;
+  }
+  // Ids may repeat.
   Summary summary_of(std::vector<TetId> tets) const {
     std::sort(tets.begin(), tets.end());
     tets.erase(std::unique(tets.begin(), tets.end()), tets.end());
     Summary out;
-    for (TetId t : tets) {
-      const double r = fresh_rating(store_.tet(t));
-      out.worst = std::min(out.worst, r);
-      out.below += r < o_.target_degrees;
-    }
+    for (TetId t : tets) out.add(fresh_rating(store_.tet(t)), inner(store_.tet(t)), o_.target_degrees);
     return out;
   }
 
@@ -139,9 +154,7 @@ class Optimiser {
   // The re-tiling of `old` by `fresh`, unless it leaves more tets below the
   // target (the callers have checked that the worst rating rises).
   bool keep(const std::vector<TetId>& old, const std::vector<Tet>& fresh, std::size_t& counter) {
-    std::size_t below = 0;
-    for (const Tet& t : fresh) below += fresh_rating(t) < o_.target_degrees;
-    if (below > summary_of(old).below) return false;
+    if (!summary_of(fresh).no_more_below_than(summary_of(old))) return false;
     const TetRefusal r = store_.replace(old, fresh);
     if (r != TetRefusal::None) {
       ++stats_.refused_exact;
@@ -274,7 +287,7 @@ class Optimiser {
       ++stats_.refused_exact;
       return false;
     }
-    if (summary_of(star).below > before.below) {
+    if (!summary_of(star).no_more_below_than(before)) {
       store_.rollback(mark);
       return false;
     }
@@ -330,7 +343,7 @@ class Optimiser {
       if (best > star_rating(v, moved_star, store_.points()[v])) store_.move(v, x);  // a refusal leaves v where it is
       created.insert(created.end(), moved_star.begin(), moved_star.end());
       const Summary after = summary_of(std::move(created));
-      if (after.worst > before.worst && after.below <= before.below) {
+      if (after.worst > before.worst && after.no_more_below_than(before)) {
         store_.commit(mark);
         ++stats_.relaxations;
         return true;

@@ -20,8 +20,11 @@
 //    removal or a 2-3 flip in the star of an inner vertex that need not pay
 //    by itself, followed by smoothing that vertex, kept as one move.
 // A move is kept only when the smallest dihedral angle among the tets it
-// replaces strictly rises and no more of them are below the target, and
-// never makes a tet on the four corners of a quad face of another cell. Passes are bounded (`max_passes`), each visits
+// changes strictly rises, it does not raise the pair (tets below the target
+// with a vertex inside the void, all tets below the target) among them
+// lexicographically (so the void never ends with more inner-vertex tets
+// below the target than TetGen made), and it makes no tet on the four
+// corners of a quad face of another cell. Passes are bounded (`max_passes`), each visits
 // the tets below the target once, worst first: the work is a checked bound.
 #pragma once
 #include <cstddef>
