@@ -45,6 +45,26 @@ std::vector<std::vector<Index>> vertex_connected_clusters(const PolySurface& s, 
   return out;
 }
 
+// worst_shape of the hexes of one round, each computed once.
+class RoundShapes {
+ public:
+  RoundShapes(const std::vector<Vec3>& points, const std::vector<std::array<Index, 8>>& hexes)
+      : points_(points), hexes_(hexes), shape_(hexes.size()), known_(hexes.size(), 0) {}
+  double operator()(Index h) {
+    if (!known_[h]) {
+      shape_[h] = worst_shape(points_, hexes_[h]);
+      known_[h] = 1;
+    }
+    return shape_[h];
+  }
+
+ private:
+  const std::vector<Vec3>& points_;
+  const std::vector<std::array<Index, 8>>& hexes_;
+  std::vector<double> shape_;
+  std::vector<char> known_;
+};
+
 }  // namespace
 
 ConflictStats drop_conflicting_hexes(const PolySurface& boundary, const std::vector<Vec3>& points,
@@ -59,15 +79,7 @@ ConflictStats drop_conflicting_hexes(const PolySurface& boundary, const std::vec
     ++st.rounds;
     HEXGAP_CHECK_MSG(st.rounds <= st.round_bound, "hex conflict rounds exceeded their bound");
     const VoidSurface vs = combine_boundary_and_hexes(boundary, points, boundary_vertex, kept);
-    std::vector<double> shape(kept.size());
-    std::vector<char> shaped(kept.size(), 0);
-    auto shape_of = [&](Index h) {  // worst_shape, once per hex and round
-      if (!shaped[h]) {
-        shape[h] = worst_shape(points, kept[h]);
-        shaped[h] = 1;
-      }
-      return shape[h];
-    };
+    RoundShapes shape_of(points, kept);
     const std::vector<Index> pinched = analyse_surface_topology(vs.surface, 0).problem_facets;
     std::vector<Index> problems;
     // Two crossing hex faces blame one hex (two sheets of one chart may
