@@ -171,6 +171,7 @@ Result<FilledMesh> fill_once(const HexExtraction& hexes, const VoidFillRequest& 
     f.boundary_volume -= peel.volume;
     remove_unused_points(f.mesh);
   }
+  clock.finish("peel flat tets off the boundary");
   return r;
 }
 
@@ -208,15 +209,18 @@ Result<FilledMesh> fill_with_steiner_rounds(HexExtraction& hexes, const VoidFill
 void flat_tet_rounds(HexExtraction& hexes, FilledMesh& filled, const VoidFillRequest& request, MeshRun& run,
                      StageClock& clock) {
   FillFaults faults = fill_faults(filled.mesh, hexes);
+  clock.finish("flat tets at hex corners (section 6)");
   for (int round = 0; round < kFillRounds && faults.size() > 0; ++round) {
     HexExtraction fewer = hexes;
     std::size_t dropped = drop_hexes_for(fewer, faults);
     if (dropped == 0) break;
     dropped += drop_pinching_hexes(fewer, *request.boundary);
+    clock.finish("hexes given back for flat tets (section 6)");
     if (fewer.hexes.empty()) break;
     Result<FilledMesh> again = fill_once(fewer, request, nullptr, clock);
     if (!again) break;
     FillFaults left = fill_faults(again.value().mesh, fewer);
+    clock.finish("flat tets at hex corners (section 6)");
     if (left.size() >= faults.size()) break;
     run.hex_stats.dropped_for_flat_tets += dropped;
     run.events.push_back({EventKind::FlatTetRetry,
