@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 
 #include "kernel/vec3.h"
@@ -30,12 +31,19 @@ FaceKey make_key(const std::array<Index, N>& ids, int size = static_cast<int>(N)
   return k;
 }
 
+// FNV-1a over 64-bit words, the hash of the id-keyed tables (not cryptographic).
+constexpr std::uint64_t kFnvOffset = 1469598103934665603ull;
+inline void fnv1a_mix(std::uint64_t& h, std::uint64_t word) { h = (h ^ word) * 1099511628211ull; }
+
+// The hash of four vertex ids in their order (kNone included).
+inline std::size_t hash_ids(const std::array<Index, 4>& ids) {
+  std::uint64_t h = kFnvOffset;
+  for (Index x : ids) fnv1a_mix(h, static_cast<std::uint32_t>(x));
+  return static_cast<std::size_t>(h);
+}
+
 struct FaceKeyHash {
-  std::size_t operator()(const FaceKey& k) const {
-    std::size_t h = 1469598103934665603ull;
-    for (Index x : k.v) h = (h ^ static_cast<std::size_t>(static_cast<std::uint32_t>(x))) * 1099511628211ull;
-    return h;
-  }
+  std::size_t operator()(const FaceKey& k) const { return hash_ids(k.v); }
 };
 
 }  // namespace hexgap

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 
+#include "kernel/face_key.h"
+
 namespace hexgap {
 
 std::size_t VersionedIntersections::SignatureHash::operator()(const std::array<Index, 4>& v) const {
-  std::size_t h = 1469598103934665603ull;
-  for (Index i : v) h = (h ^ static_cast<std::size_t>(static_cast<std::uint32_t>(i))) * 1099511628211ull;
-  return h;
+  return hash_ids(v);
 }
 
 std::vector<std::pair<Index, Index>> VersionedIntersections::pairs(const PolySurface& s) {
@@ -48,12 +48,11 @@ std::vector<std::pair<Index, Index>> VersionedIntersections::pairs(const PolySur
     for (const auto& p : index_->intersections_of(seen_, added)) pairs_.insert(p);
     checked_ += added.size();
   }
-  std::unordered_map<Index, Index> here;  // seen_ id -> facet of s
-  here.reserve(s.facets.size());
-  for (std::size_t f = 0; f < s.facets.size(); ++f) here.emplace(seen_id[f], static_cast<Index>(f));
+  std::vector<Index> here(seen_.facets.size(), kNone);  // seen_ id -> facet of s
+  for (std::size_t f = 0; f < s.facets.size(); ++f) here[seen_id[f]] = static_cast<Index>(f);
   std::vector<std::pair<Index, Index>> out;
   for (const auto& [f, g] : pairs_) {
-    const Index a = here.at(f), b = here.at(g);
+    const Index a = here[f], b = here[g];
     out.emplace_back(std::min(a, b), std::max(a, b));
   }
   std::sort(out.begin(), out.end());

@@ -20,12 +20,9 @@ namespace hexgap {
 
 namespace {
 
-constexpr double kInverted = kInvertedRating;
 constexpr int kBoxSamples = 64;    // random places tried for a vertex before its pattern search
 constexpr int kSmoothRounds = 40;  // pattern search rounds of a smoothing move
 constexpr int kRelaxRounds = 12;   // and after each connectivity move of relax()
-
-double rating(const std::vector<Vec3>& p, const Tet& t) { return tet_rating(p, t); }
 
 bool even_permutation(const Tet& of, const Tet& as) {
   int pos[4];
@@ -83,7 +80,9 @@ class Optimiser {
 
  private:
   // A tet on a quad's four corners rates as inverted, old or new.
-  double fresh_rating(const Tet& t) const { return quads_.count(make_key(t)) ? kInverted : rating(store_.points(), t); }
+  double fresh_rating(const Tet& t) const {
+    return quads_.count(make_key(t)) ? kInvertedRating : tet_rating(store_.points(), t);
+  }
 
   double worst_of(const std::vector<TetId>& tets) const {
     double w = std::numeric_limits<double>::infinity();
@@ -92,8 +91,8 @@ class Optimiser {
   }
 
   // The worst rating of a set of tets and how many of them are below the
-  // target, all and those with a vertex inside the void (the ones that
-  // could do better: a move must not add to either count).
+  // target, all and those with a vertex inside the void. A move may not
+  // raise the pair (inner, all) lexicographically.
   struct Summary {
     double worst = std::numeric_limits<double>::infinity();
     std::size_t below = 0, below_inner = 0;
@@ -126,16 +125,15 @@ class Optimiser {
   // A hash of v's star: its tets' ids (a changed tet gets a new id) and the
   // positions of their corners.
   std::uint64_t star_signature(Index v) const {
-    std::uint64_t h = 1469598103934665603ull;
-    auto mix = [&](std::uint64_t x) { h = (h ^ x) * 1099511628211ull; };
+    std::uint64_t h = kFnvOffset;
     for (TetId t : store_.tets_around(v)) {
-      mix(static_cast<std::uint64_t>(t));
+      fnv1a_mix(h, static_cast<std::uint64_t>(t));
       for (Index w : store_.tet(t))
         for (int axis = 0; axis < 3; ++axis) {
           std::uint64_t bits = 0;
           const double x = store_.points()[w][axis];
           std::memcpy(&bits, &x, sizeof bits);
-          mix(bits);
+          fnv1a_mix(h, bits);
         }
     }
     return h;
@@ -151,8 +149,9 @@ class Optimiser {
     return false;
   }
 
-  // The re-tiling of `old` by `fresh`, unless it leaves more tets below the
-  // target (the callers have checked that the worst rating rises).
+  // The re-tiling of `old` by `fresh`, unless it raises the counts below the
+  // target (Summary::no_more_below_than; the callers have checked that the
+  // worst rating rises).
   bool keep(const std::vector<TetId>& old, const std::vector<Tet>& fresh, std::size_t& counter) {
     if (!summary_of(fresh).no_more_below_than(summary_of(old))) return false;
     const TetRefusal r = store_.replace(old, fresh);
@@ -301,8 +300,8 @@ class Optimiser {
   // of a tet of v), followed by smoothing v: where v's star is at a local
   // optimum of its worst angle for its present connectivity. Kept when the
   // worst rating among the tets changed (killed or moved, against created or
-  // moved) strictly rises and no more of them are below the target;
-  // otherwise rolled back.
+  // moved) strictly rises and their counts below the target do not
+  // (Summary::no_more_below_than); otherwise rolled back.
   bool relax(Index v) {
     const std::vector<TetId> star = store_.tets_around(v);
     if (star.empty()) return false;

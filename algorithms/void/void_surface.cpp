@@ -78,17 +78,20 @@ VoidSurface combine_boundary_and_hexes(const PolySurface& q, const std::vector<V
       q_quads[make_key(std::array<Index, 4>{F.v[0], F.v[1], F.v[2], F.v[3]})] = f;
     }
   out.covered_quad.assign(q.facets.size(), 0);
+  std::vector<const HexFace*> interface_faces;  // used once, and no quad of Q cancels them
   for (const HexFace* e : once) {
     auto it = q_quads.find(e->key);
-    if (it != q_quads.end()) out.covered_quad[it->second] = 1;
+    if (it != q_quads.end())
+      out.covered_quad[it->second] = 1;
+    else
+      interface_faces.push_back(e);
   }
   for (Index f = 0; f < static_cast<Index>(q.facets.size()); ++f)
     if (!out.covered_quad[f]) {
       out.surface.facets.push_back(q.facets[f]);
       out.hex_owner.push_back(kNone);
     }
-  for (const HexFace* e : once) {
-    if (q_quads.count(e->key)) continue;
+  for (const HexFace* e : interface_faces) {
     const auto& v = e->ids;
     out.surface.facets.push_back(Facet::quad(v[3], v[2], v[1], v[0]));
     out.hex_owner.push_back(e->hex);
