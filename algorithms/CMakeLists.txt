@@ -14,11 +14,13 @@ add_library(hexgap_algorithms STATIC
   hexes/shape_repair.cpp
   parameterization/axis_aligned.cpp
   solvers/conjugate_gradient.cpp
+  solvers/lbfgs.cpp
   solvers/aggregation_multigrid.cpp
   frame_field/frame_basis.cpp
   frame_field/frame_field.cpp
   frame_field/frame_optimise.cpp
   parameterization/frame_aligned.cpp
+  parameterization/untangle.cpp
   parameterization/param_measures.cpp
   parameterization/pgp.cpp
   parameterization/transitions.cpp

@@ -154,7 +154,7 @@ PolySurface surface_from(const py::handle& points, const py::handle& triangles) 
 // `hexgap mesh`'s arguments from keyword options with the same names (size,
 // tet_size, param, ff, seams, fill, hausdorff, feature_angle, ff_free_spread,
 // patch_angle, patch_inset, patch_completion, quad_max_fold, quad_min_angle, hex_min_dihedral,
-// push, conforming, void_optimise, tetgen_seconds, tetgen_memory_gib).
+// push, conforming, void_optimise, untangle, tetgen_seconds, tetgen_memory_gib).
 cli::MeshArgs mesh_args_from(const py::dict& options) {
   cli::MeshArgs a;
   auto text = [](const py::handle& v) {
@@ -199,6 +199,8 @@ cli::MeshArgs mesh_args_from(const py::dict& options) {
       a.conforming = value.cast<bool>();
     else if (k == "void_optimise")
       a.no_void_optimise = !value.cast<bool>();
+    else if (k == "untangle")
+      a.no_untangle = !value.cast<bool>();
     else if (k == "tetgen_seconds") {
       a.tetgen_seconds = value.cast<double>();
       a.tetgen_seconds_given = true;

@@ -44,6 +44,7 @@ hexgap_test(quad_boundary_test basic quad_boundary_test.cpp)
 hexgap_test(hausdorff_screen_test basic hausdorff_screen_test.cpp)
 hexgap_test(frame_field_test basic frame_field_test.cpp)
 hexgap_test(frame_optimise_test basic frame_optimise_test.cpp)
+hexgap_test(untangle_test basic untangle_test.cpp)
 hexgap_test(solvers_test basic solvers_test.cpp)
 target_link_libraries(solvers_test PRIVATE Eigen3::Eigen)
 target_link_libraries(frame_field_test PRIVATE Eigen3::Eigen)  # the CG test builds its system

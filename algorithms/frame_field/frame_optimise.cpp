@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 
+#include "algorithms/solvers/lbfgs.h"
 #include "kernel/progress.h"
 
 namespace hexgap {
@@ -123,12 +123,6 @@ class Objective {
   std::vector<std::size_t> offset_;
 };
 
-double dot(const std::vector<double>& a, const std::vector<double>& b) {
-  double s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-  return s;
-}
-
 }  // namespace
 
 Frame with_axis_along(Frame f, Vec3 n) {
@@ -148,98 +142,33 @@ FrameOptimiseStats optimise_frames(const FrameOptimiseProblem& problem, const st
                                    std::vector<Frame>& frames, int max_iterations, double relative_tolerance) {
   FrameOptimiseStats stats;
   const Objective objective(problem, fixed_sh);
-  std::vector<SH9> sh;
-  std::vector<std::array<SH9, 3>> jac;
-  objective.coefficients(frames, sh, &jac);
-  double energy = objective.energy(sh);
-  stats.energy_before = stats.energy_after = energy;
   if (objective.size() == 0) {
+    std::vector<SH9> sh;
+    objective.coefficients(frames, sh, nullptr);
+    stats.energy_before = stats.energy_after = objective.energy(sh);
     stats.converged = true;
     return stats;
   }
-  std::vector<double> g = objective.gradient(sh, jac);
-  struct Pair {
-    std::vector<double> s, y;
-    double rho;
+  const LbfgsEnergy<std::vector<Frame>> energy = [&](const std::vector<Frame>& f, std::vector<double>* gradient) {
+    std::vector<SH9> sh;
+    std::vector<std::array<SH9, 3>> jac;
+    objective.coefficients(f, sh, gradient ? &jac : nullptr);
+    if (gradient) *gradient = objective.gradient(sh, jac);
+    return objective.energy(sh);
   };
-  std::deque<Pair> memory;
-  const std::size_t memory_size = 10;
-  int calm = 0;  // consecutive iterations below the tolerance
+  const LbfgsMove<std::vector<Frame>> move = [&](const std::vector<Frame>& f, const std::vector<double>& d,
+                                                 double step) { return objective.moved(f, d, step); };
   ProgressTask progress("frame field (L-BFGS)", max_iterations);
-  for (int it = 0; it < max_iterations; ++it) {
-    progress.advance_to(it);
-    // Two-loop recursion: d = -H g.
-    std::vector<double> d(g.size());
-    for (std::size_t i = 0; i < g.size(); ++i) d[i] = -g[i];
-    std::vector<double> alpha(memory.size());
-    for (std::size_t m = memory.size(); m-- > 0;) {
-      alpha[m] = memory[m].rho * dot(memory[m].s, d);
-      for (std::size_t i = 0; i < d.size(); ++i) d[i] -= alpha[m] * memory[m].y[i];
-    }
-    double gamma = 1;
-    if (!memory.empty()) {
-      gamma = dot(memory.back().s, memory.back().y) / dot(memory.back().y, memory.back().y);
-    } else {
-      const double gn = std::sqrt(dot(g, g));
-      gamma = gn > 0 ? 0.1 / gn : 1;  // a first step of 0.1 radian in all
-    }
-    for (double& x : d) x *= gamma;
-    for (std::size_t m = 0; m < memory.size(); ++m) {
-      const double beta = memory[m].rho * dot(memory[m].y, d);
-      for (std::size_t i = 0; i < d.size(); ++i) d[i] += (alpha[m] - beta) * memory[m].s[i];
-    }
-    double slope = dot(g, d);
-    if (!(slope < 0)) {  // not a descent direction: restart from the gradient
-      memory.clear();
-      const double gn = std::sqrt(dot(g, g));
-      for (std::size_t i = 0; i < d.size(); ++i) d[i] = -g[i] * (gn > 0 ? 0.1 / gn : 0);
-      slope = dot(g, d);
-      if (!(slope < 0)) break;
-    }
-    double step = 1;
-    std::vector<Frame> trial;
-    std::vector<SH9> trial_sh;
-    double trial_energy = energy;
-    bool accepted = false;
-    for (int back = 0; back < 30 && !accepted; ++back, step *= 0.5) {
-      trial = objective.moved(frames, d, step);
-      objective.coefficients(trial, trial_sh, nullptr);
-      trial_energy = objective.energy(trial_sh);
-      accepted = trial_energy <= energy + 1e-4 * step * slope;
-    }
-    if (!accepted) {
-      if (memory.empty()) break;
-      memory.clear();  // try once more from the gradient alone
-      continue;
-    }
-    step *= 2;  // undo the loop's last halving
-    ++stats.iterations;
-    frames = std::move(trial);
-    objective.coefficients(frames, sh, &jac);
-    const std::vector<double> g_new = objective.gradient(sh, jac);
-    Pair pair;
-    pair.s.resize(d.size());
-    pair.y.resize(d.size());
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      pair.s[i] = step * d[i];
-      pair.y[i] = g_new[i] - g[i];
-    }
-    const double sy = dot(pair.s, pair.y);
-    if (sy > 1e-12 * std::sqrt(dot(pair.s, pair.s) * dot(pair.y, pair.y))) {
-      pair.rho = 1 / sy;
-      memory.push_back(std::move(pair));
-      if (memory.size() > memory_size) memory.pop_front();
-    }
-    g = g_new;
-    const double decrease = energy - trial_energy;
-    energy = trial_energy;
-    calm = decrease < relative_tolerance * energy ? calm + 1 : 0;
-    if (calm >= 5) {
-      stats.converged = true;
-      break;
-    }
-  }
-  stats.energy_after = energy;
+  LbfgsOptions options;
+  options.max_iterations = max_iterations;
+  options.relative_tolerance = relative_tolerance;
+  options.first_step = 0.1;  // radian, in all
+  options.on_iteration = [&](int it) { progress.advance_to(it); };
+  const LbfgsResult r = minimise_lbfgs(energy, move, frames, options);
+  stats.iterations = r.iterations;
+  stats.converged = r.converged;
+  stats.energy_before = r.energy_before;
+  stats.energy_after = r.energy_after;
   return stats;
 }
 

@@ -11,6 +11,7 @@
 
 #include "algorithms/parameterization/param_measures.h"
 #include "algorithms/parameterization/relation_union_find.h"
+#include "algorithms/parameterization/untangle.h"
 #include "algorithms/solvers/conjugate_gradient.h"
 #include "algorithms/solvers/sparse_assembly.h"
 #include "kernel/cells.h"
@@ -100,18 +101,30 @@ class GradientFit {
   std::size_t unconverged() const { return unconverged_; }
   const std::array<Vec3, 4>& gradients(Index t) const { return grads_[t]; }
 
+  // Every scalar through its root; each free root's unknown (kNone: fixed).
+  struct Unknowns {
+    std::vector<RelationUnionFind::Expr> ex;
+    std::vector<Index> var;
+    Index n = 0;
+  };
+  Unknowns unknowns(RelationUnionFind& uf, const std::vector<double>& fixed) const {
+    const std::size_t ns = 12 * mesh_.tets.size();
+    Unknowns u{std::vector<RelationUnionFind::Expr>(ns), std::vector<Index>(ns, kNone), 0};
+    for (std::size_t s = 0; s < ns; ++s) u.ex[s] = uf.find(static_cast<Index>(s));
+    for (std::size_t s = 0; s < ns; ++s) {
+      const Index r = u.ex[s].root;
+      if (u.var[r] == kNone && (fixed.empty() || std::isnan(fixed[r]))) u.var[r] = u.n++;
+    }
+    return u;
+  }
+
   std::vector<double> solve(RelationUnionFind& uf, const std::vector<double>& fixed, const std::vector<double>* warm,
                             bool snap) const {
     const std::size_t ns = 12 * mesh_.tets.size();
-    std::vector<RelationUnionFind::Expr> ex(ns);
-    for (std::size_t s = 0; s < ns; ++s) ex[s] = uf.find(static_cast<Index>(s));
-    auto is_fixed = [&](Index r) { return !fixed.empty() && !std::isnan(fixed[r]); };
-    std::vector<Index> var(ns, kNone);
-    Index n = 0;
-    for (std::size_t s = 0; s < ns; ++s) {
-      const Index r = ex[s].root;
-      if (var[r] == kNone && !is_fixed(r)) var[r] = n++;
-    }
+    const Unknowns u = unknowns(uf, fixed);
+    const auto& ex = u.ex;
+    const auto& var = u.var;
+    const Index n = u.n;
     SparseAssembly assembly(n, n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
     for (Index t = 0; t < static_cast<Index>(mesh_.tets.size()); ++t) {
@@ -157,14 +170,48 @@ class GradientFit {
     iterations_ += cg.iterations;
     if (!cg.converged) ++unconverged_;
     if (!y.allFinite()) y.setZero();
-    std::vector<double> out(ns);
-    for (std::size_t s = 0; s < ns; ++s) {
-      const Index r = ex[s].root;
-      double root_value = var[r] == kNone ? fixed[r] : y[var[r]];
+    return values(u, fixed, std::vector<double>(y.data(), y.data() + n), snap);
+  }
+
+  // Every scalar's value from the unknowns x.
+  std::vector<double> values(const Unknowns& u, const std::vector<double>& fixed, const std::vector<double>& x,
+                             bool snap) const {
+    std::vector<double> out(u.ex.size());
+    for (std::size_t s = 0; s < u.ex.size(); ++s) {
+      const Index r = u.ex[s].root;
+      double root_value = u.var[r] == kNone ? fixed[r] : x[u.var[r]];
       if (snap && std::fabs(root_value - std::round(root_value)) <= kSnap) root_value = std::round(root_value);
-      out[s] = ex[s].sign * root_value + ex[s].offset;
+      out[s] = u.ex[s].sign * root_value + u.ex[s].offset;
     }
     return out;
+  }
+
+  // The map `value` (over the same relations) made foldover-free where the
+  // relations allow it (untangle.h); the fixed roots keep their values.
+  std::vector<double> untangle(RelationUnionFind& uf, const std::vector<double>& fixed,
+                               const std::vector<double>& value, const MapUntangleOptions& options,
+                               MapUntangleStats& stats) const {
+    const Unknowns u = unknowns(uf, fixed);
+    const std::size_t nt = mesh_.tets.size();
+    std::vector<double> volumes(nt, 0);
+    for (std::size_t t = 0; t < nt; ++t)
+      if (good_[t]) volumes[t] = vols_[t];
+    MapUntangleProblem p{h_, &grads_, &volumes, &axes_, std::vector<TetMapTerms>(nt)};
+    std::vector<double> x(u.n, 0.0);
+    for (std::size_t t = 0; t < nt; ++t) {
+      for (int c = 0; c < 4; ++c)
+        for (int k = 0; k < 3; ++k) {
+          const Index s = scalar_id(static_cast<Index>(t), c, k);
+          const auto& e = u.ex[s];
+          MapTerm& m = p.terms[t][c][k];
+          m.var = u.var[e.root];
+          m.sign = static_cast<float>(e.sign);
+          m.constant = m.var == kNone ? e.sign * fixed[e.root] + e.offset : e.offset;
+          if (m.var != kNone) x[m.var] = e.sign * (value[s] - e.offset);
+        }
+    }
+    untangle_map(p, x, options, &stats);
+    return values(u, fixed, x, true);
   }
 
  private:
@@ -506,6 +553,10 @@ class IntegerGridMap {
   }
 
   std::vector<double> final_fit(const std::vector<double>& aligned) { return fit_.solve(uf_, fixed_, &aligned, true); }
+  std::vector<double> untangled(const std::vector<double>& value, const MapUntangleOptions& options,
+                                MapUntangleStats& stats) {
+    return fit_.untangle(uf_, fixed_, value, options, stats);
+  }
 
  private:
   // Corner m (0..2) of the face shared by F's two tets: local index a in t, b in n.
@@ -609,7 +660,16 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
   if (st.completed_triangles > 0) aligned = map.refit(aligned);
   std::vector<SeamShift> seams = map.seam_shifts(aligned);
   if (options.glue_seams) map.glue_seams(std::move(seams));
-  const std::vector<double> value = map.final_fit(aligned);
+  std::vector<double> value = map.final_fit(aligned);
+  if (options.untangle) {
+    MapUntangleStats us;
+    value = map.untangled(value, MapUntangleOptions{}, us);
+    st.untangle_inverted_before = us.inverted_before;
+    st.untangle_inverted_after = us.inverted_after;
+    st.untangle_region_tets = us.region_tets;
+    st.untangle_rounds = us.rounds;
+    st.untangle_iterations = us.iterations;
+  }
   Parameterization out = corner_values(mesh, field, map, value, st);
   st.solver_iterations = map.fit().iterations();
   st.unconverged_fits = map.fit().unconverged();

@@ -21,6 +21,10 @@
 //    after patch completion (these give the seam shifts); seams glued,
 //    patches fixed. A seam relation that would move a fixed patch is refused.
 //
+// 4. The tets the last fit leaves inverted, and those around them, are
+//    untangled (untangle.h): a foldover-free energy minimised over the same
+//    unknowns, so every relation still holds exactly.
+//
 // So hexes continue across glued seams (their transitions are grid maps, which
 // §4 recognises), and boundary faces lie on integer isovalues as §3 needs.
 // Not CubeCover in full: singular edges are not constrained onto integer grid
@@ -47,6 +51,11 @@ struct FrameAlignedStats {
   double distortion_median = 0, distortion_max = 0;  // per tet: condition number of the map's Jacobian
   std::size_t solver_iterations = 0;                 // conjugate gradient iterations, the three fits together
   std::size_t unconverged_fits = 0;                  // fits stopped by the iteration cap (the result is used as is)
+  // The foldover-free refinement (FrameAlignedOptions::untangle): tets with
+  // a non-positive Jacobian in the last fit and after it (floating point),
+  // the tets of its local problem, its eps rounds and L-BFGS steps.
+  std::size_t untangle_inverted_before = 0, untangle_inverted_after = 0, untangle_region_tets = 0;
+  int untangle_rounds = 0, untangle_iterations = 0;
 };
 
 struct FrameAlignedOptions {
@@ -86,6 +95,8 @@ struct FrameAlignedOptions {
   // quads), the rocker arm's global frame 89.4 / 47.7 -> 89.8 / 51.9.
   double completion_angle_degrees = 45;
   double completion_margin = 1;
+  // After the last fit, the foldover-free refinement (untangle.h).
+  bool untangle = true;
 };
 
 Parameterization frame_aligned_parameterization(const TetMesh& mesh, const FrameField& field, double hex_edge,

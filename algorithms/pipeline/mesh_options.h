@@ -54,6 +54,7 @@ struct MeshOptions {
   double patch_angle_degrees = 0;
   double patch_inset = -1;
   double patch_completion_degrees = 45;  // FrameAlignedOptions::completion_angle_degrees (0: off)
+  bool untangle_map = true;              // FrameAlignedOptions::untangle
   double feature_angle_degrees = 60;     // FrameFieldOptions::feature_angle_degrees
   QuadFilter quad_filter;                // §3.3's optional filter of non-flat or distorted quads (off)
   double hex_min_dihedral = 0;           // §4's optional dihedral-angle filter, degrees (0: off)

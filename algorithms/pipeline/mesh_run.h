@@ -74,6 +74,9 @@ struct MeshRun {
     std::size_t completed_triangles = 0;  // boundary triangles that joined a patch (FrameAlignedOptions)
     std::size_t patches = 0, invalid_tets = 0, matching_failures = 0, seam_faces = 0, seams_glued = 0,
                 relations_refused = 0;
+    // FrameAlignedStats::untangle_*
+    std::size_t untangle_inverted_before = 0, untangle_inverted_after = 0, untangle_region_tets = 0;
+    int untangle_iterations = 0;
     double max_rounding = 0, distortion_median = 0, distortion_max = 0;
     double valid_tet_share = 0;
     std::string method;  // "integer-grid map", "pgp" or "pgp-nocurl"

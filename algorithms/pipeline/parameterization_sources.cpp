@@ -32,6 +32,7 @@ FrameAlignedOptions integer_grid_options(const MeshOptions& options) {
   if (options.patch_angle_degrees > 0) pa.patch_angle_degrees = options.patch_angle_degrees;
   if (options.patch_inset >= 0) pa.patch_inset = options.patch_inset;
   pa.completion_angle_degrees = options.patch_completion_degrees;
+  pa.untangle = options.untangle_map;
   return pa;
 }
 
@@ -52,6 +53,18 @@ Parameterization axis_parameterization(MeshRun& run, const TetMesh& tets, double
   return p;
 }
 
+// What both integer-grid maps report alike.
+void record_integer_grid_measures(MeshRun::FrameStats& f, const FrameAlignedStats& st, std::size_t tets) {
+  f.patches = st.patches;
+  f.completed_triangles = st.completed_triangles;
+  f.max_rounding = st.max_rounding;
+  f.untangle_inverted_before = st.untangle_inverted_before;
+  f.untangle_inverted_after = st.untangle_inverted_after;
+  f.untangle_region_tets = st.untangle_region_tets;
+  f.untangle_iterations = st.untangle_iterations;
+  record_map_measures(f, st.invalid_tets, st.distortion_median, st.distortion_max, tets);
+}
+
 // --param global: the integer-grid map of the boundary's dominant frame,
 // which the void's lattice follows too (no frame field is computed).
 Parameterization global_parameterization(MeshRun& run, const TetMesh& tets, const MeshOptions& options, double h,
@@ -64,10 +77,7 @@ Parameterization global_parameterization(MeshRun& run, const TetMesh& tets, cons
   clock.finish("parameterization (integer-grid map of the boundary's frame)");
   auto& f = run.frame_stats;
   f.method = "integer-grid map, global frame";
-  f.patches = st.patches;
-  f.completed_triangles = st.completed_triangles;
-  f.max_rounding = st.max_rounding;
-  record_map_measures(f, st.invalid_tets, st.distortion_median, st.distortion_max, tets.tets.size());
+  record_integer_grid_measures(f, st, tets.tets.size());
   run.events.push_back({EventKind::GlobalParameterization,
                         {{"axis0_x", g[0].x},
                          {"axis0_y", g[0].y},
@@ -137,14 +147,11 @@ Parameterization integer_grid_from_field(MeshRun& run, const TetMesh& tets, cons
   clock.finish("parameterization (frame-aligned integer-grid map)");
   auto& f = run.frame_stats;
   f.method = "integer-grid map";
-  f.patches = st.patches;
-  f.completed_triangles = st.completed_triangles;
   f.matching_failures = st.matching_failures;
   f.seam_faces = st.seam_faces;
   f.seams_glued = st.seams_glued;
   f.relations_refused = st.relations_refused;
-  f.max_rounding = st.max_rounding;
-  record_map_measures(f, st.invalid_tets, st.distortion_median, st.distortion_max, tets.tets.size());
+  record_integer_grid_measures(f, st, tets.tets.size());
   run.events.push_back({EventKind::IntegerGridParameterization,
                         {{"hex_size", h},
                          {"seams_glued", double(st.seams_glued)},

@@ -290,6 +290,9 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
                 "void, TetGen, then hexes recombined from its tets; with --conforming they get pyramids like the "
                 "extracted hexes) or 'tetgen' (TetGen's tets only)");
   c->add_flag("--conforming", a->conforming, "Pyramids on the hex faces of the void, so that every face matches");
+  c->add_flag("--no-untangle", a->no_untangle,
+              "Integer-grid maps (ff, global): keep the last least-squares fit as it is (default: the tets it "
+              "inverts, and those around them, are untangled by a foldover-free energy)");
   c->add_flag("--no-void-optimise", a->no_void_optimise,
               "Keep TetGen's tets of the void as they are (default: flips and smoothing raise their smallest "
               "dihedral angles; the void's boundary stays)");

@@ -53,6 +53,7 @@ Result<MeshOptions> mesh_options(const MeshArgs& a) {
   opt.hausdorff = a.hausdorff;
   opt.conforming = a.conforming;
   opt.optimise_void = !a.no_void_optimise;
+  opt.untangle_map = !a.no_untangle;
   opt.fill = fill == "recombine" ? MeshOptions::Fill::Recombine : MeshOptions::Fill::Tetgen;
   opt.limits.seconds = a.tetgen_seconds;
   if (a.tetgen_seconds_given) opt.void_fill_seconds = a.tetgen_seconds;  // the user's limit for every call

@@ -27,6 +27,7 @@ struct MeshArgs {
   std::string push = "0.7";  // the outer hexes' scaled-Jacobian floor, or "off"
   bool conforming = false;
   bool no_void_optimise = false;
+  bool no_untangle = false;
   double tetgen_seconds = 600;
   bool tetgen_seconds_given = false;
   double tetgen_memory_gib = 8;

@@ -41,6 +41,7 @@ nlohmann::json options_report(const MeshArgs& a, const MeshRun& r) {
           {"push", a.push},
           {"conforming", a.conforming},
           {"void_optimise", !a.no_void_optimise},
+          {"untangle", !a.no_untangle},
           {"fill", a.fill.empty() ? std::string("recombine") : a.fill},
           {"hex_size_used", r.hex_size_used},
           {"tetgen_switches", r.tetgen_switches},
@@ -120,6 +121,10 @@ nlohmann::json parameterization_report(const MeshRun& r) {
           {"seams_glued", r.frame_stats.seams_glued},
           {"relations_refused", r.frame_stats.relations_refused},
           {"max_rounding", r.frame_stats.max_rounding},
+          {"untangle_inverted_before", r.frame_stats.untangle_inverted_before},
+          {"untangle_inverted_after", r.frame_stats.untangle_inverted_after},
+          {"untangle_region_tets", r.frame_stats.untangle_region_tets},
+          {"untangle_iterations", r.frame_stats.untangle_iterations},
           {"distortion_median", r.frame_stats.distortion_median},
           {"distortion_max", r.frame_stats.distortion_max}};
 }
