@@ -528,26 +528,77 @@ class IntegerGridMap {
     return seams;
   }
 
-  // Glue the seams whose shift is clearest first; a seam face contradicting
-  // the relations made so far stays cut.
+  // The shift of coordinate k across F that the relations already imply
+  // (through the faces glued so far), if any.
+  bool implied_shift(const InteriorFace& F, int k, double& o) {
+    for (int m = 0; m < 3; ++m) {
+      int a, b;
+      shared_corners(F, m, a, b);
+      const auto ea = uf_.find(scalar_id(F.t, a, k)), eb = uf_.find(scalar_id(F.n, b, F.perm[k]));
+      if (ea.root != eb.root || ea.sign != F.sign[k] * eb.sign) continue;
+      o = ea.offset - F.sign[k] * eb.offset;
+      return true;
+    }
+    return false;
+  }
+
+  bool glue_face(const InteriorFace& F, const std::array<double, 3>& shift) {
+    bool all = true;
+    for (int m = 0; m < 3; ++m) {
+      int a, b;
+      shared_corners(F, m, a, b);
+      for (int k = 0; k < 3; ++k)
+        if (!relate_keeping_fixed(scalar_id(F.t, a, k), scalar_id(F.n, b, F.perm[k]), F.sign[k], shift[k])) {
+          all = false;
+          ++st_.relations_refused;
+        }
+    }
+    if (all) {
+      mark_glued(F);
+      ++st_.seams_glued;
+    }
+    return all;
+  }
+
+  // Seam sheets glued outward from their clearest face (least residual
+  // first): a face next to a glued one takes the shift the relations imply,
+  // not its own rounding, so one sheet asks one integer translation of
+  // itself (measured on the bunny's frame-field map: 100 -> 136 of 207 seam
+  // faces glued, fertility 488 -> 691 of 1,210; decision 007). A face
+  // contradicting the relations made so far stays cut, and the walk does not
+  // cross it.
   void glue_seams(std::vector<SeamShift> seams) {
     std::sort(seams.begin(), seams.end(),
               [](const SeamShift& a, const SeamShift& b) { return a.residual < b.residual; });
-    for (const SeamShift& s : seams) {
-      const InteriorFace& F = *s.face;
-      bool all = true;
+    std::map<std::pair<Index, Index>, std::vector<std::size_t>> by_edge;
+    auto edges = [&](const InteriorFace& F) {
+      std::array<Index, 3> v{};
       for (int m = 0; m < 3; ++m) {
         int a, b;
         shared_corners(F, m, a, b);
-        for (int k = 0; k < 3; ++k)
-          if (!relate_keeping_fixed(scalar_id(F.t, a, k), scalar_id(F.n, b, F.perm[k]), F.sign[k], s.shift[k])) {
-            all = false;
-            ++st_.relations_refused;
-          }
+        v[m] = mesh_.tets[F.t][a];
       }
-      if (all) {
-        mark_glued(F);
-        ++st_.seams_glued;
+      return std::array<std::pair<Index, Index>, 3>{std::minmax(v[0], v[1]), std::minmax(v[1], v[2]),
+                                                    std::minmax(v[0], v[2])};
+    };
+    for (std::size_t i = 0; i < seams.size(); ++i)
+      for (const auto& e : edges(*seams[i].face)) by_edge[e].push_back(i);
+    std::vector<char> done(seams.size(), 0);
+    for (std::size_t seed = 0; seed < seams.size(); ++seed) {
+      if (done[seed]) continue;
+      std::vector<std::size_t> queue{seed};
+      done[seed] = 1;
+      for (std::size_t q = 0; q < queue.size(); ++q) {
+        const SeamShift& s = seams[queue[q]];
+        std::array<double, 3> shift = s.shift;
+        for (int k = 0; k < 3; ++k) implied_shift(*s.face, k, shift[k]);
+        if (!glue_face(*s.face, shift)) continue;
+        for (const auto& e : edges(*s.face))
+          for (std::size_t j : by_edge[e])
+            if (!done[j]) {
+              done[j] = 1;
+              queue.push_back(j);
+            }
       }
     }
   }

@@ -9,10 +9,12 @@
 //    one matched axis (a boundary patch, on an integer or, with
 //    patch_inset, a fixed fraction beyond one); and across a seam face (where the
 //    walk went around a singular edge and the axes differ by a rotation R) by
-//    the grid map x_t = R x_n + T with T an integer vector, rounded from a
-//    fit in which the seams are cut. A relation that contradicts the
-//    ones already made (around a singular edge, or a rounding that disagrees
-//    with a neighbour's) is refused and the face stays cut and invalid.
+//    the grid map x_t = R x_n + T with T an integer vector: rounded from a
+//    fit in which the seams are cut for the clearest face of a seam sheet,
+//    then implied by the relations for the faces next to it, so that a
+//    sheet is glued by one translation. A relation that contradicts the
+//    ones already made (around a singular edge, or at a patch fixed at
+//    another level) is refused and the face stays cut and invalid.
 // 3. Least-squares fits of the gradients to the matched axes divided by
 //    the hex edge (one coupled sparse system, conjugate gradients with an
 //    aggregation multigrid preconditioner): seams cut (then each coordinate
