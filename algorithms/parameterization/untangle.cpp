@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "algorithms/solvers/lbfgs.h"
 
@@ -62,8 +63,24 @@ double min_det(const SubProblem& q, const std::vector<double>& x, std::size_t& i
 // in tet order: the result does not depend on the thread count.
 class Energy {
  public:
-  Energy(const SubProblem& q, double align) : q_(q), align_(align), tet_energy_(q.tets.size()) {
+  Energy(const SubProblem& q, double align, std::size_t unknowns)
+      : q_(q), align_(align), tet_energy_(q.tets.size()), start_(unknowns + 1, 0) {
     tet_gradient_.resize(q.tets.size());
+    // Each unknown's uses (tet, corner, coordinate), in tet order: the
+    // gradient is gathered per unknown, in parallel and in a fixed order.
+    for (const auto& terms : q.terms)
+      for (const auto& corner : terms)
+        for (const MapTerm& m : corner)
+          if (m.var != kNone) ++start_[m.var + 1];
+    for (std::size_t v = 0; v < unknowns; ++v) start_[v + 1] += start_[v];
+    uses_.resize(start_[unknowns]);
+    std::vector<std::size_t> next(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < q.terms.size(); ++i)
+      for (int c = 0; c < 4; ++c)
+        for (int k = 0; k < 3; ++k)
+          if (const MapTerm& m = q.terms[i][c][k]; m.var != kNone)
+            uses_[next[m.var]++] =
+                Use{static_cast<Index>(i), static_cast<std::uint8_t>(c), static_cast<std::uint8_t>(k), m.sign};
   }
   double eps = 1;
 
@@ -77,15 +94,18 @@ class Energy {
     for (double e : tet_energy_) total += e;
     if (!gradient) return total;
     gradient->assign(x.size(), 0.0);
-    for (std::size_t i = 0; i < q_.tets.size(); ++i) {
-      if (!(q_.volume(i) > 0)) continue;
-      const auto& g = (*q_.p.gradients)[q_.tets[i]];
-      for (int c = 0; c < 4; ++c)
-        for (int k = 0; k < 3; ++k) {
-          const MapTerm& m = q_.terms[i][c][k];
-          if (m.var != kNone) (*gradient)[m.var] += m.sign * dot(tet_gradient_[i][k], g[c]);
-        }
-    }
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, x.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t v = r.begin(); v != r.end(); ++v) {
+            double sum = 0;
+            for (std::size_t j = start_[v]; j < start_[v + 1]; ++j) {
+              const Use& u = uses_[j];
+              if (q_.volume(u.tet) > 0)
+                sum += u.sign * dot(tet_gradient_[u.tet][u.k], (*q_.p.gradients)[q_.tets[u.tet]][u.corner]);
+            }
+            (*gradient)[v] = sum;
+          }
+        });
     return total;
   }
 
@@ -116,10 +136,17 @@ class Energy {
     return vol * (frob / c23 + (D * D + 1) / c + align_ * align_term);
   }
 
+  struct Use {
+    Index tet;
+    std::uint8_t corner, k;
+    float sign;
+  };
   const SubProblem& q_;
   double align_;
   mutable std::vector<double> tet_energy_;
   mutable std::vector<Rows> tet_gradient_;
+  std::vector<std::size_t> start_;
+  std::vector<Use> uses_;
 };
 
 bool same_term(const MapTerm& a, const MapTerm& b) {
@@ -223,7 +250,7 @@ SubProblem local_problem(const MapUntangleProblem& p, const std::vector<double>&
 // shrinking faster when the energy falls slowly.
 void untangle_rounds(const SubProblem& q, std::vector<double>& x, const MapUntangleOptions& options,
                      MapUntangleStats& st) {
-  Energy energy(q, options.align_weight);
+  Energy energy(q, options.align_weight, x.size());
   energy.eps = options.initial_eps;
   LbfgsOptions lo;
   lo.max_iterations = options.iterations_per_round;
@@ -242,11 +269,13 @@ void untangle_rounds(const SubProblem& q, std::vector<double>& x, const MapUntan
     const double mu = (1 - sigma) * chi(D, energy.eps);
     energy.eps = D < mu ? 2 * std::sqrt(mu * (mu - D)) : 1e-10;
     if (inverted == 0 && std::fabs(previous - now) <= 1e-6 * std::fabs(now)) break;
-    // Stalled: what is left inverted is held by the relations (measured on
-    // the bunny: 415 -> 93 in 8 rounds, 83 after 15).
+    // Stalled (fewer than a tenth gone in two rounds): what is left inverted
+    // is held by the relations (measured on the bunny: 415 -> 93 in 8
+    // rounds, 83 after 15; stopping so gave the same shares, 220 steps
+    // against 300).
     inverted_by_round.push_back(inverted);
-    const std::size_t r3 = inverted_by_round.size();
-    if (r3 > 3 && 20 * inverted >= 19 * inverted_by_round[r3 - 4]) break;
+    const std::size_t done = inverted_by_round.size();
+    if (done > 2 && 10 * inverted >= 9 * inverted_by_round[done - 3]) break;
     previous = energy(x, nullptr);
   }
 }
@@ -257,7 +286,7 @@ double untangle_energy(const MapUntangleProblem& problem, const std::vector<doub
                        std::vector<double>* gradient) {
   SubProblem all{problem, std::vector<Index>(problem.terms.size()), problem.terms};
   for (std::size_t t = 0; t < all.tets.size(); ++t) all.tets[t] = static_cast<Index>(t);
-  Energy energy(all, align_weight);
+  Energy energy(all, align_weight, x.size());
   energy.eps = eps;
   return energy(x, gradient);
 }
