@@ -269,13 +269,13 @@ void untangle_rounds(const SubProblem& q, std::vector<double>& x, const MapUntan
     const double mu = (1 - sigma) * chi(D, energy.eps);
     energy.eps = D < mu ? 2 * std::sqrt(mu * (mu - D)) : 1e-10;
     if (inverted == 0 && std::fabs(previous - now) <= 1e-6 * std::fabs(now)) break;
-    // Stalled (fewer than a tenth gone in two rounds): what is left inverted
-    // is held by the relations (measured on the bunny: 415 -> 93 in 8
-    // rounds, 83 after 15; stopping so gave the same shares, 220 steps
-    // against 300).
+    // Stalled (less than a twentieth gone in three rounds): what is left
+    // inverted is held by the relations (measured on the bunny: 415 -> 93 in
+    // 8 rounds, 83 after 15). Stopping after two rounds without a tenth gone
+    // cost the rocker arm's global map 0.6 point of hexes.
     inverted_by_round.push_back(inverted);
     const std::size_t done = inverted_by_round.size();
-    if (done > 2 && 10 * inverted >= 9 * inverted_by_round[done - 3]) break;
+    if (done > 3 && 20 * inverted >= 19 * inverted_by_round[done - 4]) break;
     previous = energy(x, nullptr);
   }
 }
