@@ -564,6 +564,45 @@ TEST(FrameAligned, GluedSeamsAreExactGridMaps) {
   }
 }
 
+// The untangling (FrameAlignedOptions::untangle) leaves no more tets
+// invalid by exact orient3d than the last fit, on a sphere whose field has
+// singular edges, and moves no boundary patch off its integer (the patches'
+// roots are fixed, not unknowns).
+TEST(FrameAligned, UntanglingLowersTheInvalidTetsAndKeepsThePatches) {
+  MeshOptions o = test::plain_options();
+  o.param_source = MeshOptions::ParamSource::None;
+  o.tet_size = 0.2;
+  auto tets_run = mesh_surface(test::icosphere(3), "sphere", o, nullptr);
+  ASSERT_TRUE(tets_run.ok()) << tets_run.error_message();
+  const TetMesh m = tet_mesh_from_cells(tets_run.value().mesh);
+  const FrameField field = compute_frame_field(m, FrameFieldOptions{});
+  FrameAlignedOptions plain, untangled;
+  plain.untangle = false;
+  FrameAlignedStats sp, su;
+  const Parameterization p = frame_aligned_parameterization(m, field, 0.25, plain, &sp);
+  const Parameterization u = frame_aligned_parameterization(m, field, 0.25, untangled, &su);
+  ASSERT_GT(sp.invalid_tets, 0u);
+  EXPECT_GT(su.untangle_inverted_before, 0u);
+  EXPECT_LE(su.untangle_inverted_after, su.untangle_inverted_before);
+  EXPECT_LT(su.invalid_tets, sp.invalid_tets);
+  EXPECT_EQ(su.seams_glued, sp.seams_glued);
+  const auto& topo = topology(CellType::Tet);
+  const auto nb = tet_face_neighbors(m);
+  std::size_t on_integers = 0;
+  for (Index t = 0; t < static_cast<Index>(m.tets.size()); ++t)
+    for (int f = 0; f < 4; ++f) {
+      if (nb[t][f] != kNone) continue;
+      const auto& fv = topo.faces[f].v;
+      for (int k = 0; k < 3; ++k) {
+        const double level = p.corners[t][fv[0]][k];
+        if (level != std::round(level) || p.corners[t][fv[1]][k] != level || p.corners[t][fv[2]][k] != level) continue;
+        ++on_integers;
+        for (int i = 0; i < 3; ++i) EXPECT_EQ(u.corners[t][fv[i]][k], level) << "tet " << t << " face " << f;
+      }
+    }
+  EXPECT_GT(on_integers, 0u);
+}
+
 }  // namespace
 }  // namespace hexgap
 

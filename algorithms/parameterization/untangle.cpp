@@ -303,9 +303,15 @@ void untangle_map(const MapUntangleProblem& problem, std::vector<double>& x, con
     if ((*problem.volumes)[t] > 0 && always_flat(problem.terms[t])) ++st.flat_by_relations;
   st.min_det_after = min_det(q, y, st.inverted_before);
   if (st.inverted_before > 0) {
+    const std::vector<double> start = y;
     untangle_rounds(q, y, options, st);
-    for (std::size_t i = 0; i < globals.size(); ++i) x[globals[i]] = y[i];
     st.min_det_after = min_det(q, y, st.inverted_after);
+    if (st.inverted_after > st.inverted_before) {  // never kept: the fit's values stay
+      y = start;
+      st.min_det_after = min_det(q, y, st.inverted_after);
+      st.kept = false;
+    }
+    for (std::size_t i = 0; i < globals.size(); ++i) x[globals[i]] = y[i];
   }
   if (stats) *stats = st;
 }

@@ -64,6 +64,7 @@ struct MapUntangleStats {
   std::size_t region_tets = 0;        // tets of the local problem around the inverted ones
   std::size_t flat_by_relations = 0;  // tets the relations make flat whatever the unknowns (left out)
   double min_det_after = 0;           // of K
+  bool kept = true;                   // false: the rounds left more tets inverted, and x is as given
 };
 
 // The energy above over every tet of the problem at x, for one eps; fills
@@ -71,7 +72,8 @@ struct MapUntangleStats {
 double untangle_energy(const MapUntangleProblem& problem, const std::vector<double>& x, double eps, double align_weight,
                        std::vector<double>* gradient = nullptr);
 
-// x: the free unknowns, improved in place. Only the tets within
+// x: the free unknowns, improved in place; never left with more inverted
+// tets (floating-point determinants) than given. Only the tets within
 // options.region_rings of the inverted ones, and the unknowns they use, take
 // part; a map with no inverted tet is returned unchanged.
 void untangle_map(const MapUntangleProblem& problem, std::vector<double>& x, const MapUntangleOptions& options,
