@@ -19,7 +19,8 @@ enum class EventKind {
   GlobalParameterization,     // axis0_{x,y,z}, axis1_{x,y,z}, hex_size, patches, patch_angle, patch_inset, invalid_tets
   PgpParameterization,  // curl_corrected, hex_size, fixed_phases, curl_rms_before/after, invalid/weak/inconsistent
                         // tets, cut_faces
-  IntegerGridParameterization,  // hex_size, seams_glued, seam_faces, singular_edges, invalid_tets
+  IntegerGridParameterization,  // hex_size, seams_glued, seam_faces, singular_edges, invalid_tets,
+                                // untangle_inverted_before, untangle_inverted_after
   SteinerRetry,                 // steiner_points, hexes_dropped
   FlatTetRetry,                 // corners, hexes_dropped
   RecombinationAbandoned,       // texts: why

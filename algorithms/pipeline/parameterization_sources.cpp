@@ -157,7 +157,9 @@ Parameterization integer_grid_from_field(MeshRun& run, const TetMesh& tets, cons
                          {"seams_glued", double(st.seams_glued)},
                          {"seam_faces", double(st.seam_faces)},
                          {"singular_edges", double(field.singular_edges.size())},
-                         {"invalid_tets", double(st.invalid_tets)}}});
+                         {"invalid_tets", double(st.invalid_tets)},
+                         {"untangle_inverted_before", double(st.untangle_inverted_before)},
+                         {"untangle_inverted_after", double(st.untangle_inverted_after)}}});
   return p;
 }
 
