@@ -42,7 +42,8 @@ std::string parameterization_sentence(const Event& e) {
           size(e, "fixed_phases"), e.number("curl_rms_before"), e.number("curl_rms_after"), size(e, "invalid_tets"),
           size(e, "weak_tets"), size(e, "inconsistent_tets"), size(e, "cut_faces"));
     case EventKind::IntegerGridParameterization:
-      return "parameterization: frame-aligned integer-grid map (CubeCover-style, each seam sheet glued by one translation), hex edge " +
+      return "parameterization: frame-aligned integer-grid map (CubeCover-style, each seam sheet glued by one "
+             "translation), hex edge " +
              std::to_string(e.number("hex_size")) + "; " + count(e, "seams_glued") + " of " + count(e, "seam_faces") +
              " seam faces glued by integer grid maps; " + count(e, "singular_edges") +
              " singular edges; facets on them flagged invalid, and inverted tets (" + count(e, "invalid_tets") + ")" +
