@@ -507,17 +507,27 @@ TEST(FrameField, CylinderSingularitiesFollowTheAxis) {
   }
 }
 
+// The icosphere's tets at `tet_size` (TetGen through the pipeline); empty,
+// with a failure recorded, when meshing fails.
+TetMesh sphere_tets(double tet_size) {
+  MeshOptions o = test::plain_options();
+  o.param_source = MeshOptions::ParamSource::None;
+  o.tet_size = tet_size;
+  auto run = mesh_surface(test::icosphere(3), "sphere", o, nullptr);
+  if (!run.ok()) {
+    ADD_FAILURE() << run.error_message();
+    return {};
+  }
+  return tet_mesh_from_cells(run.value().mesh);
+}
+
 // A sphere's frame field has singular curves, so the breadth-first matching
 // leaves seams. Glued, every face valid on both sides carries an exact grid
 // map (a cube rotation and an integer shift, checked here by brute force over
 // the 24 rotations); cut, no seam is glued. Both mesh end to end validly.
 TEST(FrameAligned, GluedSeamsAreExactGridMaps) {
-  MeshOptions o = test::plain_options();
-  o.param_source = MeshOptions::ParamSource::None;
-  o.tet_size = 0.25;
-  auto tets_run = mesh_surface(test::icosphere(3), "sphere", o, nullptr);
-  ASSERT_TRUE(tets_run.ok()) << tets_run.error_message();
-  const TetMesh m = tet_mesh_from_cells(tets_run.value().mesh);
+  const TetMesh m = sphere_tets(0.25);
+  ASSERT_FALSE(m.tets.empty());
   const FrameField field = compute_frame_field(m, FrameFieldOptions{});
   ASSERT_GT(field.singular_edges.size(), 0u);
   const auto nb = tet_face_neighbors(m);
@@ -569,12 +579,8 @@ TEST(FrameAligned, GluedSeamsAreExactGridMaps) {
 // singular edges, and moves no boundary patch off its integer (the patches'
 // roots are fixed, not unknowns).
 TEST(FrameAligned, UntanglingLowersTheInvalidTetsAndKeepsThePatches) {
-  MeshOptions o = test::plain_options();
-  o.param_source = MeshOptions::ParamSource::None;
-  o.tet_size = 0.2;
-  auto tets_run = mesh_surface(test::icosphere(3), "sphere", o, nullptr);
-  ASSERT_TRUE(tets_run.ok()) << tets_run.error_message();
-  const TetMesh m = tet_mesh_from_cells(tets_run.value().mesh);
+  const TetMesh m = sphere_tets(0.2);
+  ASSERT_FALSE(m.tets.empty());
   const FrameField field = compute_frame_field(m, FrameFieldOptions{});
   FrameAlignedOptions plain, untangled;
   plain.untangle = false;

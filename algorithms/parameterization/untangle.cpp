@@ -198,13 +198,14 @@ SubProblem local_problem(const MapUntangleProblem& p, const std::vector<double>&
   const std::size_t nt = p.terms.size();
   const TetsOfUnknown by_unknown = tets_of_unknowns(p, x.size());
   std::vector<Index> frontier;
-  std::vector<char> in_region(nt, 0), active(x.size(), 0);
-  for (std::size_t t = 0; t < nt; ++t)
-    if ((*p.volumes)[t] > 0 && !always_flat(p.terms[t]) &&
-        !(det(scaled_jacobian(p.terms[t], (*p.gradients)[t], p.hex_edge, x)) > 0)) {
+  std::vector<char> in_region(nt, 0), active(x.size(), 0), flat(nt, 0);
+  for (std::size_t t = 0; t < nt; ++t) {
+    flat[t] = always_flat(p.terms[t]);
+    if ((*p.volumes)[t] > 0 && !flat[t] && !(det(scaled_jacobian(p.terms[t], (*p.gradients)[t], p.hex_edge, x)) > 0)) {
       frontier.push_back(static_cast<Index>(t));
       in_region[t] = 1;
     }
+  }
   for (int ring = 0; ring <= rings; ++ring) {
     std::vector<Index> next;
     for (Index t : frontier)
@@ -232,7 +233,7 @@ SubProblem local_problem(const MapUntangleProblem& p, const std::vector<double>&
   }
   SubProblem q{p, {}, {}};
   for (std::size_t t = 0; t < nt; ++t) {
-    if (!uses[t] || always_flat(p.terms[t])) continue;
+    if (!uses[t] || flat[t]) continue;
     q.tets.push_back(static_cast<Index>(t));
     TetMapTerms terms = p.terms[t];
     for (auto& corner : terms)
@@ -299,17 +300,15 @@ void untangle_map(const MapUntangleProblem& problem, std::vector<double>& x, con
   std::vector<double> y(globals.size());
   for (std::size_t i = 0; i < globals.size(); ++i) y[i] = x[globals[i]];
   st.region_tets = q.tets.size();
-  for (std::size_t t = 0; t < problem.terms.size(); ++t)
-    if ((*problem.volumes)[t] > 0 && always_flat(problem.terms[t])) ++st.flat_by_relations;
-  st.min_det_after = min_det(q, y, st.inverted_before);
+  min_det(q, y, st.inverted_before);
+  st.inverted_after = st.inverted_before;
   if (st.inverted_before > 0) {
     const std::vector<double> start = y;
     untangle_rounds(q, y, options, st);
-    st.min_det_after = min_det(q, y, st.inverted_after);
+    min_det(q, y, st.inverted_after);
     if (st.inverted_after > st.inverted_before) {  // never kept: the fit's values stay
       y = start;
-      st.min_det_after = min_det(q, y, st.inverted_after);
-      st.kept = false;
+      st.inverted_after = st.inverted_before;
     }
     for (std::size_t i = 0; i < globals.size(); ++i) x[globals[i]] = y[i];
   }

@@ -61,10 +61,7 @@ struct MapUntangleStats {
   // Tets with det J <= 0 (floating point, for the report), apart from those flat by relations.
   std::size_t inverted_before = 0, inverted_after = 0;
   int rounds = 0, iterations = 0;
-  std::size_t region_tets = 0;        // tets of the local problem around the inverted ones
-  std::size_t flat_by_relations = 0;  // tets the relations make flat whatever the unknowns (left out)
-  double min_det_after = 0;           // of K
-  bool kept = true;                   // false: the rounds left more tets inverted, and x is as given
+  std::size_t region_tets = 0;  // tets of the local problem around the inverted ones
 };
 
 // The energy above over every tet of the problem at x, for one eps; fills
