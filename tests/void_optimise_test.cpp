@@ -145,6 +145,80 @@ TEST(VoidOptimise, ThreeTwoFlipWhereTheTwoTetsRateBetter) {
   EXPECT_NEAR(volume(m), v, 1e-15);
 }
 
+// A regular tet with one Steiner point v near its centre split into four,
+// and, when `with_flat_tet`, a flat tet glued on the face (0, 1, 2) whose
+// fourth corner lies just below that face's plane beyond its edge (1, 2):
+// all its corners on the region's boundary, so no move makes it better.
+// Points 0-3 the regular tet, 4 = v, 5 the flat tet's apex.
+CellMesh steiner_in_regular_tet(bool with_flat_tet) {
+  CellMesh m;
+  const double s = std::sqrt(2.0 / 3.0);
+  m.points = {{0, 0, 0}, {1, 0, 0}, {0.5, std::sqrt(3.0) / 2, 0}, {0.5, std::sqrt(3.0) / 6, s}};
+  m.points.push_back(0.25 * (m.points[0] + m.points[1] + m.points[2] + m.points[3]) + Vec3{0.01, -0.02, 0.03});
+  const Index v = 4;
+  Tet base{0, 1, 2, 3};
+  if (orient3d(m.points[0], m.points[1], m.points[2], m.points[3]) != Sign::Positive) std::swap(base[1], base[2]);
+  for (const auto& f : kTetOutwardFace) {
+    const Index t[4] = {base[f[0]], base[f[2]], base[f[1]], v};  // an outward face reversed, then v
+    m.add_cell(CellType::Tet, t, 0);
+  }
+  if (with_flat_tet) {
+    m.points.push_back({1.0, 0.6, -0.01});  // beyond edge (1, 2), just below the plane z = 0
+    const Index t[4] = {base[0], base[2], base[1], 5};
+    m.add_cell(CellType::Tet, t, 0);
+  }
+  for (const Tet& t : tets_of(m))
+    EXPECT_EQ(orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]), Sign::Positive);
+  return m;
+}
+
+// No place for v gives its four tets more than about 35.3 degrees (the
+// centroid's split, by symmetry), below a 40-degree target; the only better
+// tiling is the tet without v, which no flip reaches (v is inside every
+// edge's ring): the vertex removal must find it.
+TEST(VoidOptimise, RemovesASteinerPointNoPlaceMakesGood) {
+  CellMesh m = steiner_in_regular_tet(false);
+  const auto boundary = oriented_boundary(tets_of(m));
+  const double v = volume(m);
+  VoidOptimiseOptions o;
+  o.target_degrees = 40;
+  const VoidOptimiseStats s = optimise_void_tets(m, o);
+  EXPECT_EQ(s.contractions, 1u);
+  ASSERT_EQ(m.block(CellType::Tet).size(), 1u);
+  EXPECT_EQ(m.points.size(), 4u);  // v dropped with the cells that used it
+  EXPECT_NEAR(worst_dihedral(m), std::acos(1.0 / 3.0) * 180 / M_PI, 1e-9);
+  EXPECT_EQ(oriented_boundary(tets_of(m)), boundary);
+  EXPECT_NEAR(volume(m), v, 1e-15);
+}
+
+// The flat tet is the worst of v's removal cavity before and after (it rates
+// below the target, so it joins the cavity, and comes back unchanged): the
+// removal is kept because the worst does not drop while the tets below the
+// target with an inner vertex do, and the flat tet is left as it was.
+TEST(VoidOptimise, RemovesASteinerPointWhoseCavityWorstStays) {
+  CellMesh m = steiner_in_regular_tet(true);
+  const double flat = tet_min_dihedral_degrees(m.points[0], m.points[1], m.points[2], m.points[5]);
+  ASSERT_LT(flat, 5);
+  const auto boundary = oriented_boundary(tets_of(m));
+  const double v = volume(m);
+  VoidOptimiseOptions o;
+  o.target_degrees = 40;
+  const VoidOptimiseStats s = optimise_void_tets(m, o);
+  EXPECT_EQ(s.contractions, 1u);
+  EXPECT_EQ(inner_below(m, 40), 0u);
+  EXPECT_EQ(s.below_with_inner_vertex, 0u);
+  EXPECT_EQ(m.block(CellType::Tet).size(), 2u);
+  EXPECT_NEAR(worst_dihedral(m), flat, 1e-12);
+  for (const Tet& t : tets_of(m))
+    ASSERT_EQ(orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]), Sign::Positive);
+  // v (4) is dropped with the cells that used it: the flat tet's apex (5) is now point 4.
+  ASSERT_EQ(m.points.size(), 5u);
+  auto renumbered = boundary;
+  for (auto& f : renumbered) std::replace(f.begin(), f.end(), Index{5}, Index{4});
+  EXPECT_EQ(oriented_boundary(tets_of(m)), renumbered);
+  EXPECT_NEAR(volume(m), v, 1e-15);
+}
+
 // A tet grid (its height scaled) whose inner vertices were moved at random
 // by `seed`, each move checked by the store, so the mesh stays valid.
 CellMesh shaken_grid(unsigned seed, double sigma, double height = 1) {

@@ -23,6 +23,7 @@ namespace {
 constexpr int kBoxSamples = 64;    // random places tried for a vertex before its pattern search
 constexpr int kSmoothRounds = 40;  // pattern search rounds of a smoothing move
 constexpr int kRelaxRounds = 12;   // and after each connectivity move of relax()
+constexpr int kTidyRounds = 4;     // sweeps over the tets of a vertex removal
 
 bool even_permutation(const Tet& of, const Tet& as) {
   int pos[4];
@@ -74,7 +75,8 @@ class Optimiser {
           return true;
     }
     for (Index v : T)
-      if (!store_.is_locked(v) && contract(v)) return true;
+      if (!store_.is_locked(v) && unless_settled(v, removal_failed_, [&](Index u) { return remove_vertex(u); }))
+        return true;
     return false;
   }
 
@@ -103,6 +105,11 @@ class Optimiser {
     }
     bool no_more_below_than(const Summary& o) const {
       return below_inner < o.below_inner || (below_inner == o.below_inner && below <= o.below);
+    }
+    bool fewer_below_than(const Summary& o) const { return no_more_below_than(o) && !o.no_more_below_than(*this); }
+    // Worst strictly higher and counts no higher, or worst no lower and counts strictly lower.
+    bool pays_against(const Summary& o) const {
+      return (worst > o.worst && no_more_below_than(o)) || (worst >= o.worst && fewer_below_than(o));
     }
   };
   bool inner(const Tet& t) const {
@@ -306,11 +313,7 @@ class Optimiser {
     const std::vector<TetId> star = store_.tets_around(v);
     if (star.empty()) return false;
     std::vector<std::pair<std::vector<TetId>, std::vector<Tet>>> candidates;
-    std::vector<Index> neighbours;
-    for (TetId t : star)
-      for (Index w : store_.tet(t))
-        if (w != v && std::find(neighbours.begin(), neighbours.end(), w) == neighbours.end()) neighbours.push_back(w);
-    for (Index w : neighbours) {
+    for (Index w : link_vertices(v, star)) {
       std::vector<TetId> around = store_.tets_around(v, w);
       double worst = 0;
       std::vector<Tet> fresh = ring_tiling(v, w, around, worst);
@@ -352,40 +355,124 @@ class Optimiser {
     return false;
   }
 
-  // Edge contraction: the inner vertex v merged into the neighbour w that
-  // rates best; v's star becomes the cone from w over the part of v's link
-  // away from w, whose boundary is v's link (so the store's check holds).
-  bool contract(Index v) {
-    const std::vector<TetId> star = store_.tets_around(v);
-    std::vector<Index> neighbours;
+  // The distinct vertices other than v of the tets `star`.
+  std::vector<Index> link_vertices(Index v, const std::vector<TetId>& star) const {
+    std::vector<Index> out;
     for (TetId t : star)
       for (Index w : store_.tet(t))
-        if (w != v && std::find(neighbours.begin(), neighbours.end(), w) == neighbours.end()) neighbours.push_back(w);
-    double best = worst_of(star);
-    std::vector<Tet> chosen;
-    for (Index w : neighbours) {
-      std::vector<Tet> fresh;
-      double worst = std::numeric_limits<double>::infinity();
-      for (TetId t : star) {
-        Tet T = store_.tet(t);
-        if (std::find(T.begin(), T.end(), w) != T.end()) continue;
-        std::replace(T.begin(), T.end(), v, w);
-        worst = std::min(worst, fresh_rating(T));
-        fresh.push_back(T);
+        if (w != v && std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+    return out;
+  }
+
+  // The cavity of `tets` re-tiled as the cone from its vertex w: a tet on
+  // every face of the cavity's oriented boundary that does not hold w.
+  std::vector<Tet> cone_from(Index w, const std::vector<TetId>& tets) const {
+    std::vector<Tet> cavity;
+    for (TetId t : tets) cavity.push_back(store_.tet(t));
+    std::vector<Tet> fresh;
+    for (const auto& f : oriented_boundary(cavity))
+      if (f[0] != w && f[1] != w && f[2] != w) fresh.push_back({f[0], f[2], f[1], w});
+    return fresh;
+  }
+
+  // Edge removals and 2-3 flips among the tets with ids from `first` on (so
+  // among the tets of one move), each raising the worst rating of the tets it
+  // replaces; at most kTidyRounds sweeps.
+  void tidy_fresh(TetId first) {
+    auto fresh = [&](TetId t) { return t >= first && store_.alive(t); };
+    for (int round = 0; round < kTidyRounds; ++round) {
+      bool changed = false;
+      for (TetId t = first; t < static_cast<TetId>(store_.tet_slots()); ++t) {
+        if (!fresh(t)) continue;
+        const Tet T = store_.tet(t);
+        bool replaced = false;
+        for (int i = 0; i < 4 && !replaced; ++i)
+          for (int j = i + 1; j < 4 && !replaced; ++j) {
+            const std::vector<TetId> around = store_.tets_around(T[i], T[j]);
+            if (!std::all_of(around.begin(), around.end(), fresh)) continue;
+            double worst = 0;
+            const std::vector<Tet> tiling = ring_tiling(T[i], T[j], around, worst);
+            replaced =
+                !tiling.empty() && worst > worst_of(around) && store_.replace(around, tiling) == TetRefusal::None;
+          }
+        for (int k = 0; k < 4 && !replaced; ++k) {
+          TetId u = kNone;
+          const std::vector<Tet> tiling = flip_23_tets(t, k, u);
+          if (tiling.empty() || !fresh(u)) continue;
+          double worst = std::numeric_limits<double>::infinity();
+          for (const Tet& n : tiling) worst = std::min(worst, fresh_rating(n));
+          replaced = worst > worst_of({t, u}) && store_.replace({t, u}, tiling) == TetRefusal::None;
+        }
+        changed |= replaced;
       }
-      if (worst > best) {
-        best = worst;
-        chosen = std::move(fresh);
-      }
+      if (!changed) return;
     }
-    if (chosen.empty()) return false;
-    return keep(star, chosen, stats_.contractions);
+  }
+
+  // The tets to re-tile when v is removed: v's star and, across each face of
+  // it opposite v, the tet there when it rates below the target.
+  std::vector<TetId> removal_cavity(Index v, const std::vector<TetId>& star) const {
+    std::vector<TetId> out = star;
+    for (TetId t : star) {
+      const Tet& T = store_.tet(t);
+      const int k = static_cast<int>(std::find(T.begin(), T.end(), v) - T.begin());
+      const TetId u = store_.across(t, k);
+      if (u != kNone && fresh_rating(store_.tet(u)) < o_.target_degrees &&
+          std::find(out.begin(), out.end(), u) == out.end())
+        out.push_back(u);
+    }
+    return out;
+  }
+
+  // Vertex removal: the inner vertex v's cavity (removal_cavity) re-tiled as
+  // the cone from one of its other vertices w, tidied by edge removals and
+  // 2-3 flips among its own tets (tidy_fresh), and w smoothed when it is
+  // inner, all as one move: where no place for v does well (a Steiner point
+  // in a thin part of the void). Kept for the first w, best cone first, whose
+  // result pays against what it changed (Summary::pays_against).
+  bool remove_vertex(Index v) {
+    const std::vector<TetId> star = store_.tets_around(v);
+    if (star.empty()) return false;
+    const std::vector<TetId> cavity = removal_cavity(v, star);
+    std::vector<std::pair<double, Index>> order;
+    for (Index w : link_vertices(v, cavity)) {
+      double worst = std::numeric_limits<double>::infinity();
+      for (const Tet& t : cone_from(w, cavity)) worst = std::min(worst, fresh_rating(t));
+      if (worst > kInvertedRating) order.push_back({-worst, w});
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& [negated, w] : order) {
+      std::vector<TetId> changed = cavity;  // and the tets that move with w
+      if (!store_.is_locked(w))
+        for (TetId t : store_.tets_around(w)) changed.push_back(t);
+      const Summary before = summary_of(changed);
+      const std::size_t mark = store_.begin();
+      const TetId first = static_cast<TetId>(store_.tet_slots());
+      if (store_.replace(cavity, cone_from(w, cavity)) != TetRefusal::None) continue;
+      tidy_fresh(first);
+      std::vector<TetId> after;
+      if (!store_.is_locked(w)) {
+        after = store_.tets_around(w);
+        double best = 0;
+        const Vec3 x = best_position(w, after, 0, kRelaxRounds, best);
+        if (best > star_rating(w, after, store_.points()[w])) store_.move(w, x);  // a refusal leaves w where it is
+      }
+      for (TetId t = first; t < static_cast<TetId>(store_.tet_slots()); ++t)
+        if (store_.alive(t)) after.push_back(t);
+      if (summary_of(std::move(after)).pays_against(before)) {
+        store_.commit(mark);
+        ++stats_.contractions;
+        return true;
+      }
+      store_.rollback(mark);
+    }
+    return false;
   }
 
   TetStore& store_;
   // Per vertex and per move kind, the signature of its star when the move
   // last found nothing: an unchanged star is not searched again.
-  std::unordered_map<Index, std::uint64_t> smooth_failed_, relax_failed_;
+  std::unordered_map<Index, std::uint64_t> smooth_failed_, relax_failed_, removal_failed_;
   const std::unordered_set<FaceKey, FaceKeyHash>& quads_;
   const VoidOptimiseOptions& o_;
   VoidOptimiseStats& stats_;

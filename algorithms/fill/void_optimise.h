@@ -13,9 +13,12 @@
 //    from the best of its place, its neighbours' centroid and random places
 //    in its link's box, seeded by the vertex) to raise its star's worst
 //    angle; a star that has not changed since its last failure is skipped;
-//  - edge contraction: a vertex strictly inside the void merged into a
-//    neighbour (its star re-tiled as the cone from that neighbour), where
-//    no place for it does well (a Steiner point in a thin part of the void);
+//  - vertex removal: a vertex strictly inside the void taken out, where no
+//    place for it does well (a Steiner point in a thin part of the void):
+//    its star, with the tets below the target across its link, re-tiled as
+//    the cone from one of their other vertices, tidied by edge removals and
+//    2-3 flips among the cone's own tets, that vertex smoothed when it is
+//    inner, all as one move;
 //  - relaxation, once the moves above have nothing left to do: an edge
 //    removal or a 2-3 flip in the star of an inner vertex that need not pay
 //    by itself, followed by smoothing that vertex, kept as one move.
@@ -23,7 +26,8 @@
 // changes strictly rises, it does not raise the pair (tets below the target
 // with a vertex inside the void, all tets below the target) among them
 // lexicographically (so the void never ends with more inner-vertex tets
-// below the target than TetGen made), and it makes no tet on the four
+// below the target than TetGen made; a vertex removal may instead keep that
+// angle and strictly lower the pair), and it makes no tet on the four
 // corners of a quad face of another cell. Passes are bounded (`max_passes`), each visits
 // the tets below the target once, worst first: the work is a checked bound.
 #pragma once
@@ -45,7 +49,8 @@ struct VoidOptimiseStats {
   std::size_t tets_before = 0, tets_after = 0;
   std::size_t below_target_before = 0, below_target_after = 0;
   double min_dihedral_before = 180, min_dihedral_after = 180;
-  std::size_t edge_removals = 0, flips_23 = 0, smoothing_moves = 0, contractions = 0;
+  std::size_t edge_removals = 0, flips_23 = 0, smoothing_moves = 0;
+  std::size_t contractions = 0;   // vertex removals
   std::size_t relaxations = 0;    // a connectivity move in an inner vertex's star, then smoothing it
   std::size_t refused_exact = 0;  // moves that floating point rated better and the store refused
   std::size_t passes = 0;
