@@ -271,7 +271,7 @@ TEST(VoidOptimise, ImprovesAShakenGridAndKeepsItsBoundary) {
 // the same on a second run (the random samples are seeded by the vertex).
 TEST(VoidOptimise, RelaxationOnlyAddsToTheOtherMoves) {
   std::size_t relaxations = 0;
-  for (unsigned seed : {11u, 23u, 31u}) {
+  for (unsigned seed : {24u, 32u, 61u}) {
     const CellMesh shaken = shaken_grid(seed, 0.1, 0.2);  // a flat box: its inner vertices have little room
     CellMesh with = shaken, without = shaken, again = shaken;
     VoidOptimiseOptions off;

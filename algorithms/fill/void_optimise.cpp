@@ -410,14 +410,15 @@ class Optimiser {
   }
 
   // The tets to re-tile when v is removed: v's star and, across each face of
-  // it opposite v, the tet there when it rates below the target.
-  std::vector<TetId> removal_cavity(Index v, const std::vector<TetId>& star) const {
+  // it opposite v, the tet there when it rates below the target (or every
+  // one, when `every_neighbour`).
+  std::vector<TetId> removal_cavity(Index v, const std::vector<TetId>& star, bool every_neighbour) const {
     std::vector<TetId> out = star;
     for (TetId t : star) {
       const Tet& T = store_.tet(t);
       const int k = static_cast<int>(std::find(T.begin(), T.end(), v) - T.begin());
       const TetId u = store_.across(t, k);
-      if (u != kNone && fresh_rating(store_.tet(u)) < o_.target_degrees &&
+      if (u != kNone && (every_neighbour || fresh_rating(store_.tet(u)) < o_.target_degrees) &&
           std::find(out.begin(), out.end(), u) == out.end())
         out.push_back(u);
     }
@@ -433,7 +434,9 @@ class Optimiser {
   bool remove_vertex(Index v) {
     const std::vector<TetId> star = store_.tets_around(v);
     if (star.empty()) return false;
-    const std::vector<TetId> cavity = removal_cavity(v, star);
+    return remove_vertex(v, removal_cavity(v, star, false)) || remove_vertex(v, removal_cavity(v, star, true));
+  }
+  bool remove_vertex(Index v, const std::vector<TetId>& cavity) {
     std::vector<std::pair<double, Index>> order;
     for (Index w : link_vertices(v, cavity)) {
       double worst = std::numeric_limits<double>::infinity();
