@@ -9,6 +9,7 @@
 #include <set>
 
 #include "algorithms/fill/boundary_peel.h"
+#include "algorithms/fill/star_placement.h"
 #include "algorithms/fill/void_optimise.h"
 #include "kernel/cells.h"
 #include "kernel/exact_volume.h"
@@ -217,6 +218,36 @@ TEST(VoidOptimise, RemovesASteinerPointWhoseCavityWorstStays) {
   for (auto& f : renumbered) std::replace(f.begin(), f.end(), Index{5}, Index{4});
   EXPECT_EQ(oriented_boundary(tets_of(m)), renumbered);
   EXPECT_NEAR(volume(m), v, 1e-15);
+}
+
+// star_rating_above against star_rating at random places of a shaken grid's
+// inner vertex: the full rating whenever it beats the floor, otherwise a
+// rating at most the floor (so "beats the floor" is decided the same).
+TEST(StarPlacement, RatingAboveAFloorDecidesAsTheFullRating) {
+  const CellMesh m = test::tet_grid(3);
+  TetStore store(m.points, tets_of(m));
+  Index v = kNone;
+  for (Index i = 0; i < static_cast<Index>(m.points.size()) && v == kNone; ++i)
+    if (store.tets_around(i).size() > 20) v = i;  // an inner vertex
+  ASSERT_NE(v, kNone);
+  const std::vector<TetId> star = store.tets_around(v);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> step(-0.3, 0.3), floor(-1, 40);
+  std::size_t first = 0, above = 0;
+  for (int k = 0; k < 500; ++k) {
+    const Vec3 x = store.points()[v] + Vec3{step(rng), step(rng), step(rng)};
+    const double f = floor(rng), full = star_rating(store, v, star, x);
+    const double fast = star_rating_above(store, v, star, x, f, first);
+    ASSERT_LT(first, star.size());
+    if (full > f) {
+      ++above;
+      EXPECT_EQ(fast, full);
+    } else {
+      EXPECT_LE(fast, f);
+    }
+  }
+  EXPECT_GT(above, 50u);
+  EXPECT_LT(above, 450u);
 }
 
 // A tet grid (its height scaled) whose inner vertices were moved at random

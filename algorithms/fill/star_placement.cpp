@@ -12,7 +12,7 @@ namespace {
 template <class Rate>
 Vec3 pattern_search(Vec3 start, double step, int rounds, const Rate& rate, double& rated) {
   Vec3 x = start;
-  rated = rate(x);
+  rated = rate(x, -std::numeric_limits<double>::infinity());
   const double smallest = 1e-3 * step;
   const Vec3 directions[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   for (int round = 0; round < rounds && step > smallest; ++round) {
@@ -20,7 +20,7 @@ Vec3 pattern_search(Vec3 start, double step, int rounds, const Rate& rate, doubl
     double best = rated;
     for (const Vec3& d : directions) {
       const Vec3 y = x + step * d;
-      if (const double q = rate(y); q > best) {
+      if (const double q = rate(y, best); q > best) {
         best = q;
         better = y;
       }
@@ -47,12 +47,25 @@ double tet_rating(const std::vector<Vec3>& points, const Tet& t) {
 }
 
 double star_rating(const TetStore& store, Index v, const std::vector<TetId>& star, Vec3 x) {
+  std::size_t first = 0;
+  return star_rating_above(store, v, star, x, -std::numeric_limits<double>::infinity(), first);
+}
+
+double star_rating_above(const TetStore& store, Index v, const std::vector<TetId>& star, Vec3 x, double floor,
+                         std::size_t& first) {
   const auto& p = store.points();
   double w = std::numeric_limits<double>::infinity();
-  for (TetId t : star) {
+  const std::size_t n = star.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = (first + k) % n;
+    const Tet& t = store.tet(star[i]);
     Vec3 c[4];
-    for (int i = 0; i < 4; ++i) c[i] = store.tet(t)[i] == v ? x : p[store.tet(t)[i]];
+    for (int j = 0; j < 4; ++j) c[j] = t[j] == v ? x : p[t[j]];
     w = std::min(w, tet_rating(c[0], c[1], c[2], c[3]));
+    if (w <= floor) {
+      first = i;
+      return w;
+    }
   }
   return w;
 }
@@ -77,10 +90,12 @@ Vec3 best_star_position(const TetStore& store, Index v, const std::vector<TetId>
     return p[v];
   }
   centroid = (1.0 / n) * centroid;
+  std::size_t first = 0;  // the tet that last ruled a place out is rated first
+  auto rate = [&](Vec3 y, double floor) { return star_rating_above(store, v, star, y, floor, first); };
   Vec3 from = p[v];
-  double from_rating = star_rating(store, v, star, from);
+  double from_rating = rate(from, -std::numeric_limits<double>::infinity());
   auto consider = [&](Vec3 x) {
-    if (const double q = star_rating(store, v, star, x); q > from_rating) {
+    if (const double q = rate(x, from_rating); q > from_rating) {
       from_rating = q;
       from = x;
     }
@@ -90,8 +105,7 @@ Vec3 best_star_position(const TetStore& store, Index v, const std::vector<TetId>
   auto unit = [&] { return static_cast<double>(generator() >> 8) * 0x1p-24; };
   for (int i = 0; i < samples; ++i)
     consider({lo.x + (hi.x - lo.x) * unit(), lo.y + (hi.y - lo.y) * unit(), lo.z + (hi.z - lo.z) * unit()});
-  return pattern_search(
-      from, 0.1 * spacing / n, rounds, [&](Vec3 y) { return star_rating(store, v, star, y); }, best);
+  return pattern_search(from, 0.1 * spacing / n, rounds, rate, best);
 }
 
 }  // namespace hexgap

@@ -6,6 +6,7 @@
 // proposed; the tet store (robust/tet_store.h) decides exactly whether every
 // tet of the star stays strictly positive there.
 #pragma once
+#include <cstddef>
 #include <vector>
 
 #include "kernel/quality.h"  // before the tet store: its CellType::Tet would shadow hexgap::Tet
@@ -21,6 +22,12 @@ double tet_rating(const std::vector<Vec3>& points, const Tet& t);
 
 // The worst rating of the tets `star` of `store` (those using v) with v at x.
 double star_rating(const TetStore& store, Index v, const std::vector<TetId>& star, Vec3 x);
+
+// The same, or a rating of one tet that is at most `floor`, as soon as one is
+// (for a caller that only asks whether x beats `floor`). The star is rated
+// from its position `first` on, and `first` becomes the tet that stopped it.
+double star_rating_above(const TetStore& store, Index v, const std::vector<TetId>& star, Vec3 x, double floor,
+                         std::size_t& first);
 
 // A pattern search (the six axis steps, halved when none helps; at most
 // `rounds` rounds) from the best of v's place, its neighbours' centroid and
