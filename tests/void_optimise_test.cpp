@@ -184,7 +184,7 @@ TEST(VoidOptimise, RemovesASteinerPointNoPlaceMakesGood) {
   VoidOptimiseOptions o;
   o.target_degrees = 40;
   const VoidOptimiseStats s = optimise_void_tets(m, o);
-  EXPECT_EQ(s.contractions, 1u);
+  EXPECT_EQ(s.vertex_removals, 1u);
   ASSERT_EQ(m.block(CellType::Tet).size(), 1u);
   EXPECT_EQ(m.points.size(), 4u);  // v dropped with the cells that used it
   EXPECT_NEAR(worst_dihedral(m), std::acos(1.0 / 3.0) * 180 / M_PI, 1e-9);
@@ -205,7 +205,7 @@ TEST(VoidOptimise, RemovesASteinerPointWhoseCavityWorstStays) {
   VoidOptimiseOptions o;
   o.target_degrees = 40;
   const VoidOptimiseStats s = optimise_void_tets(m, o);
-  EXPECT_EQ(s.contractions, 1u);
+  EXPECT_EQ(s.vertex_removals, 1u);
   EXPECT_EQ(inner_below(m, 40), 0u);
   EXPECT_EQ(s.below_with_inner_vertex, 0u);
   EXPECT_EQ(m.block(CellType::Tet).size(), 2u);
@@ -250,6 +250,22 @@ TEST(StarPlacement, RatingAboveAFloorDecidesAsTheFullRating) {
   EXPECT_LT(above, 450u);
 }
 
+// The shortfall below `target` of the tets `tets`, rated here.
+double shortfall_of(const TetStore& store, const std::vector<TetId>& tets, const std::vector<Index>& moved,
+                    const std::vector<Vec3>& places, double target) {
+  double sum = 0;
+  for (TetId t : tets) {
+    Vec3 c[4];
+    for (int k = 0; k < 4; ++k) {
+      const Index w = store.tet(t)[k];
+      const auto it = std::find(moved.begin(), moved.end(), w);
+      c[k] = it == moved.end() ? store.points()[w] : places[static_cast<std::size_t>(it - moved.begin())];
+    }
+    sum += std::max(0.0, target - tet_min_dihedral_degrees(c[0], c[1], c[2], c[3]));
+  }
+  return sum;
+}
+
 // A tet grid (its height scaled) whose inner vertices were moved at random
 // by `seed`, each move checked by the store, so the mesh stays valid.
 CellMesh shaken_grid(unsigned seed, double sigma, double height = 1) {
@@ -264,6 +280,38 @@ CellMesh shaken_grid(unsigned seed, double sigma, double height = 1) {
   }
   m.points = shaker.points();
   return m;
+}
+
+// On a shaken grid, pairs of neighbouring inner vertices placed together:
+// never a higher shortfall of their stars below the target than where they
+// were (rated independently here), strictly lower for most pairs with one.
+TEST(StarPlacement, JointPlacesLowerTheShortfallOfTheStars) {
+  const CellMesh m = shaken_grid(7, 0.12);
+  TetStore store(m.points, tets_of(m));
+  for (const auto& f : oriented_boundary(tets_of(m)))
+    for (Index v : f) store.lock_vertex(v);
+  std::size_t pairs = 0, lower = 0;
+  for (Index v = 0; v < static_cast<Index>(m.points.size()) && pairs < 40; ++v) {
+    if (store.is_locked(v)) continue;
+    Index w = kNone;
+    for (TetId t : store.tets_around(v))
+      for (Index u : store.tet(t))
+        if (u != v && !store.is_locked(u)) w = u;
+    if (w == kNone) continue;
+    std::vector<TetId> tets = store.tets_around(v);
+    for (TetId t : store.tets_around(w))
+      if (std::find(tets.begin(), tets.end(), t) == tets.end()) tets.push_back(t);
+    const std::vector<Index> both{v, w};
+    const double before = shortfall_of(store, tets, {}, {}, 30);
+    if (before == 0) continue;
+    ++pairs;
+    const std::vector<Vec3> x = best_joint_positions(store, both, tets, 30, 40);
+    const double after = shortfall_of(store, tets, both, x, 30);
+    EXPECT_LE(after, before * (1 + 1e-12));
+    lower += after < before;
+  }
+  EXPECT_GE(pairs, 20u);
+  EXPECT_GT(2 * lower, pairs);
 }
 
 // On a shaken grid, with bad tets, the optimiser
@@ -301,7 +349,7 @@ TEST(VoidOptimise, ImprovesAShakenGridAndKeepsItsBoundary) {
 // pair ends no higher, and the worst is not lower. The output is
 // the same on a second run (the random samples are seeded by the vertex).
 TEST(VoidOptimise, RelaxationOnlyAddsToTheOtherMoves) {
-  std::size_t relaxations = 0;
+  std::size_t relaxations = 0, joint_moves = 0;
   for (unsigned seed : {24u, 32u, 61u}) {
     const CellMesh shaken = shaken_grid(seed, 0.1, 0.2);  // a flat box: its inner vertices have little room
     CellMesh with = shaken, without = shaken, again = shaken;
@@ -315,6 +363,7 @@ TEST(VoidOptimise, RelaxationOnlyAddsToTheOtherMoves) {
     EXPECT_GE(worst_dihedral(with), worst_dihedral(without)) << "seed " << seed;
     EXPECT_EQ(b.relaxations, 0u);
     relaxations += a.relaxations;
+    joint_moves += a.joint_moves;
     optimise_void_tets(again);
     EXPECT_EQ(tets_of(again), tets_of(with));
     ASSERT_EQ(again.points.size(), with.points.size());
@@ -322,6 +371,7 @@ TEST(VoidOptimise, RelaxationOnlyAddsToTheOtherMoves) {
     EXPECT_TRUE(validate_cell_mesh(with).valid());
   }
   EXPECT_GT(relaxations, 0u) << "no seed exercised a relaxation";
+  EXPECT_GT(joint_moves, 0u) << "no seed moved an inner vertex with its neighbours";
 }
 
 // The smallest dihedral angle against the six computed edge by edge (the

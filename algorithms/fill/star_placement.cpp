@@ -108,4 +108,81 @@ Vec3 best_star_position(const TetStore& store, Index v, const std::vector<TetId>
   return pattern_search(from, 0.1 * spacing / n, rounds, rate, best);
 }
 
+std::vector<Vec3> best_joint_positions(const TetStore& store, const std::vector<Index>& vertices,
+                                       const std::vector<TetId>& tets, double target, int rounds) {
+  const auto& p = store.points();
+  std::vector<Vec3> x;
+  for (Index v : vertices) x.push_back(p[v]);
+  // The place of a corner: moved when it is one of `vertices`.
+  auto place = [&](Index w) {
+    const auto it = std::find(vertices.begin(), vertices.end(), w);
+    return it == vertices.end() ? p[w] : x[static_cast<std::size_t>(it - vertices.begin())];
+  };
+  auto rating = [&](std::size_t k) {
+    const Tet& c = store.tet(tets[k]);
+    return tet_rating(place(c[0]), place(c[1]), place(c[2]), place(c[3]));
+  };
+  auto shortfall = [&](double r) { return std::max(0.0, target - r); };
+  std::vector<double> rated(tets.size());
+  std::vector<std::vector<std::size_t>> star(vertices.size());  // positions in `tets` of each vertex's tets
+  double total = 0, spacing = 0;
+  int edges = 0;
+  for (std::size_t k = 0; k < tets.size(); ++k) {
+    const Tet& c = store.tet(tets[k]);
+    rated[k] = rating(k);
+    total += shortfall(rated[k]);
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      if (std::find(c.begin(), c.end(), vertices[i]) != c.end()) star[i].push_back(k);
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b, ++edges) spacing += norm(p[c[a]] - p[c[b]]);
+  }
+  double step = edges > 0 ? 0.1 * spacing / edges : 0;
+  const double smallest = 1e-3 * step;
+  const Vec3 directions[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::vector<char> in_star(tets.size(), 0);
+  std::vector<double> trial, kept;
+  for (int round = 0; round < rounds && step > smallest; ++round) {
+    bool moved = false;
+    for (std::size_t i = 0; i < vertices.size(); ++i) {  // each vertex in turn, the others where the search put them
+      // Only vertex i's tets change: the rest's shortfall and worst are fixed.
+      double rest = total, rest_worst = std::numeric_limits<double>::infinity(), worst_now = rest_worst;
+      for (std::size_t k : star[i]) {
+        in_star[k] = 1;
+        rest -= shortfall(rated[k]);
+      }
+      for (std::size_t k = 0; k < tets.size(); ++k) {
+        worst_now = std::min(worst_now, rated[k]);
+        if (!in_star[k]) rest_worst = std::min(rest_worst, rated[k]);
+      }
+      double best_total = total, best_worst = worst_now;
+      const Vec3 at = x[i];
+      Vec3 better = at;
+      for (const Vec3& d : directions) {
+        x[i] = at + step * d;
+        trial.clear();
+        double sum = rest, worst = rest_worst;
+        for (std::size_t k : star[i]) {
+          trial.push_back(rating(k));
+          sum += shortfall(trial.back());
+          worst = std::min(worst, trial.back());
+        }
+        if (sum < best_total || (sum == best_total && worst > best_worst)) {
+          best_total = sum;
+          best_worst = worst;
+          better = x[i];
+          kept = trial;
+        }
+      }
+      x[i] = better;
+      for (std::size_t k : star[i]) in_star[k] = 0;
+      if (same_coordinates(better, at)) continue;
+      moved = true;
+      total = best_total;
+      for (std::size_t j = 0; j < star[i].size(); ++j) rated[star[i][j]] = kept[j];
+    }
+    if (!moved) step *= 0.5;
+  }
+  return x;
+}
+
 }  // namespace hexgap

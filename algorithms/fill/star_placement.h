@@ -37,4 +37,14 @@ double star_rating_above(const TetStore& store, Index v, const std::vector<TetId
 Vec3 best_star_position(const TetStore& store, Index v, const std::vector<TetId>& star, int samples, int rounds,
                         double& best);
 
+// Places for several vertices at once (an inner vertex and its inner
+// neighbours, whose stars overlap): a pattern search over all their
+// coordinates (each vertex's six axis steps in turn, halved when none helps;
+// at most `rounds` rounds) from where they are, lowering the shortfall of
+// `tets` (the union of their stars) below `target`, the sum of
+// max(0, target - rating), ties broken by the higher worst rating. Returns
+// the places, in the order of `vertices`.
+std::vector<Vec3> best_joint_positions(const TetStore& store, const std::vector<Index>& vertices,
+                                       const std::vector<TetId>& tets, double target, int rounds);
+
 }  // namespace hexgap

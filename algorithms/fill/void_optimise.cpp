@@ -20,10 +20,11 @@ namespace hexgap {
 
 namespace {
 
-constexpr int kBoxSamples = 64;    // random places tried for a vertex before its pattern search
-constexpr int kSmoothRounds = 40;  // pattern search rounds of a smoothing move
-constexpr int kRelaxRounds = 12;   // and after each connectivity move of relax()
-constexpr int kTidyRounds = 4;     // sweeps over the tets of a vertex removal
+constexpr int kBoxSamples = 64;          // random places tried for a vertex before its pattern search
+constexpr int kSmoothRounds = 40;        // pattern search rounds of a smoothing move
+constexpr int kRelaxRounds = 12;         // and after each connectivity move of relax()
+constexpr int kTidyRounds = 4;           // sweeps over the tets of a vertex removal
+constexpr std::size_t kJointLimit = 12;  // vertices moved together at most (an inner vertex and its inner neighbours)
 
 bool even_permutation(const Tet& of, const Tet& as) {
   int pos[4];
@@ -72,6 +73,10 @@ class Optimiser {
         if (!store_.is_locked(v) && unless_settled(v, smooth_failed_, [&](Index u) { return smooth(u); })) return true;
       for (Index v : T)
         if (!store_.is_locked(v) && relaxing && unless_settled(v, relax_failed_, [&](Index u) { return relax(u); }))
+          return true;
+      for (Index v : T)
+        if (!store_.is_locked(v) && relaxing &&
+            unless_settled(v, joint_failed_, [&](Index u) { return smooth_jointly(u); }))
           return true;
     }
     for (Index v : T)
@@ -302,6 +307,42 @@ class Optimiser {
     return true;
   }
 
+  // The inner vertex v moved together with its inner neighbours (where v's
+  // best place is blocked by tets it shares with them): one pattern search
+  // over all their coordinates that lowers their stars' total shortfall
+  // below the target (best_joint_positions), kept as one move when it pays
+  // against what it moved (Summary::pays_against); otherwise rolled back.
+  bool smooth_jointly(Index v) {
+    std::vector<Index> cluster{v};
+    for (Index w : link_vertices(v, store_.tets_around(v)))
+      if (!store_.is_locked(w)) cluster.push_back(w);
+    if (cluster.size() < 2 || cluster.size() > kJointLimit) return false;
+    std::vector<TetId> tets;
+    for (Index w : cluster)
+      for (TetId t : store_.tets_around(w))
+        if (std::find(tets.begin(), tets.end(), t) == tets.end()) tets.push_back(t);
+    const Summary before = summary_of(tets);
+    const std::vector<Vec3> x = best_joint_positions(store_, cluster, tets, o_.target_degrees, kSmoothRounds);
+    const std::size_t mark = store_.begin();
+    bool moved = false;
+    for (std::size_t i = 0; i < cluster.size(); ++i) {
+      if (same_coordinates(x[i], store_.points()[cluster[i]])) continue;
+      moved = true;
+      if (store_.move(cluster[i], x[i]) != TetRefusal::None) {
+        ++stats_.refused_exact;
+        store_.rollback(mark);
+        return false;
+      }
+    }
+    if (!moved || !summary_of(tets).pays_against(before)) {
+      store_.rollback(mark);
+      return false;
+    }
+    store_.commit(mark);
+    ++stats_.joint_moves;
+    return true;
+  }
+
   // A connectivity move in the star of the inner vertex v that need not pay
   // by itself (an edge removal at an edge of v, or a 2-3 flip across a face
   // of a tet of v), followed by smoothing v: where v's star is at a local
@@ -464,7 +505,7 @@ class Optimiser {
         if (store_.alive(t)) after.push_back(t);
       if (summary_of(std::move(after)).pays_against(before)) {
         store_.commit(mark);
-        ++stats_.contractions;
+        ++stats_.vertex_removals;
         return true;
       }
       store_.rollback(mark);
@@ -475,7 +516,7 @@ class Optimiser {
   TetStore& store_;
   // Per vertex and per move kind, the signature of its star when the move
   // last found nothing: an unchanged star is not searched again.
-  std::unordered_map<Index, std::uint64_t> smooth_failed_, relax_failed_, removal_failed_;
+  std::unordered_map<Index, std::uint64_t> smooth_failed_, relax_failed_, joint_failed_, removal_failed_;
   const std::unordered_set<FaceKey, FaceKeyHash>& quads_;
   const VoidOptimiseOptions& o_;
   VoidOptimiseStats& stats_;
@@ -548,7 +589,7 @@ VoidOptimiseStats optimise_void_tets(CellMesh& mesh, const VoidOptimiseOptions& 
   }
   mesh.points = store.points();
   stats.tets_after = kept.size();
-  if (stats.contractions > 0) remove_unused_points(mesh);
+  if (stats.vertex_removals > 0) remove_unused_points(mesh);
   return stats;
 }
 

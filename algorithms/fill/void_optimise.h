@@ -21,13 +21,16 @@
 //    inner, all as one move;
 //  - relaxation, once the moves above have nothing left to do: an edge
 //    removal or a 2-3 flip in the star of an inner vertex that need not pay
-//    by itself, followed by smoothing that vertex, kept as one move.
+//    by itself, followed by smoothing that vertex, kept as one move; and an
+//    inner vertex moved together with its inner neighbours (a pattern
+//    search over all their coordinates on their stars' shortfall below the
+//    target), kept as one move;
 // A move is kept only when the smallest dihedral angle among the tets it
 // changes strictly rises, it does not raise the pair (tets below the target
 // with a vertex inside the void, all tets below the target) among them
 // lexicographically (so the void never ends with more inner-vertex tets
 // below the target than TetGen made; a vertex removal may instead keep that
-// angle and strictly lower the pair), and it makes no tet on the four
+// angle and strictly lower the pair, and so may a joint move), and it makes no tet on the four
 // corners of a quad face of another cell. Passes are bounded (`max_passes`), each visits
 // the tets below the target once, worst first: the work is a checked bound.
 #pragma once
@@ -42,16 +45,17 @@ struct VoidOptimiseOptions {
   int max_passes = 8;
   int max_ring = 7;  // edge removal around edges of at most this many tets
   bool smooth = true;
-  bool relax = true;  // once the other moves are done: connectivity moves around inner vertices, then smoothing
+  bool relax = true;  // once the other moves are done: connectivity moves around inner vertices, then smoothing; inner
+                      // vertices moved with their inner neighbours
 };
 
 struct VoidOptimiseStats {
   std::size_t tets_before = 0, tets_after = 0;
   std::size_t below_target_before = 0, below_target_after = 0;
   double min_dihedral_before = 180, min_dihedral_after = 180;
-  std::size_t edge_removals = 0, flips_23 = 0, smoothing_moves = 0;
-  std::size_t contractions = 0;   // vertex removals
+  std::size_t edge_removals = 0, flips_23 = 0, smoothing_moves = 0, vertex_removals = 0;
   std::size_t relaxations = 0;    // a connectivity move in an inner vertex's star, then smoothing it
+  std::size_t joint_moves = 0;    // an inner vertex moved with its inner neighbours
   std::size_t refused_exact = 0;  // moves that floating point rated better and the store refused
   std::size_t passes = 0;
   // What keeps each tet still below the target, one reason per tet, first that applies:
