@@ -246,12 +246,19 @@ class Optimiser {
     return fresh;
   }
 
+  // The best triangulation of the ring of edge (a, b) (`around`: its tets)
+  // when it rates strictly better than they do; empty otherwise.
+  std::vector<Tet> better_ring_tiling(Index a, Index b, const std::vector<TetId>& around) const {
+    double worst = 0;
+    std::vector<Tet> fresh = ring_tiling(a, b, around, worst);
+    if (fresh.empty() || !(worst > worst_of(around))) return {};
+    return fresh;
+  }
+
   bool remove_edge(Index a, Index b) {
     const std::vector<TetId> around = store_.tets_around(a, b);
-    double worst = 0;
-    const std::vector<Tet> fresh = ring_tiling(a, b, around, worst);
-    if (fresh.empty() || !(worst > worst_of(around))) return false;
-    return keep(around, fresh, stats_.edge_removals);
+    const std::vector<Tet> fresh = better_ring_tiling(a, b, around);
+    return !fresh.empty() && keep(around, fresh, stats_.edge_removals);
   }
 
   // The two tets on the face of t opposite corner k, t and the tet `u`
@@ -269,14 +276,21 @@ class Optimiser {
     return {{d, e, f0, f1}, {d, e, f1, f2}, {d, e, f2, f0}};
   }
 
-  bool flip_23(TetId t, int k) {
-    TetId u = kNone;
-    const std::vector<Tet> fresh = flip_23_tets(t, k, u);
-    if (fresh.empty()) return false;
+  // The 2-3 flip of t and the tet `u` across its face opposite corner k
+  // when its three tets rate strictly better than the two; empty otherwise.
+  std::vector<Tet> better_flip_23(TetId t, int k, TetId& u) const {
+    std::vector<Tet> fresh = flip_23_tets(t, k, u);
+    if (fresh.empty()) return {};
     double worst_new = std::numeric_limits<double>::infinity();
     for (const Tet& n : fresh) worst_new = std::min(worst_new, fresh_rating(n));
-    if (!(worst_new > worst_of({t, u}))) return false;
-    return keep({t, u}, fresh, stats_.flips_23);
+    if (!(worst_new > worst_of({t, u}))) return {};
+    return fresh;
+  }
+
+  bool flip_23(TetId t, int k) {
+    TetId u = kNone;
+    const std::vector<Tet> fresh = better_flip_23(t, k, u);
+    return !fresh.empty() && keep({t, u}, fresh, stats_.flips_23);
   }
 
   double star_rating(Index v, const std::vector<TetId>& star, Vec3 x) const {
@@ -405,13 +419,11 @@ class Optimiser {
     return out;
   }
 
-  // The cavity of `tets` re-tiled as the cone from its vertex w: a tet on
-  // every face of the cavity's oriented boundary that does not hold w.
-  std::vector<Tet> cone_from(Index w, const std::vector<TetId>& tets) const {
-    std::vector<Tet> cavity;
-    for (TetId t : tets) cavity.push_back(store_.tet(t));
+  // A cavity re-tiled as the cone from its vertex w: a tet on every face of
+  // the cavity's oriented boundary `faces` that does not hold w.
+  static std::vector<Tet> cone_from(Index w, const std::vector<std::array<Index, 3>>& faces) {
     std::vector<Tet> fresh;
-    for (const auto& f : oriented_boundary(cavity))
+    for (const auto& f : faces)
       if (f[0] != w && f[1] != w && f[2] != w) fresh.push_back({f[0], f[2], f[1], w});
     return fresh;
   }
@@ -431,18 +443,13 @@ class Optimiser {
           for (int j = i + 1; j < 4 && !replaced; ++j) {
             const std::vector<TetId> around = store_.tets_around(T[i], T[j]);
             if (!std::all_of(around.begin(), around.end(), fresh)) continue;
-            double worst = 0;
-            const std::vector<Tet> tiling = ring_tiling(T[i], T[j], around, worst);
-            replaced =
-                !tiling.empty() && worst > worst_of(around) && store_.replace(around, tiling) == TetRefusal::None;
+            const std::vector<Tet> tiling = better_ring_tiling(T[i], T[j], around);
+            replaced = !tiling.empty() && store_.replace(around, tiling) == TetRefusal::None;
           }
         for (int k = 0; k < 4 && !replaced; ++k) {
           TetId u = kNone;
-          const std::vector<Tet> tiling = flip_23_tets(t, k, u);
-          if (tiling.empty() || !fresh(u)) continue;
-          double worst = std::numeric_limits<double>::infinity();
-          for (const Tet& n : tiling) worst = std::min(worst, fresh_rating(n));
-          replaced = worst > worst_of({t, u}) && store_.replace({t, u}, tiling) == TetRefusal::None;
+          const std::vector<Tet> tiling = better_flip_23(t, k, u);
+          replaced = !tiling.empty() && fresh(u) && store_.replace({t, u}, tiling) == TetRefusal::None;
         }
         changed |= replaced;
       }
@@ -475,24 +482,38 @@ class Optimiser {
   bool remove_vertex(Index v) {
     const std::vector<TetId> star = store_.tets_around(v);
     if (star.empty()) return false;
-    return remove_vertex(v, removal_cavity(v, star, false)) || remove_vertex(v, removal_cavity(v, star, true));
+    const std::vector<TetId> narrow = removal_cavity(v, star, false), wide = removal_cavity(v, star, true);
+    // The same cavity twice would fail twice (a failed try is rolled back exactly).
+    return remove_vertex(v, narrow) || (wide.size() > narrow.size() && remove_vertex(v, wide));
   }
   bool remove_vertex(Index v, const std::vector<TetId>& cavity) {
-    std::vector<std::pair<double, Index>> order;
+    std::vector<Tet> cavity_tets;
+    for (TetId t : cavity) cavity_tets.push_back(store_.tet(t));
+    const std::vector<std::array<Index, 3>> faces = oriented_boundary(cavity_tets);
+    struct Cone {
+      double worst;
+      Index w;
+      std::vector<Tet> tets;
+    };
+    std::vector<Cone> cones;
     for (Index w : link_vertices(v, cavity)) {
+      std::vector<Tet> cone = cone_from(w, faces);
       double worst = std::numeric_limits<double>::infinity();
-      for (const Tet& t : cone_from(w, cavity)) worst = std::min(worst, fresh_rating(t));
-      if (worst > kInvertedRating) order.push_back({-worst, w});
+      for (const Tet& t : cone) worst = std::min(worst, fresh_rating(t));
+      if (worst > kInvertedRating) cones.push_back({worst, w, std::move(cone)});
     }
-    std::sort(order.begin(), order.end());
-    for (const auto& [negated, w] : order) {
+    // Best cone first; ties by the vertex id, as (-worst, w) pairs sorted.
+    std::sort(cones.begin(), cones.end(),
+              [](const Cone& a, const Cone& b) { return a.worst > b.worst || (a.worst == b.worst && a.w < b.w); });
+    for (const Cone& cone : cones) {
+      const Index w = cone.w;
       std::vector<TetId> changed = cavity;  // and the tets that move with w
       if (!store_.is_locked(w))
         for (TetId t : store_.tets_around(w)) changed.push_back(t);
       const Summary before = summary_of(changed);
       const std::size_t mark = store_.begin();
       const TetId first = static_cast<TetId>(store_.tet_slots());
-      if (store_.replace(cavity, cone_from(w, cavity)) != TetRefusal::None) continue;
+      if (store_.replace(cavity, cone.tets) != TetRefusal::None) continue;
       tidy_fresh(first);
       std::vector<TetId> after;
       if (!store_.is_locked(w)) {
