@@ -173,6 +173,12 @@ CellMesh steiner_in_regular_tet(bool with_flat_tet) {
   return m;
 }
 
+VoidOptimiseStats optimise_with_target(CellMesh& m, double degrees) {
+  VoidOptimiseOptions o;
+  o.target_degrees = degrees;
+  return optimise_void_tets(m, o);
+}
+
 // No place for v gives its four tets more than about 35.3 degrees (the
 // centroid's split, by symmetry), below a 40-degree target; the only better
 // tiling is the tet without v, which no flip reaches (v is inside every
@@ -181,9 +187,7 @@ TEST(VoidOptimise, RemovesASteinerPointNoPlaceMakesGood) {
   CellMesh m = steiner_in_regular_tet(false);
   const auto boundary = oriented_boundary(tets_of(m));
   const double v = volume(m);
-  VoidOptimiseOptions o;
-  o.target_degrees = 40;
-  const VoidOptimiseStats s = optimise_void_tets(m, o);
+  const VoidOptimiseStats s = optimise_with_target(m, 40);
   EXPECT_EQ(s.vertex_removals, 1u);
   ASSERT_EQ(m.block(CellType::Tet).size(), 1u);
   EXPECT_EQ(m.points.size(), 4u);  // v dropped with the cells that used it
@@ -202,9 +206,7 @@ TEST(VoidOptimise, RemovesASteinerPointWhoseCavityWorstStays) {
   ASSERT_LT(flat, 5);
   const auto boundary = oriented_boundary(tets_of(m));
   const double v = volume(m);
-  VoidOptimiseOptions o;
-  o.target_degrees = 40;
-  const VoidOptimiseStats s = optimise_void_tets(m, o);
+  const VoidOptimiseStats s = optimise_with_target(m, 40);
   EXPECT_EQ(s.vertex_removals, 1u);
   EXPECT_EQ(inner_below(m, 40), 0u);
   EXPECT_EQ(s.below_with_inner_vertex, 0u);
