@@ -43,6 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_REQUIRE(p.size() == mesh.tets.size());
   FUZZ_REQUIRE(st.invalid_tets <= mesh.tets.size());
   FUZZ_REQUIRE(st.seams_glued <= st.seam_faces);
+  FUZZ_REQUIRE(st.periods_glued <= st.period_faces);
   MeshOptions options;
   options.fill = MeshOptions::Fill::Tetgen;  // the plain §6 fill: the fuzzed stages are §3-§5
   auto run = mesh_tet_mesh(mesh, "fuzz", options, &p, nullptr);

@@ -507,6 +507,102 @@ TEST(FrameField, CylinderSingularitiesFollowTheAxis) {
   }
 }
 
+// A thick tube around the z axis: radii 0.5 and 1, z in [0, 0.5]; `segments`
+// around, `layers` up, `rings` across the annular caps. Outward normals.
+PolySurface tube_surface(int segments, int layers, int rings) {
+  PolySurface s;
+  const int nr = rings + 1, nz = layers + 1;
+  // Vertex (i, r, l): angle i, radius index r (0 inner .. rings outer),
+  // height index l; only those on the boundary are made.
+  std::map<std::array<int, 3>, Index> id;
+  auto vertex = [&](int i, int r, int l) {
+    i %= segments;
+    auto [it, fresh] = id.emplace(std::array<int, 3>{i, r, l}, static_cast<Index>(s.points.size()));
+    if (fresh) {
+      const double a = 2 * M_PI * i / segments, rad = 0.5 + 0.5 * r / rings;
+      s.points.push_back({rad * std::cos(a), rad * std::sin(a), 0.5 * l / layers});
+    }
+    return it->second;
+  };
+  auto quad = [&](Index a, Index b, Index c, Index d) {  // counter-clockwise seen from outside
+    s.facets.push_back(Facet::triangle(a, b, c));
+    s.facets.push_back(Facet::triangle(a, c, d));
+  };
+  for (int i = 0; i < segments; ++i) {
+    for (int l = 0; l < layers; ++l) {
+      quad(vertex(i, nr - 1, l), vertex(i + 1, nr - 1, l), vertex(i + 1, nr - 1, l + 1), vertex(i, nr - 1, l + 1));
+      quad(vertex(i, 0, l), vertex(i, 0, l + 1), vertex(i + 1, 0, l + 1), vertex(i + 1, 0, l));
+    }
+    for (int r = 0; r < rings; ++r) {
+      quad(vertex(i, r, nz - 1), vertex(i, r + 1, nz - 1), vertex(i + 1, r + 1, nz - 1), vertex(i + 1, r, nz - 1));
+      quad(vertex(i, r, 0), vertex(i + 1, r, 0), vertex(i + 1, r + 1, 0), vertex(i, r + 1, 0));
+    }
+  }
+  return s;
+}
+
+// Around the bore of a tube the field turns once, which is no singularity
+// (a full turn is the identity of the cube group): no seam lets the grid
+// wind around, and one coordinate must grow by the circumference in cells.
+// The reduced cut keeps a sheet across the tube whose faces are periods,
+// glued by one integer translation between the inner and the outer
+// circumference in cells; with every identity face glued without a shift
+// (cut_periods off) that coordinate is single-valued and the map folds.
+TEST(FrameAligned, PeriodsLetTheGridWindAroundABore) {
+  MeshOptions o = test::plain_options();
+  o.param_source = MeshOptions::ParamSource::None;
+  o.tet_size = 0.1;
+  auto tets_run = mesh_surface(tube_surface(48, 4, 4), "tube", o, nullptr);
+  ASSERT_TRUE(tets_run.ok()) << tets_run.error_message();
+  const TetMesh m = tet_mesh_from_cells(tets_run.value().mesh);
+  const FrameField field = compute_frame_field(m);
+  const double h = 1.0 / 6;
+  const auto nb = tet_face_neighbors(m);
+  std::array<std::size_t, 2> invalid{};
+  for (bool periods : {true, false}) {
+    SCOPED_TRACE(periods);
+    FrameAlignedOptions fo;
+    fo.cut_periods = periods;
+    FrameAlignedStats st;
+    const Parameterization p = frame_aligned_parameterization(m, field, h, fo, &st);
+    invalid[periods ? 0 : 1] = st.invalid_tets;
+    std::size_t translated = 0;
+    for (Index t = 0; t < static_cast<Index>(m.tets.size()); ++t)
+      for (int f = 0; f < 4; ++f) {
+        const Index n = nb[t][f];
+        if (n == kNone || n < t || !p.facet_valid[t][f]) continue;
+        int g = 0;
+        const auto pairs = test::face_value_pairs(m, p, t, f, n, &g);
+        if (!p.facet_valid[n][g]) continue;
+        // A pure translation: the same shift of every corner, in one coordinate.
+        std::array<double, 3> d{};
+        for (int k = 0; k < 3; ++k) d[k] = pairs[0].second[k] - pairs[0].first[k];
+        bool same = true;
+        for (const auto& pr : pairs)
+          for (int k = 0; k < 3; ++k) same = same && pr.second[k] - pr.first[k] == d[k];
+        const double shift = std::fabs(d[0]) + std::fabs(d[1]) + std::fabs(d[2]);
+        if (!same || shift == 0) continue;
+        ++translated;
+        EXPECT_EQ(shift, std::round(shift));
+        EXPECT_GE(shift, std::floor(2 * M_PI * 0.5 / h));
+        EXPECT_LE(shift, std::ceil(2 * M_PI * 1.0 / h));
+      }
+    if (periods) {
+      EXPECT_GT(st.periods_glued, 0u);
+      EXPECT_EQ(translated, st.periods_glued);
+      EXPECT_LT(st.invalid_tets, m.tets.size() / 100);
+    } else {
+      EXPECT_EQ(st.period_faces, 0u);
+      EXPECT_EQ(translated, 0u);
+    }
+    std::printf("tube, periods %s: %zu tets, %zu period faces glued of %zu, %zu invalid tets, distortion %.2f\n",
+                periods ? "cut" : "glued at 0", m.tets.size(), st.periods_glued, st.period_faces, st.invalid_tets,
+                st.distortion_median);
+  }
+  EXPECT_EQ(invalid[0], 0u);
+  EXPECT_GT(invalid[1], m.tets.size() / 10);
+}
+
 // The icosphere's tets at `tet_size` (TetGen through the pipeline); empty,
 // with a failure recorded, when meshing fails.
 TetMesh sphere_tets(double tet_size) {

@@ -1,6 +1,6 @@
 // PGP3D (algorithms/parameterization/pgp.h): an analytic box, exact grid-map
-// transitions checked by brute force, the curl correction's effect, and end
-// to end runs checked by the validator.
+// transitions checked by brute force, the curl correction against an
+// analytic map, and end to end runs checked by the validator.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -70,6 +70,32 @@ TEST(Pgp, BoxFitsWholeCellsForAnOddSize) {
   }
 }
 
+// The correction follows its map, not the frames: on a box of side 4 with
+// the axis frames and a hex edge of 1, a map with cells of 0.8 makes PGP fit
+// five whole cells a side (125 hexes); the frames alone fit four (64).
+TEST(Pgp, CorrectionFollowsItsMapsCellSize) {
+  TetMesh m = box_tets(8);
+  for (Vec3& p : m.points) p = 0.5 * p;
+  const FrameField field = compute_frame_field(m);
+  const Parameterization guide = test::parameterization_of(m, [](Vec3 p) {
+    return UVW{1.25 * p.x, 1.25 * p.y, 1.25 * p.z};
+  });
+  for (bool curl : {true, false}) {
+    SCOPED_TRACE(curl);
+    PgpOptions po;
+    po.curl_correction = curl;
+    po.guide = &guide;
+    PgpStats st;
+    const Parameterization p = pgp_parameterization(m, field, 1.0, po, &st);
+    EXPECT_EQ(st.guided_axes_share, curl ? 1.0 : 0.0);
+    auto run = mesh_tet_mesh(m, "box", test::plain_options(), &p, nullptr);
+    ASSERT_TRUE(run.ok()) << run.error_message();
+    EXPECT_EQ(run.value().mesh.block(CellType::Hex).size(), curl ? 125u : 64u);
+    EXPECT_EQ(run.value().mesh.block(CellType::Tet).size(), 0u);
+    expect_valid_with_volume_kept(run.value());
+  }
+}
+
 TetMesh part_tets() {
   MeshOptions o = test::plain_options();
   o.param_source = MeshOptions::ParamSource::None;
@@ -81,7 +107,7 @@ TetMesh part_tets() {
 // Across every face between two tets, the corner values of one side are an
 // exact (tolerance 0) signed permutation plus integer shift of the other's:
 // the phases are dyadic, so the later stages see exact grid maps.
-TEST(Pgp, TransitionsAreExactGridMapsAndCurlGoesDown) {
+TEST(Pgp, TransitionsAreExactGridMaps) {
   const TetMesh m = part_tets();
   const FrameField field = compute_frame_field(m);
   const auto nb = tet_face_neighbors(m);
@@ -113,13 +139,10 @@ TEST(Pgp, TransitionsAreExactGridMapsAndCurlGoesDown) {
     // exact grid map, most of them the identity.
     EXPECT_GE(grid_faces + st.cut_faces, faces);
     EXPECT_GT(identity_faces, faces * 3 / 4);
-    if (curl) {
-      EXPECT_LT(st.curl_rms_after, st.curl_rms_before);
-      EXPECT_GE(st.scale_min, 0.5);
-      EXPECT_LE(st.scale_max, 2.0);
-    } else {
+    if (curl)
+      EXPECT_GT(st.guided_axes_share, 0.5);  // most axes follow the integer-grid map
+    else
       EXPECT_EQ(st.curl_rms_after, st.curl_rms_before);
-    }
     EXPECT_GT(st.fixed_phases, 0u);
     EXPECT_LT(st.invalid_tets, m.tets.size() / 2);
   }

@@ -43,10 +43,14 @@ int local_index(const TetMesh& m, Index t, Index v) {
 
 // The frames re-labelled by a breadth-first walk so that face neighbours
 // agree wherever the field allows it.
+// `parent` gets each tet's predecessor in the walk (kNone for its seeds):
+// the walk's tree, across whose faces the axes agree.
 std::vector<Frame> matched_axes(const TetMesh& mesh, const FrameField& field,
-                                const std::vector<std::array<Index, 4>>& nb, std::size_t& failures) {
+                                const std::vector<std::array<Index, 4>>& nb, std::size_t& failures,
+                                std::vector<Index>& parent) {
   const std::size_t nt = mesh.tets.size();
   std::vector<Frame> axes(nt);
+  parent.assign(nt, kNone);
   std::vector<char> seen(nt, 0);
   for (std::size_t seed = 0; seed < nt; ++seed) {
     if (seen[seed]) continue;
@@ -59,6 +63,7 @@ std::vector<Frame> matched_axes(const TetMesh& mesh, const FrameField& field,
         const Index n = nb[t][f];
         if (n == kNone || seen[n]) continue;
         seen[n] = 1;
+        parent[n] = t;
         std::array<int, 3> perm{}, sign{};
         if (match_frames(axes[t], field.tet_frames[n], perm, sign)) {
           for (int k = 0; k < 3; ++k) axes[n][k] = static_cast<double>(sign[k]) * field.tet_frames[n][perm[k]];
@@ -230,6 +235,8 @@ struct InteriorFace {
   int g;  // n's local face
   bool matched, identity;
   std::array<int, 3> perm, sign;  // sign[k] * axes[n][perm[k]] ~ axes[t][k]
+  bool tree = false;              // a face of the matching walk's tree
+  bool period = false;            // an identity face on the reduced cut: glued by a translation, as a seam
 };
 
 // The integer shift of a seam face from the aligned fit.
@@ -248,7 +255,7 @@ class IntegerGridMap {
       : mesh_(mesh),
         nt_(mesh.tets.size()),
         nb_(tet_face_neighbors(mesh)),
-        axes_(matched_axes(mesh, field, nb_, st.matching_failures)),
+        axes_(matched_axes(mesh, field, nb_, st.matching_failures, parent_)),
         fit_(mesh, axes_, hex_edge),
         uf_(12 * nt_),
         glued_(nt_, {1, 1, 1, 1}),  // boundary faces stay valid
@@ -272,15 +279,114 @@ class IntegerGridMap {
         if (F.g == 4) continue;
         F.matched = match_frames(axes_[t], axes_[n], F.perm, F.sign);
         F.identity = F.matched && F.perm == std::array<int, 3>{0, 1, 2} && F.sign == std::array<int, 3>{1, 1, 1};
+        F.tree = parent_[n] == t || parent_[t] == n;
         faces_.push_back(F);
       }
   }
 
-  // Faces whose axes agree: one value per coordinate on both sides (these
-  // relations alone never contradict each other).
+  // The cut reduced to what the grid needs (CubeCover's cut graph): every
+  // face off the walk's tree, then, while an interior edge that is not
+  // singular lies on one face of the cut only, that face glued. What stays
+  // are the sheets from the singular edges to the boundary and the sheets
+  // that cut the handles; across the identity faces among them the grid
+  // may shift by an integer (a period: around the bore of a rocker arm, the
+  // axis along the wall turns with it and comes back shifted by the bore's
+  // circumference in cells). Those faces become `period` faces, glued as
+  // seams with a translation; the others keep a zero shift. Returns their
+  // number.
+  std::size_t find_periods(const std::vector<std::array<Index, 2>>& singular_edges) {
+    using Edge = std::pair<Index, Index>;
+    std::map<Edge, int> state;  // -1: on the boundary or singular (kept); else the cut faces on it
+    const auto& topo = topology(CellType::Tet);
+    for (Index t = 0; t < static_cast<Index>(nt_); ++t)
+      for (int f = 0; f < 4; ++f) {
+        if (nb_[t][f] != kNone) continue;
+        const auto& fv = topo.faces[f].v;
+        for (int i = 0; i < 3; ++i) state[std::minmax(mesh_.tets[t][fv[i]], mesh_.tets[t][fv[(i + 1) % 3]])] = -1;
+      }
+    for (const auto& e : singular_edges) state[std::minmax(e[0], e[1])] = -1;
+    auto face_edges = [&](const InteriorFace& F) {
+      std::array<Index, 3> v{};
+      for (int m = 0; m < 3; ++m) {
+        int a, b;
+        shared_corners(F, m, a, b);
+        v[m] = mesh_.tets[F.t][a];
+      }
+      return std::array<Edge, 3>{std::minmax(v[0], v[1]), std::minmax(v[1], v[2]), std::minmax(v[0], v[2])};
+    };
+    std::map<Edge, std::vector<std::size_t>> faces_on;
+    std::vector<char> cut(faces_.size(), 0);
+    for (std::size_t i = 0; i < faces_.size(); ++i) {
+      if (faces_[i].tree) continue;
+      cut[i] = 1;
+      for (const Edge& e : face_edges(faces_[i])) {
+        faces_on[e].push_back(i);
+        int& c = state[e];
+        if (c >= 0) ++c;
+      }
+    }
+    std::vector<Edge> queue;
+    for (const auto& [e, c] : state)
+      if (c == 1) queue.push_back(e);
+    while (!queue.empty()) {
+      const Edge e = queue.back();
+      queue.pop_back();
+      if (state[e] != 1) continue;
+      for (std::size_t i : faces_on[e]) {
+        if (!cut[i]) continue;
+        cut[i] = 0;
+        for (const Edge& d : face_edges(faces_[i])) {
+          int& c = state[d];
+          if (c > 0 && --c == 1) queue.push_back(d);
+        }
+      }
+    }
+    std::size_t periods = 0;
+    for (std::size_t i = 0; i < faces_.size(); ++i)
+      if (cut[i] && faces_[i].identity) {
+        faces_[i].period = true;
+        ++periods;
+      }
+    return periods;
+  }
+
+  // Periods whose shift rounds to zero in a fit with every period and seam
+  // cut are glued as identity faces, before any patch is fixed.
+  void glue_zero_periods() {
+    const std::vector<double> cut = fit_.solve(uf_, {}, nullptr, false);
+    for (InteriorFace& F : faces_) {
+      if (!F.period) continue;
+      bool zero = true;
+      for (int k = 0; k < 3; ++k) {
+        double sum = 0;
+        for (int m = 0; m < 3; ++m) {
+          int a, b;
+          shared_corners(F, m, a, b);
+          sum += cut[scalar_id(F.t, a, k)] - cut[scalar_id(F.n, b, k)];
+        }
+        zero = zero && std::fabs(sum / 3) < 0.5;
+      }
+      if (!zero) continue;
+      F.period = false;
+      bool all = true;
+      for (int m = 0; m < 3; ++m) {
+        int a, b;
+        shared_corners(F, m, a, b);
+        for (int k = 0; k < 3; ++k) all = uf_.relate(scalar_id(F.t, a, k), scalar_id(F.n, b, k), 1, 0) && all;
+      }
+      if (all)
+        mark_glued(F);
+      else
+        ++st_.relations_refused;
+    }
+  }
+
+  // Faces whose axes agree and that are no period: one value per
+  // coordinate on both sides (these relations alone never contradict each
+  // other).
   void glue_identity_faces() {
     for (const InteriorFace& F : faces_) {
-      if (!F.identity) continue;
+      if (!F.identity || F.period) continue;
       for (int m = 0; m < 3; ++m) {
         int a, b;
         shared_corners(F, m, a, b);
@@ -507,8 +613,8 @@ class IntegerGridMap {
   std::vector<SeamShift> seam_shifts(const std::vector<double>& aligned) {
     std::vector<SeamShift> seams;
     for (const InteriorFace& F : faces_) {
-      if (F.identity || !F.matched) continue;
-      ++st_.seam_faces;
+      if (!F.matched || (F.identity && !F.period)) continue;
+      ++(F.period ? st_.period_faces : st_.seam_faces);
       SeamShift s{&F, {0, 0, 0}, 0};
       bool finite = true;
       for (int k = 0; k < 3; ++k) {
@@ -555,7 +661,7 @@ class IntegerGridMap {
     }
     if (all) {
       mark_glued(F);
-      ++st_.seams_glued;
+      ++(F.period ? st_.periods_glued : st_.seams_glued);
     }
     return all;
   }
@@ -644,6 +750,7 @@ class IntegerGridMap {
   const TetMesh& mesh_;
   std::size_t nt_;
   std::vector<std::array<Index, 4>> nb_;
+  std::vector<Index> parent_;  // the matching walk's tree (matched_axes)
   std::vector<Frame> axes_;
   GradientFit fit_;
   RelationUnionFind uf_;
@@ -704,8 +811,10 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
   FrameAlignedStats st;
   IntegerGridMap map(mesh, field, hex_edge, st);
   map.find_interior_faces();
+  if (options.cut_periods) map.find_periods(field.singular_edges);
   map.glue_identity_faces();
   map.relate_boundary_patches(options);
+  if (options.cut_periods) map.glue_zero_periods();
   std::vector<double> aligned = map.aligned_fit(map.shifted_cut_fit());
   st.completed_triangles = map.complete_patches(aligned, options);
   if (st.completed_triangles > 0) aligned = map.refit(aligned);

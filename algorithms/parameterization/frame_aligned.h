@@ -12,7 +12,12 @@
 //    the grid map x_t = R x_n + T with T an integer vector: rounded from a
 //    fit in which the seams are cut for the clearest face of a seam sheet,
 //    then implied by the relations for the faces next to it, so that a
-//    sheet is glued by one translation. A relation that contradicts the
+//    sheet is glued by one translation. The same holds for periods: the
+//    faces whose axes agree but which stay on the cut once it is reduced
+//    to the singular edges' and the handles' sheets (around a bore the
+//    grid winds and comes back shifted by an integer); those whose shift
+//    rounds to zero in a first cut fit are glued as identities before the
+//    patches are fixed. A relation that contradicts the
 //    ones already made (around a singular edge, or at a patch fixed at
 //    another level) is refused and the face stays cut and invalid.
 // 3. Least-squares fits of the gradients to the matched axes divided by
@@ -49,6 +54,8 @@ struct FrameAlignedStats {
   std::size_t matching_failures = 0;    // neighbour frames with no clear matching
   std::size_t seam_faces = 0;           // faces across which the matched axes differ by a rotation
   std::size_t seams_glued = 0;          // of those, glued by an integer grid map
+  std::size_t period_faces = 0;         // identity faces on the reduced cut, their shift not zero in a cut fit
+  std::size_t periods_glued = 0;        // of those, glued by an integer translation
   std::size_t relations_refused = 0;    // scalar relations contradicting earlier ones (faces left cut)
   double distortion_median = 0, distortion_max = 0;  // per tet: condition number of the map's Jacobian
   std::size_t solver_iterations = 0;                 // conjugate gradient iterations, the three fits together
@@ -99,6 +106,13 @@ struct FrameAlignedOptions {
   double completion_margin = 1;
   // After the last fit, the foldover-free refinement (untangle.h).
   bool untangle = true;
+  // Periods (frame_aligned.cpp, find_periods): the identity faces on the
+  // reduced cut may carry an integer translation, as seams do, so a grid
+  // can wind around a bore or a handle. Off: every identity face is glued
+  // with no shift (measured, docs/decisions/007-integer-grid-map.md: the
+  // rocker arm's frame-field map off 3,793 invalid tets and 841 extraction
+  // charts, on 41 and 39).
+  bool cut_periods = true;
 };
 
 Parameterization frame_aligned_parameterization(const TetMesh& mesh, const FrameField& field, double hex_edge,

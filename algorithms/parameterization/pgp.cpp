@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "algorithms/parameterization/frame_aligned.h"
 #include "algorithms/parameterization/param_measures.h"
 #include "algorithms/solvers/conjugate_gradient.h"
 #include "algorithms/solvers/sparse_assembly.h"
@@ -60,7 +61,7 @@ class IncidentEdges {
 class EdgeField {
  public:
   EdgeField(const TetMesh& mesh, std::vector<std::array<Index, 2>> edges, const std::vector<Frame>& frames, double h)
-      : mesh_(mesh), frames_(frames), h_(h), edges_(std::move(edges)) {
+      : mesh_(mesh), axes_(frames), h_(h), edges_(std::move(edges)) {
     match_.resize(edges_.size());
     ok_.assign(edges_.size(), 0);
     // A frame that is not orthonormal (non-finite, zero or scaled axes)
@@ -80,14 +81,15 @@ class EdgeField {
                        match_frames(frames[edges_[e][0]], frames[edges_[e][1]], match_[e].perm, match_[e].sign)
                    ? 1
                    : 0;
-    scale_.assign(3 * mesh.points.size(), 1.0);
   }
   const std::vector<std::array<Index, 2>>& edges() const { return edges_; }
   bool ok(std::size_t e) const { return ok_[e] != 0; }
   const Matching& matching(std::size_t e) const { return match_[e]; }
-  std::vector<double>& scales() { return scale_; }
+  // The vectors whose projections on an edge predict its turns: the frame
+  // axes unless replaced (guided_axes), matched as the frames are.
+  void set_axes(std::vector<Frame> axes) { axes_ = std::move(axes); }
   // cos and sin of 2 pi turn(e, k) for every edge and axis, computed once the
-  // scales are final (the solve and the sweeps read them many times).
+  // axes are final (the solve and the sweeps read them many times).
   void freeze_turns() {
     rotation_.resize(edges_.size());
     for (std::size_t e = 0; e < edges_.size(); ++e)
@@ -113,18 +115,12 @@ class EdgeField {
     m = a < b ? match_[e] : inverse(match_[e]);
     return true;
   }
-  // Coefficients of the turn of axis k along edge e on the scales of its
-  // two ends: turn = alpha * scale(i, k) + beta * scale(j, perm[k]).
-  void turn_coefficients(std::size_t e, int k, double& alpha, double& beta) const {
+  // The turn of axis k of the first end's frame along edge e: the edge
+  // projected on the mean of the two ends' matched axes, in cells.
+  double turn(std::size_t e, int k) const {
     const Index i = edges_[e][0], j = edges_[e][1];
     const Vec3 d = mesh_.points[j] - mesh_.points[i];
-    alpha = dot(frames_[i][k], d) / (2 * h_);
-    beta = match_[e].sign[k] * dot(frames_[j][match_[e].perm[k]], d) / (2 * h_);
-  }
-  double turn(std::size_t e, int k) const {
-    double a, b;
-    turn_coefficients(e, k, a, b);
-    return a * scale_[3 * edges_[e][0] + k] + b * scale_[3 * edges_[e][1] + match_[e].perm[k]];
+    return (dot(axes_[i][k], d) + match_[e].sign[k] * dot(axes_[j][match_[e].perm[k]], d)) / (2 * h_);
   }
   // The predicted turn from a to b of axis k of a frame that matches a's by
   // m (axis k of it ~ m.sign[k] * axis m.perm[k] of a's).
@@ -142,12 +138,11 @@ class EdgeField {
 
  private:
   const TetMesh& mesh_;
-  const std::vector<Frame>& frames_;
+  std::vector<Frame> axes_;
   double h_;
   std::vector<std::array<Index, 2>> edges_;
   std::vector<Matching> match_;
   std::vector<char> ok_;
-  std::vector<double> scale_;
   std::vector<std::array<double, 6>> rotation_;
 };
 
@@ -160,67 +155,77 @@ Eigen::VectorXd solve_spd(const Eigen::SparseMatrix<double>& A, const Eigen::Vec
   return cg.x.allFinite() ? cg.x : guess;
 }
 
-// The rows of the triangle curl, per axis of the triangle's first vertex:
-// (variable, coefficient) triples over the scales. Triangles whose
-// matchings do not compose are skipped.
-template <class RowFn>
-void for_each_curl_row(const TetMesh& mesh, const EdgeField& ef, RowFn&& row) {
+// The root mean square over the triangles of the mesh and the axes of
+// their first vertex of the predicted turns' sum around the triangle (in
+// cells; zero for the gradient of a map). Triangles whose matchings do not
+// compose are skipped.
+double curl_rms(const TetMesh& mesh, const EdgeField& ef) {
+  double sum = 0;
+  std::size_t n = 0;
   for (const auto& f : tet_mesh_faces(mesh)) {
     const long e01 = ef.find(f[0], f[1]), e12 = ef.find(f[1], f[2]), e02 = ef.find(f[0], f[2]);
     if (!ef.ok(e01) || !ef.ok(e12) || !ef.ok(e02)) continue;
     const Matching &m01 = ef.matching(e01), &m12 = ef.matching(e12);
     if (!(compose(m01, m12) == ef.matching(e02))) continue;
     for (int k = 0; k < 3; ++k) {
-      const int k1 = m01.perm[k], k2 = m12.perm[k1];
-      const double s1 = m01.sign[k];
-      double a01, b01, a12, b12, a02, b02;
-      ef.turn_coefficients(e01, k, a01, b01);
-      ef.turn_coefficients(e12, k1, a12, b12);
-      ef.turn_coefficients(e02, k, a02, b02);
-      // curl = turn01(k) + s1 * turn12(k1) - turn02(k)
-      row(std::array<Index, 3>{3 * f[0] + k, 3 * f[1] + k1, 3 * f[2] + k2},
-          std::array<double, 3>{a01 - a02, b01 + s1 * a12, s1 * b12 - b02});
+      const double r = ef.turn(e01, k) + m01.sign[k] * ef.turn(e12, m01.perm[k]) - ef.turn(e02, k);
+      sum += r * r;
+      ++n;
     }
   }
-}
-
-double curl_rms(const TetMesh& mesh, const EdgeField& ef, const std::vector<double>& scale) {
-  double sum = 0;
-  std::size_t n = 0;
-  for_each_curl_row(mesh, ef, [&](const std::array<Index, 3>& v, const std::array<double, 3>& c) {
-    const double r = c[0] * scale[v[0]] + c[1] * scale[v[1]] + c[2] * scale[v[2]];
-    sum += r * r;
-    ++n;
-  });
   return n ? std::sqrt(sum / double(n)) : 0;
 }
 
-// Per-vertex, per-axis scales minimising the squared triangle curl plus
-// stiffness * (scale - 1)^2; clamped to [1/2, 2].
-void correct_curl(const TetMesh& mesh, EdgeField& ef, double stiffness, PgpStats& st) {
-  const Index n = static_cast<Index>(3 * mesh.points.size());
-  SparseAssembly assembly(n, n);
-  for_each_curl_row(mesh, ef, [&](const std::array<Index, 3>& v, const std::array<double, 3>& c) {
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) assembly.add(v[a], v[b], c[a] * c[b]);
-  });
-  for (Index i = 0; i < n; ++i) assembly.add(i, i, stiffness);
-  const Eigen::SparseMatrix<double> A = assembly.finish();
-  const Eigen::VectorXd rhs = Eigen::VectorXd::Constant(n, stiffness);
-  const Eigen::VectorXd s = solve_spd(A, rhs, Eigen::VectorXd::Ones(n), st);
-  // The least squares can lower the curl by shrinking every scale (the
-  // curl is linear in them): divided by their mean, the scales keep the
-  // hex edge the user asked for on average.
-  const double mean = s.mean();
-  const double normalise = std::isfinite(mean) && mean > 0 ? 1 / mean : 1;
-  auto& scale = ef.scales();
-  st.scale_min = HUGE_VAL;
-  st.scale_max = -HUGE_VAL;
-  for (Index i = 0; i < n; ++i) {
-    scale[i] = std::clamp(s[i] * normalise, 0.5, 2.0);
-    st.scale_min = std::min(st.scale_min, scale[i]);
-    st.scale_max = std::max(st.scale_max, scale[i]);
+// The axes a guide map's gradients give each vertex: for axis k of the
+// vertex's frame, in every incident tet where the guide is valid and
+// positive, the row of its Jacobian (times the hex edge) that follows the
+// axis best, signed to agree with it; their volume-weighted mean. An axis
+// no tet follows (within 45 degrees) keeps the frame's. The guide is a
+// gradient, so these axes are nearly curl-free: the curl correction taken
+// from a real map. (Turns taken per edge from the map's own differences
+// instead, averaged over the edge's valid tets, measured worse: the 200k-tet
+// fandisk 84.9 / 73.2 -> 83.1 / 71.6.)
+std::vector<Frame> guided_axes(const TetMesh& mesh, const std::vector<Frame>& frames, const Parameterization& guide,
+                               double h, std::size_t& guided) {
+  const std::size_t nv = mesh.points.size();
+  std::vector<Frame> sum(nv, Frame{Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{0, 0, 0}});
+  std::vector<std::array<double, 3>> weight(nv, {0, 0, 0});
+  for (Index t = 0; t < static_cast<Index>(mesh.tets.size()); ++t) {
+    const auto& valid = guide.facet_valid[t];
+    if (!(valid[0] && valid[1] && valid[2] && valid[3])) continue;
+    std::array<Vec3, 4> g;
+    double vol;
+    if (!tet_gradients(mesh, t, g, vol)) continue;
+    std::array<Vec3, 3> row{};
+    for (int c = 0; c < 4; ++c)
+      for (int j = 0; j < 3; ++j) row[j] = row[j] + (guide.corners[t][c][j] * h) * g[c];
+    const double det = dot(row[0], cross(row[1], row[2]));
+    if (!(det > 0) || !std::isfinite(det)) continue;
+    for (Index v : mesh.tets[t])
+      for (int k = 0; k < 3; ++k) {
+        int best = 0;
+        double best_dot = 0;
+        for (int j = 0; j < 3; ++j) {
+          const double d = dot(row[j], frames[v][k]);
+          if (std::fabs(d) > std::fabs(best_dot)) {
+            best = j;
+            best_dot = d;
+          }
+        }
+        if (!(std::fabs(best_dot) >= std::sqrt(0.5) * norm(row[best]))) continue;
+        sum[v][k] = sum[v][k] + (best_dot > 0 ? vol : -vol) * row[best];
+        weight[v][k] += vol;
+      }
   }
+  std::vector<Frame> axes = frames;
+  guided = 0;
+  for (std::size_t v = 0; v < nv; ++v)
+    for (int k = 0; k < 3; ++k)
+      if (weight[v][k] > 0) {
+        axes[v][k] = (1 / weight[v][k]) * sum[v][k];
+        ++guided;
+      }
+  return axes;
 }
 
 // The (vertex, axis) phases fixed at 0: axes within 30 degrees of the normal
@@ -611,12 +616,16 @@ Parameterization pgp_parameterization(const TetMesh& mesh, const FrameField& fie
   const IncidentEdges incident(nv, edges);
   relabel_frames(edges, incident, frames);
   EdgeField ef(mesh, std::move(edges), frames, hex_edge);
-  st.curl_rms_before = curl_rms(mesh, ef, ef.scales());
+  st.curl_rms_before = curl_rms(mesh, ef);
+  st.curl_rms_after = st.curl_rms_before;
   if (options.curl_correction) {
-    correct_curl(mesh, ef, options.curl_stiffness, st);
-    st.curl_rms_after = curl_rms(mesh, ef, ef.scales());
-  } else {
-    st.curl_rms_after = st.curl_rms_before;
+    Parameterization own_guide;
+    if (!options.guide) own_guide = frame_aligned_parameterization(mesh, field, hex_edge, options.guide_options);
+    const Parameterization& guide = options.guide ? *options.guide : own_guide;
+    std::size_t guided = 0;
+    ef.set_axes(guided_axes(mesh, frames, guide, hex_edge, guided));
+    st.guided_axes_share = nv == 0 ? 0 : double(guided) / double(3 * nv);
+    st.curl_rms_after = curl_rms(mesh, ef);
   }
   ef.freeze_turns();
   const std::vector<char> fixed = boundary_phases(mesh, frames);

@@ -14,11 +14,16 @@
 // which makes it a sparse linear solve (conjugate gradients, incomplete
 // Cholesky) instead of the eigenproblem of the unconstrained method.
 //
-// Curl correction (optional, default on): before the solve, the frame axes
-// are scaled per vertex and per axis so that the predicted turns sum to zero
-// around the triangles of the mesh as nearly as possible (least squares of
-// the triangle curl plus a stiffness term pulling every scale to 1). Our
-// own formulation of the idea, not a transcription of the paper's.
+// Curl correction (optional, default on): the frame's unit axes predict
+// turns that do not sum to zero around a triangle (the field is no gradient),
+// and the phases then slip. With the correction, the turns follow instead
+// the gradients of an integer-grid map of the same field (frame_aligned.h:
+// a relaxed least-squares fit of the frames with the boundary on integers,
+// rounded and untangled), averaged per vertex over the tets where that map
+// is valid; axes no valid tet follows keep the frame's. A map's gradient is
+// curl-free within its charts and already fits the boundary's integer
+// spacing, so PGP's phases keep whole cells where the map does and join
+// smoothly across the seams the map leaves cut.
 //
 // Per tet, the corner values are the phases read in the frame of its first
 // corner, each unwrapped by the integer that brings its difference to the
@@ -32,6 +37,7 @@
 // point throughout; the later stages check everything exactly.
 #pragma once
 #include "algorithms/frame_field/frame_field.h"
+#include "algorithms/parameterization/frame_aligned.h"
 #include "kernel/parameterization.h"
 #include "kernel/tet_mesh.h"
 
@@ -39,7 +45,10 @@ namespace hexgap {
 
 struct PgpOptions {
   bool curl_correction = true;
-  double curl_stiffness = 0.1;  // weight of (scale - 1)^2 against the triangle curl (in cells^2)
+  // The correction's map: computed with guide_options unless given here
+  // (any map of the same tet mesh; its invalid facets are left out).
+  const Parameterization* guide = nullptr;
+  FrameAlignedOptions guide_options;
 };
 
 struct PgpStats {
@@ -51,7 +60,7 @@ struct PgpStats {
   std::size_t cut_faces = 0;          // interior faces whose transition is not an exact grid map (a phase slip)
   std::size_t invalid_tets = 0;       // all reasons, inverted and flat included
   double curl_rms_before = 0, curl_rms_after = 0;    // triangle curl of the predicted turns, in cells
-  double scale_min = 1, scale_max = 1;               // of the curl correction
+  double guided_axes_share = 0;                      // (vertex, axis) pairs whose turns the correction's map gives
   double distortion_median = 0, distortion_max = 0;  // per tet: condition number of the map's Jacobian
   std::size_t solver_iterations = 0, unconverged_fits = 0;
 };

@@ -72,8 +72,8 @@ struct MeshRun {
     double singular_length = 0, singular_length_diagonals = 0, boundary_rotation_p90_degrees = 0;
     std::size_t singular_edges_on_boundary = 0;
     std::size_t completed_triangles = 0;  // boundary triangles that joined a patch (FrameAlignedOptions)
-    std::size_t patches = 0, invalid_tets = 0, matching_failures = 0, seam_faces = 0, seams_glued = 0,
-                relations_refused = 0;
+    std::size_t patches = 0, invalid_tets = 0, matching_failures = 0, seam_faces = 0, seams_glued = 0, period_faces = 0,
+                periods_glued = 0, relations_refused = 0;
     // FrameAlignedStats::untangle_*
     std::size_t untangle_inverted_before = 0, untangle_inverted_after = 0, untangle_region_tets = 0;
     int untangle_iterations = 0;

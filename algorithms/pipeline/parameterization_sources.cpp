@@ -109,16 +109,18 @@ void record_frame_field(MeshRun::FrameStats& f, const FrameField& field) {
   f.lbfgs_iterations = field.lbfgs_iterations_done;
 }
 
-Parameterization pgp_from_field(MeshRun& run, const TetMesh& tets, const FrameField& field, bool curl_correction,
+Parameterization pgp_from_field(MeshRun& run, const TetMesh& tets, const FrameField& field, const MeshOptions& options,
                                 double h, StageClock& clock) {
+  const bool curl_correction = options.param_source == MeshOptions::ParamSource::Pgp;
   PgpOptions po;
   po.curl_correction = curl_correction;
+  po.guide_options = integer_grid_options(options);
   PgpStats st;
   Parameterization p = pgp_parameterization(tets, field, h, po, &st);
   auto& f = run.frame_stats;
   f.method = curl_correction ? "pgp" : "pgp-nocurl";
   clock.finish(std::string("parameterization (PGP3D") +
-               (curl_correction ? ", curl corrected)" : ", no curl correction)"));
+               (curl_correction ? ", curl corrected by the integer-grid map)" : ", no curl correction)"));
   f.matching_failures = st.unmatched_edges;
   f.fixed_phases = st.fixed_phases;
   f.weak_tets = st.weak_tets;
@@ -150,12 +152,16 @@ Parameterization integer_grid_from_field(MeshRun& run, const TetMesh& tets, cons
   f.matching_failures = st.matching_failures;
   f.seam_faces = st.seam_faces;
   f.seams_glued = st.seams_glued;
+  f.period_faces = st.period_faces;
+  f.periods_glued = st.periods_glued;
   f.relations_refused = st.relations_refused;
   record_integer_grid_measures(f, st, tets.tets.size());
   run.events.push_back({EventKind::IntegerGridParameterization,
                         {{"hex_size", h},
                          {"seams_glued", double(st.seams_glued)},
                          {"seam_faces", double(st.seam_faces)},
+                         {"periods_glued", double(st.periods_glued)},
+                         {"period_faces", double(st.period_faces)},
                          {"singular_edges", double(field.singular_edges.size())},
                          {"invalid_tets", double(st.invalid_tets)},
                          {"untangle_inverted_before", double(st.untangle_inverted_before)},
@@ -185,7 +191,7 @@ Parameterization computed_parameterization(MeshRun& run, const TetMesh& tets, co
     run.field_tet_frames.assign(field.tet_frames.begin(), field.tet_frames.end());
   record_frame_field(run.frame_stats, field);
   if (options.param_source == Source::Pgp || options.param_source == Source::PgpNoCurl)
-    return pgp_from_field(run, tets, field, options.param_source == Source::Pgp, h, clock);
+    return pgp_from_field(run, tets, field, options, h, clock);
   return integer_grid_from_field(run, tets, field, options, h, clock);
 }
 

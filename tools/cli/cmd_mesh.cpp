@@ -236,7 +236,8 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
       "hexes plus half the boundary's area in quads), 'ff' or 'cubecover' (frame field, then a CubeCover-style "
       "integer-grid map: seams glued, boundary "
       "on integer isovalues; singular edges not constrained to grid lines), 'pgp' / 'pgp-nocurl' (frame "
-      "field, then PGP3D with / without curl correction), 'global' (the same integer-grid map for one "
+      "field, then PGP3D with its turns taken from the 'ff' map's gradients / from the frames alone), 'global' (the "
+      "same integer-grid map for one "
       "frame everywhere, the one the boundary is most aligned with: one chart, no singular edge), 'axis' (analytic, "
       "axis-aligned; the built-in part's default), 'none' (tetrahedral baseline), or a file "
       "(docs/formats.md, tet mesh inputs)");

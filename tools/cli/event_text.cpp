@@ -38,14 +38,15 @@ std::string parameterization_sentence(const Event& e) {
           "parameterization: PGP3D (%s), hex edge %g; %zu boundary phases fixed; triangle curl %.3g -> %.3g cells "
           "(rms); %zu tets invalid (%zu where the phases disagree, %zu with matchings that do not compose); %zu faces "
           "cut (phase slips)",
-          e.number("curl_corrected") != 0 ? "curl corrected" : "no curl correction", e.number("hex_size"),
-          size(e, "fixed_phases"), e.number("curl_rms_before"), e.number("curl_rms_after"), size(e, "invalid_tets"),
-          size(e, "weak_tets"), size(e, "inconsistent_tets"), size(e, "cut_faces"));
+          e.number("curl_corrected") != 0 ? "curl corrected by the integer-grid map" : "no curl correction",
+          e.number("hex_size"), size(e, "fixed_phases"), e.number("curl_rms_before"), e.number("curl_rms_after"),
+          size(e, "invalid_tets"), size(e, "weak_tets"), size(e, "inconsistent_tets"), size(e, "cut_faces"));
     case EventKind::IntegerGridParameterization:
       return "parameterization: frame-aligned integer-grid map (CubeCover-style, each seam sheet glued by one "
              "translation), hex edge " +
              std::to_string(e.number("hex_size")) + "; " + count(e, "seams_glued") + " of " + count(e, "seam_faces") +
-             " seam faces glued by integer grid maps; " + count(e, "singular_edges") +
+             " seam faces glued by integer grid maps, " + count(e, "periods_glued") + " of " +
+             count(e, "period_faces") + " period faces by integer translations; " + count(e, "singular_edges") +
              " singular edges; facets on them flagged invalid, and inverted tets (" + count(e, "invalid_tets") + ")" +
              (e.number("untangle_inverted_before") > 0
                   ? "; untangling took the tets the last fit inverted from " + count(e, "untangle_inverted_before") +

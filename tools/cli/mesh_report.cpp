@@ -119,6 +119,8 @@ nlohmann::json parameterization_report(const MeshRun& r) {
           {"matching_failures", r.frame_stats.matching_failures},
           {"seam_faces", r.frame_stats.seam_faces},
           {"seams_glued", r.frame_stats.seams_glued},
+          {"period_faces", r.frame_stats.period_faces},
+          {"periods_glued", r.frame_stats.periods_glued},
           {"relations_refused", r.frame_stats.relations_refused},
           {"max_rounding", r.frame_stats.max_rounding},
           {"untangle_inverted_before", r.frame_stats.untangle_inverted_before},
