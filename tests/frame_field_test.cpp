@@ -420,6 +420,20 @@ TEST(RelationUnionFind, AgreesWithBruteForce) {
 // axis, so the singular edges gather along the axis (§7.2.1's case, with
 // the non-linear option). Printed and asserted: most of the singular length
 // lies within 0.3 of the axis, against a wall at distance 1.
+// TetGen's tets of a closed surface at `tet_size`, through the pipeline;
+// empty, with a failure recorded, when meshing fails.
+TetMesh surface_tets(const PolySurface& surface, double tet_size) {
+  MeshOptions o = test::plain_options();
+  o.param_source = MeshOptions::ParamSource::None;
+  o.tet_size = tet_size;
+  auto run = mesh_surface(surface, "surface", o, nullptr);
+  if (!run.ok()) {
+    ADD_FAILURE() << run.error_message();
+    return {};
+  }
+  return tet_mesh_from_cells(run.value().mesh);
+}
+
 PolySurface cylinder_surface(int segments, int layers, int rings) {
   PolySurface s;
   std::map<std::array<int, 3>, Index> id;  // (kind, i, j) -> vertex
@@ -461,12 +475,8 @@ PolySurface cylinder_surface(int segments, int layers, int rings) {
 }
 
 TEST(FrameField, CylinderSingularitiesFollowTheAxis) {
-  MeshOptions o = test::plain_options();
-  o.param_source = MeshOptions::ParamSource::None;
-  o.tet_size = 0.15;
-  auto tets_run = mesh_surface(cylinder_surface(48, 16, 8), "cylinder", o, nullptr);
-  ASSERT_TRUE(tets_run.ok()) << tets_run.error_message();
-  const TetMesh m = tet_mesh_from_cells(tets_run.value().mesh);
+  const TetMesh m = surface_tets(cylinder_surface(48, 16, 8), 0.15);
+  ASSERT_FALSE(m.tets.empty());
   for (bool lbfgs : {false, true}) {
     SCOPED_TRACE(lbfgs ? "L-BFGS" : "sweeps");
     FrameFieldOptions fo;
@@ -549,12 +559,8 @@ PolySurface tube_surface(int segments, int layers, int rings) {
 // circumference in cells; with every identity face glued without a shift
 // (cut_periods off) that coordinate is single-valued and the map folds.
 TEST(FrameAligned, PeriodsLetTheGridWindAroundABore) {
-  MeshOptions o = test::plain_options();
-  o.param_source = MeshOptions::ParamSource::None;
-  o.tet_size = 0.1;
-  auto tets_run = mesh_surface(tube_surface(48, 4, 4), "tube", o, nullptr);
-  ASSERT_TRUE(tets_run.ok()) << tets_run.error_message();
-  const TetMesh m = tet_mesh_from_cells(tets_run.value().mesh);
+  const TetMesh m = surface_tets(tube_surface(48, 4, 4), 0.1);
+  ASSERT_FALSE(m.tets.empty());
   const FrameField field = compute_frame_field(m);
   const double h = 1.0 / 6;
   const auto nb = tet_face_neighbors(m);
@@ -603,19 +609,8 @@ TEST(FrameAligned, PeriodsLetTheGridWindAroundABore) {
   EXPECT_GT(invalid[1], m.tets.size() / 10);
 }
 
-// The icosphere's tets at `tet_size` (TetGen through the pipeline); empty,
-// with a failure recorded, when meshing fails.
-TetMesh sphere_tets(double tet_size) {
-  MeshOptions o = test::plain_options();
-  o.param_source = MeshOptions::ParamSource::None;
-  o.tet_size = tet_size;
-  auto run = mesh_surface(test::icosphere(3), "sphere", o, nullptr);
-  if (!run.ok()) {
-    ADD_FAILURE() << run.error_message();
-    return {};
-  }
-  return tet_mesh_from_cells(run.value().mesh);
-}
+// The icosphere's tets at `tet_size`.
+TetMesh sphere_tets(double tet_size) { return surface_tets(test::icosphere(3), tet_size); }
 
 // A sphere's frame field has singular curves, so the breadth-first matching
 // leaves seams. Glued, every face valid on both sides carries an exact grid

@@ -305,15 +305,6 @@ class IntegerGridMap {
         for (int i = 0; i < 3; ++i) state[std::minmax(mesh_.tets[t][fv[i]], mesh_.tets[t][fv[(i + 1) % 3]])] = -1;
       }
     for (const auto& e : singular_edges) state[std::minmax(e[0], e[1])] = -1;
-    auto face_edges = [&](const InteriorFace& F) {
-      std::array<Index, 3> v{};
-      for (int m = 0; m < 3; ++m) {
-        int a, b;
-        shared_corners(F, m, a, b);
-        v[m] = mesh_.tets[F.t][a];
-      }
-      return std::array<Edge, 3>{std::minmax(v[0], v[1]), std::minmax(v[1], v[2]), std::minmax(v[0], v[2])};
-    };
     std::map<Edge, std::vector<std::size_t>> faces_on;
     std::vector<char> cut(faces_.size(), 0);
     for (std::size_t i = 0; i < faces_.size(); ++i) {
@@ -677,18 +668,8 @@ class IntegerGridMap {
     std::sort(seams.begin(), seams.end(),
               [](const SeamShift& a, const SeamShift& b) { return a.residual < b.residual; });
     std::map<std::pair<Index, Index>, std::vector<std::size_t>> by_edge;
-    auto edges = [&](const InteriorFace& F) {
-      std::array<Index, 3> v{};
-      for (int m = 0; m < 3; ++m) {
-        int a, b;
-        shared_corners(F, m, a, b);
-        v[m] = mesh_.tets[F.t][a];
-      }
-      return std::array<std::pair<Index, Index>, 3>{std::minmax(v[0], v[1]), std::minmax(v[1], v[2]),
-                                                    std::minmax(v[0], v[2])};
-    };
     for (std::size_t i = 0; i < seams.size(); ++i)
-      for (const auto& e : edges(*seams[i].face)) by_edge[e].push_back(i);
+      for (const auto& e : face_edges(*seams[i].face)) by_edge[e].push_back(i);
     std::vector<char> done(seams.size(), 0);
     for (std::size_t seed = 0; seed < seams.size(); ++seed) {
       if (done[seed]) continue;
@@ -699,7 +680,7 @@ class IntegerGridMap {
         std::array<double, 3> shift = s.shift;
         for (int k = 0; k < 3; ++k) implied_shift(*s.face, k, shift[k]);
         if (!glue_face(*s.face, shift)) continue;
-        for (const auto& e : edges(*s.face))
+        for (const auto& e : face_edges(*s.face))
           for (std::size_t j : by_edge[e])
             if (!done[j]) {
               done[j] = 1;
@@ -716,6 +697,16 @@ class IntegerGridMap {
   }
 
  private:
+  // The three edges of F's triangle, each as (smaller vertex, larger).
+  std::array<std::pair<Index, Index>, 3> face_edges(const InteriorFace& F) const {
+    std::array<Index, 3> v{};
+    for (int m = 0; m < 3; ++m) {
+      int a, b;
+      shared_corners(F, m, a, b);
+      v[m] = mesh_.tets[F.t][a];
+    }
+    return {std::minmax(v[0], v[1]), std::minmax(v[1], v[2]), std::minmax(v[0], v[2])};
+  }
   // Corner m (0..2) of the face shared by F's two tets: local index a in t, b in n.
   void shared_corners(const InteriorFace& F, int m, int& a, int& b) const {
     int seen = 0;

@@ -21,25 +21,25 @@ enum class EventKind {
                         // tets, cut_faces
   IntegerGridParameterization,  // hex_size, seams_glued, seam_faces, periods_glued, period_faces, singular_edges,
                                 // invalid_tets, untangle_inverted_before, untangle_inverted_after
-  SteinerRetry,                // steiner_points, hexes_dropped
-  FlatTetRetry,                // corners, hexes_dropped
-  RecombinationAbandoned,      // texts: why
-  PlainTetgenFill,             // TetGen's refinement failed on the void; -pY
-  RecombinationFallback,       // texts: RecombineStats::fallback
-  Recombination,               // the RecombineStats' counts
-  ConformingRecombination,     // hexes, given_back
-  ConformingPyramids,          // pyramids, hybrid_quads
-  PairedPyramids,              // pairs
-  HybridInterfaces,            // quads, warp_volume
-  PushRetracted,               // wider_kept (1: a quarter cell from it; 0: without); texts: the failures
-  QuadDominantBoundaryUsed,    // quads, triangles, hausdorff
-  InputBoundaryKept,           // quad_hex_share, quad_boundary_share, input_hex_share, input_boundary_share
-  InputBoundarySkipped,        // score: the quad-dominant output's, out of the input boundary's reach
-  QuadDominantBoundaryFailed,  // texts: why
-  BaselineKept,                // texts: why
-  CandidatesInSequence,        // tets, limit: auto's candidates one after another (memory)
-  AutoChoice,                  // texts: each candidate's name, then the kept one's; numbers: each one's two shares
-  FeatureCurves,               // tagged, curves_followed, curves, length_followed_percent
+  SteinerRetry,                 // steiner_points, hexes_dropped
+  FlatTetRetry,                 // corners, hexes_dropped
+  RecombinationAbandoned,       // texts: why
+  PlainTetgenFill,              // TetGen's refinement failed on the void; -pY
+  RecombinationFallback,        // texts: RecombineStats::fallback
+  Recombination,                // the RecombineStats' counts
+  ConformingRecombination,      // hexes, given_back
+  ConformingPyramids,           // pyramids, hybrid_quads
+  PairedPyramids,               // pairs
+  HybridInterfaces,             // quads, warp_volume
+  PushRetracted,                // wider_kept (1: a quarter cell from it; 0: without); texts: the failures
+  QuadDominantBoundaryUsed,     // quads, triangles, hausdorff
+  InputBoundaryKept,            // quad_hex_share, quad_boundary_share, input_hex_share, input_boundary_share
+  InputBoundarySkipped,         // score: the quad-dominant output's, out of the input boundary's reach
+  QuadDominantBoundaryFailed,   // texts: why
+  BaselineKept,                 // texts: why
+  CandidatesInSequence,         // tets, limit: auto's candidates one after another (memory)
+  AutoChoice,                   // texts: each candidate's name, then the kept one's; numbers: each one's two shares
+  FeatureCurves,                // tagged, curves_followed, curves, length_followed_percent
 };
 
 // snake_case, for the JSON report ("steiner_retry").
