@@ -832,7 +832,13 @@ Parameterization global_frame_parameterization(const TetMesh& mesh, const Frame&
                                                const FrameAlignedOptions& options, FrameAlignedStats* stats) {
   FrameField field;
   field.tet_frames.assign(mesh.tets.size(), frame);
-  return frame_aligned_parameterization(mesh, field, hex_edge, options, stats);
+  // One frame never turns around a loop, so the grid has no period to
+  // take: a shift measured across a handle's sheet is the fit's noise
+  // (measured: HexMe i14c at 35 degrees, inset 0.25, recombined, fell
+  // from at least 88% to 85.9% of the volume in hexes with periods cut).
+  FrameAlignedOptions one_frame = options;
+  one_frame.cut_periods = false;
+  return frame_aligned_parameterization(mesh, field, hex_edge, one_frame, stats);
 }
 
 }  // namespace hexgap

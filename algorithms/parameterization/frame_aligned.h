@@ -111,7 +111,7 @@ struct FrameAlignedOptions {
   // can wind around a bore or a handle. Off: every identity face is glued
   // with no shift (measured, docs/decisions/007-integer-grid-map.md: the
   // rocker arm's frame-field map off 3,793 invalid tets and 841 extraction
-  // charts, on 41 and 39).
+  // charts, on 41 and 39). global_frame_parameterization never cuts them.
   bool cut_periods = true;
 };
 
