@@ -66,21 +66,27 @@ class Energy {
   Energy(const SubProblem& q, double align, std::size_t unknowns)
       : q_(q), align_(align), tet_energy_(q.tets.size()), start_(unknowns + 1, 0) {
     tet_gradient_.resize(q.tets.size());
-    // Each unknown's uses (tet, corner, coordinate), in tet order: the
-    // gradient is gathered per unknown, in parallel and in a fixed order.
-    for (const auto& terms : q.terms)
-      for (const auto& corner : terms)
+    // Each unknown's uses (tet, coordinate, the corner's barycentric
+    // gradient times the term's sign) in the tets with a volume, in tet
+    // order: the gradient is gathered per unknown, in parallel and in a
+    // fixed order, reading the uses in sequence.
+    for (std::size_t i = 0; i < q.terms.size(); ++i) {
+      if (!(q.volume(i) > 0)) continue;
+      for (const auto& corner : q.terms[i])
         for (const MapTerm& m : corner)
           if (m.var != kNone) ++start_[m.var + 1];
+    }
     for (std::size_t v = 0; v < unknowns; ++v) start_[v + 1] += start_[v];
     uses_.resize(start_[unknowns]);
     std::vector<std::size_t> next(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < q.terms.size(); ++i)
+    for (std::size_t i = 0; i < q.terms.size(); ++i) {
+      if (!(q.volume(i) > 0)) continue;
+      const std::array<Vec3, 4>& g = (*q.p.gradients)[q.tets[i]];
       for (int c = 0; c < 4; ++c)
         for (int k = 0; k < 3; ++k)
           if (const MapTerm& m = q.terms[i][c][k]; m.var != kNone)
-            uses_[next[m.var]++] =
-                Use{static_cast<Index>(i), static_cast<std::uint8_t>(c), static_cast<std::uint8_t>(k), m.sign};
+            uses_[next[m.var]++] = Use{double(m.sign) * g[c], static_cast<Index>(i), static_cast<std::uint8_t>(k)};
+    }
   }
   double eps = 1;
 
@@ -94,18 +100,17 @@ class Energy {
     for (double e : tet_energy_) total += e;
     if (!gradient) return total;
     gradient->assign(x.size(), 0.0);
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, x.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-          for (std::size_t v = r.begin(); v != r.end(); ++v) {
-            double sum = 0;
-            for (std::size_t j = start_[v]; j < start_[v + 1]; ++j) {
-              const Use& u = uses_[j];
-              if (q_.volume(u.tet) > 0)
-                sum += u.sign * dot(tet_gradient_[u.tet][u.k], (*q_.p.gradients)[q_.tets[u.tet]][u.corner]);
-            }
-            (*gradient)[v] = sum;
-          }
-        });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, x.size(), 1024),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t v = r.begin(); v != r.end(); ++v) {
+                          double sum = 0;
+                          for (std::size_t j = start_[v]; j < start_[v + 1]; ++j) {
+                            const Use& u = uses_[j];
+                            sum += dot(tet_gradient_[u.tet][u.k], u.gradient);
+                          }
+                          (*gradient)[v] = sum;
+                        }
+                      });
     return total;
   }
 
@@ -137,9 +142,9 @@ class Energy {
   }
 
   struct Use {
+    Vec3 gradient;  // the corner's barycentric gradient, signed as the term
     Index tet;
-    std::uint8_t corner, k;
-    float sign;
+    std::uint8_t k;
   };
   const SubProblem& q_;
   double align_;
