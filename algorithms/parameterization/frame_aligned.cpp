@@ -296,40 +296,59 @@ class IntegerGridMap {
   // number.
   std::size_t find_periods(const std::vector<std::array<Index, 2>>& singular_edges) {
     using Edge = std::pair<Index, Index>;
-    std::map<Edge, int> state;  // -1: on the boundary or singular (kept); else the cut faces on it
+    // The cut faces' edges, sorted: edge e is edges[e], its faces
+    // on[start[e] .. start[e + 1]); each cut face's three edge ids.
+    std::vector<std::pair<Edge, std::size_t>> uses;
+    std::vector<char> cut(faces_.size(), 0);
+    for (std::size_t i = 0; i < faces_.size(); ++i) {
+      if (faces_[i].tree) continue;
+      cut[i] = 1;
+      for (const Edge& e : face_edges(faces_[i])) uses.push_back({e, i});
+    }
+    std::sort(uses.begin(), uses.end());
+    std::vector<Edge> edges;
+    std::vector<std::size_t> start, on(uses.size());
+    std::vector<std::array<std::size_t, 3>> edge_of(faces_.size());
+    std::vector<int> slot(faces_.size(), 0);
+    for (std::size_t j = 0; j < uses.size(); ++j) {
+      if (edges.empty() || edges.back() != uses[j].first) {
+        edges.push_back(uses[j].first);
+        start.push_back(j);
+      }
+      on[j] = uses[j].second;
+      edge_of[uses[j].second][slot[uses[j].second]++] = edges.size() - 1;
+    }
+    start.push_back(uses.size());
+    // Cut faces on each edge still cut; -1 for an edge on the boundary or
+    // singular, where the cut stays.
+    std::vector<int> count(edges.size());
+    for (std::size_t e = 0; e < edges.size(); ++e) count[e] = static_cast<int>(start[e + 1] - start[e]);
+    auto keep = [&](Index a, Index b) {
+      const Edge key{std::min(a, b), std::max(a, b)};
+      const auto it = std::lower_bound(edges.begin(), edges.end(), key);
+      if (it != edges.end() && *it == key) count[it - edges.begin()] = -1;
+    };
     const auto& topo = topology(CellType::Tet);
     for (Index t = 0; t < static_cast<Index>(nt_); ++t)
       for (int f = 0; f < 4; ++f) {
         if (nb_[t][f] != kNone) continue;
         const auto& fv = topo.faces[f].v;
-        for (int i = 0; i < 3; ++i) state[std::minmax(mesh_.tets[t][fv[i]], mesh_.tets[t][fv[(i + 1) % 3]])] = -1;
+        for (int i = 0; i < 3; ++i) keep(mesh_.tets[t][fv[i]], mesh_.tets[t][fv[(i + 1) % 3]]);
       }
-    for (const auto& e : singular_edges) state[std::minmax(e[0], e[1])] = -1;
-    std::map<Edge, std::vector<std::size_t>> faces_on;
-    std::vector<char> cut(faces_.size(), 0);
-    for (std::size_t i = 0; i < faces_.size(); ++i) {
-      if (faces_[i].tree) continue;
-      cut[i] = 1;
-      for (const Edge& e : face_edges(faces_[i])) {
-        faces_on[e].push_back(i);
-        int& c = state[e];
-        if (c >= 0) ++c;
-      }
-    }
-    std::vector<Edge> queue;
-    for (const auto& [e, c] : state)
-      if (c == 1) queue.push_back(e);
+    for (const auto& e : singular_edges) keep(e[0], e[1]);
+    std::vector<std::size_t> queue;
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      if (count[e] == 1) queue.push_back(e);
     while (!queue.empty()) {
-      const Edge e = queue.back();
+      const std::size_t e = queue.back();
       queue.pop_back();
-      if (state[e] != 1) continue;
-      for (std::size_t i : faces_on[e]) {
+      if (count[e] != 1) continue;
+      for (std::size_t j = start[e]; j < start[e + 1]; ++j) {
+        const std::size_t i = on[j];
         if (!cut[i]) continue;
         cut[i] = 0;
-        for (const Edge& d : face_edges(faces_[i])) {
-          int& c = state[d];
-          if (c > 0 && --c == 1) queue.push_back(d);
-        }
+        for (std::size_t d : edge_of[i])
+          if (count[d] > 0 && --count[d] == 1) queue.push_back(d);
       }
     }
     std::size_t periods = 0;
