@@ -517,6 +517,22 @@ TEST(FrameField, CylinderSingularitiesFollowTheAxis) {
   }
 }
 
+// visit(t, n, pairs) for each interior face between tets t < n that is valid
+// on both sides, with the corner values of its shared vertices in each
+// (test::face_value_pairs).
+template <class Visit>
+void for_each_valid_face(const TetMesh& m, const Parameterization& p, const std::vector<std::array<Index, 4>>& nb,
+                         Visit&& visit) {
+  for (Index t = 0; t < static_cast<Index>(m.tets.size()); ++t)
+    for (int f = 0; f < 4; ++f) {
+      const Index n = nb[t][f];
+      if (n == kNone || n < t || !p.facet_valid[t][f]) continue;
+      int g = 0;
+      const auto pairs = test::face_value_pairs(m, p, t, f, n, &g);
+      if (p.facet_valid[n][g]) visit(t, n, pairs);
+    }
+}
+
 // A thick tube around the z axis: radii 0.5 and 1, z in [0, 0.5]; `segments`
 // around, `layers` up, `rings` across the annular caps. Outward normals.
 PolySurface tube_surface(int segments, int layers, int rings) {
@@ -573,26 +589,20 @@ TEST(FrameAligned, PeriodsLetTheGridWindAroundABore) {
     const Parameterization p = frame_aligned_parameterization(m, field, h, fo, &st);
     invalid[periods ? 0 : 1] = st.invalid_tets;
     std::size_t translated = 0;
-    for (Index t = 0; t < static_cast<Index>(m.tets.size()); ++t)
-      for (int f = 0; f < 4; ++f) {
-        const Index n = nb[t][f];
-        if (n == kNone || n < t || !p.facet_valid[t][f]) continue;
-        int g = 0;
-        const auto pairs = test::face_value_pairs(m, p, t, f, n, &g);
-        if (!p.facet_valid[n][g]) continue;
-        // A pure translation: the same shift of every corner, in one coordinate.
-        std::array<double, 3> d{};
-        for (int k = 0; k < 3; ++k) d[k] = pairs[0].second[k] - pairs[0].first[k];
-        bool same = true;
-        for (const auto& pr : pairs)
-          for (int k = 0; k < 3; ++k) same = same && pr.second[k] - pr.first[k] == d[k];
-        const double shift = std::fabs(d[0]) + std::fabs(d[1]) + std::fabs(d[2]);
-        if (!same || shift == 0) continue;
-        ++translated;
-        EXPECT_EQ(shift, std::round(shift));
-        EXPECT_GE(shift, std::floor(2 * M_PI * 0.5 / h));
-        EXPECT_LE(shift, std::ceil(2 * M_PI * 1.0 / h));
-      }
+    for_each_valid_face(m, p, nb, [&](Index, Index, const std::vector<std::pair<UVW, UVW>>& pairs) {
+      // A pure translation: the same shift of every corner, in one coordinate.
+      std::array<double, 3> d{};
+      for (int k = 0; k < 3; ++k) d[k] = pairs[0].second[k] - pairs[0].first[k];
+      bool same = true;
+      for (const auto& pr : pairs)
+        for (int k = 0; k < 3; ++k) same = same && pr.second[k] - pr.first[k] == d[k];
+      const double shift = std::fabs(d[0]) + std::fabs(d[1]) + std::fabs(d[2]);
+      if (!same || shift == 0) return;
+      ++translated;
+      EXPECT_EQ(shift, std::round(shift));
+      EXPECT_GE(shift, std::floor(2 * M_PI * 0.5 / h));
+      EXPECT_LE(shift, std::ceil(2 * M_PI * 1.0 / h));
+    });
     if (periods) {
       EXPECT_GT(st.periods_glued, 0u);
       EXPECT_EQ(translated, st.periods_glued);
@@ -634,20 +644,14 @@ TEST(FrameAligned, GluedSeamsAreExactGridMaps) {
     else
       EXPECT_EQ(st.seams_glued, 0u);
     std::size_t valid_faces = 0, non_identity = 0;
-    for (Index t = 0; t < static_cast<Index>(m.tets.size()); ++t)
-      for (int f = 0; f < 4; ++f) {
-        const Index n = nb[t][f];
-        if (n == kNone || n < t || !p.facet_valid[t][f]) continue;
-        int g = 0;
-        const auto pairs = test::face_value_pairs(m, p, t, f, n, &g);
-        if (!p.facet_valid[n][g]) continue;
-        ++valid_faces;
-        bool identity = true;
-        for (const auto& pr : pairs) identity = identity && pr.first == pr.second;
-        const bool found = is_grid_map(pairs, 1e-6);
-        EXPECT_TRUE(found) << "tets " << t << " and " << n;
-        non_identity += identity ? 0 : 1;
-      }
+    for_each_valid_face(m, p, nb, [&](Index t, Index n, const std::vector<std::pair<UVW, UVW>>& pairs) {
+      ++valid_faces;
+      bool identity = true;
+      for (const auto& pr : pairs) identity = identity && pr.first == pr.second;
+      const bool found = is_grid_map(pairs, 1e-6);
+      EXPECT_TRUE(found) << "tets " << t << " and " << n;
+      non_identity += identity ? 0 : 1;
+    });
     EXPECT_GT(valid_faces, m.tets.size());
     if (glue)
       EXPECT_GT(non_identity, 0u);  // some valid faces are glued seams

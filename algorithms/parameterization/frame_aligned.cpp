@@ -367,24 +367,10 @@ class IntegerGridMap {
     for (InteriorFace& F : faces_) {
       if (!F.period) continue;
       bool zero = true;
-      for (int k = 0; k < 3; ++k) {
-        double sum = 0;
-        for (int m = 0; m < 3; ++m) {
-          int a, b;
-          shared_corners(F, m, a, b);
-          sum += cut[scalar_id(F.t, a, k)] - cut[scalar_id(F.n, b, k)];
-        }
-        zero = zero && std::fabs(sum / 3) < 0.5;
-      }
+      for (int k = 0; k < 3; ++k) zero = zero && std::fabs(mean_shift(F, cut, k)) < 0.5;
       if (!zero) continue;
       F.period = false;
-      bool all = true;
-      for (int m = 0; m < 3; ++m) {
-        int a, b;
-        shared_corners(F, m, a, b);
-        for (int k = 0; k < 3; ++k) all = uf_.relate(scalar_id(F.t, a, k), scalar_id(F.n, b, k), 1, 0) && all;
-      }
-      if (all)
+      if (relate_as_identity(F))
         mark_glued(F);
       else
         ++st_.relations_refused;
@@ -397,11 +383,7 @@ class IntegerGridMap {
   void glue_identity_faces() {
     for (const InteriorFace& F : faces_) {
       if (!F.identity || F.period) continue;
-      for (int m = 0; m < 3; ++m) {
-        int a, b;
-        shared_corners(F, m, a, b);
-        for (int k = 0; k < 3; ++k) uf_.relate(scalar_id(F.t, a, k), scalar_id(F.n, b, k), 1, 0);
-      }
+      relate_as_identity(F);
       mark_glued(F);
     }
   }
@@ -628,13 +610,7 @@ class IntegerGridMap {
       SeamShift s{&F, {0, 0, 0}, 0};
       bool finite = true;
       for (int k = 0; k < 3; ++k) {
-        double sum = 0;
-        for (int m = 0; m < 3; ++m) {
-          int a, b;
-          shared_corners(F, m, a, b);
-          sum += aligned[scalar_id(F.t, a, k)] - F.sign[k] * aligned[scalar_id(F.n, b, F.perm[k])];
-        }
-        const double mean = sum / 3;
+        const double mean = mean_shift(F, aligned, k);
         finite = finite && std::fabs(mean) < kMaxShift;
         s.shift[k] = std::round(mean);
         s.residual = std::max(s.residual, std::fabs(mean - s.shift[k]));
@@ -716,6 +692,28 @@ class IntegerGridMap {
   }
 
  private:
+  // The shift of coordinate k across F in `values`: the mean over F's three
+  // shared corners of t's value minus n's, mapped by F's matching.
+  double mean_shift(const InteriorFace& F, const std::vector<double>& values, int k) const {
+    double sum = 0;
+    for (int m = 0; m < 3; ++m) {
+      int a, b;
+      shared_corners(F, m, a, b);
+      sum += values[scalar_id(F.t, a, k)] - F.sign[k] * values[scalar_id(F.n, b, F.perm[k])];
+    }
+    return sum / 3;
+  }
+  // Every coordinate equal on both sides at F's three shared corners (F's
+  // axes agree); false when the relations refused one.
+  bool relate_as_identity(const InteriorFace& F) {
+    bool all = true;
+    for (int m = 0; m < 3; ++m) {
+      int a, b;
+      shared_corners(F, m, a, b);
+      for (int k = 0; k < 3; ++k) all = uf_.relate(scalar_id(F.t, a, k), scalar_id(F.n, b, k), 1, 0) && all;
+    }
+    return all;
+  }
   // The three edges of F's triangle, each as (smaller vertex, larger).
   std::array<std::pair<Index, Index>, 3> face_edges(const InteriorFace& F) const {
     std::array<Index, 3> v{};
