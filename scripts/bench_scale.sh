@@ -3,7 +3,8 @@
 # tetrahedralized at each tet size (`--param none`), then meshed with every
 # default and the hex edge equal to the tet size, RUNS times each; the
 # medians of the wall time and of each stage, and the peak memory, go to
-# docs/results/scale.json and a log-log plot docs/img/scale.png.
+# docs/results/scale.json and a log-log plot docs/img/scale.png
+# (scripts/plot_scale.py, with scripts/bench_large.sh's rows beside).
 #   scripts/bench_scale.sh [RUNS] [TET_SIZES...]   (sizes as --tet-size: 6% 4% ...)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -23,9 +24,6 @@ for s in "${sizes[@]}"; do
 done
 /usr/bin/python3 - "$work" "$runs" "$commit" "$root" "${sizes[@]}" <<'PY'
 import json, statistics, sys, datetime, collections
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 work, runs, commit, root, sizes = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4], sys.argv[5:]
 rows = []
 for s in sizes:
@@ -47,17 +45,8 @@ for s in sizes:
 out = {"commit": commit, "date": datetime.date.today().isoformat(),
        "command": "scripts/bench_scale.sh " + str(runs) + " " + " ".join(sizes), "rows": rows}
 json.dump(out, open(f"{root}/docs/results/scale.json", "w"), indent=1)
-fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-t = [r["tets"] for r in rows]
-ax[0].loglog(t, [r["wall_median_s"] for r in rows], "o-", label="end to end")
-top = sorted(rows[-1]["stages_median_s"].items(), key=lambda kv: -kv[1])[:4]
-for name, _ in top:
-    ax[0].loglog(t, [max(r["stages_median_s"].get(name, 0), 1e-3) for r in rows], ".--", label=name[:34])
-ax[0].set_xlabel("input tets"); ax[0].set_ylabel("seconds (median of %d)" % runs); ax[0].legend(fontsize=7)
-ax[1].loglog(t, [r["peak_mib_median"] for r in rows], "o-"); ax[1].set_xlabel("input tets"); ax[1].set_ylabel("peak MiB")
-fig.suptitle(f"the built-in part, every default, hex edge = tet size ({commit}, {out['date']})", fontsize=9)
-fig.tight_layout(); fig.savefig(f"{root}/docs/img/scale.png", dpi=110)
 for r in rows:
     print(f"{r['tets']:>9,d} tets  {r['wall_median_s']:7.1f} s  {r['peak_mib_median']:7.0f} MiB  "
           f"{100 * r['hex_volume_share']:.1f}% / {100 * r['boundary_quad_area_share']:.1f}%")
 PY
+/usr/bin/python3 "$root/scripts/plot_scale.py" "$root"

@@ -710,10 +710,10 @@ TEST(FrameAligned, UntanglingLowersTheInvalidTetsAndKeepsThePatches) {
 namespace hexgap {
 namespace {
 
-// Both preconditioners solve a random sparse SPD system (a grid Laplacian
-// plus a random positive diagonal) to the dense solution.
-// Summed chunk by chunk, the matrix is the one built from every triplet at
-// once (duplicates summed), also when a chunk ends in a run of duplicates.
+// Summed chunk by chunk (merges of matrices of every size, as the flush
+// limit follows the matrix), the matrix is the one built from every triplet
+// at once (duplicates summed, the same entries stored), also when a chunk
+// ends in a run of duplicates.
 TEST(SparseAssembly, ChunkedSumsEqualOneSetFromTriplets) {
   std::mt19937 rng(9);
   std::uniform_int_distribution<int> index(0, 39);
@@ -730,8 +730,13 @@ TEST(SparseAssembly, ChunkedSumsEqualOneSetFromTriplets) {
   once.setFromTriplets(all.begin(), all.end());
   const Eigen::SparseMatrix<double> sum = chunked.finish();
   EXPECT_LT((Eigen::MatrixXd(sum) - Eigen::MatrixXd(once)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_EQ(sum.nonZeros(), once.nonZeros());
+  EXPECT_TRUE(sum.isCompressed());
   EXPECT_EQ(SparseAssembly(3, 3).finish().nonZeros(), 0);
 }
+
+// Both preconditioners solve a random sparse SPD system (a grid Laplacian
+// plus a random positive diagonal) to the dense solution.
 
 TEST(ConjugateGradient, BothPreconditionersMatchADenseSolve) {
   const int n = 12, N = n * n;

@@ -27,8 +27,11 @@ struct BoxMap {
   std::vector<Frame> targets;
   std::vector<Index> unknown_of;  // per vertex: its first unknown (3 in a row), kNone on the boundary
   std::vector<double> x;
-  MapUntangleProblem problem;
+  std::vector<TetMapTerms> terms;
+  MapUntangleProblem problem;  // reads `terms`: a BoxMap is never copied
 
+  BoxMap(const BoxMap&) = delete;
+  BoxMap& operator=(const BoxMap&) = delete;
   explicit BoxMap(int n) : mesh(test::box_tets(n)) {
     const std::size_t nt = mesh.tets.size();
     gradients.resize(nt);
@@ -43,12 +46,13 @@ struct BoxMap {
       unknown_of[v] = static_cast<Index>(x.size());
       for (double c : {p.x, p.y, p.z}) x.push_back(c);
     }
-    problem = MapUntangleProblem{1.0, &gradients, &volumes, &targets, std::vector<TetMapTerms>(nt)};
+    terms.resize(nt);
+    problem = MapUntangleProblem{1.0, &gradients, &volumes, &targets, [this](Index t) { return terms[t]; }};
     for (std::size_t t = 0; t < nt; ++t)
       for (int c = 0; c < 4; ++c) {
         const Index v = mesh.tets[t][c];
         for (int k = 0; k < 3; ++k) {
-          MapTerm& m = problem.terms[t][c][k];
+          MapTerm& m = terms[t][c][k];
           if (unknown_of[v] != kNone) {
             m.var = unknown_of[v] + k;
           } else {

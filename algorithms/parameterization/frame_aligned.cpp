@@ -106,18 +106,21 @@ class GradientFit {
   std::size_t unconverged() const { return unconverged_; }
   const std::array<Vec3, 4>& gradients(Index t) const { return grads_[t]; }
 
-  // Every scalar through its root; each free root's unknown (kNone: fixed).
+  // Every scalar through its root (read from the flattened union-find, which
+  // must not change while this lives); each free root's unknown (kNone: fixed).
   struct Unknowns {
-    std::vector<RelationUnionFind::Expr> ex;
+    const RelationUnionFind* uf;
     std::vector<Index> var;
     Index n = 0;
+    RelationUnionFind::Expr ex(std::size_t s) const { return uf->flat(static_cast<Index>(s)); }
+    std::size_t scalars() const { return var.size(); }
   };
   Unknowns unknowns(RelationUnionFind& uf, const std::vector<double>& fixed) const {
     const std::size_t ns = 12 * mesh_.tets.size();
-    Unknowns u{std::vector<RelationUnionFind::Expr>(ns), std::vector<Index>(ns, kNone), 0};
-    for (std::size_t s = 0; s < ns; ++s) u.ex[s] = uf.find(static_cast<Index>(s));
+    uf.flatten();
+    Unknowns u{&uf, std::vector<Index>(ns, kNone), 0};
     for (std::size_t s = 0; s < ns; ++s) {
-      const Index r = u.ex[s].root;
+      const Index r = u.ex(s).root;
       if (u.var[r] == kNone && (fixed.empty() || std::isnan(fixed[r]))) u.var[r] = u.n++;
     }
     return u;
@@ -127,7 +130,6 @@ class GradientFit {
                             bool snap) const {
     const std::size_t ns = 12 * mesh_.tets.size();
     const Unknowns u = unknowns(uf, fixed);
-    const auto& ex = u.ex;
     const auto& var = u.var;
     const Index n = u.n;
     SparseAssembly assembly(n, n);
@@ -137,12 +139,12 @@ class GradientFit {
       for (int k = 0; k < 3; ++k) {
         const Vec3 g = (1 / h_) * axes_[t][k];
         for (int i = 0; i < 4; ++i) {
-          const auto& ei = ex[scalar_id(t, i, k)];
+          const RelationUnionFind::Expr ei = u.ex(scalar_id(t, i, k));
           const Index row = var[ei.root];
           if (row == kNone) continue;
           rhs[row] += ei.sign * vols_[t] * dot(grads_[t][i], g);
           for (int j = 0; j < 4; ++j) {
-            const auto& ej = ex[scalar_id(t, j, k)];
+            const RelationUnionFind::Expr ej = u.ex(scalar_id(t, j, k));
             const double K = vols_[t] * dot(grads_[t][i], grads_[t][j]);
             const Index col = var[ej.root];
             const double constant = col == kNone ? ej.sign * fixed[ej.root] + ej.offset : ej.offset;
@@ -162,8 +164,9 @@ class GradientFit {
     Eigen::VectorXd y0 = Eigen::VectorXd::Zero(n);
     if (warm)
       for (std::size_t s = 0; s < ns; ++s) {
-        const Index v = var[ex[s].root];
-        if (v != kNone && std::isfinite((*warm)[s])) y0[v] = ex[s].sign * ((*warm)[s] - ex[s].offset);
+        const RelationUnionFind::Expr e = u.ex(s);
+        const Index v = var[e.root];
+        if (v != kNone && std::isfinite((*warm)[s])) y0[v] = e.sign * ((*warm)[s] - e.offset);
       }
     // Conjugate gradients preconditioned by a multigrid V-cycle: the
     // iterations stay nearly flat as the mesh grows (measured per fit: 200k
@@ -181,12 +184,12 @@ class GradientFit {
   // Every scalar's value from the unknowns x.
   std::vector<double> values(const Unknowns& u, const std::vector<double>& fixed, const std::vector<double>& x,
                              bool snap) const {
-    std::vector<double> out(u.ex.size());
-    for (std::size_t s = 0; s < u.ex.size(); ++s) {
-      const Index r = u.ex[s].root;
-      double root_value = u.var[r] == kNone ? fixed[r] : x[u.var[r]];
+    std::vector<double> out(u.scalars());
+    for (std::size_t s = 0; s < u.scalars(); ++s) {
+      const RelationUnionFind::Expr e = u.ex(s);
+      double root_value = u.var[e.root] == kNone ? fixed[e.root] : x[u.var[e.root]];
       if (snap && std::fabs(root_value - std::round(root_value)) <= kSnap) root_value = std::round(root_value);
-      out[s] = u.ex[s].sign * root_value + u.ex[s].offset;
+      out[s] = e.sign * root_value + e.offset;
     }
     return out;
   }
@@ -201,19 +204,22 @@ class GradientFit {
     std::vector<double> volumes(nt, 0);
     for (std::size_t t = 0; t < nt; ++t)
       if (good_[t]) volumes[t] = vols_[t];
-    MapUntangleProblem p{h_, &grads_, &volumes, &axes_, std::vector<TetMapTerms>(nt)};
+    MapUntangleProblem p{h_, &grads_, &volumes, &axes_, [&](Index t) {
+                           TetMapTerms terms;
+                           for (int c = 0; c < 4; ++c)
+                             for (int k = 0; k < 3; ++k) {
+                               const RelationUnionFind::Expr e = u.ex(scalar_id(t, c, k));
+                               MapTerm& m = terms[c][k];
+                               m.var = u.var[e.root];
+                               m.sign = static_cast<float>(e.sign);
+                               m.constant = m.var == kNone ? e.sign * fixed[e.root] + e.offset : e.offset;
+                             }
+                           return terms;
+                         }};
     std::vector<double> x(u.n, 0.0);
-    for (std::size_t t = 0; t < nt; ++t) {
-      for (int c = 0; c < 4; ++c)
-        for (int k = 0; k < 3; ++k) {
-          const Index s = scalar_id(static_cast<Index>(t), c, k);
-          const auto& e = u.ex[s];
-          MapTerm& m = p.terms[t][c][k];
-          m.var = u.var[e.root];
-          m.sign = static_cast<float>(e.sign);
-          m.constant = m.var == kNone ? e.sign * fixed[e.root] + e.offset : e.offset;
-          if (m.var != kNone) x[m.var] = e.sign * (value[s] - e.offset);
-        }
+    for (std::size_t s = 0; s < u.scalars(); ++s) {
+      const RelationUnionFind::Expr e = u.ex(s);
+      if (const Index v = u.var[e.root]; v != kNone) x[v] = e.sign * (value[s] - e.offset);
     }
     untangle_map(p, x, options, &stats);
     return values(u, fixed, x, true);
@@ -823,12 +829,15 @@ Parameterization frame_aligned_parameterization(const TetMesh& mesh, const Frame
   map.glue_identity_faces();
   map.relate_boundary_patches(options);
   if (options.cut_periods) map.glue_zero_periods();
-  std::vector<double> aligned = map.aligned_fit(map.shifted_cut_fit());
-  st.completed_triangles = map.complete_patches(aligned, options);
-  if (st.completed_triangles > 0) aligned = map.refit(aligned);
-  std::vector<SeamShift> seams = map.seam_shifts(aligned);
-  if (options.glue_seams) map.glue_seams(std::move(seams));
-  std::vector<double> value = map.final_fit(aligned);
+  std::vector<double> value;
+  {  // the aligned fit is released before the untangling, the map's peak
+    std::vector<double> aligned = map.aligned_fit(map.shifted_cut_fit());
+    st.completed_triangles = map.complete_patches(aligned, options);
+    if (st.completed_triangles > 0) aligned = map.refit(aligned);
+    std::vector<SeamShift> seams = map.seam_shifts(aligned);
+    if (options.glue_seams) map.glue_seams(std::move(seams));
+    value = map.final_fit(aligned);
+  }
   if (options.untangle) {
     MapUntangleStats us;
     value = map.untangled(value, MapUntangleOptions{}, us);

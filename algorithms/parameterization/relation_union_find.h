@@ -41,7 +41,7 @@ class RelationUnionFind {
       const Index y = *it, p = parent_[y];
       if (p != root) {
         offset_[y] = sign_[y] * offset_[p] + offset_[y];
-        sign_[y] = sign_[y] * sign_[p];
+        sign_[y] = static_cast<std::int8_t>(sign_[y] * sign_[p]);
       }
       parent_[y] = root;
     }
@@ -57,16 +57,26 @@ class RelationUnionFind {
     const double c = ea.sign * (s * eb.offset + o - ea.offset);
     if (ea.root == eb.root) return k == 1 && c == 0;
     parent_[ea.root] = eb.root;
-    sign_[ea.root] = k;
+    sign_[ea.root] = static_cast<std::int8_t>(k);
     offset_[ea.root] = c;
     return true;
   }
 
   bool same_set(Index a, Index b) { return find(a).root == find(b).root; }
 
+  // Compresses every path onto its root, so that flat() reads any scalar's
+  // relation in place (no copy of the sets: 16 bytes a scalar at 10M tets
+  // is 1.9 GB) until the next relate().
+  void flatten() {
+    for (std::size_t x = 0; x < parent_.size(); ++x) find(static_cast<Index>(x));
+  }
+  // x's relation to its root; exact only after flatten(), with no relate() since.
+  Expr flat(Index x) const { return parent_[x] == x ? Expr{x, 1, 0.0} : Expr{parent_[x], sign_[x], offset_[x]}; }
+  std::size_t size() const { return parent_.size(); }
+
  private:
   std::vector<Index> parent_;
-  std::vector<int> sign_;
+  std::vector<std::int8_t> sign_;  // +1 or -1
   std::vector<double> offset_;
   std::vector<Index> path_;
 };

@@ -179,9 +179,9 @@ struct TetsOfUnknown {
 TetsOfUnknown tets_of_unknowns(const MapUntangleProblem& p, std::size_t unknowns) {
   TetsOfUnknown out{std::vector<std::size_t>(unknowns + 1, 0), {}};
   auto each = [&](auto&& visit) {
-    for (std::size_t t = 0; t < p.terms.size(); ++t) {
+    for (std::size_t t = 0; t < p.tets(); ++t) {
       if (!((*p.volumes)[t] > 0)) continue;
-      for (const auto& corner : p.terms[t])
+      for (const auto& corner : p.terms(static_cast<Index>(t)))
         for (const MapTerm& m : corner)
           if (m.var != kNone) visit(m.var, static_cast<Index>(t));
     }
@@ -200,13 +200,14 @@ TetsOfUnknown tets_of_unknowns(const MapUntangleProblem& p, std::size_t unknowns
 // other unknowns are held as constants.
 SubProblem local_problem(const MapUntangleProblem& p, const std::vector<double>& x, int rings,
                          std::vector<Index>& globals) {
-  const std::size_t nt = p.terms.size();
+  const std::size_t nt = p.tets();
   const TetsOfUnknown by_unknown = tets_of_unknowns(p, x.size());
   std::vector<Index> frontier;
   std::vector<char> in_region(nt, 0), active(x.size(), 0), flat(nt, 0);
   for (std::size_t t = 0; t < nt; ++t) {
-    flat[t] = always_flat(p.terms[t]);
-    if ((*p.volumes)[t] > 0 && !flat[t] && !(det(scaled_jacobian(p.terms[t], (*p.gradients)[t], p.hex_edge, x)) > 0)) {
+    const TetMapTerms terms = p.terms(static_cast<Index>(t));
+    flat[t] = always_flat(terms);
+    if ((*p.volumes)[t] > 0 && !flat[t] && !(det(scaled_jacobian(terms, (*p.gradients)[t], p.hex_edge, x)) > 0)) {
       frontier.push_back(static_cast<Index>(t));
       in_region[t] = 1;
     }
@@ -214,7 +215,7 @@ SubProblem local_problem(const MapUntangleProblem& p, const std::vector<double>&
   for (int ring = 0; ring <= rings; ++ring) {
     std::vector<Index> next;
     for (Index t : frontier)
-      for (const auto& corner : p.terms[t])
+      for (const auto& corner : p.terms(t))
         for (const MapTerm& m : corner) {
           if (m.var == kNone || active[m.var]) continue;
           active[m.var] = 1;
@@ -240,7 +241,7 @@ SubProblem local_problem(const MapUntangleProblem& p, const std::vector<double>&
   for (std::size_t t = 0; t < nt; ++t) {
     if (!uses[t] || flat[t]) continue;
     q.tets.push_back(static_cast<Index>(t));
-    TetMapTerms terms = p.terms[t];
+    TetMapTerms terms = p.terms(static_cast<Index>(t));
     for (auto& corner : terms)
       for (MapTerm& m : corner) {
         if (m.var == kNone) continue;
@@ -290,8 +291,11 @@ void untangle_rounds(const SubProblem& q, std::vector<double>& x, const MapUntan
 
 double untangle_energy(const MapUntangleProblem& problem, const std::vector<double>& x, double eps, double align_weight,
                        std::vector<double>* gradient) {
-  SubProblem all{problem, std::vector<Index>(problem.terms.size()), problem.terms};
-  for (std::size_t t = 0; t < all.tets.size(); ++t) all.tets[t] = static_cast<Index>(t);
+  SubProblem all{problem, std::vector<Index>(problem.tets()), std::vector<TetMapTerms>(problem.tets())};
+  for (std::size_t t = 0; t < all.tets.size(); ++t) {
+    all.tets[t] = static_cast<Index>(t);
+    all.terms[t] = problem.terms(static_cast<Index>(t));
+  }
   Energy energy(all, align_weight, x.size());
   energy.eps = eps;
   return energy(x, gradient);

@@ -16,6 +16,7 @@
 #pragma once
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "algorithms/frame_field/frame_basis.h"
@@ -32,13 +33,16 @@ struct MapTerm {
 };
 using TetMapTerms = std::array<std::array<MapTerm, 3>, 4>;  // per corner, per coordinate
 
-// The arrays are the caller's (not copied), one entry per tet.
+// The arrays are the caller's (not copied), one entry per tet; a tet's terms
+// are asked for when needed (a few passes over every tet, then once per tet
+// of the region), so that no copy of them for the whole mesh is held.
 struct MapUntangleProblem {
   double hex_edge = 1;
   const std::vector<std::array<Vec3, 4>>* gradients = nullptr;  // of the tet's barycentric coordinates
   const std::vector<double>* volumes = nullptr;                 // 0 leaves the tet out
   const std::vector<Frame>* targets = nullptr;                  // the axes the map's gradients should follow
-  std::vector<TetMapTerms> terms;
+  std::function<TetMapTerms(Index)> terms;                      // of tet t, always the same
+  std::size_t tets() const { return volumes->size(); }
 };
 
 // Measured on the shared models (docs/decisions/007-integer-grid-map.md):

@@ -38,6 +38,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+long peak_mib() {
+  struct rusage u {};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024;
+}
+
 Result<TetMesh> model_tets(const std::string& path) {
   if (io::is_surface_format(path)) {
     auto s = io::read_surface(path);
@@ -167,6 +173,7 @@ int main(int argc, char** argv) {
   std::printf("frame field %.2f s (%zu sweeps, %zu L-BFGS iterations, energy %.1f relaxed): ", seconds_since(t0),
               f.nonlinear_sweeps_done, f.lbfgs_iterations_done, f.relaxed_energy);
   report_field(m, f);
+  std::printf("peak after the frame field %ld MiB\n", peak_mib());
   t0 = std::chrono::steady_clock::now();
   FrameAlignedStats st;
   const Parameterization p = frame_aligned_parameterization(m, f, h, pa, &st);
@@ -187,8 +194,6 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < ex.hexes.size(); ++i) hex_volume += cell_volume(cells, CellType::Hex, i);
   std::printf("extraction %.2f s: %zu charts, %zu hexes, %.1f%% of the volume\n", seconds_since(t0), ex.charts,
               ex.hexes.size(), 100 * hex_volume / tet_mesh_volume(m));
-  struct rusage u {};
-  getrusage(RUSAGE_SELF, &u);
-  std::printf("peak %ld MiB\n", u.ru_maxrss / 1024);
+  std::printf("peak %ld MiB\n", peak_mib());
   return 0;
 }
