@@ -1,6 +1,7 @@
 // §4-§6 from a given parameterization: analytic cases with exact expected
 // counts, and perturbed parameterizations that must still give valid meshes.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <functional>
@@ -251,6 +252,32 @@ TEST(HexPipeline, AutoCandidatesInParallelGiveTheSerialMesh) {
   ASSERT_TRUE(limited.ok());
   EXPECT_EQ(in_sequence(limited.value()), 1);
   for (int t = 0; t < kCellTypeCount; ++t) EXPECT_EQ(limited.value().mesh.cells[t].vertices, a.cells[t].vertices) << t;
+}
+
+// The same mesh, bit for bit, on one thread as on every core: TBB's loops,
+// reductions and sorts (the frame field, the untangling, the void's
+// optimiser) are written to give one result whatever the split, and the
+// solvers' OpenMP products compute each row on one thread. Every default
+// (both candidates of `auto`), a coarse part.
+TEST(HexPipeline, OneThreadGivesTheMeshOfEveryCore) {
+  MeshOptions o;
+  o.hex_size = 0.4;
+  auto every_core = mesh_surface(make_block_with_hole(), "part", o, nullptr);
+  ASSERT_TRUE(every_core.ok()) << every_core.error_message();
+  auto one_thread = [&] {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    return mesh_surface(make_block_with_hole(), "part", o, nullptr);
+  }();
+  ASSERT_TRUE(one_thread.ok()) << one_thread.error_message();
+  const CellMesh &a = every_core.value().mesh, &b = one_thread.value().mesh;
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    EXPECT_EQ(a.points[i].x, b.points[i].x);
+    EXPECT_EQ(a.points[i].y, b.points[i].y);
+    EXPECT_EQ(a.points[i].z, b.points[i].z);
+  }
+  for (int t = 0; t < kCellTypeCount; ++t) EXPECT_EQ(a.cells[t].vertices, b.cells[t].vertices) << t;
+  EXPECT_EQ(every_core.value().auto_kept, one_thread.value().auto_kept);
 }
 
 // The push's retry, every step of it: with TetGen given no time to fill any

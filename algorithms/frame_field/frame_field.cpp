@@ -271,10 +271,12 @@ std::vector<SH9> relaxed_field(const std::vector<std::array<Index, 2>>& edges, c
   const Eigen::SparseMatrix<double> K = assembly.finish();
   Eigen::VectorXd y = Eigen::VectorXd::Zero(c.unknowns);
   if (c.unknowns > 0) {
-    // Conjugate gradients with an incomplete Cholesky preconditioner: the
-    // 9-coefficient blocks make a direct factorisation fill in badly (measured
-    // on fandisk, 36k tets: SimplicialLDLT 18 s).
-    const ConjugateGradientResult cg = solve_conjugate_gradient(K, rhs, y, 1e-10, 2000);
+    // Conjugate gradients preconditioned by a multigrid V-cycle (a direct
+    // factorisation of the 9-coefficient blocks fills in badly: fandisk,
+    // 36k tets, SimplicialLDLT 18 s). An incomplete Cholesky factor needed
+    // more iterations as the mesh grew (400k tets: 121 against 49) and
+    // was still iterating after 13 minutes at 11.6M tets.
+    const ConjugateGradientResult cg = solve_conjugate_gradient(K, rhs, y, 1e-10, 2000, Preconditioner::Multigrid);
     y = cg.x;
     out.solver_iterations = cg.iterations;
     if (!y.allFinite()) y.setZero();

@@ -89,15 +89,60 @@ std::vector<Eigen::Index> aggregate(const RowMatrix& A, const Eigen::VectorXd& d
   return of;
 }
 
+// P^T A P for the piecewise-constant P of `of`: coarse row I sums the rows
+// of I's members, its column J the columns of J's members. Built row by row
+// with a dense accumulator, members and entries in index order (the same
+// sums on every run), into storage of exactly the result's size.
+RowMatrix galerkin_product(const RowMatrix& A, const std::vector<int>& of, Eigen::Index count) {
+  using StorageIndex = RowMatrix::StorageIndex;
+  const Eigen::Index n = A.rows();
+  const auto size = static_cast<std::size_t>(count);
+  std::vector<StorageIndex> start(size + 1, 0), members(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) ++start[of[i] + 1];
+  for (std::size_t I = 0; I < size; ++I) start[I + 1] += start[I];
+  {
+    std::vector<StorageIndex> next(start.begin(), start.end() - 1);
+    for (Eigen::Index i = 0; i < n; ++i) members[next[of[i]]++] = static_cast<StorageIndex>(i);
+  }
+  std::vector<double> sum(size, 0), values;
+  std::vector<StorageIndex> seen_in(size, -1), columns, outer(size + 1, 0), inner;
+  for (std::size_t I = 0; I < size; ++I) {
+    columns.clear();
+    for (StorageIndex m = start[I]; m < start[I + 1]; ++m)
+      for (RowMatrix::InnerIterator it(A, members[m]); it; ++it) {
+        const StorageIndex J = of[it.index()];
+        if (seen_in[J] != static_cast<StorageIndex>(I)) {
+          seen_in[J] = static_cast<StorageIndex>(I);
+          sum[J] = 0;
+          columns.push_back(J);
+        }
+        sum[J] += it.value();
+      }
+    std::sort(columns.begin(), columns.end());
+    for (StorageIndex J : columns) {
+      inner.push_back(J);
+      values.push_back(sum[J]);
+    }
+    outer[I + 1] = static_cast<StorageIndex>(inner.size());
+  }
+  return Eigen::Map<const RowMatrix>(count, count, static_cast<Eigen::Index>(inner.size()), outer.data(), inner.data(),
+                                     values.data());
+}
+
 }  // namespace
 
 AggregationMultigrid::AggregationMultigrid(const Eigen::SparseMatrix<double>& A, const MultigridOptions& options)
     : options_(options), coarse_(std::make_unique<CoarseSolver>()) {
   if (A.rows() == 0) return;
+  // Reserved: Eigen's matrices may not move without throwing, so a growing
+  // vector would copy every level, the finest too, at each reallocation.
+  levels_.reserve(static_cast<std::size_t>(std::max(options.max_levels, 1)));
   RowMatrix current = A;
   for (int depth = 0;; ++depth) {
-    Level level;
-    level.A = std::move(current);
+    // Built in place and handed over by swaps: Eigen 3.4's sparse matrices
+    // have no move, so a std::move or a returned temporary would copy.
+    Level& level = levels_.emplace_back();
+    level.A.swap(current);
     const Eigen::Index n = level.A.rows();
     const Eigen::VectorXd diagonal = level.A.diagonal();
     Eigen::VectorXd inverse = diagonal.cwiseInverse();
@@ -105,29 +150,16 @@ AggregationMultigrid::AggregationMultigrid(const Eigen::SparseMatrix<double>& A,
       if (!std::isfinite(inverse[i]) || !(diagonal[i] > 0)) inverse[i] = 0;
     const double omega = 4.0 / (3.0 * jacobi_spectral_radius(level.A, inverse));
     level.jacobi = omega * inverse;
-    if (n <= options.coarsest || depth + 1 >= options.max_levels) {
-      levels_.push_back(std::move(level));
-      break;
-    }
+    if (n <= options.coarsest || depth + 1 >= options.max_levels) break;
     Eigen::Index count = 0;
     const std::vector<Eigen::Index> of = aggregate(level.A, diagonal, options.strength, count);
-    if (count >= n || static_cast<double>(count) > 0.85 * static_cast<double>(n)) {  // no longer coarsening
-      levels_.push_back(std::move(level));
-      break;
-    }
+    if (count >= n || static_cast<double>(count) > 0.85 * static_cast<double>(n)) break;  // no longer coarsening
     // P: each node takes its aggregate's value (piecewise constant, the
     // constants being what a Laplacian's smoothing leaves hardest to damp).
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(static_cast<std::size_t>(n));
-    for (Eigen::Index i = 0; i < n; ++i) entries.emplace_back(i, of[i], 1.0);
-    Eigen::SparseMatrix<double> P(n, count);
-    P.setFromTriplets(entries.begin(), entries.end());
-    const Eigen::SparseMatrix<double> R = P.transpose();
-    const Eigen::SparseMatrix<double> coarse = R * (level.A * P);
-    level.P = P;
-    level.R = R;
-    levels_.push_back(std::move(level));
-    current = coarse;
+    level.aggregate_of.assign(of.begin(), of.end());
+    level.coarse_size = count;
+    RowMatrix coarse = galerkin_product(level.A, level.aggregate_of, count);
+    current.swap(coarse);
   }
   // The coarsest level is factored unless coarsening stalled far above its
   // size (then smoothing alone serves there).
@@ -157,10 +189,12 @@ void AggregationMultigrid::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen:
     return;
   }
   smooth_from_zero(level, b, x, options_.smoothing_sweeps);
-  const Eigen::VectorXd coarse_b = level.R * (b - level.A * x);
+  const Eigen::VectorXd residual = b - level.A * x;
+  Eigen::VectorXd coarse_b = Eigen::VectorXd::Zero(level.coarse_size);  // P^T residual, in node order
+  for (Eigen::Index i = 0; i < residual.size(); ++i) coarse_b[level.aggregate_of[i]] += residual[i];
   Eigen::VectorXd coarse_x;
   cycle(l + 1, coarse_b, coarse_x);
-  x += level.P * coarse_x;
+  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += coarse_x[level.aggregate_of[i]];  // P coarse_x
   smooth(level, b, x, options_.smoothing_sweeps);
 }
 

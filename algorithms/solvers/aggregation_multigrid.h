@@ -8,7 +8,9 @@
 // The hierarchy: nodes grouped into aggregates along strong connections
 // (|a_ij| >= theta sqrt(a_ii a_jj)), the piecewise-constant prolongator P
 // (each node takes its aggregate's value) and the Galerkin product P^T A P
-// for the next level, down to a system small enough to factor directly.
+// for the next level (summed aggregate by aggregate into exactly sized
+// rows: Eigen's sparse products held three to four copies of the finest
+// matrix), down to a system small enough to factor directly.
 // Plain, not smoothed, aggregation: smoothing P by a Jacobi step (Vanek,
 // Mandel and Brezina) cut the iterations but made the coarse levels four
 // times as dense as the finest, and the set-up took 58 s of a 70-s fit on
@@ -28,7 +30,11 @@
 namespace hexgap {
 
 struct MultigridOptions {
-  double strength = 0.08;        // theta: a connection weaker than this is not followed by the aggregation
+  // theta: a connection weaker than this is not followed by the
+  // aggregation. At 0.08 the frame field's couplings (-1 against a diagonal
+  // of the vertex's degree, about 15) were all weak: operator complexity
+  // 2.17, where 0.03 gives 1.05 and the map's fits keep their time.
+  double strength = 0.03;
   int smoothing_sweeps = 2;      // damped Jacobi sweeps before and after each coarse correction
   Eigen::Index coarsest = 2000;  // a level at most this large is factored directly
   int max_levels = 20;
@@ -48,6 +54,8 @@ class AggregationMultigrid {
   Eigen::VectorXd apply(const Eigen::VectorXd& r) const;
 
   std::size_t levels() const { return levels_.size(); }
+  // The finest level's matrix: A, row-major (its products run on every core).
+  const RowMatrix& finest() const { return levels_.front().A; }
   // Total nonzeros of every level's matrix over the finest one's.
   double operator_complexity() const;
 
@@ -55,8 +63,10 @@ class AggregationMultigrid {
   struct Level {
     RowMatrix A;
     Eigen::VectorXd jacobi;  // the damped inverse diagonal, omega / a_ii
-    RowMatrix P;             // to this level from the next coarser one (empty on the coarsest)
-    RowMatrix R;             // P^T
+    // Each node's aggregate on the next coarser level (empty on the
+    // coarsest): P and P^T applied by it, never stored as matrices.
+    std::vector<int> aggregate_of;
+    Eigen::Index coarse_size = 0;
   };
   struct CoarseSolver;
   void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;

@@ -35,15 +35,17 @@ ConjugateGradientResult run_multigrid(const Eigen::SparseMatrix<double>& A, cons
     out.converged = true;
     return out;
   }
-  const AggregationMultigrid::RowMatrix M = A;  // row-major: the products run on every core (OpenMP)
   Eigen::VectorXd x = guess;
-  Eigen::VectorXd r = b - M * x;
   const double threshold = tolerance * b_norm;
-  if (r.norm() <= threshold) {  // the guess already solves it: no hierarchy built
+  if ((b - A * x).norm() <= threshold) {  // the guess already solves it: no hierarchy built
     out.converged = true;
     return out;
   }
   const AggregationMultigrid multigrid(A);
+  // The products use the hierarchy's own row-major copy of A, whose rows
+  // run on every core (OpenMP): no third copy of the matrix.
+  const AggregationMultigrid::RowMatrix& M = multigrid.finest();
+  Eigen::VectorXd r = b - M * x;
   Eigen::VectorXd z = multigrid.apply(r);
   Eigen::VectorXd p = z;
   double rz = r.dot(z);

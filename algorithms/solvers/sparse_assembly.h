@@ -31,7 +31,9 @@ class SparseAssembly {
   Eigen::SparseMatrix<double> finish() {
     flush();
     std::vector<Eigen::Triplet<double>>().swap(buffer_);
-    return std::move(matrix_);
+    Eigen::SparseMatrix<double> out;  // swapped, then returned in place: Eigen 3.4's sparse matrices have no move
+    out.swap(matrix_);
+    return out;
   }
 
  private:
@@ -40,10 +42,12 @@ class SparseAssembly {
     Eigen::SparseMatrix<double> part(matrix_.rows(), matrix_.cols());
     part.setFromTriplets(buffer_.begin(), buffer_.end());
     buffer_.clear();
-    if (matrix_.nonZeros() == 0)
-      matrix_ = std::move(part);
-    else
-      matrix_ = sum_exactly_sized(matrix_, part);
+    if (matrix_.nonZeros() == 0) {
+      matrix_.swap(part);
+    } else {
+      Eigen::SparseMatrix<double> sum = sum_exactly_sized(matrix_, part);
+      matrix_.swap(sum);
+    }
     // The next flush once the buffer holds a quarter of the matrix: each
     // sum then costs at most four times the entries it adds, and the buffer
     // is reserved to that size at once rather than grown by doubling.

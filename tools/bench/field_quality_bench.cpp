@@ -170,8 +170,9 @@ int main(int argc, char** argv) {
   std::printf("%s: %zu tets, hex edge %.4g\n", argv[1], m.tets.size(), h);
   auto t0 = std::chrono::steady_clock::now();
   const FrameField f = compute_frame_field(m, fo);
-  std::printf("frame field %.2f s (%zu sweeps, %zu L-BFGS iterations, energy %.1f relaxed): ", seconds_since(t0),
-              f.nonlinear_sweeps_done, f.lbfgs_iterations_done, f.relaxed_energy);
+  std::printf("frame field %.2f s (%zu CG iterations, %zu sweeps, %zu L-BFGS iterations, energy %.1f relaxed): ",
+              seconds_since(t0), f.solver_iterations, f.nonlinear_sweeps_done, f.lbfgs_iterations_done,
+              f.relaxed_energy);
   report_field(m, f);
   std::printf("peak after the frame field %ld MiB\n", peak_mib());
   t0 = std::chrono::steady_clock::now();
