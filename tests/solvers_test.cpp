@@ -93,6 +93,45 @@ TEST(AggregationMultigrid, OneVCycleIsSymmetricAndPositive) {
   }
 }
 
+// The frame field's system: nine interleaved, uncoupled copies (one per
+// spherical-harmonic coefficient) of a unit-weight graph Laplacian whose
+// nodes have 26 neighbours, one face held. Each coupling is -1 against a
+// diagonal of about 26, below the old strength of 0.08: nothing aggregated
+// there (operator complexity 2.17 on a 400k-tet mesh). Now the hierarchy
+// coarsens, stays sparse, and saves most of the diagonal's iterations.
+TEST(AggregationMultigrid, CoarsensNineInterleavedUnitWeightLaplacians) {
+  const int n = 12, nodes = n * n * n, N = 9 * nodes;
+  auto id = [n](int i, int j, int k) { return (i * n + j) * n + k; };
+  std::vector<Eigen::Triplet<double>> trip;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const int r = id(i, j, k);
+        double diagonal = k == 0 ? 1.0 : 0.0;
+        for (int di = -1; di <= 1; ++di)
+          for (int dj = -1; dj <= 1; ++dj)
+            for (int dk = -1; dk <= 1; ++dk) {
+              const int a = i + di, b = j + dj, c = k + dk;
+              if ((di == 0 && dj == 0 && dk == 0) || a < 0 || b < 0 || c < 0 || a >= n || b >= n || c >= n) continue;
+              for (int h = 0; h < 9; ++h) trip.emplace_back(9 * r + h, 9 * id(a, b, c) + h, -1.0);
+              diagonal += 1.0;
+            }
+        for (int h = 0; h < 9; ++h) trip.emplace_back(9 * r + h, 9 * r + h, diagonal);
+      }
+  Eigen::SparseMatrix<double> A(N, N);
+  A.setFromTriplets(trip.begin(), trip.end());
+  const AggregationMultigrid M(A);
+  EXPECT_GE(M.levels(), 2u);
+  EXPECT_LT(M.operator_complexity(), 1.3);
+  const Eigen::VectorXd b = random_vector(N, 7);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(N);
+  const ConjugateGradientResult mg = solve_conjugate_gradient(A, b, zero, 1e-10, 500, Preconditioner::Multigrid);
+  const ConjugateGradientResult diagonal = solve_conjugate_gradient(A, b, zero, 1e-10, 5000, Preconditioner::Diagonal);
+  ASSERT_TRUE(mg.converged && diagonal.converged);
+  EXPECT_LT((A * mg.x - b).norm(), 1e-9 * b.norm());
+  EXPECT_LT(3 * mg.iterations, diagonal.iterations) << mg.iterations << " against " << diagonal.iterations;
+}
+
 // A system at most the coarsest size is one direct factorisation: one
 // iteration solves it; an empty one is nothing to do.
 TEST(AggregationMultigrid, SmallAndEmptySystems) {
