@@ -24,6 +24,17 @@ def slope(xs, ys):
     return math.log(pts[-1][1] / pts[0][1]) / math.log(pts[-1][0] / pts[0][0])
 
 
+def print_growth(label, tets, walls, peaks, stages, min_seconds):
+    """Slopes of the wall time, the peak and each stage lasting min_seconds at the largest size."""
+    fmt = lambda v: "-" if v is None else "%.2f" % v
+    print(f"{label}:")
+    print("  end to end: slope %s; memory %s" % (fmt(slope(tets, walls)), fmt(slope(tets, peaks))))
+    for name, seconds in stages[-1].items():
+        s = slope(tets, [st.get(name, 0) for st in stages])
+        if s is not None and seconds >= min_seconds:
+            print("  %-60s slope %.2f" % (name[:60], s))
+
+
 fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
 rows = curve["rows"]
 t = [r["tets"] for r in rows]
@@ -33,13 +44,9 @@ for i, (name, _) in enumerate(top):
     ax[0].loglog(t, [max(r["stages_median_s"].get(name, 0), 1e-3) for r in rows], ".--", color=f"C{i + 2}",
                  label=name[:40])
 ax[1].loglog(t, [r["peak_mib_median"] for r in rows], "o-", color="C0", label="hex edge = tet size (median of %d)" % rows[0]["runs"])
-print("hex edge = tet size (%s, %s):" % (curve["commit"], curve["date"]))
-print("  end to end: slope %.2f; memory %.2f" % (slope(t, [r["wall_median_s"] for r in rows]),
-                                                   slope(t, [r["peak_mib_median"] for r in rows])))
-for name in rows[-1]["stages_median_s"]:
-    s = slope(t, [r["stages_median_s"].get(name, 0) for r in rows])
-    if s is not None and rows[-1]["stages_median_s"][name] >= 1:
-        print("  %-60s slope %.2f" % (name[:60], s))
+print_growth("hex edge = tet size (%s, %s)" % (curve["commit"], curve["date"]), t,
+             [r["wall_median_s"] for r in rows], [r["peak_mib_median"] for r in rows],
+             [r["stages_median_s"] for r in rows], 1)
 if large:
     tl = [r["tets"] for r in large]
     ax[0].loglog(tl, [r["wall_s"] for r in large], "s-", color="C1", label="end to end, default hex edge (one run)")
@@ -49,13 +56,8 @@ if large:
                        textcoords="offset points", xytext=(-60, 6))
         ax[1].annotate(f"{r['peak_mib'] / 1024:.1f} GiB", (r["tets"], r["peak_mib"]), fontsize=7,
                        textcoords="offset points", xytext=(-40, 6))
-    print("default hex edge:")
-    print("  end to end: slope %.2f; memory %.2f" % (slope(tl, [r["wall_s"] for r in large]),
-                                                       slope(tl, [r["peak_mib"] for r in large])))
-    for name in large[-1]["stages_s"]:
-        s = slope(tl, [r["stages_s"].get(name, 0) for r in large])
-        if s is not None and large[-1]["stages_s"][name] >= 10:
-            print("  %-60s slope %.2f" % (name[:60], s))
+    print_growth("default hex edge", tl, [r["wall_s"] for r in large], [r["peak_mib"] for r in large],
+                 [r["stages_s"] for r in large], 10)
 ax[0].set_xlabel("input tets")
 ax[0].set_ylabel("seconds")
 ax[0].legend(fontsize=7)

@@ -226,14 +226,8 @@ TEST(HexPipeline, AutoCandidatesInParallelGiveTheSerialMesh) {
   std::size_t progress_calls = 0;
   auto parallel = mesh_surface(make_block_with_hole(), "part", o, [&](const StageRecord&) { ++progress_calls; });
   ASSERT_TRUE(serial.ok() && parallel.ok());
-  const CellMesh &a = serial.value().mesh, &b = parallel.value().mesh;
-  ASSERT_EQ(a.points.size(), b.points.size());
-  for (std::size_t i = 0; i < a.points.size(); ++i) {
-    EXPECT_EQ(a.points[i].x, b.points[i].x);
-    EXPECT_EQ(a.points[i].y, b.points[i].y);
-    EXPECT_EQ(a.points[i].z, b.points[i].z);
-  }
-  for (int t = 0; t < kCellTypeCount; ++t) EXPECT_EQ(a.cells[t].vertices, b.cells[t].vertices) << t;
+  const CellMesh& a = serial.value().mesh;
+  test::expect_same_mesh(a, parallel.value().mesh);
   EXPECT_EQ(serial.value().auto_kept, parallel.value().auto_kept);
   ASSERT_EQ(serial.value().auto_candidates.size(), parallel.value().auto_candidates.size());
   for (std::size_t k = 0; k < serial.value().auto_candidates.size(); ++k)
@@ -269,14 +263,7 @@ TEST(HexPipeline, OneThreadGivesTheMeshOfEveryCore) {
     return mesh_surface(make_block_with_hole(), "part", o, nullptr);
   }();
   ASSERT_TRUE(one_thread.ok()) << one_thread.error_message();
-  const CellMesh &a = every_core.value().mesh, &b = one_thread.value().mesh;
-  ASSERT_EQ(a.points.size(), b.points.size());
-  for (std::size_t i = 0; i < a.points.size(); ++i) {
-    EXPECT_EQ(a.points[i].x, b.points[i].x);
-    EXPECT_EQ(a.points[i].y, b.points[i].y);
-    EXPECT_EQ(a.points[i].z, b.points[i].z);
-  }
-  for (int t = 0; t < kCellTypeCount; ++t) EXPECT_EQ(a.cells[t].vertices, b.cells[t].vertices) << t;
+  test::expect_same_mesh(every_core.value().mesh, one_thread.value().mesh);
   EXPECT_EQ(every_core.value().auto_kept, one_thread.value().auto_kept);
 }
 

@@ -77,23 +77,6 @@ TEST_P(RoundTrip, EveryCellTypeComesBackIdentical) {
 INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values(".mesh", ".msh", ".vtu", ".vtk"),
                          [](const auto& p) { return p.param.substr(1); });
 
-void expect_same_mesh(const CellMesh& a, const CellMesh& b) {
-  ASSERT_EQ(a.points.size(), b.points.size());
-  for (std::size_t i = 0; i < a.points.size(); ++i) {
-    EXPECT_EQ(b.points[i].x, a.points[i].x);
-    EXPECT_EQ(b.points[i].y, a.points[i].y);
-    EXPECT_EQ(b.points[i].z, a.points[i].z);
-  }
-  for (int ti = 0; ti < kCellTypeCount; ++ti) {
-    const CellType t = static_cast<CellType>(ti);
-    EXPECT_EQ(a.block(t).vertices, b.block(t).vertices) << cell_type_name(t);
-    EXPECT_EQ(a.block(t).refs, b.block(t).refs) << cell_type_name(t);
-  }
-  EXPECT_EQ(a.triangles, b.triangles);
-  EXPECT_EQ(a.quads, b.quads);
-  EXPECT_EQ(a.quad_refs, b.quad_refs);
-}
-
 // Every binary .vtu encoding (base64 inline or raw appended, zlib or not)
 // holds exactly what the ASCII one does: the same points bit for bit, cells
 // and refs; the file says which encoding it is.
@@ -101,7 +84,7 @@ TEST(VtuBinary, EveryEncodingReadsBackAsTheAsciiDoes) {
   const CellMesh m = one_of_each();
   auto a = io::parse_cell_mesh("a.vtu", io::write_vtu(m, {}, io::Encoding::Ascii, false));
   ASSERT_TRUE(a.ok()) << a.error_message();
-  expect_same_mesh(m, a.value());
+  test::expect_same_mesh(m, a.value());
   for (io::Encoding e : {io::Encoding::Binary, io::Encoding::Appended})
     for (bool zlib : {false, true})
       for (int header : {4, 8}) {
@@ -114,7 +97,7 @@ TEST(VtuBinary, EveryEncodingReadsBackAsTheAsciiDoes) {
         auto b = io::parse_cell_mesh("b.vtu", text);
         ASSERT_TRUE(b.ok()) << b.error_message();
         SCOPED_TRACE(std::string(format) + (zlib ? " zlib " : " ") + std::to_string(header));
-        expect_same_mesh(a.value(), b.value());
+        test::expect_same_mesh(a.value(), b.value());
       }
 }
 
@@ -133,7 +116,7 @@ TEST(VtuBinary, ZlibSplitsLargeArraysIntoBlocks) {
   auto a = io::parse_cell_mesh("a.vtu", raw), b = io::parse_cell_mesh("b.vtu", packed);
   ASSERT_TRUE(a.ok()) << a.error_message();
   ASSERT_TRUE(b.ok()) << b.error_message();
-  expect_same_mesh(a.value(), b.value());
+  test::expect_same_mesh(a.value(), b.value());
 }
 
 // The largest array of a .vtu (what a UInt32 header must hold) against its
@@ -159,8 +142,8 @@ TEST(GmshBinary, ReadsBackAsTheAsciiDoes) {
   auto a = io::parse_cell_mesh("a.msh", io::write_gmsh41(m, false)), b = io::parse_cell_mesh("b.msh", binary);
   ASSERT_TRUE(a.ok()) << a.error_message();
   ASSERT_TRUE(b.ok()) << b.error_message();
-  expect_same_mesh(m, a.value());
-  expect_same_mesh(a.value(), b.value());
+  test::expect_same_mesh(m, a.value());
+  test::expect_same_mesh(a.value(), b.value());
 }
 
 // Cut anywhere, a binary .msh is refused with a message naming the file, and

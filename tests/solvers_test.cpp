@@ -5,6 +5,7 @@
 
 #include <Eigen/SparseCholesky>
 
+#include <array>
 #include <random>
 #include <vector>
 
@@ -14,23 +15,35 @@
 namespace hexgap {
 namespace {
 
-// The 7-point Laplacian of an n^3 grid with one face held (a Dirichlet
+// Which neighbours a grid node is coupled to: the six across its faces (the
+// 7-point Laplacian) or all 26 around it.
+enum class Stencil { Faces, AllNeighbours };
+
+// The unit-weight Laplacian of an n^3 grid with one face held (a Dirichlet
 // layer, as a boundary patch fixes a level) and, when `patch` is set, one
 // extra unknown tied to every node of the opposite face: the dense row a
 // free patch level makes in the integer-grid map.
-Eigen::SparseMatrix<double> grid_laplacian(int n, bool patch) {
+Eigen::SparseMatrix<double> grid_laplacian(int n, bool patch, Stencil stencil = Stencil::Faces) {
   const int N = n * n * n + (patch ? 1 : 0);
   auto id = [n](int i, int j, int k) { return (i * n + j) * n + k; };
+  // Each coupling once, from the node it steps forward from.
+  std::vector<std::array<int, 3>> steps = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  if (stencil == Stencil::AllNeighbours) {
+    steps.clear();
+    for (int di = -1; di <= 1; ++di)
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int dk = -1; dk <= 1; ++dk)
+          if (std::array<int, 3>{di, dj, dk} > std::array<int, 3>{0, 0, 0}) steps.push_back({di, dj, dk});
+  }
   std::vector<Eigen::Triplet<double>> trip;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       for (int k = 0; k < n; ++k) {
         const int r = id(i, j, k);
         double diagonal = k == 0 ? 1.0 : 0.0;  // the held face
-        const int step[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-        for (const auto& s : step) {
+        for (const auto& s : steps) {
           const int a = i + s[0], b = j + s[1], c = k + s[2];
-          if (a >= n || b >= n || c >= n) continue;
+          if (a < 0 || b < 0 || c < 0 || a >= n || b >= n || c >= n) continue;
           const int q = id(a, b, c);
           trip.emplace_back(r, q, -1.0);
           trip.emplace_back(q, r, -1.0);
@@ -48,6 +61,17 @@ Eigen::SparseMatrix<double> grid_laplacian(int n, bool patch) {
   Eigen::SparseMatrix<double> A(N, N);
   A.setFromTriplets(trip.begin(), trip.end());
   return A;
+}
+
+// `copies` uncoupled copies of A, interleaved: unknown copies * r + h is row r of copy h.
+Eigen::SparseMatrix<double> interleaved(const Eigen::SparseMatrix<double>& A, int copies) {
+  std::vector<Eigen::Triplet<double>> trip;
+  for (Eigen::Index col = 0; col < A.outerSize(); ++col)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, col); it; ++it)
+      for (int h = 0; h < copies; ++h) trip.emplace_back(copies * it.row() + h, copies * it.col() + h, it.value());
+  Eigen::SparseMatrix<double> out(copies * A.rows(), copies * A.cols());
+  out.setFromTriplets(trip.begin(), trip.end());
+  return out;
 }
 
 Eigen::VectorXd random_vector(Eigen::Index n, unsigned seed) {
@@ -100,26 +124,8 @@ TEST(AggregationMultigrid, OneVCycleIsSymmetricAndPositive) {
 // there (operator complexity 2.17 on a 400k-tet mesh). Now the hierarchy
 // coarsens, stays sparse, and saves most of the diagonal's iterations.
 TEST(AggregationMultigrid, CoarsensNineInterleavedUnitWeightLaplacians) {
-  const int n = 12, nodes = n * n * n, N = 9 * nodes;
-  auto id = [n](int i, int j, int k) { return (i * n + j) * n + k; };
-  std::vector<Eigen::Triplet<double>> trip;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k) {
-        const int r = id(i, j, k);
-        double diagonal = k == 0 ? 1.0 : 0.0;
-        for (int di = -1; di <= 1; ++di)
-          for (int dj = -1; dj <= 1; ++dj)
-            for (int dk = -1; dk <= 1; ++dk) {
-              const int a = i + di, b = j + dj, c = k + dk;
-              if ((di == 0 && dj == 0 && dk == 0) || a < 0 || b < 0 || c < 0 || a >= n || b >= n || c >= n) continue;
-              for (int h = 0; h < 9; ++h) trip.emplace_back(9 * r + h, 9 * id(a, b, c) + h, -1.0);
-              diagonal += 1.0;
-            }
-        for (int h = 0; h < 9; ++h) trip.emplace_back(9 * r + h, 9 * r + h, diagonal);
-      }
-  Eigen::SparseMatrix<double> A(N, N);
-  A.setFromTriplets(trip.begin(), trip.end());
+  const Eigen::SparseMatrix<double> A = interleaved(grid_laplacian(12, false, Stencil::AllNeighbours), 9);
+  const Eigen::Index N = A.rows();
   const AggregationMultigrid M(A);
   EXPECT_GE(M.levels(), 2u);
   EXPECT_LT(M.operator_complexity(), 1.3);

@@ -208,4 +208,21 @@ double coarse_hex_size(const std::vector<Vec3>& points) {
   return 0.03 * box.diagonal();
 }
 
+void expect_same_mesh(const CellMesh& a, const CellMesh& b) {
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    EXPECT_EQ(b.points[i].x, a.points[i].x);
+    EXPECT_EQ(b.points[i].y, a.points[i].y);
+    EXPECT_EQ(b.points[i].z, a.points[i].z);
+  }
+  for (int ti = 0; ti < kCellTypeCount; ++ti) {
+    const CellType t = static_cast<CellType>(ti);
+    EXPECT_EQ(a.block(t).vertices, b.block(t).vertices) << cell_type_name(t);
+    EXPECT_EQ(a.block(t).refs, b.block(t).refs) << cell_type_name(t);
+  }
+  EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_EQ(a.quads, b.quads);
+  EXPECT_EQ(a.quad_refs, b.quad_refs);
+}
+
 }  // namespace hexgap::test

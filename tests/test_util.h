@@ -39,6 +39,10 @@ CellMesh hex_grid(int n);
 // The same cube split into 6 tets per hex (conforming, positive).
 CellMesh tet_grid(int n);
 
+// Expects b to be a: the points bit for bit, every cell block's vertices and
+// refs, the boundary's triangles and quads with their refs.
+void expect_same_mesh(const CellMesh& a, const CellMesh& b);
+
 // The box [0,n]^3 as 6 n^3 positive tets (tet_grid scaled by n).
 TetMesh box_tets(int n);
 // The boundary of a tet mesh as a triangle surface (all mesh points kept).

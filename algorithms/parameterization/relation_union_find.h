@@ -72,7 +72,6 @@ class RelationUnionFind {
   }
   // x's relation to its root; exact only after flatten(), with no relate() since.
   Expr flat(Index x) const { return parent_[x] == x ? Expr{x, 1, 0.0} : Expr{parent_[x], sign_[x], offset_[x]}; }
-  std::size_t size() const { return parent_.size(); }
 
  private:
   std::vector<Index> parent_;

@@ -40,16 +40,15 @@ bool is_dense(Eigen::Index row_entries, double mean_row) { return static_cast<do
 // Each node's aggregate, and the aggregate count. Dense rows of a coarse
 // level stay alone: grouping along them would make one aggregate of
 // everything they touch.
-std::vector<Eigen::Index> aggregate(const RowMatrix& A, const Eigen::VectorXd& diagonal, double theta,
-                                    Eigen::Index& count) {
+std::vector<int> aggregate(const RowMatrix& A, const Eigen::VectorXd& diagonal, double theta, Eigen::Index& count) {
   const Eigen::Index n = A.rows();
   const double mean_row = n > 0 ? static_cast<double>(A.nonZeros()) / static_cast<double>(n) : 0;
   auto dense = [&](Eigen::Index i) { return is_dense(A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i], mean_row); };
   auto strong = [&](Eigen::Index i, Eigen::Index j, double a) {
     return i != j && std::fabs(a) >= theta * std::sqrt(std::fabs(diagonal[i] * diagonal[j])) && !dense(j);
   };
-  constexpr Eigen::Index kFree = -1;
-  std::vector<Eigen::Index> of(static_cast<std::size_t>(n), kFree);
+  constexpr int kFree = -1;
+  std::vector<int> of(static_cast<std::size_t>(n), kFree);
   count = 0;
   // Pass 1: a node whose strong neighbours are all free roots an aggregate of them.
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -61,13 +60,13 @@ std::vector<Eigen::Index> aggregate(const RowMatrix& A, const Eigen::VectorXd& d
         all_free = all_free && of[it.index()] == kFree;
       }
     if (!any || !all_free) continue;
-    of[i] = count;
+    of[i] = static_cast<int>(count);
     for (RowMatrix::InnerIterator it(A, i); it; ++it)
-      if (strong(i, it.index(), it.value())) of[it.index()] = count;
+      if (strong(i, it.index(), it.value())) of[it.index()] = static_cast<int>(count);
     ++count;
   }
   // Pass 2: a free node joins the first-pass aggregate it is most strongly tied to.
-  const std::vector<Eigen::Index> first = of;
+  const std::vector<int> first = of;
   for (Eigen::Index i = 0; i < n; ++i) {
     if (of[i] != kFree || dense(i)) continue;
     double best = 0;
@@ -80,10 +79,10 @@ std::vector<Eigen::Index> aggregate(const RowMatrix& A, const Eigen::VectorXd& d
   // Pass 3: what is left roots aggregates of its free strong neighbours, or stays alone.
   for (Eigen::Index i = 0; i < n; ++i) {
     if (of[i] != kFree) continue;
-    of[i] = count;
+    of[i] = static_cast<int>(count);
     if (!dense(i))
       for (RowMatrix::InnerIterator it(A, i); it; ++it)
-        if (strong(i, it.index(), it.value()) && of[it.index()] == kFree) of[it.index()] = count;
+        if (strong(i, it.index(), it.value()) && of[it.index()] == kFree) of[it.index()] = static_cast<int>(count);
     ++count;
   }
   return of;
@@ -152,11 +151,11 @@ AggregationMultigrid::AggregationMultigrid(const Eigen::SparseMatrix<double>& A,
     level.jacobi = omega * inverse;
     if (n <= options.coarsest || depth + 1 >= options.max_levels) break;
     Eigen::Index count = 0;
-    const std::vector<Eigen::Index> of = aggregate(level.A, diagonal, options.strength, count);
+    std::vector<int> of = aggregate(level.A, diagonal, options.strength, count);
     if (count >= n || static_cast<double>(count) > 0.85 * static_cast<double>(n)) break;  // no longer coarsening
     // P: each node takes its aggregate's value (piecewise constant, the
     // constants being what a Laplacian's smoothing leaves hardest to damp).
-    level.aggregate_of.assign(of.begin(), of.end());
+    level.aggregate_of = std::move(of);
     level.coarse_size = count;
     RowMatrix coarse = galerkin_product(level.A, level.aggregate_of, count);
     current.swap(coarse);

@@ -70,40 +70,39 @@ class SparseAssembly {
     const StorageIndex *ao = a.outerIndexPtr(), *ai = a.innerIndexPtr(), *bo = b.outerIndexPtr(),
                        *bi = b.innerIndexPtr();
     const double *av = a.valuePtr(), *bv = b.valuePtr();
+    // Walks column j of both in index order, emitting each entry of the sum.
+    auto merge_column = [&](Eigen::Index j, auto&& emit) {
+      StorageIndex p = ao[j], q = bo[j];
+      while (p < ao[j + 1] || q < bo[j + 1]) {
+        if (q == bo[j + 1] || (p < ao[j + 1] && ai[p] < bi[q])) {
+          emit(ai[p], av[p]);
+          ++p;
+        } else if (p == ao[j + 1] || bi[q] < ai[p]) {
+          emit(bi[q], bv[q]);
+          ++q;
+        } else {
+          emit(ai[p], av[p] + bv[q]);
+          ++p, ++q;
+        }
+      }
+    };
     Eigen::SparseMatrix<double> out(a.rows(), cols);
     StorageIndex* oo = out.outerIndexPtr();
     oo[0] = 0;
     for (Eigen::Index j = 0; j < cols; ++j) {  // the union's size, column by column
-      StorageIndex p = ao[j], q = bo[j], n = 0;
-      while (p < ao[j + 1] || q < bo[j + 1]) {
-        if (q == bo[j + 1] || (p < ao[j + 1] && ai[p] < bi[q]))
-          ++p;
-        else if (p == ao[j + 1] || bi[q] < ai[p])
-          ++q;
-        else
-          ++p, ++q;
-        ++n;
-      }
+      StorageIndex n = 0;
+      merge_column(j, [&](StorageIndex, double) { ++n; });
       oo[j + 1] = oo[j] + n;
     }
     out.resizeNonZeros(oo[cols]);
     StorageIndex* oi = out.innerIndexPtr();
     double* ov = out.valuePtr();
     for (Eigen::Index j = 0; j < cols; ++j) {
-      StorageIndex p = ao[j], q = bo[j], k = oo[j];
-      while (p < ao[j + 1] || q < bo[j + 1]) {
-        if (q == bo[j + 1] || (p < ao[j + 1] && ai[p] < bi[q])) {
-          oi[k] = ai[p];
-          ov[k] = av[p++];
-        } else if (p == ao[j + 1] || bi[q] < ai[p]) {
-          oi[k] = bi[q];
-          ov[k] = bv[q++];
-        } else {
-          oi[k] = ai[p];
-          ov[k] = av[p++] + bv[q++];
-        }
-        ++k;
-      }
+      StorageIndex k = oo[j];
+      merge_column(j, [&](StorageIndex row, double value) {
+        oi[k] = row;
+        ov[k++] = value;
+      });
     }
     return out;
   }
