@@ -1,5 +1,6 @@
 #include "robust/contained_process.h"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -42,6 +43,22 @@ bool write_all(int fd, const char* data, std::size_t size) {
 #endif
 #endif
 
+#ifndef HEXGAP_ASAN
+// The process's address space in bytes, from /proc/self/statm (its first
+// field, in pages); 0 when it cannot be read. Only open/read/close: the
+// child of a multithreaded parent calls it before anything else.
+std::size_t inherited_address_space() {
+  const int fd = ::open("/proc/self/statm", O_RDONLY);
+  if (fd < 0) return 0;
+  char text[64];
+  const ssize_t n = ::read(fd, text, sizeof text - 1);
+  ::close(fd);
+  std::size_t pages = 0;
+  for (ssize_t i = 0; i < n && text[i] >= '0' && text[i] <= '9'; ++i) pages = 10 * pages + std::size_t(text[i] - '0');
+  return pages * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+}
+#endif
+
 [[noreturn]] void child_main(int fd, int messages_fd, const ContainedJob& job, const ContainmentLimits& limits) {
   // What the job prints (TetGen's assertion texts, for one) goes to the
   // parent, which keeps the tail for its error message: nothing reaches the
@@ -54,8 +71,12 @@ bool write_all(int fd, const char* data, std::size_t size) {
 #ifndef HEXGAP_ASAN
   // (Under AddressSanitizer the shadow memory already exceeds any sensible
   // address-space limit: only the time limit applies in sanitizer builds.)
+  // The limit counts from the address space inherited from the parent: a
+  // parent holding more than it (an 11.6M-tet run holds 13 GB) would
+  // otherwise leave the child no allocation at all.
+  const std::size_t limit = inherited_address_space() + limits.memory_bytes;
   struct rlimit mem {
-    limits.memory_bytes, limits.memory_bytes
+    limit, limit
   };
   setrlimit(RLIMIT_AS, &mem);
 #endif

@@ -13,7 +13,7 @@ namespace hexgap {
 
 struct ContainmentLimits {
   double seconds = 600;                   // wall-clock limit
-  std::size_t memory_bytes = 8ull << 30;  // address-space limit of the child
+  std::size_t memory_bytes = 8ull << 30;  // what the child may map beyond the address space it inherits
 };
 
 // `job` runs in the child; it fills `output` with its result or returns a

@@ -1,6 +1,8 @@
 // algorithms/tetrahedralize and robust/contained_process: TetGen on the
 // built-in part (oracle: analytic volume, exact positivity, the boundary equal
 // to the input), and containment of crashes, hangs and memory blow-ups.
+#include <sys/mman.h>
+
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -238,6 +240,36 @@ TEST(Containment, MemoryLimitTurnsABlowUpIntoAnError) {
       lim, "test job");
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("out of memory"), std::string::npos) << r.error().message;
+}
+
+// The limit counts from what the child inherits: a parent that has mapped
+// more than the limit (a 10M-tet run holds 13 GB) must still leave its child
+// the limit to allocate in.
+TEST(Containment, MemoryLimitCountsFromTheParentsAddressSpace) {
+  const std::size_t reserved = 1ull << 30;
+  void* held = ::mmap(nullptr, reserved, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  ASSERT_NE(held, MAP_FAILED);
+  ContainmentLimits lim;
+  lim.memory_bytes = 256ull << 20;
+  auto within = run_contained(
+      [](std::string& out) -> std::string {
+        std::vector<char> some(64ull << 20, 1);
+        out.assign(1, some[12345]);
+        return "";
+      },
+      lim, "test job");
+  auto beyond = run_contained(
+      [](std::string& out) -> std::string {
+        std::vector<char> big(512ull << 20, 1);
+        out.assign(1, big[12345]);
+        return "";
+      },
+      lim, "test job");
+  ::munmap(held, reserved);
+  ASSERT_TRUE(within.ok()) << within.error_message();
+  EXPECT_EQ(within.value(), std::string(1, char(1)));
+  ASSERT_FALSE(beyond.ok());
+  EXPECT_NE(beyond.error().message.find("out of memory"), std::string::npos) << beyond.error().message;
 }
 
 TEST(Containment, LargeResultsArriveIntact) {

@@ -302,7 +302,8 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
                 "at most 600)")
       ->check(CLI::PositiveNumber)
       ->each([a](const std::string&) { a->tetgen_seconds_given = true; });
-  c->add_option("--tetgen-memory", a->tetgen_memory_gib, "Memory limit of each TetGen call, GiB")
+  c->add_option("--tetgen-memory", a->tetgen_memory_gib,
+                "Memory limit of each TetGen call beyond what hexgap itself holds, GiB (default 8)")
       ->check(CLI::PositiveNumber);
   c->add_flag("-q,--quiet", g.quiet, "No progress on stderr");
   c->callback([a, &g, &run] { run = [a, &g] { return run_mesh(*a, g); }; });
