@@ -2,6 +2,7 @@
 // factorisation of the same system, and the V-cycle's own algebra
 // (symmetric, positive), on 3D grid Laplacians like the map's fits.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <Eigen/SparseCholesky>
 
@@ -11,6 +12,7 @@
 
 #include "algorithms/solvers/aggregation_multigrid.h"
 #include "algorithms/solvers/conjugate_gradient.h"
+#include "algorithms/solvers/row_assembly.h"
 
 namespace hexgap {
 namespace {
@@ -150,6 +152,45 @@ TEST(AggregationMultigrid, SmallAndEmptySystems) {
   const AggregationMultigrid empty{Eigen::SparseMatrix<double>()};
   EXPECT_EQ(empty.levels(), 0u);
   EXPECT_EQ(empty.apply(Eigen::VectorXd()).size(), 0);
+}
+
+// Rows assembled on their own sum each entry's contributions in the row's
+// order: the same matrix as Eigen's setFromTriplets over those contributions
+// (which sums duplicates in insertion order), bit for bit, on one thread as
+// on every core; a row with no contribution is an empty column.
+TEST(RowAssembly, MatchesTripletsSummedInOrder) {
+  const Eigen::Index n = 3000;
+  std::vector<std::vector<std::pair<Eigen::Index, double>>> rows(n);
+  std::mt19937 random(7);
+  std::uniform_int_distribution<Eigen::Index> column(0, n - 1);
+  std::uniform_real_distribution<double> value(-1, 1);
+  for (Eigen::Index v = 0; v < n; ++v) {
+    if (v % 97 == 0) continue;  // empty rows
+    for (int k = 0; k < 40; ++k) rows[v].push_back({k % 3 == 0 ? v : column(random) % 50 + v / 2, value(random)});
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (Eigen::Index v = 0; v < n; ++v)
+    for (const auto& [col, x] : rows[v]) triplets.emplace_back(col, v, x);  // column v holds row v
+  Eigen::SparseMatrix<double> expected(n, n);
+  expected.setFromTriplets(triplets.begin(), triplets.end());
+  const auto visit = [&](Eigen::Index v, auto&& add) {
+    for (const auto& [col, x] : rows[v]) add(col, x);
+  };
+  const Eigen::SparseMatrix<double> every_core = assemble_rows(n, visit);
+  const Eigen::SparseMatrix<double> one_thread = [&] {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    return assemble_rows(n, visit);
+  }();
+  for (const Eigen::SparseMatrix<double>* m : {&every_core, &one_thread}) {
+    ASSERT_TRUE(m->isCompressed());
+    ASSERT_EQ(m->nonZeros(), expected.nonZeros());
+    for (Eigen::Index j = 0; j <= n; ++j) ASSERT_EQ(m->outerIndexPtr()[j], expected.outerIndexPtr()[j]) << j;
+    for (Eigen::Index k = 0; k < expected.nonZeros(); ++k) {
+      ASSERT_EQ(m->innerIndexPtr()[k], expected.innerIndexPtr()[k]) << k;
+      ASSERT_EQ(m->valuePtr()[k], expected.valuePtr()[k]) << k;  // the same sums, in the same order
+    }
+  }
+  EXPECT_EQ(assemble_rows(0, visit).nonZeros(), 0);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@
 #include "algorithms/parameterization/relation_union_find.h"
 #include "algorithms/parameterization/untangle.h"
 #include "algorithms/solvers/conjugate_gradient.h"
-#include "algorithms/solvers/sparse_assembly.h"
+#include "algorithms/solvers/row_assembly.h"
 #include "kernel/cells.h"
 #include "kernel/predicates.h"
 
@@ -126,35 +126,66 @@ class GradientFit {
     return u;
   }
 
+  // The fit's normal equations over the unknowns u (fixed roots on the
+  // right-hand side), each unknown's row assembled on its own
+  // (row_assembly.h): its uses are held only here, not during the solve.
+  void normal_equations(const Unknowns& u, const std::vector<double>& fixed, Eigen::SparseMatrix<double>& A,
+                        Eigen::VectorXd& rhs) const {
+    const std::size_t ns = u.scalars();
+    const auto& var = u.var;
+    const Index n = u.n;
+    // Each unknown's uses, the scalars whose root it is, in scalar order:
+    // its row is then assembled on its own, tet by tet in tet order.
+    std::vector<std::size_t> start(static_cast<std::size_t>(n) + 1, 0);
+    for (std::size_t s = 0; s < ns; ++s)
+      if (const Index v = var[u.ex(s).root]; v != kNone && good_[s / 12]) ++start[v + 1];
+    for (Index v = 0; v < n; ++v) start[v + 1] += start[v];
+    std::vector<Index> uses(start[n]);
+    {
+      std::vector<std::size_t> next(start.begin(), start.end() - 1);
+      for (std::size_t s = 0; s < ns; ++s)
+        if (const Index v = var[u.ex(s).root]; v != kNone && good_[s / 12]) uses[next[v]++] = static_cast<Index>(s);
+    }
+    // Row v: for each use (tet t, corner i, coordinate k), its products with
+    // the tet's four corners of coordinate k; a fixed corner goes to the
+    // right-hand side.
+    rhs = Eigen::VectorXd::Zero(n);
+    auto each_product = [&](Index v, auto&& unknown, auto&& known) {
+      for (std::size_t q = start[v]; q < start[v + 1]; ++q) {
+        const Index s = uses[q];
+        const Index t = s / 12;
+        const int i = static_cast<int>(s / 3 % 4), k = static_cast<int>(s % 3);
+        const RelationUnionFind::Expr ei = u.ex(s);
+        known(ei.sign * vols_[t] * dot(grads_[t][i], (1 / h_) * axes_[t][k]));
+        for (int j = 0; j < 4; ++j) {
+          const RelationUnionFind::Expr ej = u.ex(scalar_id(t, j, k));
+          const double K = vols_[t] * dot(grads_[t][i], grads_[t][j]);
+          const Index col = var[ej.root];
+          const double constant = col == kNone ? ej.sign * fixed[ej.root] + ej.offset : ej.offset;
+          if (col != kNone) unknown(col, ei.sign * ej.sign * K);
+          known(-(ei.sign * K * constant));
+        }
+      }
+    };
+    Eigen::SparseMatrix<double> assembled =
+        assemble_rows(n, [&](Eigen::Index v, auto&& add) { each_product(Index(v), add, [](double) {}); });
+    A.swap(assembled);  // Eigen 3.4's sparse matrices have no move
+    tbb::parallel_for(tbb::blocked_range<Index>(0, n, 1024), [&](const tbb::blocked_range<Index>& r) {
+      for (Index v = r.begin(); v != r.end(); ++v)
+        each_product(
+            v, [](Eigen::Index, double) {}, [&](double b) { rhs[v] += b; });
+    });
+  }
+
   std::vector<double> solve(RelationUnionFind& uf, const std::vector<double>& fixed, const std::vector<double>* warm,
                             bool snap) const {
     const std::size_t ns = 12 * mesh_.tets.size();
     const Unknowns u = unknowns(uf, fixed);
     const auto& var = u.var;
     const Index n = u.n;
-    SparseAssembly assembly(n, n);
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
-    for (Index t = 0; t < static_cast<Index>(mesh_.tets.size()); ++t) {
-      if (!good_[t]) continue;
-      for (int k = 0; k < 3; ++k) {
-        const Vec3 g = (1 / h_) * axes_[t][k];
-        for (int i = 0; i < 4; ++i) {
-          const RelationUnionFind::Expr ei = u.ex(scalar_id(t, i, k));
-          const Index row = var[ei.root];
-          if (row == kNone) continue;
-          rhs[row] += ei.sign * vols_[t] * dot(grads_[t][i], g);
-          for (int j = 0; j < 4; ++j) {
-            const RelationUnionFind::Expr ej = u.ex(scalar_id(t, j, k));
-            const double K = vols_[t] * dot(grads_[t][i], grads_[t][j]);
-            const Index col = var[ej.root];
-            const double constant = col == kNone ? ej.sign * fixed[ej.root] + ej.offset : ej.offset;
-            if (col != kNone) assembly.add(row, col, ei.sign * ej.sign * K);
-            rhs[row] -= ei.sign * K * constant;
-          }
-        }
-      }
-    }
-    Eigen::SparseMatrix<double> A = assembly.finish();
+    Eigen::SparseMatrix<double> A;
+    Eigen::VectorXd rhs;
+    normal_equations(u, fixed, A, rhs);
     // A tiny diagonal term fixes the translations left free (no patch fixed).
     double mean_diag = 0;
     for (Index r = 0; r < n; ++r) mean_diag += A.coeff(r, r);
