@@ -10,6 +10,7 @@
 #include "algorithms/hexes/extract_hexes.h"
 #include "algorithms/models/builtin_part.h"
 #include "algorithms/pipeline/mesh_pipeline.h"
+#include "kernel/predicates.h"
 #include "kernel/quality.h"
 #include "robust/cell_mesh_checks.h"
 #include "tests/pipeline_expect.h"
@@ -246,6 +247,46 @@ TEST(HexPipeline, AutoCandidatesInParallelGiveTheSerialMesh) {
   ASSERT_TRUE(limited.ok());
   EXPECT_EQ(in_sequence(limited.value()), 1);
   for (int t = 0; t < kCellTypeCount; ++t) EXPECT_EQ(limited.value().mesh.cells[t].vertices, a.cells[t].vertices) << t;
+}
+
+// With no hex (a map that is flat everywhere), the output is the tet mesh,
+// and its tets get the void's optimiser: a cube coned from a point 0.02 above
+// its floor (the floor's two tets nearly flat) comes back with every tet at
+// 10 degrees or more, its boundary and volume the input's; without the
+// optimiser the tets are the input's.
+TEST(HexPipeline, TheTetrahedralFallbackGetsTheVoidsOptimiser) {
+  const PolySurface cube = test::unit_cube_triangles();
+  TetMesh m;
+  m.points = cube.points;
+  m.points.push_back({0.5, 0.5, 0.02});
+  const Index apex = static_cast<Index>(m.points.size() - 1);
+  for (const Facet& f : cube.facets) {
+    std::array<Index, 4> t{f.v[0], f.v[1], f.v[2], apex};
+    if (orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) != Sign::Positive)
+      std::swap(t[0], t[1]);
+    m.tets.push_back(t);
+  }
+  const Parameterization flat = test::parameterization_of(m, [](Vec3) { return UVW{0, 0, 0}; });
+  const auto min_dihedral = [](const CellMesh& c) {
+    double worst = 180;
+    for (std::size_t t = 0; t < c.block(CellType::Tet).size(); ++t) {
+      const Index* q = c.cell(CellType::Tet, t);
+      worst = std::min(worst, tet_min_dihedral_degrees(c.points[q[0]], c.points[q[1]], c.points[q[2]], c.points[q[3]]));
+    }
+    return worst;
+  };
+  MeshOptions o = test::plain_options();
+  auto optimised = mesh_tet_mesh(m, "cube", o, &flat, nullptr);
+  o.optimise_void = false;
+  auto kept = mesh_tet_mesh(m, "cube", o, &flat, nullptr);
+  ASSERT_TRUE(optimised.ok() && kept.ok());
+  EXPECT_EQ(optimised.value().mesh.block(CellType::Hex).size(), 0u);
+  EXPECT_LT(min_dihedral(kept.value().mesh), 10);
+  EXPECT_EQ(kept.value().mesh.block(CellType::Tet).vertices,
+            cell_mesh_from_tets(m, true).block(CellType::Tet).vertices);
+  EXPECT_GE(min_dihedral(optimised.value().mesh), 10);
+  const CellMeshValidation v = test::expect_valid_with_volume_kept(optimised.value());
+  EXPECT_NEAR(v.total_volume, 1.0, 1e-12);
 }
 
 // The same mesh, bit for bit, on one thread as on every core: TBB's loops,

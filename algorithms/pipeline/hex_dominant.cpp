@@ -7,6 +7,7 @@
 #include "algorithms/boundary/paint_charts.h"
 #include "algorithms/boundary/restrict.h"
 #include "algorithms/boundary/simplify.h"
+#include "algorithms/fill/void_optimise.h"
 #include "algorithms/pipeline/hexes_and_fill.h"
 #include "algorithms/pipeline/output_measures.h"
 #include "kernel/check.h"
@@ -169,6 +170,17 @@ Status quad_dominant_rung(MeshRun& run, const MeshRun& before, const HexStageInp
   return ok_status();
 }
 
+// With no hex, the whole volume is the void: its tets get the void's
+// optimiser too (the boundary and every tet's positivity kept exactly,
+// void_optimise.h), so that the tetrahedral fallback has no interior sliver
+// that a move can remove (measured: the reference's octopus map, whose one
+// inner vertex stood in four tets at 2.9 to 8.2 degrees).
+void optimise_baseline(MeshRun& run, const MeshOptions& options, StageClock& clock) {
+  if (!options.optimise_void) return;
+  run.void_optimisation = optimise_void_tets(run.mesh);
+  clock.finish("optimise the tets (flips, smoothing)");
+}
+
 }  // namespace
 
 void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& param, const MeshOptions& options,
@@ -201,6 +213,7 @@ void hex_dominant(MeshRun& run, const TetMesh& tets, const Parameterization& par
     why_input = std::string("internal error in sections 4-6 (") + e.what() + ")";
   }
   run.events.push_back({EventKind::BaselineKept, {}, {why_input}});
+  optimise_baseline(run, options, clock);
 }
 
 }  // namespace hexgap
