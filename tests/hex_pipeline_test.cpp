@@ -267,24 +267,16 @@ TEST(HexPipeline, TheTetrahedralFallbackGetsTheVoidsOptimiser) {
     m.tets.push_back(t);
   }
   const Parameterization flat = test::parameterization_of(m, [](Vec3) { return UVW{0, 0, 0}; });
-  const auto min_dihedral = [](const CellMesh& c) {
-    double worst = 180;
-    for (std::size_t t = 0; t < c.block(CellType::Tet).size(); ++t) {
-      const Index* q = c.cell(CellType::Tet, t);
-      worst = std::min(worst, tet_min_dihedral_degrees(c.points[q[0]], c.points[q[1]], c.points[q[2]], c.points[q[3]]));
-    }
-    return worst;
-  };
   MeshOptions o = test::plain_options();
   auto optimised = mesh_tet_mesh(m, "cube", o, &flat, nullptr);
   o.optimise_void = false;
   auto kept = mesh_tet_mesh(m, "cube", o, &flat, nullptr);
   ASSERT_TRUE(optimised.ok() && kept.ok());
   EXPECT_EQ(optimised.value().mesh.block(CellType::Hex).size(), 0u);
-  EXPECT_LT(min_dihedral(kept.value().mesh), 10);
+  EXPECT_LT(test::worst_tet_dihedral(kept.value().mesh), 10);
   EXPECT_EQ(kept.value().mesh.block(CellType::Tet).vertices,
             cell_mesh_from_tets(m, true).block(CellType::Tet).vertices);
-  EXPECT_GE(min_dihedral(optimised.value().mesh), 10);
+  EXPECT_GE(test::worst_tet_dihedral(optimised.value().mesh), 10);
   const CellMeshValidation v = test::expect_valid_with_volume_kept(optimised.value());
   EXPECT_NEAR(v.total_volume, 1.0, 1e-12);
 }

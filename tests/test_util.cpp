@@ -10,6 +10,8 @@
 #include <map>
 #include <random>
 
+#include "kernel/quality.h"
+
 namespace hexgap::test {
 
 std::string temp_dir() {
@@ -223,6 +225,15 @@ void expect_same_mesh(const CellMesh& a, const CellMesh& b) {
   EXPECT_EQ(a.triangles, b.triangles);
   EXPECT_EQ(a.quads, b.quads);
   EXPECT_EQ(a.quad_refs, b.quad_refs);
+}
+
+double worst_tet_dihedral(const CellMesh& m) {
+  double worst = 180;
+  for (std::size_t t = 0; t < m.block(CellType::Tet).size(); ++t) {
+    const Index* q = m.cell(CellType::Tet, t);
+    worst = std::min(worst, tet_min_dihedral_degrees(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]));
+  }
+  return worst;
 }
 
 }  // namespace hexgap::test

@@ -43,6 +43,9 @@ CellMesh tet_grid(int n);
 // refs, the boundary's triangles and quads with their refs.
 void expect_same_mesh(const CellMesh& a, const CellMesh& b);
 
+// The smallest dihedral angle of the mesh's tets, in degrees (180 with none).
+double worst_tet_dihedral(const CellMesh& m);
+
 // The box [0,n]^3 as 6 n^3 positive tets (tet_grid scaled by n).
 TetMesh box_tets(int n);
 // The boundary of a tet mesh as a triangle surface (all mesh points kept).

@@ -228,16 +228,19 @@ TEST(Containment, HangingChildIsStoppedAtTheTimeLimit) {
   EXPECT_NE(r.error().message.find("time limit"), std::string::npos) << r.error().message;
 }
 
+// A child job that allocates and touches `bytes`, and returns one of them.
+ContainedJob allocating(std::size_t bytes) {
+  return [bytes](std::string& out) -> std::string {
+    std::vector<char> block(bytes, 1);
+    out.assign(1, block[12345]);
+    return "";
+  };
+}
+
 TEST(Containment, MemoryLimitTurnsABlowUpIntoAnError) {
   ContainmentLimits lim;
   lim.memory_bytes = 256ull << 20;
-  auto r = run_contained(
-      [](std::string& out) -> std::string {
-        std::vector<char> big(1ull << 30, 1);
-        out.assign(1, big[12345]);
-        return "";
-      },
-      lim, "test job");
+  auto r = run_contained(allocating(1ull << 30), lim, "test job");
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("out of memory"), std::string::npos) << r.error().message;
 }
@@ -251,20 +254,8 @@ TEST(Containment, MemoryLimitCountsFromTheParentsAddressSpace) {
   ASSERT_NE(held, MAP_FAILED);
   ContainmentLimits lim;
   lim.memory_bytes = 256ull << 20;
-  auto within = run_contained(
-      [](std::string& out) -> std::string {
-        std::vector<char> some(64ull << 20, 1);
-        out.assign(1, some[12345]);
-        return "";
-      },
-      lim, "test job");
-  auto beyond = run_contained(
-      [](std::string& out) -> std::string {
-        std::vector<char> big(512ull << 20, 1);
-        out.assign(1, big[12345]);
-        return "";
-      },
-      lim, "test job");
+  auto within = run_contained(allocating(64ull << 20), lim, "test job");
+  auto beyond = run_contained(allocating(512ull << 20), lim, "test job");
   ::munmap(held, reserved);
   ASSERT_TRUE(within.ok()) << within.error_message();
   EXPECT_EQ(within.value(), std::string(1, char(1)));

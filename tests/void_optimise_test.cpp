@@ -31,13 +31,6 @@ std::vector<Tet> tets_of(const CellMesh& m) {
   return out;
 }
 
-double worst_dihedral(const CellMesh& m) {
-  double w = 180;
-  for (const Tet& t : tets_of(m))
-    w = std::min(w, tet_min_dihedral_degrees(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]));
-  return w;
-}
-
 std::size_t below(const CellMesh& m, double degrees) {
   std::size_t n = 0;
   for (const Tet& t : tets_of(m))
@@ -132,7 +125,7 @@ TEST(VoidOptimise, ThreeTwoFlipWhereTheTwoTetsRateBetter) {
       std::swap(t[2], t[3]);
     m.add_cell(CellType::Tet, t, 0);
   }
-  const double old_worst = worst_dihedral(m);
+  const double old_worst = test::worst_tet_dihedral(m);
   const double two = std::min(tet_min_dihedral_degrees(m.points[2], m.points[3], m.points[4], m.points[a]),
                               tet_min_dihedral_degrees(m.points[2], m.points[3], m.points[4], m.points[b]));
   ASSERT_GT(two, old_worst);
@@ -142,7 +135,7 @@ TEST(VoidOptimise, ThreeTwoFlipWhereTheTwoTetsRateBetter) {
   const VoidOptimiseStats s = optimise_void_tets(m, o);
   EXPECT_EQ(m.block(CellType::Tet).size(), 2u);
   EXPECT_EQ(s.edge_removals, 1u);
-  EXPECT_NEAR(worst_dihedral(m), two, 1e-12);
+  EXPECT_NEAR(test::worst_tet_dihedral(m), two, 1e-12);
   EXPECT_NEAR(volume(m), v, 1e-15);
 }
 
@@ -191,7 +184,7 @@ TEST(VoidOptimise, RemovesASteinerPointNoPlaceMakesGood) {
   EXPECT_EQ(s.vertex_removals, 1u);
   ASSERT_EQ(m.block(CellType::Tet).size(), 1u);
   EXPECT_EQ(m.points.size(), 4u);  // v dropped with the cells that used it
-  EXPECT_NEAR(worst_dihedral(m), std::acos(1.0 / 3.0) * 180 / M_PI, 1e-9);
+  EXPECT_NEAR(test::worst_tet_dihedral(m), std::acos(1.0 / 3.0) * 180 / M_PI, 1e-9);
   EXPECT_EQ(oriented_boundary(tets_of(m)), boundary);
   EXPECT_NEAR(volume(m), v, 1e-15);
 }
@@ -211,7 +204,7 @@ TEST(VoidOptimise, RemovesASteinerPointWhoseCavityWorstStays) {
   EXPECT_EQ(inner_below(m, 40), 0u);
   EXPECT_EQ(s.below_with_inner_vertex, 0u);
   EXPECT_EQ(m.block(CellType::Tet).size(), 2u);
-  EXPECT_NEAR(worst_dihedral(m), flat, 1e-12);
+  EXPECT_NEAR(test::worst_tet_dihedral(m), flat, 1e-12);
   for (const Tet& t : tets_of(m))
     ASSERT_EQ(orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]), Sign::Positive);
   // v (4) is dropped with the cells that used it: the flat tet's apex (5) is now point 4.
@@ -324,7 +317,7 @@ TEST(VoidOptimise, ImprovesAShakenGridAndKeepsItsBoundary) {
   CellMesh m = shaken_grid(7, 0.12);
   const std::vector<Vec3> start_points = m.points;
   const auto boundary = oriented_boundary(tets_of(m));
-  const double v = volume(m), worst = worst_dihedral(m);
+  const double v = volume(m), worst = test::worst_tet_dihedral(m);
   const std::size_t bad = below(m, 10), inner_bad = inner_below(m, 10);
   ASSERT_GT(bad, 20u);
   const VoidOptimiseStats s = optimise_void_tets(m);
@@ -334,7 +327,7 @@ TEST(VoidOptimise, ImprovesAShakenGridAndKeepsItsBoundary) {
   EXPECT_EQ(s.below_target_after, below(m, 10));
   EXPECT_LT(2 * s.below_target_after, bad) << s.below_target_after << " of " << bad << " left; " << s.edge_removals
                                            << " edge removals, " << s.smoothing_moves << " moves";
-  EXPECT_GT(worst_dihedral(m), worst);
+  EXPECT_GT(test::worst_tet_dihedral(m), worst);
   EXPECT_GT(s.edge_removals + s.flips_23 + s.smoothing_moves, 0u);
   for (const Tet& t : tets_of(m))
     ASSERT_EQ(orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]), Sign::Positive);
@@ -362,7 +355,7 @@ TEST(VoidOptimise, RelaxationOnlyAddsToTheOtherMoves) {
     EXPECT_LE(std::make_pair(a.below_with_inner_vertex, a.below_target_after),
               std::make_pair(b.below_with_inner_vertex, b.below_target_after))
         << "seed " << seed;
-    EXPECT_GE(worst_dihedral(with), worst_dihedral(without)) << "seed " << seed;
+    EXPECT_GE(test::worst_tet_dihedral(with), test::worst_tet_dihedral(without)) << "seed " << seed;
     EXPECT_EQ(b.relaxations, 0u);
     relaxations += a.relaxations;
     joint_moves += a.joint_moves;

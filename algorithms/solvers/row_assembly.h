@@ -5,8 +5,8 @@
 // the thread count). Each row is visited twice, once to count its distinct
 // columns and once to fill them, into storage of exactly the matrix's size.
 // Against SparseAssembly's buffered triplets, whose every flush merges the
-// whole matrix again, this is one pass: the integer-grid map's fits at
-// 11.6M tets spent half their time in those merges (decision 027).
+// whole matrix again on one thread, no entry is merged twice: the built-in
+// part's 2M-tet global map took 52 s instead of 72 (decision 027).
 //
 // The result is column-major and its column v holds row v's entries: the
 // matrix itself when it is symmetric (the fits' normal equations), its
