@@ -16,6 +16,10 @@
 namespace hexgap {
 namespace {
 
+// The relaxed field's conjugate gradients stop at this residual, relative
+// to the right-hand side's (see relaxed_field).
+constexpr double kRelaxedTolerance = 1e-6;
+
 // Per boundary vertex: the groups of incident boundary normals (area-weighted
 // means of normals within the feature angle of each other).
 std::vector<std::vector<Vec3>> normal_groups(const TetMesh& m, double cos_feature) {
@@ -275,8 +279,13 @@ std::vector<SH9> relaxed_field(const std::vector<std::array<Index, 2>>& edges, c
     // factorisation of the 9-coefficient blocks fills in badly: fandisk,
     // 36k tets, SimplicialLDLT 18 s). An incomplete Cholesky factor needed
     // more iterations as the mesh grew (400k tets: 121 against 49) and
-    // was still iterating after 13 minutes at 11.6M tets.
-    const ConjugateGradientResult cg = solve_conjugate_gradient(K, rhs, y, 1e-10, 2000, Preconditioner::Multigrid);
+    // was still iterating after 13 minutes at 11.6M tets. The residual
+    // need only be small beside the projection onto frames that follows:
+    // at 1e-6 of |b| the built-in part at 2M tets takes 44 iterations
+    // instead of 68 at 1e-10 (30 s against 50), and its field after L-BFGS
+    // has the same 226 singular edges and energy (docs/decisions/028).
+    const ConjugateGradientResult cg =
+        solve_conjugate_gradient(K, rhs, y, kRelaxedTolerance, 2000, Preconditioner::Multigrid);
     y = cg.x;
     out.solver_iterations = cg.iterations;
     if (!y.allFinite()) y.setZero();
