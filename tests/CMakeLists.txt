@@ -55,6 +55,7 @@ hexgap_test(shape_repair_test basic shape_repair_test.cpp)
 hexgap_test(recombine_test basic recombine_test.cpp)
 hexgap_test(pyramid_pairs_test basic pyramid_pairs_test.cpp)
 hexgap_test(hex_shape_test basic hex_shape_test.cpp)
+target_link_libraries(hex_shape_test PRIVATE Eigen3::Eigen)  # the singular values the condition number is checked against
 hexgap_test(push_to_boundary_test basic push_to_boundary_test.cpp)
 hexgap_test(shared_models_test shared shared_models_test.cpp)
 

@@ -11,10 +11,16 @@
 
 namespace hexgap {
 
+// Eigen's closed-form 3x3 eigenvalues: 81 ns a call here against 644 for
+// its iterative solver, with a relative error up to about 1e-8 where two
+// eigenvalues meet (tested against the singular values); every caller
+// compares the result with bounds like 10 or ranks shapes by it.
 double metric_condition(Vec3 a, Vec3 b, Vec3 c) {
+  if (dot(a, cross(b, c)) == 0) return HUGE_VAL;
   Eigen::Matrix3d J;
   J << a.x, b.x, c.x, a.y, b.y, c.y, a.z, b.z, c.z;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(J.transpose() * J, Eigen::EigenvaluesOnly);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(J.transpose() * J, Eigen::EigenvaluesOnly);
   double lo = es.eigenvalues().minCoeff(), hi = es.eigenvalues().maxCoeff();
   return lo > 0 ? hi / lo : HUGE_VAL;
 }

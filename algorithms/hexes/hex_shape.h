@@ -15,7 +15,9 @@ namespace hexgap {
 bool positive_hex(const std::vector<Vec3>& pts, const std::array<Index, 8>& h);
 
 // The metric tensor condition number at one corner (J = three edge
-// vectors); HUGE_VAL when J is singular. Floating point: a shape measure.
+// vectors); HUGE_VAL when J's determinant is zero in floating point, about
+// 1e16 or more when it is singular to rounding. Floating point: a shape
+// measure.
 double metric_condition(Vec3 a, Vec3 b, Vec3 c);
 
 // The largest metric condition number of a hex's corner tets, NaN when one
