@@ -14,7 +14,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/build.sh" Release "$root/build/release" >&2
 hexgap="$root/build/release/tools/hexgap"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-commit="$(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet HEAD -- . ':!docs' || echo '+changes')"
+. "$root/scripts/provenance.sh"
 for s in "$@"; do
   "$hexgap" mesh -q --param none --tet-size "$s" -o "$work/tets.mesh" --report "$work/tets.json"
   /usr/bin/time -f "%e %M" -o "$work/time" "$hexgap" mesh "$work/tets.mesh" -o "$work/out.vtu" \

@@ -15,8 +15,7 @@ shared="${2:-$root/../shared/data}"
 "$root/scripts/build.sh" Release "$root/build/release" >&2
 hexgap="$root/build/release/tools/hexgap"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-commit="$(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet HEAD -- . ':!docs' || echo '+changes')"
-machine="$(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo), $(. /etc/os-release; echo "$PRETTY_NAME")"
+. "$root/scripts/provenance.sh"
 models=()
 for f in "$shared"/models/*; do
   case "$f" in *.off|*.obj|*.stl|*.ply|*.vtk|*.mesh|*.msh) models+=("$f") ;; esac

@@ -13,7 +13,7 @@ sizes=("$@"); [ ${#sizes[@]} -gt 0 ] || sizes=(6% 4% 2.7% 1.8% 1.2%)
 "$root/scripts/build.sh" Release "$root/build/release" >&2
 hexgap="$root/build/release/tools/hexgap"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-commit="$(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet HEAD -- . ':!docs' || echo '+changes')"
+. "$root/scripts/provenance.sh"
 for s in "${sizes[@]}"; do
   "$hexgap" mesh -q --param none --tet-size "$s" -o "$work/tets_$s.mesh" --report "$work/tets_$s.json"
   for r in $(seq 1 "$runs"); do

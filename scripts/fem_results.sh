@@ -11,7 +11,7 @@ shared="${1:-$root/../shared/data}"
 "$root/scripts/build.sh" Release "$root/build/release" >&2
 hexgap="$root/build/release/tools/hexgap"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-commit="$(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet HEAD -- . ':!docs' || echo '+changes')"
+. "$root/scripts/provenance.sh"
 out="$root/docs/results/fem.md"
 {
   echo "# Solving on the meshes: CalculiX"

@@ -13,9 +13,8 @@ jobs="${2:-2}"
 "$root/scripts/build.sh" Release "$root/build/release" >&2
 hexgap="$root/build/release/tools/hexgap"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-commit="$(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet HEAD -- . ':!docs' || echo '+changes')"
+. "$root/scripts/provenance.sh"
 date="$(date -u +%Y-%m-%d)"
-machine="$(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo), $(. /etc/os-release; echo "$PRETTY_NAME")"
 
 case_line() {  # NAME REFERENCE_HEX REFERENCE_QUAD INPUT ARGS... (a case; "-" for no reference figure)
   echo "$*"
