@@ -82,9 +82,11 @@ TEST(HexShape, MetricConditionMatchesTheSingularValues) {
     // carries an absolute error of a few 1e-14 of the largest).
     EXPECT_NEAR(got / expected, 1, 1e-7 + 1e-13 * expected) << "condition " << expected;
   }
-  // Singular corners: a repeated edge, and an edge in the others' plane.
+  // Singular corners: a repeated edge (determinant exactly zero), and an
+  // edge in the others' plane to rounding.
   EXPECT_EQ(metric_condition(Vec3{1, 0, 0}, Vec3{1, 0, 0}, Vec3{0, 0, 1}), HUGE_VAL);
-  EXPECT_GT(metric_condition(Vec3{1, 0, 0}, Vec3{0.1, 0.7, 0}, Vec3{0.3, 0.1, 0}), 1e12);
+  const Vec3 a{1, 0.2, 0.3}, b{0.1, 0.7, 0.4};
+  EXPECT_GT(metric_condition(a, b, 0.3 * a + 0.6 * b), 1e12);
 }
 
 }  // namespace
