@@ -21,6 +21,8 @@ const char* op_kind_name(OpKind k) {
       return "remove_vertex";
     case OpKind::FlagFacet:
       return "flag_facet";
+    case OpKind::FlipEdge:
+      return "flip_edge";
   }
   return "?";
 }
@@ -297,6 +299,37 @@ OpRefusal MeshStore::remove_vertex(VertexId v, const std::vector<std::array<Vert
   for (const auto& t : triangles) polys.push_back({t[0], t[1], t[2]});
   if (would_duplicate_edge(polys, star)) return OpRefusal::NonManifold;
   replace_facets(OpKind::RemoveVertex, star, std::move(polys), v);
+  return OpRefusal::None;
+}
+
+OpRefusal MeshStore::flip_edge(VertexId a, VertexId b, FacetId* first) {
+  const auto nv = static_cast<VertexId>(vertices_.size());
+  if (a < 0 || b < 0 || a >= nv || b >= nv || !vertices_[a].alive || !vertices_[b].alive) return OpRefusal::DeadElement;
+  // The triangle holding a->b (apex c) and the one holding b->a (apex d).
+  FacetId f = kNone, g = kNone;
+  VertexId c = kNone, d = kNone;
+  int holders = 0;
+  for (FacetId h : facets_around(a)) {
+    const auto& k = facets_[h].corners;
+    const int n = static_cast<int>(k.size());
+    for (int i = 0; i < n; ++i) {
+      const VertexId from = k[i], to = k[(i + 1) % n];
+      if (!((from == a && to == b) || (from == b && to == a))) continue;
+      ++holders;
+      if (n != 3) return OpRefusal::NotATriangulation;
+      (from == a ? f : g) = h;
+      (from == a ? c : d) = k[(i + 2) % 3];
+    }
+  }
+  if (holders != 2 || f == kNone || g == kNone) return OpRefusal::NotAnEdge;
+  if (c == d) return OpRefusal::NonManifold;
+  for (VertexId v : {a, b, c, d})
+    if (is_locked(v)) return OpRefusal::LockedVertex;
+  // The quadrilateral's loop is b, c, a, d; its other diagonal is c-d.
+  std::vector<std::vector<VertexId>> polys{{b, c, d}, {c, a, d}};
+  if (would_duplicate_edge(polys, {f, g})) return OpRefusal::NonManifold;
+  replace_facets(OpKind::FlipEdge, {f, g}, std::move(polys), kNone);
+  if (first) *first = static_cast<FacetId>(facets_.size() - 2);
   return OpRefusal::None;
 }
 

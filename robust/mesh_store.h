@@ -28,7 +28,7 @@ namespace hexgap {
 using VertexId = Index;
 using FacetId = Index;
 
-enum class OpKind : std::uint8_t { SplitEdge, SplitFacet, TriangulateFacet, RemoveVertex, FlagFacet };
+enum class OpKind : std::uint8_t { SplitEdge, SplitFacet, TriangulateFacet, RemoveVertex, FlagFacet, FlipEdge };
 const char* op_kind_name(OpKind k);
 
 enum class OpRefusal : std::uint8_t {
@@ -98,6 +98,11 @@ class MeshStore {
   // the vertices of its link (global ids), oriented like the surface.
   OpRefusal remove_vertex(VertexId v, const std::vector<std::array<VertexId, 3>>& triangles);
   OpRefusal flag_facet(FacetId f, bool valid_param);
+  // Replaces the two triangles on edge (a,b) by the two on the other
+  // diagonal of their quadrilateral. Refused when the edge is not shared by
+  // exactly two triangles, when one of the four corners is locked (its star
+  // changes), or when the other diagonal is already an edge.
+  OpRefusal flip_edge(VertexId a, VertexId b, FacetId* first = nullptr);
 
   // ---- transactions ----
   std::size_t begin() const { return log_.size(); }

@@ -26,7 +26,7 @@ bool random_operation(MeshStore& s, std::mt19937& rng) {
   FacetId f = alive[std::uniform_int_distribution<std::size_t>(0, alive.size() - 1)(rng)];
   const auto corners = s.facet(f).corners;
   const int n = static_cast<int>(corners.size());
-  switch (std::uniform_int_distribution<int>(0, 4)(rng)) {
+  switch (std::uniform_int_distribution<int>(0, 5)(rng)) {
     case 0: {  // split an edge of f at its midpoint
       int k = std::uniform_int_distribution<int>(0, n - 1)(rng);
       VertexId a = corners[k], b = corners[(k + 1) % n];
@@ -49,6 +49,10 @@ bool random_operation(MeshStore& s, std::mt19937& rng) {
       std::vector<VertexId> loop = s.link_loop(v);
       if (loop.size() < 3) return false;
       return s.remove_vertex(v, fan(loop)) == OpRefusal::None;
+    }
+    case 4: {  // flip an edge of f
+      int k = std::uniform_int_distribution<int>(0, n - 1)(rng);
+      return s.flip_edge(corners[k], corners[(k + 1) % n]) == OpRefusal::None;
     }
     default:
       return s.flag_facet(f, std::uniform_int_distribution<int>(0, 1)(rng) == 1) == OpRefusal::None;
@@ -99,7 +103,50 @@ TEST(MeshStore, EveryOperationKindIsRefusedWithoutChangeWhenInvalid) {
   store.lock_vertex(0);
   EXPECT_EQ(store.remove_vertex(0, {}), OpRefusal::LockedVertex);
   EXPECT_EQ(store.remove_vertex(1, {{0, 2, 3}}), OpRefusal::NotATriangulation);
+  EXPECT_EQ(store.flip_edge(0, 6), OpRefusal::NotAnEdge);
+  EXPECT_EQ(store.flip_edge(0, 99), OpRefusal::DeadElement);
   EXPECT_TRUE(store.same_state(before));
+  MeshStore quads(test::unit_cube_quads());
+  EXPECT_EQ(quads.flip_edge(4, 5), OpRefusal::NotATriangulation);
+}
+
+// A flip on a tetrahedron's surface would make the edge its other diagonal
+// already is; on an octahedron it is a plain flip, undone by flipping back.
+TEST(MeshStore, FlipEdgeSwapsTheDiagonalAndKeepsTheOrientation) {
+  PolySurface tet;
+  tet.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  tet.facets = {Facet::triangle(0, 2, 1), Facet::triangle(0, 1, 3), Facet::triangle(1, 2, 3), Facet::triangle(0, 3, 2)};
+  MeshStore t(tet);
+  EXPECT_EQ(t.flip_edge(0, 1), OpRefusal::NonManifold);
+  // An octahedron: apexes 4 (top) and 5 (bottom) over the square 0 1 2 3.
+  PolySurface oct;
+  oct.points = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int k = 0; k < 4; ++k) {
+    oct.facets.push_back(Facet::triangle(k, (k + 1) % 4, 4));
+    oct.facets.push_back(Facet::triangle((k + 1) % 4, k, 5));
+  }
+  MeshStore s(oct);
+  const MeshStore before = s;
+  s.lock_vertex(5);
+  EXPECT_EQ(s.flip_edge(0, 1), OpRefusal::LockedVertex);
+  MeshStore u(oct);
+  FacetId first = kNone;
+  ASSERT_EQ(u.flip_edge(0, 1, &first), OpRefusal::None);
+  EXPECT_EQ(u.manifold_problem(), "");
+  EXPECT_EQ(u.op_kind(0), OpKind::FlipEdge);
+  EXPECT_EQ(u.facet(first).corners, (std::vector<VertexId>{1, 4, 5}));
+  EXPECT_EQ(u.facet(first + 1).corners, (std::vector<VertexId>{4, 0, 5}));
+  // The enclosed volume (divergence theorem) is the octahedron's minus the
+  // tetrahedron 0 1 4 5 the flip cuts away: 4/3 - 1/3.
+  double volume = 0;
+  for (FacetId f : u.alive_facets()) {
+    const auto& c = u.facet(f).corners;
+    const Vec3 p = u.vertices()[c[0]].position, q = u.vertices()[c[1]].position, r = u.vertices()[c[2]].position;
+    volume += dot(p, cross(q, r)) / 6;
+  }
+  EXPECT_NEAR(volume, 4.0 / 3 - 1.0 / 3, 1e-12);
+  u.rollback(0);
+  EXPECT_TRUE(u.same_state(before));
 }
 
 TEST(MeshStore, ProvenanceNamesTheInputFacetAndTheRemovedVertex) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <random>
 
 #include "algorithms/boundary/imprint.h"
@@ -144,6 +145,56 @@ TEST(QuadBoundary, RotatedGridOnABoxGivesQuadsOnlyOnItsIsovalueFaces) {
   // where whole unit squares fit inside the face.
   EXPECT_GT(b.q.quads, 0u);
   expect_sound(b.q, boundary_surface(m), eps);
+}
+
+// The angles at c and d of the triangles (a,b,c) and (b,a,d): their sum is
+// at most pi exactly when the edge a-b is locally Delaunay in their plane
+// (the empty-circle test, independent of the flips' max-min-angle rule).
+double opposite_angle_sum(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+  auto angle = [](Vec3 o, Vec3 p, Vec3 q) { return std::atan2(norm(cross(p - o, q - o)), dot(p - o, q - o)); };
+  return angle(c, a, b) + angle(d, b, a);
+}
+
+TEST(QuadBoundary, TrianglesOnAPlaneFaceEndLocallyDelaunay) {
+  // Rotated, scaled grids on boxes: the faces x = const and y = const are
+  // no isovalue, so they stay triangles, each face a plane. Every edge
+  // between two of its triangles whose quadrilateral is convex must pass
+  // the empty circle test, up to the flips' gain threshold (a few degrees).
+  struct Case {
+    int cells;
+    double angle, scale, eps;
+  };
+  for (const Case& k : {Case{4, 0.5, 0.7, 1e-3}, Case{6, 0.3, 2.1, 1e-2}, Case{8, 0.1, 2.1, 1e-2}}) {
+    SCOPED_TRACE(k.cells);
+    const TetMesh m = box_tets(k.cells);
+    const double c = std::cos(k.angle), s = std::sin(k.angle);
+    const Parameterization p = test::parameterization_of(m, [&](Vec3 x) {
+      return UVW{k.scale * (c * x.x - s * x.y), k.scale * (s * x.x + c * x.y), 0.7 * x.z};
+    });
+    const double eps = k.eps * k.cells * std::sqrt(3.0);
+    const Built b = build(m, p, eps);
+    ASSERT_FALSE(b.q.unresolved);
+    expect_sound(b.q, boundary_surface(m), eps);
+    EXPECT_GT(b.q.flipped_edges, 0u);
+    const auto& P = b.q.surface.points;
+    std::map<std::pair<Index, Index>, Index> apex_of_edge;  // directed edge of a triangle -> its third corner
+    for (const Facet& F : b.q.surface.facets)
+      if (F.size() == 3)
+        for (int j = 0; j < 3; ++j) apex_of_edge[{F.v[j], F.v[(j + 1) % 3]}] = F.v[(j + 2) % 3];
+    int checked = 0;
+    for (const auto& [e, apex] : apex_of_edge) {
+      const auto twin = apex_of_edge.find({e.second, e.first});
+      if (twin == apex_of_edge.end() || e.first > e.second) continue;
+      const Vec3 pa = P[e.first], pb = P[e.second], pc = P[apex], pd = P[twin->second];
+      const bool coplanar = std::abs(dot(cross(pb - pa, pc - pa), pd - pa)) < 1e-12;
+      const bool convex = dot(cross(pc - pa, pd - pa), cross(pc - pb, pd - pb)) < 0 &&
+                          dot(cross(pa - pc, pb - pc), cross(pa - pd, pb - pd)) < 0;
+      if (!coplanar || !convex) continue;
+      ++checked;
+      EXPECT_LE(opposite_angle_sum(pa, pb, pc, pd), M_PI + 0.05) << "edge " << e.first << "-" << e.second;
+    }
+    EXPECT_GT(checked, 50);
+  }
 }
 
 TEST(QuadBoundary, RandomParameterizationsStayClosedManifoldAndClose) {

@@ -92,11 +92,21 @@ RemovalScreen::RemovalScreen(const InputProximity& input, double eps, const std:
 }
 
 bool RemovalScreen::accepts(Index v, const std::vector<Index>& star, const std::vector<std::array<Index, 3>>& tris) {
+  owned_.assign(1, P_[v]);  // the removed vertex is a point of the input surface too
+  return owned_and_new_stay_near(star, tris);
+}
+
+bool RemovalScreen::accepts_replacement(const std::vector<Index>& old, const std::vector<std::array<Index, 3>>& tris) {
+  owned_.clear();
+  return owned_and_new_stay_near(old, tris);
+}
+
+bool RemovalScreen::owned_and_new_stay_near(const std::vector<Index>& star,
+                                            const std::vector<std::array<Index, 3>>& tris) {
   // Output to input: samples of each new triangle.
   for (const auto& t : tris)
     if (!input_.triangle_near(P_[t[0]], P_[t[1]], P_[t[2]])) return false;
-  // Input to output: the points the star owns, and the removed vertex.
-  owned_.assign(1, P_[v]);
+  // Input to output: the points the star owns.
   for (Index f : star)
     if (static_cast<std::size_t>(f) < owned_by_.size())
       owned_.insert(owned_.end(), owned_by_[f].begin(), owned_by_[f].end());

@@ -50,6 +50,9 @@ class RemovalScreen {
   // True when removing vertex v, replacing facets `star` by `tris`, passes
   // the screen; then the owners are prepared for commit().
   bool accepts(Index v, const std::vector<Index>& star, const std::vector<std::array<Index, 3>>& tris);
+  // The same for facets `old` replaced by `tris` over the same corners (an
+  // edge flip): no vertex goes, so only the points they own are kept near.
+  bool accepts_replacement(const std::vector<Index>& old, const std::vector<std::array<Index, 3>>& tris);
   // After accepts(): when the removal leaves a quad chart as two triangles on
   // its four corners, the output holds the quad, whose other diagonal moves
   // the surface too. True when both triangulations of `corners` keep the
@@ -68,6 +71,8 @@ class RemovalScreen {
   std::vector<std::vector<Vec3>> owned_by_;
   std::vector<Vec3> owned_;
   std::vector<int> owner_;
+  // accepts() and accepts_replacement() after owned_ is seeded.
+  bool owned_and_new_stay_near(const std::vector<Index>& star, const std::vector<std::array<Index, 3>>& tris);
 };
 
 }  // namespace hexgap

@@ -21,6 +21,7 @@ namespace {
 
 constexpr double kRoundingScale = 1e-9;  // of the diagonal: "below the imprint's rounding"
 constexpr int kSweeps = 4;               // sweeps of one pass (the first over every vertex)
+constexpr int kFlipRounds = 8;           // rounds of edge flips after the removals (the termination bound)
 
 bool has_edge(const MeshStore& s, VertexId a, VertexId b) {
   for (FacetId f : s.facets_around(a)) {
@@ -48,6 +49,20 @@ bool nearly_flat(Vec3 a, Vec3 b, Vec3 c) {
   const double longest = std::max({norm(b - a), norm(c - b), norm(a - c)});
   return norm(cross(b - a, c - a)) < kMinRelativeHeight * longest * longest;  // 2 area / longest = height
 }
+
+// The smallest angle of a triangle, in radians (floating point, a rating).
+double smallest_angle(Vec3 a, Vec3 b, Vec3 c) {
+  auto angle = [](Vec3 o, Vec3 p, Vec3 q) { return std::atan2(norm(cross(p - o, q - o)), dot(p - o, q - o)); };
+  return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
+}
+
+// An edge flip is proposed when it raises the pair's smallest angle by at
+// least kFlipGain (radians; no flip back and forth on rounding) and the two
+// new triangles fold by at most kMaxFlipFoldDegrees (a crease is not cut
+// across). Floating point, a choice only: every flip still passes the
+// screen, the exact crossing check and the restart loop's certified checks.
+constexpr double kFlipGain = 1e-3;
+constexpr double kMaxFlipFoldDegrees = 40;
 
 // The chords loop[i] - loop[j] that are not already edges of the surface
 // (the store would refuse them); a table n x n.
@@ -250,6 +265,37 @@ class SimplifyPass {
     return removed;
   }
 
+  // Max-min-angle (Lawson) flips inside each triangle chart, once the
+  // removals are done: a minimum-weight hole triangulation leaves caps (an
+  // angle near 180 degrees at a vertex on a chart's border), and every tet
+  // that later stands on a cap is flat. Rounds over the triangles alive at
+  // the round's start, at most kFlipRounds of them. Not run without a
+  // Hausdorff bound (a flip moves the surface).
+  std::size_t flip_edges(std::size_t& rejected, std::size_t& screened) {
+    if (!screen_) return 0;
+    std::size_t flipped = 0;
+    for (int round = 0; round < kFlipRounds; ++round) {
+      const std::size_t flipped_before = flipped;
+      const auto end = static_cast<FacetId>(s_.facets().size());
+      for (FacetId f = 0; f < end; ++f)
+        for (int k = 0; k < 3 && s_.facet(f).alive; ++k) switch (try_flip(f, k)) {
+            case Outcome::Removed:
+              ++flipped;
+              break;
+            case Outcome::Screened:
+              ++screened;
+              break;
+            case Outcome::Rejected:
+              ++rejected;
+              break;
+            case Outcome::Skipped:
+              break;
+          }
+      if (flipped == flipped_before) break;
+    }
+    return flipped;
+  }
+
  private:
   enum class Outcome { Removed, Screened, Rejected, Skipped };
   using Triangles = std::vector<std::array<VertexId, 3>>;
@@ -340,13 +386,69 @@ class SimplifyPass {
     return remove(v, star, tris, tri_chart);
   }
 
+  // A facet that stays a triangle of the output whatever its diagonals: of
+  // a triangle chart, or of a quad chart that is not two triangles on its
+  // four corners once the removals are done.
+  bool stays_triangle(FacetId f) const {
+    const Index c = chart(f);
+    if (c == kNone) return false;
+    if (c >= static_cast<Index>(charts_.quads.size())) return true;
+    const auto& pieces = quad_facets_[c];
+    if (pieces.size() != 2) return true;
+    const auto& q = charts_.quads[c].corners;
+    for (FacetId p : pieces)
+      for (VertexId v : s_.facet(p).corners)
+        if (std::find(q.begin(), q.end(), v) == q.end()) return true;
+    return false;
+  }
+
+  // The flip of facet f's edge k (corners k, k+1) when both triangles on it
+  // stay triangles (then the edge is no quad's edge or diagonal) and the
+  // flip pays (see kFlipGain).
+  Outcome try_flip(FacetId f, int k) {
+    const std::vector<VertexId> fc = s_.facet(f).corners;
+    if (fc.size() != 3 || !stays_triangle(f)) return Outcome::Skipped;
+    const VertexId a = fc[k], b = fc[(k + 1) % 3], c = fc[(k + 2) % 3];
+    FacetId g = kNone;
+    VertexId d = kNone;
+    for (FacetId h : s_.facets_around(b)) {
+      const auto& hc = s_.facet(h).corners;
+      for (std::size_t i = 0; i < hc.size(); ++i)
+        if (hc[i] == b && hc[(i + 1) % hc.size()] == a && hc.size() == 3) {
+          g = h;
+          d = hc[(i + 2) % 3];
+        }
+    }
+    if (g == kNone || !stays_triangle(g) || c == d) return Outcome::Skipped;
+    for (VertexId v : {a, b, c, d})
+      if (s_.is_locked(v)) return Outcome::Skipped;
+    const Vec3 pa = P_[a], pb = P_[b], pc = P_[c], pd = P_[d];
+    const double now = std::min(smallest_angle(pa, pb, pc), smallest_angle(pb, pa, pd));
+    const double then = std::min(smallest_angle(pb, pc, pd), smallest_angle(pc, pa, pd));
+    if (!(then > now + kFlipGain) || nearly_flat(pb, pc, pd) || nearly_flat(pc, pa, pd)) return Outcome::Skipped;
+    const Vec3 n1 = cross(pc - pb, pd - pb), n2 = cross(pa - pc, pd - pc);
+    if (!(dot(n1, n2) >= std::cos(kMaxFlipFoldDegrees * M_PI / 180) * norm(n1) * norm(n2))) return Outcome::Skipped;
+    const std::vector<FacetId> pair{f, g};
+    const Triangles tris{{b, c, d}, {c, a, d}};  // the store's order (MeshStore::flip_edge)
+    if (!screen_->accepts_replacement(pair, tris)) return Outcome::Screened;
+    return replace(pair, tris, {chart(f), chart(g)}, [&] { return s_.flip_edge(a, b); });
+  }
+
   // The removal in the store, checked at once against the facets around it;
   // rolled back when a new triangle crosses or touches the rest.
   Outcome remove(VertexId v, const std::vector<FacetId>& star, const Triangles& tris,
                  const std::vector<Index>& tri_chart) {
+    return replace(star, tris, tri_chart, [&] { return s_.remove_vertex(v, tris); });
+  }
+
+  // `apply` replaces the facets `star` by `tris` in the store (appended in
+  // that order); kept when no new triangle crosses or touches the rest.
+  template <class Apply>
+  Outcome replace(const std::vector<FacetId>& star, const Triangles& tris, const std::vector<Index>& tri_chart,
+                  Apply apply) {
     const std::size_t before = s_.facets().size();
     const std::size_t mark = s_.begin();
-    if (s_.remove_vertex(v, tris) != OpRefusal::None) return Outcome::Skipped;
+    if (apply() != OpRefusal::None) return Outcome::Skipped;
     HEXGAP_CHECK(s_.facets().size() == before + tris.size());
     std::vector<Index> added;
     for (std::size_t i = 0; i < tris.size(); ++i) {
@@ -401,9 +503,14 @@ class SimplifyPass {
 // Hausdorff bound). Measured on fandisk with the frame field: without this,
 // locks moved the crossings around for 24 rounds until every removal was
 // undone. `rejected` counts the removals rolled back here.
+// Then the edge flips of the triangle charts; `flipped` counts them.
 std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector<Index>& chart_of,
-                          const InputProximity* input_near, double eps, std::size_t& rejected, std::size_t& screened) {
-  return SimplifyPass(s, charts, chart_of, input_near, eps).run(rejected, screened);
+                          const InputProximity* input_near, double eps, std::size_t& rejected, std::size_t& screened,
+                          std::size_t& flipped) {
+  SimplifyPass pass(s, charts, chart_of, input_near, eps);
+  const std::size_t removed = pass.run(rejected, screened);
+  flipped = pass.flip_edges(rejected, screened);
+  return removed;
 }
 
 // The quad-dominant surface of the store's current state: quad charts that
@@ -622,10 +729,16 @@ class ConflictBlame {
   int conflict_rounds() const { return conflict_rounds_; }
 
  private:
+  // The removed vertex behind each piece of output facet f; for a piece
+  // made by an edge flip, its corners (a flip touching a locked vertex is
+  // refused, so the flip is not made again).
   void blame_removals(Index f) {
     for (FacetId g : a_->pieces[f]) {
-      const VertexId rv = s_->facet(g).provenance.removed_vertex;
-      if (rv != kNone) items_.insert(rv);
+      const Provenance& p = s_->facet(g).provenance;
+      if (p.removed_vertex != kNone) items_.insert(p.removed_vertex);
+      if (p.created_by >= 0 && s_->op_kind(static_cast<std::size_t>(p.created_by)) == OpKind::FlipEdge)
+        for (VertexId v : s_->facet(g).corners)
+          if (!s_->is_locked(v)) items_.insert(v);
     }
   }
   // A quad is demoted only when it is itself an offending facet (its other
@@ -728,7 +841,7 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
   loop.step = [&](MeshStore& s) {
     chart_of = charts.chart_of;
     out.removed_vertices = simplify_pass(s, charts, chart_of, hausdorff > 0 ? &input_near : nullptr, hausdorff,
-                                         out.rejected_removals, out.screened_removals);
+                                         out.rejected_removals, out.screened_removals, out.flipped_edges);
   };
   loop.blame = [&](const MeshStore& s) {
     bool conflict = false;

@@ -5,15 +5,18 @@
 // length; triangles with collinear corners, decided exactly, are excluded);
 // one touching two charts is removed with the two halves triangulated apart,
 // so that one new edge follows the chart boundary; others stay. Each new
-// facet remembers the removed vertex (store provenance). Quad charts left as
-// two triangles on their four corners become quad facets.
+// facet remembers the removed vertex (store provenance). Then edges inside
+// each triangle chart are flipped where that raises the two triangles'
+// smallest angle (MeshStore::flip_edge), screened and checked at once like
+// a removal. Quad charts left as two triangles on their four corners become
+// quad facets.
 //
 // Then the result is checked: self-intersection with every quad tested with
 // both diagonals, and the certified Hausdorff distance to the input boundary
 // (robust/hausdorff.h) at most `hausdorff`. On failure the pass is rolled
 // back and the blamed items are locked (robust/restart_loop.h): the removed
-// vertex of each offending facet (and the quad chart, which is then kept as
-// triangles), and for an input triangle not proven close, its three vertices
+// vertex of each offending facet (or a flipped facet's corners; and the quad
+// chart, which is then kept as triangles), and for an input triangle not proven close, its three vertices
 // and the removed vertices of the facets overlapping it. Termination: every
 // restart locks a new vertex or quad chart, so restarts <= vertices + quads.
 // A conflict that no lock can mend (the imprinted surface itself farther than
@@ -36,7 +39,8 @@ struct QuadDominantBoundary {
   std::size_t removed_vertices = 0, quads = 0, demoted_quads = 0;
   std::size_t screened_removals =
       0;  // removals not tried: a removed vertex would end farther than eps from the new triangles (all rounds)
-  std::size_t rejected_removals = 0;  // removals rolled back at once: a new triangle crossed the surface (all rounds)
+  std::size_t rejected_removals = 0;  // removals (and flips) rolled back at once: a new triangle crossed the surface
+  std::size_t flipped_edges = 0;      // edge flips in the triangle charts (the accepted round)
   bool unresolved = false;            // a conflict no lock could mend (see above)
   std::string unresolved_reason;
   double hausdorff = 0;  // the certified bound

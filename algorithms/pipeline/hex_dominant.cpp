@@ -61,6 +61,7 @@ void record_simplify(MeshRun::BoundaryStats& b, const QuadDominantBoundary& q, d
   b.removed_vertices = q.removed_vertices;
   b.rejected_removals = q.rejected_removals;
   b.screened_removals = q.screened_removals;
+  b.flipped_edges = q.flipped_edges;
   b.simplify_restarts = q.restarts.restarts;
   b.simplify_bound = q.restarts.bound;
   b.hausdorff = eps;

@@ -91,7 +91,7 @@ struct MeshRun {
     std::size_t imprint_restarts = 0, imprint_bound = 0, flagged_invalid = 0, vertices_added = 0;
     std::size_t filtered_quads = 0;  // quad charts painted as triangles by the QuadFilter
     std::size_t quad_charts = 0, quads = 0, demoted_quads = 0, removed_vertices = 0, rejected_removals = 0,
-                screened_removals = 0;
+                screened_removals = 0, flipped_edges = 0;
     std::size_t simplify_restarts = 0, simplify_bound = 0, anchored_points = 0, snapped_points = 0;
     std::size_t triangles = 0;
     std::size_t inconsistent_charts = 0, singular_corner_charts = 0;  // groups not made quads (paint_charts.h)

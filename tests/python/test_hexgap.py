@@ -1,7 +1,7 @@
 """The Python module against independent references: meshio reads back what
 hexgap writes (and hexgap what meshio writes), numpy arrays survive a round
-trip unchanged, the volume is conserved, the broken corpus and bad arrays
-raise hexgap.Error (never a crash), and the stages compose."""
+trip unchanged, the cells fill the boundary's volume, the broken corpus and
+bad arrays raise hexgap.Error (never a crash), and the stages compose."""
 import os
 import pathlib
 import subprocess
@@ -25,7 +25,13 @@ def test_builtin_part_is_valid_and_keeps_its_volume(part):
     r = part.report
     assert r["hex_volume_share"] > 0.9
     assert r["boundary_quad_area_share"] > 0.5
-    assert abs(r["output_volume"] - r["input_volume"]) <= 1e-9 * r["input_volume"]
+    # The cells fill the output's boundary: the quad-dominant one, certified
+    # within the Hausdorff bound of the input's (so its volume differs from
+    # the input's by at most about its area times that bound), or the input's.
+    q = r["quad_dominant_boundary"]
+    boundary_volume = q["volume"] if q["used"] else r["input_volume"]
+    assert abs(r["output_volume"] - boundary_volume) <= 1e-9 * boundary_volume
+    assert abs(boundary_volume - r["input_volume"]) <= 1e-4 * r["input_volume"]
     v = hexgap.validate(part, allow_hybrid=True)
     assert v["valid"], [c for c in v["checks"] if c["verdict"] != "pass"]
     assert set(part.cells) <= {"tetra", "pyramid", "wedge", "hexahedron"}

@@ -158,6 +158,7 @@ nlohmann::json quad_dominant_boundary_report(const MeshRun& r) {
           {"removed_vertices", r.boundary_stats.removed_vertices},
           {"rejected_removals", r.boundary_stats.rejected_removals},
           {"screened_removals", r.boundary_stats.screened_removals},
+          {"flipped_edges", r.boundary_stats.flipped_edges},
           {"simplify_restarts", r.boundary_stats.simplify_restarts},
           {"simplify_restart_bound", r.boundary_stats.simplify_bound},
           {"anchored_hex_points", r.boundary_stats.anchored_points},
