@@ -30,6 +30,7 @@ class InputProximity {
   bool near(Vec3 p) const;
   // The samples of a triangle the screen tries: its centroid and edge midpoints all near.
   bool triangle_near(Vec3 a, Vec3 b, Vec3 c) const;
+  const PolySurface& surface() const { return input_; }
 
  private:
   using CellKey = std::uint64_t;  // grid_cell_key (kernel/grid_cells.h)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -63,6 +64,51 @@ double smallest_angle(Vec3 a, Vec3 b, Vec3 c) {
 // screen, the exact crossing check and the restart loop's certified checks.
 constexpr double kFlipGain = 1e-3;
 constexpr double kMaxFlipFoldDegrees = 40;
+// Nor an edge along a sharp edge of the input: one between two input facets
+// whose normals are more than this apart (the pipeline's default
+// --feature-angle). Measured on the built-in part: flips of the hole's rim
+// edges moved the surface by slivers of 5e-6, and the push then left the
+// whole layer of hexes around the hole short (99.0 -> 98.6% in hexes).
+constexpr double kFlipFeatureDegrees = 60;
+
+// p on the closed segment [a, b] (exact).
+bool on_closed_segment(Vec3 p, Vec3 a, Vec3 b) {
+  if (!collinear3d(a, b, p)) return false;
+  for (int c = 0; c < 3; ++c)
+    if (p[c] < std::min(a[c], b[c]) || p[c] > std::max(a[c], b[c])) return false;
+  return true;
+}
+
+// Per input facet, bit k set when its edge (v[k], v[k+1]) is sharp: the
+// facet across it has a normal more than kFlipFeatureDegrees away
+// (floating point, a classification), or there is none.
+std::vector<std::uint8_t> sharp_input_edges(const PolySurface& input) {
+  auto normal = [&](const Facet& F) {
+    Vec3 n{0, 0, 0};
+    for (int k = 0; k < F.size(); ++k) n = n + cross(input.points[F.v[k]], input.points[F.v[(k + 1) % F.size()]]);
+    return n;
+  };
+  std::map<std::pair<Index, Index>, Index> facet_of_edge;  // directed edge -> facet
+  for (Index f = 0; f < static_cast<Index>(input.facets.size()); ++f) {
+    const Facet& F = input.facets[f];
+    for (int k = 0; k < F.size(); ++k) facet_of_edge[{F.v[k], F.v[(k + 1) % F.size()]}] = f;
+  }
+  const double limit = std::cos(kFlipFeatureDegrees * M_PI / 180);
+  std::vector<std::uint8_t> sharp(input.facets.size(), 0);
+  for (Index f = 0; f < static_cast<Index>(input.facets.size()); ++f) {
+    const Facet& F = input.facets[f];
+    for (int k = 0; k < F.size(); ++k) {
+      const auto twin = facet_of_edge.find({F.v[(k + 1) % F.size()], F.v[k]});
+      const Vec3 n = normal(F);
+      const bool smooth = twin != facet_of_edge.end() && [&] {
+        const Vec3 m = normal(input.facets[twin->second]);
+        return dot(n, m) >= limit * norm(n) * norm(m);
+      }();
+      if (!smooth) sharp[f] |= static_cast<std::uint8_t>(1u << k);
+    }
+  }
+  return sharp;
+}
 
 // The chords loop[i] - loop[j] that are not already edges of the surface
 // (the store would refuse them); a table n x n.
@@ -222,14 +268,17 @@ bool completed_quads_stay_near(const RemovalScreen& screen, const ChartPainting&
 class SimplifyPass {
  public:
   SimplifyPass(MeshStore& s, const ChartPainting& charts, std::vector<Index>& chart_of,
-               const InputProximity* input_near, double eps)
-      : s_(s), charts_(charts), chart_of_(chart_of), P_(positions(s)), index_(mirror_of_store()) {
+               const InputProximity* input_near, const std::vector<std::uint8_t>* sharp, double eps)
+      : s_(s), charts_(charts), chart_of_(chart_of), P_(positions(s)), index_(mirror_of_store()), sharp_(sharp) {
     std::vector<Index> dead;
     for (FacetId f = 0; f < static_cast<FacetId>(s.facets().size()); ++f)
       if (!s.facet(f).alive) dead.push_back(f);
     index_.update(mirror_, dead, {});
     quad_facets_.resize(charts.quads.size());
-    if (input_near) start_screen(*input_near, eps);
+    if (input_near) {
+      input_ = &input_near->surface();
+      start_screen(*input_near, eps);
+    }
   }
 
   // Sweeps: every vertex once, then the rejected ones again while the
@@ -402,6 +451,26 @@ class SimplifyPass {
     return false;
   }
 
+  // Whether a and b both lie on one sharp edge of the input (exact; the
+  // edges' sharpness is floating point, a classification). The input
+  // facets to try are those the facets around a descend from.
+  bool along_input_feature(VertexId a, VertexId b) const {
+    if (!sharp_) return false;
+    const Vec3 pa = P_[a], pb = P_[b];
+    for (FacetId h : s_.facets_around(a)) {
+      const Index F = s_.facet(h).provenance.input_facet;
+      if (F == kNone || !(*sharp_)[F]) continue;
+      const Facet& input_facet = input_->facets[F];
+      for (int k = 0; k < input_facet.size(); ++k) {
+        if (!((*sharp_)[F] >> k & 1)) continue;
+        const Vec3 e0 = input_->points[input_facet.v[k]],
+                   e1 = input_->points[input_facet.v[(k + 1) % input_facet.size()]];
+        if (on_closed_segment(pa, e0, e1) && on_closed_segment(pb, e0, e1)) return true;
+      }
+    }
+    return false;
+  }
+
   // The flip of facet f's edge k (corners k, k+1) when both triangles on it
   // stay triangles (then the edge is no quad's edge or diagonal) and the
   // flip pays (see kFlipGain).
@@ -427,7 +496,8 @@ class SimplifyPass {
     const double then = std::min(smallest_angle(pb, pc, pd), smallest_angle(pc, pa, pd));
     if (!(then > now + kFlipGain) || nearly_flat(pb, pc, pd) || nearly_flat(pc, pa, pd)) return Outcome::Skipped;
     const Vec3 n1 = cross(pc - pb, pd - pb), n2 = cross(pa - pc, pd - pc);
-    if (!(dot(n1, n2) >= std::cos(kMaxFlipFoldDegrees * M_PI / 180) * norm(n1) * norm(n2))) return Outcome::Skipped;
+    if (!(dot(n1, n2) >= std::cos(kMaxFlipFoldDegrees * M_PI / 180) * norm(n1) * norm(n2)) || along_input_feature(a, b))
+      return Outcome::Skipped;
     const std::vector<FacetId> pair{f, g};
     const Triangles tris{{b, c, d}, {c, a, d}};  // the store's order (MeshStore::flip_edge)
     if (!screen_->accepts_replacement(pair, tris)) return Outcome::Screened;
@@ -492,6 +562,8 @@ class SimplifyPass {
   PolySurface mirror_;
   IncrementalIntersectionIndex index_;
   std::optional<RemovalScreen> screen_;            // none when eps = 0
+  const PolySurface* input_ = nullptr;             // the input boundary, with the screen
+  const std::vector<std::uint8_t>* sharp_;         // sharp_input_edges(*input_), with the screen
   std::vector<std::vector<FacetId>> quad_facets_;  // alive facets of each quad chart
 };
 
@@ -505,9 +577,9 @@ class SimplifyPass {
 // undone. `rejected` counts the removals rolled back here.
 // Then the edge flips of the triangle charts; `flipped` counts them.
 std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector<Index>& chart_of,
-                          const InputProximity* input_near, double eps, std::size_t& rejected, std::size_t& screened,
-                          std::size_t& flipped) {
-  SimplifyPass pass(s, charts, chart_of, input_near, eps);
+                          const InputProximity* input_near, const std::vector<std::uint8_t>* sharp, double eps,
+                          std::size_t& rejected, std::size_t& screened, std::size_t& flipped) {
+  SimplifyPass pass(s, charts, chart_of, input_near, sharp, eps);
   const std::size_t removed = pass.run(rejected, screened);
   flipped = pass.flip_edges(rejected, screened);
   return removed;
@@ -827,6 +899,7 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
   constexpr int kLocalRounds = 24;
   ConflictBlame blame(input, hausdorff, nv);
   const InputProximity input_near(input, 0.9 * hausdorff);
+  const std::vector<std::uint8_t> sharp = hausdorff > 0 ? sharp_input_edges(input) : std::vector<std::uint8_t>{};
   RestartLoop loop;
   loop.lockable_items = nv + nq;
   loop.is_locked = [&](Index i) {
@@ -840,8 +913,9 @@ QuadDominantBoundary simplify_charts(MeshStore& store, const ChartPainting& char
   };
   loop.step = [&](MeshStore& s) {
     chart_of = charts.chart_of;
-    out.removed_vertices = simplify_pass(s, charts, chart_of, hausdorff > 0 ? &input_near : nullptr, hausdorff,
-                                         out.rejected_removals, out.screened_removals, out.flipped_edges);
+    out.removed_vertices =
+        simplify_pass(s, charts, chart_of, hausdorff > 0 ? &input_near : nullptr, hausdorff > 0 ? &sharp : nullptr,
+                      hausdorff, out.rejected_removals, out.screened_removals, out.flipped_edges);
   };
   loop.blame = [&](const MeshStore& s) {
     bool conflict = false;

@@ -5,10 +5,10 @@
 // length; triangles with collinear corners, decided exactly, are excluded);
 // one touching two charts is removed with the two halves triangulated apart,
 // so that one new edge follows the chart boundary; others stay. Each new
-// facet remembers the removed vertex (store provenance). Then edges inside
-// each triangle chart are flipped where that raises the two triangles'
-// smallest angle (MeshStore::flip_edge), screened and checked at once like
-// a removal. Quad charts left as two triangles on their four corners become
+// facet remembers the removed vertex (store provenance). Then edges between
+// two facets that stay triangles, and not along a sharp edge of the input,
+// are flipped where that raises the two triangles' smallest angle
+// (MeshStore::flip_edge), screened and checked at once like a removal. Quad charts left as two triangles on their four corners become
 // quad facets.
 //
 // Then the result is checked: self-intersection with every quad tested with
