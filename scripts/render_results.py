@@ -39,8 +39,7 @@ def main():
                    f"| {c['hex']:,} / {c['pyramid']:,} / {c['tet']:,} | {sj} | {r['seconds']:.0f} s | {r['peak_mib']:.0f} MiB "
                    f"| {'yes' if r['valid'] else '**no**'} |")
     out += ["", "## `--param auto`: every candidate", "",
-            "Share of the volume in hexes (of the boundary's area in quads) of each candidate; the kept one in bold; "
-            "skipped: not run, out of reach of the best score so far (decision 010).", ""]
+            "Share of the volume in hexes (of the boundary's area in quads) of each candidate; the kept one in bold.", ""]
     autos = [r for r in runs if r.get("auto")]
     if autos:
         names = [c["name"] for c in autos[0]["auto"]["candidates"]]
@@ -49,8 +48,7 @@ def main():
         for r in autos:
             cells = []
             for c in r["auto"]["candidates"]:
-                text = ("skipped" if c.get("skipped") else
-                        f"{pct(c['hex_volume_share'])} ({pct(c.get('boundary_quad_area_share'))})")
+                text = f"{pct(c['hex_volume_share'])} ({pct(c.get('boundary_quad_area_share'))})"
                 cells.append(f"**{text}**" if c["name"] == r["auto"]["kept"] else text)
             out.append(f"| {r['name']} | " + " | ".join(cells) + " |")
     out += ["", "## Cell quality", "",

@@ -74,22 +74,16 @@ TEST(EventText, SentencesCarryTheEventsNumbersAndReasons) {
   const Event choice(EventKind::AutoChoice,
                      {{"hex_volume_share", 0.5},
                       {"boundary_quad_area_share", 0.25},
-                      {"skipped", 0},
                       {"hex_volume_share", 0.9},
-                      {"boundary_quad_area_share", 0},
-                      {"skipped", 0},
-                      {"hex_volume_share", 0},
-                      {"boundary_quad_area_share", 0},
-                      {"skipped", 1}},
-                     {"a", "b", "c", "b"});
+                      {"boundary_quad_area_share", 0}},
+                     {"a", "b", "b"});
   EXPECT_EQ(event_sentence(choice),
             "--param auto, share of the volume in hexes (of the boundary's area in quads): a 50.0% (25.0%), b 90.0% "
-            "(0.0%), c skipped (out of reach); kept the b one");
+            "(0.0%); kept the b one");
   const nlohmann::json j = event_json(choice);
   EXPECT_EQ(j["kind"], "auto_choice");
-  EXPECT_EQ(j["hex_volume_share"], nlohmann::json::array({0.5, 0.9, 0.0}));
-  EXPECT_EQ(j["skipped"], nlohmann::json::array({0.0, 0.0, 1.0}));
-  EXPECT_EQ(j["texts"], nlohmann::json::array({"a", "b", "c", "b"}));
+  EXPECT_EQ(j["hex_volume_share"], nlohmann::json::array({0.5, 0.9}));
+  EXPECT_EQ(j["texts"], nlohmann::json::array({"a", "b", "b"}));
   // A number the event does not have is hexgap's own error, never a silent 0.
   EXPECT_THROW(steiner.number("corners"), InternalError);
 }

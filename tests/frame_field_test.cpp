@@ -264,10 +264,12 @@ TEST(FrameAligned, GlobalFrameMapMeshesARotatedBoxInHexesOnly) {
   auto best = mesh_tet_mesh(m, "box", o, nullptr, nullptr);
   ASSERT_TRUE(best.ok()) << best.error_message();
   EXPECT_EQ(best.value().mesh.block(CellType::Hex).size(), static_cast<std::size_t>(n * n * n));
-  // Its record: four candidates, the kept one with the highest score (hex
+  // Its record: both candidates, the kept one with the highest score (hex
   // volume share plus half the boundary's quad area share).
   const auto& tried = best.value().auto_candidates;
-  ASSERT_EQ(tried.size(), 4u);
+  ASSERT_EQ(tried.size(), 2u);
+  EXPECT_EQ(tried[0].name, "frame-field");
+  EXPECT_EQ(tried[1].name, "global-frame");
   double largest = 0;
   for (const auto& c : tried) largest = std::max(largest, output_score(c.hex_volume_share, c.boundary_quad_area_share));
   for (const auto& c : tried)
@@ -277,11 +279,6 @@ TEST(FrameAligned, GlobalFrameMapMeshesARotatedBoxInHexesOnly) {
       EXPECT_NEAR(c.boundary_quad_area_share, 1.0, 1e-9);  // the box's faces are the cells'
     }
   EXPECT_NEAR(largest, 1.5, 1e-9);
-  // The inset candidates cannot reach a score of 1.5 (their layer of tets
-  // leaves the boundary without quads): not run, and said so.
-  EXPECT_FALSE(tried[1].skipped);
-  EXPECT_TRUE(tried[2].skipped);
-  EXPECT_TRUE(tried[3].skipped);
 }
 
 // Inset patches on a box: each face's isovalue lies a quarter cell beyond

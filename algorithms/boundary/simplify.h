@@ -8,8 +8,8 @@
 // facet remembers the removed vertex (store provenance). Then edges between
 // two facets that stay triangles, and not along a sharp edge of the input,
 // are flipped where that raises the two triangles' smallest angle
-// (MeshStore::flip_edge), screened and checked at once like a removal. Quad charts left as two triangles on their four corners become
-// quad facets.
+// (MeshStore::flip_edge), screened and checked at once like a removal. Quad charts left as two triangles on their four
+// corners become quad facets.
 //
 // Then the result is checked: self-intersection with every quad tested with
 // both diagonals, and the certified Hausdorff distance to the input boundary

@@ -19,36 +19,18 @@ struct Candidate {
   MeshOptions::ParamSource source;
   double patch_angle, patch_inset;  // as in MeshOptions (0, -1: the map's defaults)
   const char* name;
-  bool inset = false;  // an inset candidate (kInsetReach)
 };
 
-// The inset candidates keep a layer of tets between their whole cells and
-// the boundary: measured 0.0% of the boundary's area in quads on every
-// shared model, so their score is their share of the volume in hexes, at
-// most 1. They run only while no earlier candidate has scored kInsetReach
-// (the report names them skipped; measured on the shared models with the
-// default Hausdorff bound: they never won, and skipping them saves two of
-// the five pipelines).
-constexpr double kInsetReach = 1.0;
-
-// The frame field's map and the global frame; the global frame with and
-// without inset patches unless the patches are set (measured: neither wins
-// on every shared model, frame_aligned.h), inset at 35 and at 40 degrees (40
-// wins at 3% on most shared models, 35 at the finer sizes: bunny 84.4
-// against 80.9% at 161k tets). Not the axis-aligned map: the global frame is
+// The frame field's map and the global frame, with the patches as set (the
+// maps' defaults otherwise). Not the axis-aligned map: the global frame is
 // the same grid turned to the boundary, with patches, and the axes never won
-// (docs/decisions/010-global-frame-and-auto.md).
+// (docs/decisions/010-global-frame-and-auto.md). Not the global frame with
+// inset patches either: on the 27 shared models it never came within 7
+// points of the better of these two (decision 030).
 std::vector<Candidate> auto_candidates(const MeshOptions& options) {
   const double angle = options.patch_angle_degrees, inset = options.patch_inset;
   using Source = MeshOptions::ParamSource;
-  std::vector<Candidate> candidates = {{Source::FrameField, angle, inset, "frame-field"},
-                                       {Source::Global, angle, inset, "global-frame"}};
-  if (angle <= 0 && inset < 0) {
-    candidates.back().name = "global-frame (30 degrees)";
-    candidates.push_back({Source::Global, 35, 0.25, "global-frame (35 degrees, inset 0.25)", true});
-    candidates.push_back({Source::Global, 40, 0.25, "global-frame (40 degrees, inset 0.25)", true});
-  }
-  return candidates;
+  return {{Source::FrameField, angle, inset, "frame-field"}, {Source::Global, angle, inset, "global-frame"}};
 }
 
 // One candidate from `start` (the baseline run): its own run, clocked.
@@ -78,13 +60,13 @@ bool side_by_side(const MeshOptions& options, const TetMesh& tets) {
   return options.parallel_candidates && tets.tets.size() < options.side_by_side_tet_limit;
 }
 
-// The candidates before the first inset one, two at a time when the machine
-// has two cores: they are independent (each from its own copy of `start`),
+// The candidates, two at a time when the machine has two cores: they are
+// independent (each from its own copy of `start`),
 // so the runs, and the choice made from them in order, are the same as one
 // after another. The progress calls are serialised.
-std::vector<MeshRun> run_leading_candidates(const MeshRun& start, const TetMesh& tets, const MeshOptions& options,
-                                            const std::vector<Candidate>& candidates, std::size_t count,
-                                            const ProgressFn& progress) {
+std::vector<MeshRun> run_candidates(const MeshRun& start, const TetMesh& tets, const MeshOptions& options,
+                                    const std::vector<Candidate>& candidates, const ProgressFn& progress) {
+  const std::size_t count = candidates.size();
   std::vector<MeshRun> runs(count);
   std::mutex progress_mutex;
   ProgressFn serialised;
@@ -121,11 +103,7 @@ void auto_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions& opt
   if (options.parallel_candidates && !side_by_side(options, tets))
     run.events.push_back({EventKind::CandidatesInSequence,
                           {{"tets", double(tets.tets.size())}, {"limit", double(options.side_by_side_tet_limit)}}});
-  std::size_t leading = 0;
-  while (leading < candidates.size() && !candidates[leading].inset) ++leading;
-  std::vector<MeshRun> leading_runs = run_leading_candidates(run, tets, options, candidates, leading, progress);
-  // The leading runs are all held until scored (memory: three candidates'
-  // meshes); after them only the best run so far is kept.
+  std::vector<MeshRun> runs = run_candidates(run, tets, options, candidates, progress);
   std::vector<MeshRun::AutoCandidate> measured;
   std::size_t keep = 0;
   MeshRun best;
@@ -133,12 +111,7 @@ void auto_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions& opt
     return output_score(measured[i].hex_volume_share, measured[i].boundary_quad_area_share);
   };
   for (std::size_t k = 0; k < candidates.size(); ++k) {
-    if (candidates[k].inset && k > 0 && score(keep) >= kInsetReach) {
-      measured.push_back({candidates[k].name, 0, 0, true});
-      continue;
-    }
-    MeshRun current =
-        k < leading ? std::move(leading_runs[k]) : run_candidate(run, tets, options, candidates[k], progress);
+    MeshRun current = std::move(runs[k]);
     measured.push_back({candidates[k].name, current.shares.hex_volume, current.shares.boundary_quad_area});
     if (k == 0 || score(k) > score(keep)) {  // ties: the earlier
       keep = k;
@@ -153,7 +126,6 @@ void auto_hex_dominant(MeshRun& run, const TetMesh& tets, const MeshOptions& opt
     choice.texts.push_back(m.name);
     choice.numbers.push_back({"hex_volume_share", m.hex_volume_share});
     choice.numbers.push_back({"boundary_quad_area_share", m.boundary_quad_area_share});
-    choice.numbers.push_back({"skipped", m.skipped ? 1.0 : 0.0});
   }
   choice.texts.push_back(run.auto_kept);
   run.events.push_back(std::move(choice));

@@ -28,12 +28,12 @@ struct MeshOptions {
   // Pgp / PgpNoCurl: PGP3D with and without curl correction (pgp.h);
   // Global: the integer-grid map of the boundary's dominant frame (one
   // chart, no singular edge; global_frame_parameterization). Auto: FrameField
-  // and Global (with and without inset patches), keeping the output with
-  // the highest output_score (auto_parameterization.h). None: the baseline.
+  // and Global, keeping the output with the highest output_score
+  // (auto_parameterization.h). None: the baseline.
   enum class ParamSource { None, Axis, FrameField, Pgp, PgpNoCurl, Global, Auto } param_source = ParamSource::Auto;
-  // Auto: the candidates before the inset ones run two at a time on a
-  // machine with two cores or more (the same output as one after another,
-  // tested; auto_parameterization.h).
+  // Auto: the candidates run two at a time on a machine with two cores or
+  // more (the same output as one after another, tested;
+  // auto_parameterization.h).
   bool parallel_candidates = true;
   // ... but one after another from this many tets on: side by side their
   // peaks in memory add up (measured in docs/decisions/025-candidates-in-sequence.md:
@@ -48,9 +48,8 @@ struct MeshOptions {
   // triangles' normals spread more than this are not constrained (0: all are).
   double ff_free_spread_degrees = 10;
   // FrameAlignedOptions::patch_angle_degrees and patch_inset for ff and
-  // global; when neither is set (angle 0, inset < 0) the maps' defaults (30,
-  // 0) hold and --param auto runs global both so and inset by 0.25 at 35 and
-  // at 40 degrees.
+  // global (auto's candidates too); when not set (angle 0, inset < 0) the
+  // maps' defaults (30, 0) hold.
   double patch_angle_degrees = 0;
   double patch_inset = -1;
   double patch_completion_degrees = 45;  // FrameAlignedOptions::completion_angle_degrees (0: off)

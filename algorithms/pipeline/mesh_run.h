@@ -36,7 +36,6 @@ struct MeshRun {
   struct AutoCandidate {
     std::string name;
     double hex_volume_share = 0, boundary_quad_area_share = 0;
-    bool skipped = false;  // not run: out of reach of the best so far (auto_parameterization.h)
   };
   std::vector<AutoCandidate> auto_candidates;
   std::string auto_kept;

@@ -275,8 +275,7 @@ void add_mesh_command(CLI::App& app, GlobalOptions& g, std::function<int()>& run
       "--patch-inset", a->patch_inset,
       "Integer-grid maps (ff, global): those isovalues lie F cells beyond an integer on the outward side, in "
       "[0, 0.5) (default 0: on integers, so boundary cells may become boundary quads; an inset keeps them whole "
-      "and inside, a thin layer of tets between them and the input boundary). Without --patch-angle or "
-      "--patch-inset, --param auto runs 'global' both at the defaults and inset by 0.25 at 35 and at 40 degrees");
+      "and inside, a thin layer of tets between them and the input boundary)");
   c->add_option("--seams", a->seams,
                 "Frame-aligned map: 'glue' (default: seams glued by integer grid maps, so hexes cross "
                 "them) or 'cut' (seams left cut and invalid)");

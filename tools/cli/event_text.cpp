@@ -108,15 +108,11 @@ std::string push_retracted_sentence(const Event& e) {
 
 std::string auto_choice_sentence(const Event& e) {
   std::string line = "--param auto, share of the volume in hexes (of the boundary's area in quads):";
-  // Per candidate: its two shares and whether it was skipped.
+  // Per candidate: its two shares.
   const std::size_t n = e.texts.empty() ? 0 : e.texts.size() - 1;
-  for (std::size_t k = 0; k < n && 3 * k + 2 < e.numbers.size(); ++k) {
-    if (e.numbers[3 * k + 2].second != 0)
-      line += format("%s %s skipped (out of reach)", k ? "," : "", e.texts[k].c_str());
-    else
-      line += format("%s %s %.1f%% (%.1f%%)", k ? "," : "", e.texts[k].c_str(), 100 * e.numbers[3 * k].second,
-                     100 * e.numbers[3 * k + 1].second);
-  }
+  for (std::size_t k = 0; k < n && 2 * k + 1 < e.numbers.size(); ++k)
+    line += format("%s %s %.1f%% (%.1f%%)", k ? "," : "", e.texts[k].c_str(), 100 * e.numbers[2 * k].second,
+                   100 * e.numbers[2 * k + 1].second);
   return line + "; kept the " + text(e, n) + " one";
 }
 

@@ -103,7 +103,7 @@ function candidates() {
   const a = REPORT.auto, box = document.getElementById("candidates");
   if (!a || !a.candidates) { box.textContent = "not run (the parameterization was named)"; return; }
   box.appendChild(table(a.candidates.map(c => [c.name + (c.name === a.kept ? " (kept)" : ""),
-    c.skipped ? "skipped" : pct(c.hex_volume_share), c.skipped ? "-" : pct(c.boundary_quad_area_share)]),
+    pct(c.hex_volume_share), pct(c.boundary_quad_area_share)]),
     ["candidate", "volume in hexes", "boundary area in quads"]));
 }
 // ---- the 3D view

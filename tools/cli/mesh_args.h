@@ -18,11 +18,10 @@ struct MeshArgs {
   std::string size, tet_size, param, report, html, ff = "lbfgs", seams = "glue", save_param, fill;
   double hausdorff = -1;
   double feature_angle = 60;
-  double ff_free_spread = 10;  // degrees; 0: every smooth boundary vertex aligned to its normal
-  double patch_angle = 0;      // 0: the maps' default (30)
-  double patch_inset = -1;
-  double patch_completion = 45;  // FrameAlignedOptions::completion_angle_degrees (0: off)     // < 0: the maps' default
-                                 // (0); auto also runs 'global' inset by 0.25 at 35 and 40 degrees
+  double ff_free_spread = 10;    // degrees; 0: every smooth boundary vertex aligned to its normal
+  double patch_angle = 0;        // 0: the maps' default (30)
+  double patch_inset = -1;       // < 0: the maps' default (0)
+  double patch_completion = 45;  // FrameAlignedOptions::completion_angle_degrees (0: off)
   double quad_max_fold = 180, quad_min_angle = 0, hex_min_dihedral = 0;
   std::string push = "0.7";  // the outer hexes' scaled-Jacobian floor, or "off"
   bool conforming = false;

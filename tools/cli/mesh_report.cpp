@@ -15,8 +15,7 @@ nlohmann::json auto_report(const MeshRun& r) {
   for (const auto& c : r.auto_candidates)
     list.push_back({{"name", c.name},
                     {"hex_volume_share", c.hex_volume_share},
-                    {"boundary_quad_area_share", c.boundary_quad_area_share},
-                    {"skipped", c.skipped}});
+                    {"boundary_quad_area_share", c.boundary_quad_area_share}});
   return {{"kept", r.auto_kept}, {"candidates", list}};
 }
 
