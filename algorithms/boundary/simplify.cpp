@@ -65,11 +65,12 @@ double smallest_angle(Vec3 a, Vec3 b, Vec3 c) {
 constexpr double kFlipGain = 1e-3;
 constexpr double kMaxFlipFoldDegrees = 40;
 // Nor an edge along a sharp edge of the input: one between two input facets
-// whose normals are more than this apart (the pipeline's default
-// --feature-angle). Measured on the built-in part: flips of the hole's rim
-// edges moved the surface by slivers of 5e-6, and the push then left the
-// whole layer of hexes around the hole short (99.0 -> 98.6% in hexes).
-constexpr double kFlipFeatureDegrees = 60;
+// whose normals are more than this apart. Measured (decision 029): on the
+// built-in part, flips of the hole's rim edges moved the surface by slivers
+// of 5e-6 and the push then left the whole layer of hexes around the hole
+// short (99.0 -> 98.6% in hexes); at 60 degrees the coarse decimated knight
+// and octopus lost 0.7 and 0.9 points of hexes, at 30 they do not.
+constexpr double kFlipFeatureDegrees = 30;
 
 // p on the closed segment [a, b] (exact).
 bool on_closed_segment(Vec3 p, Vec3 a, Vec3 b) {
