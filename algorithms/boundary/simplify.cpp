@@ -84,15 +84,15 @@ bool on_closed_segment(Vec3 p, Vec3 a, Vec3 b) {
 // facet across it has a normal more than kFlipFeatureDegrees away
 // (floating point, a classification), or there is none.
 std::vector<std::uint8_t> sharp_input_edges(const PolySurface& input) {
-  auto normal = [&](const Facet& F) {
-    Vec3 n{0, 0, 0};
-    for (int k = 0; k < F.size(); ++k) n = n + cross(input.points[F.v[k]], input.points[F.v[(k + 1) % F.size()]]);
-    return n;
-  };
-  std::map<std::pair<Index, Index>, Index> facet_of_edge;  // directed edge -> facet
+  std::vector<Vec3> normal(input.facets.size(), Vec3{0, 0, 0});  // Newell's, unnormalised
+  std::map<std::pair<Index, Index>, Index> facet_of_edge;        // directed edge -> facet
   for (Index f = 0; f < static_cast<Index>(input.facets.size()); ++f) {
     const Facet& F = input.facets[f];
-    for (int k = 0; k < F.size(); ++k) facet_of_edge[{F.v[k], F.v[(k + 1) % F.size()]}] = f;
+    for (int k = 0; k < F.size(); ++k) {
+      const Index a = F.v[k], b = F.v[(k + 1) % F.size()];
+      normal[f] = normal[f] + cross(input.points[a], input.points[b]);
+      facet_of_edge[{a, b}] = f;
+    }
   }
   const double limit = std::cos(kFlipFeatureDegrees * M_PI / 180);
   std::vector<std::uint8_t> sharp(input.facets.size(), 0);
@@ -100,9 +100,8 @@ std::vector<std::uint8_t> sharp_input_edges(const PolySurface& input) {
     const Facet& F = input.facets[f];
     for (int k = 0; k < F.size(); ++k) {
       const auto twin = facet_of_edge.find({F.v[(k + 1) % F.size()], F.v[k]});
-      const Vec3 n = normal(F);
       const bool smooth = twin != facet_of_edge.end() && [&] {
-        const Vec3 m = normal(input.facets[twin->second]);
+        const Vec3 n = normal[f], m = normal[twin->second];
         return dot(n, m) >= limit * norm(n) * norm(m);
       }();
       if (!smooth) sharp[f] |= static_cast<std::uint8_t>(1u << k);
@@ -315,8 +314,8 @@ class SimplifyPass {
     return removed;
   }
 
-  // Max-min-angle (Lawson) flips inside each triangle chart, once the
-  // removals are done: a minimum-weight hole triangulation leaves caps (an
+  // Max-min-angle (Lawson) flips between facets that stay triangles, once
+  // the removals are done: a minimum-weight hole triangulation leaves caps (an
   // angle near 180 degrees at a vertex on a chart's border), and every tet
   // that later stands on a cap is flat. Rounds over the triangles alive at
   // the round's start, at most kFlipRounds of them. Not run without a
@@ -576,7 +575,7 @@ class SimplifyPass {
 // Hausdorff bound). Measured on fandisk with the frame field: without this,
 // locks moved the crossings around for 24 rounds until every removal was
 // undone. `rejected` counts the removals rolled back here.
-// Then the edge flips of the triangle charts; `flipped` counts them.
+// Then the edge flips between facets that stay triangles; `flipped` counts them.
 std::size_t simplify_pass(MeshStore& s, const ChartPainting& charts, std::vector<Index>& chart_of,
                           const InputProximity* input_near, const std::vector<std::uint8_t>* sharp, double eps,
                           std::size_t& rejected, std::size_t& screened, std::size_t& flipped) {

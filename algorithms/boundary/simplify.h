@@ -8,17 +8,19 @@
 // facet remembers the removed vertex (store provenance). Then edges between
 // two facets that stay triangles, and not along a sharp edge of the input,
 // are flipped where that raises the two triangles' smallest angle
-// (MeshStore::flip_edge), screened and checked at once like a removal. Quad charts left as two triangles on their four
-// corners become quad facets.
+// (MeshStore::flip_edge), screened and checked at once like a removal.
+// Quad charts left as two triangles on their four corners become quad
+// facets.
 //
 // Then the result is checked: self-intersection with every quad tested with
 // both diagonals, and the certified Hausdorff distance to the input boundary
 // (robust/hausdorff.h) at most `hausdorff`. On failure the pass is rolled
 // back and the blamed items are locked (robust/restart_loop.h): the removed
 // vertex of each offending facet (or a flipped facet's corners; and the quad
-// chart, which is then kept as triangles), and for an input triangle not proven close, its three vertices
-// and the removed vertices of the facets overlapping it. Termination: every
-// restart locks a new vertex or quad chart, so restarts <= vertices + quads.
+// chart, which is then kept as triangles), and for an input triangle not
+// proven close, its three vertices and the removed vertices of the facets
+// overlapping it. Termination: every restart locks a new vertex or quad
+// chart, so restarts <= vertices + quads.
 // A conflict that no lock can mend (the imprinted surface itself farther than
 // eps, e.g. eps = 0 on a curved input) is reported as `unresolved`; the caller
 // then uses the input boundary instead.
@@ -40,7 +42,7 @@ struct QuadDominantBoundary {
   std::size_t screened_removals =
       0;  // removals not tried: a removed vertex would end farther than eps from the new triangles (all rounds)
   std::size_t rejected_removals = 0;  // removals (and flips) rolled back at once: a new triangle crossed the surface
-  std::size_t flipped_edges = 0;      // edge flips in the triangle charts (the accepted round)
+  std::size_t flipped_edges = 0;      // edge flips between facets that stay triangles (the accepted round)
   bool unresolved = false;            // a conflict no lock could mend (see above)
   std::string unresolved_reason;
   double hausdorff = 0;  // the certified bound
